@@ -1,0 +1,63 @@
+/**
+ * Shared e2e fixtures: every test fails on a console error or an uncaught
+ * exception, and can read a live matrix's numbers from its KaTeX MathML copy.
+ */
+import { test as base, expect, type Page } from '@playwright/test';
+
+export const test = base.extend<{ consoleErrors: string[] }>({
+  consoleErrors: [
+    async ({ page }, use) => {
+      const errors: string[] = [];
+      page.on('console', (m) => {
+        if (m.type() === 'error') errors.push(m.text());
+      });
+      page.on('pageerror', (e) => errors.push(`uncaught: ${e.message}`));
+      await use(errors);
+      expect(errors, 'console errors').toEqual([]);
+    },
+    { auto: true },
+  ],
+});
+export { expect };
+
+/** Opens a URL of the app and waits for the first complete render (fonts included). */
+export async function openApp(page: Page, query = ''): Promise<void> {
+  await page.goto(query ? `./?${query}` : './');
+  await page.waitForSelector('html[data-ready="true"]');
+}
+
+/** The cells of `[data-matrix=name]`, read from the TeX source KaTeX keeps in its MathML. */
+export async function readMatrix(page: Page, name: string, within = 'body'): Promise<string[][]> {
+  const tex = await page
+    .locator(`${within} [data-matrix="${name}"] annotation[encoding="application/x-tex"]`)
+    .first()
+    .textContent();
+  if (tex === null) throw new Error(`no TeX in [data-matrix="${name}"]`);
+  return parseBmatrix(tex);
+}
+
+/** Splits `\begin{bmatrix} a & b \\ c & d \end{bmatrix}` into cells, dropping colour wrappers. */
+export function parseBmatrix(tex: string): string[][] {
+  const body = /\\begin\{bmatrix\}([\s\S]*?)\\end\{bmatrix\}/.exec(tex)?.[1];
+  if (body === undefined) throw new Error(`not a bmatrix: ${tex}`);
+  return body.split('\\\\').map((row) =>
+    row.split('&').map((cell) =>
+      cell
+        .replace(/\\textcolor\{[^}]*\}\{([\s\S]*)\}/, '$1')
+        .replace(/\s+/g, '')
+        .trim(),
+    ),
+  );
+}
+
+/** A cell's TeX as a number: `\frac{3}{2}` → 1.5, `-2` → -2. */
+export function texNumber(cell: string): number {
+  const frac = /^(-?)\\t?frac\{(\d+)\}\{(\d+)\}$/.exec(cell);
+  if (frac) return (frac[1] ? -1 : 1) * (Number(frac[2]) / Number(frac[3]));
+  return Number(cell);
+}
+
+/** A matrix's cells as numbers. */
+export async function readNumbers(page: Page, name: string, within = 'body'): Promise<number[][]> {
+  return (await readMatrix(page, name, within)).map((row) => row.map(texNumber));
+}

@@ -1,0 +1,51 @@
+/**
+ * The matrix panel updates decimals in place instead of typesetting again
+ * (src/ui/katexView.ts, LiveMatrix). These tests hold it to the standard of a
+ * fresh KaTeX typeset: same text, same MathML, same pixels.
+ */
+import { expect, openApp, readMatrix, test } from './fixtures';
+
+const NAMES = ['T', 'G', 'C', 'Q'] as const;
+
+async function snapshot(page: import('@playwright/test').Page) {
+  const out: Record<string, { html: string; math: string; png: Buffer; cells: string[][] }> = {};
+  for (const name of NAMES) {
+    const el = page.locator(`[data-matrix="${name}"]`);
+    out[name] = {
+      html: (await el.locator('.katex-html').textContent()) ?? '',
+      math: (await el.locator('.katex-mathml math').evaluate((m) => m.textContent ?? '')) ?? '',
+      png: await el.screenshot(),
+      cells: await readMatrix(page, name),
+    };
+  }
+  return out;
+}
+
+test('numbers updated in place read and look exactly like a fresh typeset', async ({ page }) => {
+  test.setTimeout(90_000);
+  await openApp(page, 'scene=lab&basis=bezier&g=0,0;1,3;5,4;6,1&t=0.3');
+  // Drag P3 far enough that signs and digit counts change, then move t by keyboard.
+  const box = (await page.locator('[data-handle="P3"]').boundingBox())!;
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await page.mouse.down();
+  for (let i = 1; i <= 20; i++)
+    await page.mouse.move(box.x + box.width / 2 - i * 9, box.y + box.height / 2 + i * 13);
+  await page.mouse.up();
+  await page.getByRole('slider', { name: 't', exact: true }).focus();
+  await page.keyboard.press('ArrowRight');
+  await page.waitForTimeout(400); // the URL is written at most every 250 ms
+  const updated = await snapshot(page);
+  const url = page.url();
+
+  await page.goto(url);
+  await page.waitForSelector('html[data-ready="true"]');
+  const fresh = await snapshot(page);
+  for (const name of NAMES) {
+    expect(updated[name]!.cells, `${name} cells`).toEqual(fresh[name]!.cells);
+    expect(updated[name]!.html, `${name} HTML text`).toBe(fresh[name]!.html);
+    expect(updated[name]!.math, `${name} MathML text`).toBe(fresh[name]!.math);
+    expect(updated[name]!.png.equals(fresh[name]!.png), `${name} pixels`).toBe(true);
+  }
+  // And the drag really changed the numbers (so the comparison means something).
+  expect(updated.G!.cells[2]).not.toEqual(['5', '4']);
+});

@@ -1,0 +1,51 @@
+import { defineConfig, devices } from '@playwright/test';
+
+// scripts/run-e2e.mjs finds the browser and passes it here; Playwright's own
+// environment variables and `channel` cannot point at Debian's Chromium.
+const executablePath = process.env.CURVES_LAB_CHROMIUM ?? '/usr/bin/chromium';
+// Parallel work on one machine can use its own build folder and port.
+const port = Number(process.env.CURVES_LAB_PORT ?? 4173);
+const outDir = process.env.CURVES_LAB_DIST ?? 'dist';
+
+export default defineConfig({
+  testDir: 'e2e',
+  fullyParallel: true,
+  workers: 2,
+  retries: 0,
+  // One results folder per port, so parallel runs on one machine never clear each other's.
+  outputDir: `test-results/${port}`,
+  reporter: process.env.CI
+    ? [['list']]
+    : [['list'], ['html', { open: 'never', outputFolder: `playwright-report/${port}` }]],
+  timeout: 30_000,
+  expect: { toHaveScreenshot: { maxDiffPixelRatio: 0.01 } },
+  snapshotPathTemplate: '{testDir}/__screenshots__/{testFilePath}/{arg}{ext}',
+  use: {
+    baseURL: `http://127.0.0.1:${port}/`,
+    launchOptions: {
+      executablePath,
+      args: [
+        '--no-sandbox',
+        '--disable-gpu',
+        '--disable-quic',
+        '--no-first-run',
+        '--disable-background-networking',
+        '--disable-component-update',
+        '--disable-sync',
+      ],
+    },
+    trace: 'retain-on-failure',
+  },
+  projects: [
+    {
+      name: 'chromium',
+      use: { ...devices['Desktop Chrome'], viewport: { width: 1280, height: 800 } },
+    },
+  ],
+  webServer: {
+    command: `npx vite preview --outDir ${outDir} --port ${port} --strictPort --host 127.0.0.1 --bypass-lock`,
+    url: `http://127.0.0.1:${port}/`,
+    reuseExistingServer: !process.env.CI,
+    timeout: 60_000,
+  },
+});

@@ -1,0 +1,20 @@
+// Runs the Playwright suite against the built app, with the browser found by find-browser.
+import { spawnSync } from 'node:child_process';
+import { existsSync } from 'node:fs';
+import { findBrowser, NO_BROWSER_MESSAGE } from './find-browser.mjs';
+
+const browser = await findBrowser();
+if (!browser) {
+  console.error(NO_BROWSER_MESSAGE);
+  process.exit(1);
+}
+const outDir = process.env.CURVES_LAB_DIST ?? 'dist';
+if (!existsSync(`${outDir}/index.html`)) {
+  const build = spawnSync('npx', ['vite', 'build', '--outDir', outDir], { stdio: 'inherit' });
+  if (build.status !== 0) process.exit(build.status ?? 1);
+}
+const result = spawnSync('npx', ['playwright', 'test', ...process.argv.slice(2)], {
+  stdio: 'inherit',
+  env: { ...process.env, CURVES_LAB_CHROMIUM: browser },
+});
+process.exit(result.status ?? 1);

@@ -1,0 +1,74 @@
+// Screenshots for looking at the app (not tests): desktop, phone and projector.
+// Usage: node scripts/shots.mjs [url-query ...]   (needs `npm run build` first; starts vite preview)
+import { chromium } from '@playwright/test';
+import { spawn } from 'node:child_process';
+import { mkdirSync } from 'node:fs';
+import { findBrowser, NO_BROWSER_MESSAGE } from './find-browser.mjs';
+
+const executablePath = await findBrowser();
+if (!executablePath) throw new Error(NO_BROWSER_MESSAGE);
+const port = Number(process.env.CURVES_LAB_SHOTS_PORT ?? 4199);
+const outDir = process.env.CURVES_LAB_DIST ?? 'dist';
+const server = spawn(
+  'npx',
+  [
+    'vite',
+    'preview',
+    '--outDir',
+    outDir,
+    '--port',
+    String(port),
+    '--strictPort',
+    '--host',
+    '127.0.0.1',
+    '--bypass-lock',
+  ],
+  { stdio: 'ignore', detached: true },
+);
+const base = `http://127.0.0.1:${port}/`;
+for (let i = 0; i < 50; i++) {
+  try {
+    if ((await fetch(base)).ok) break;
+  } catch {
+    await new Promise((r) => setTimeout(r, 200));
+  }
+}
+const shotsDir = process.env.CURVES_LAB_SHOTS ?? 'shots';
+mkdirSync(shotsDir, { recursive: true });
+const browser = await chromium.launch({ executablePath, args: ['--no-sandbox', '--disable-gpu'] });
+const queries = process.argv.slice(2);
+if (queries.length === 0) queries.push('scene=lab');
+const views = [
+  { name: 'desktop', viewport: { width: 1280, height: 800 }, dpr: 1 },
+  { name: 'phone', viewport: { width: 390, height: 844 }, dpr: 2, mobile: true },
+  { name: 'projector', viewport: { width: 1920, height: 1080 }, dpr: 1, projector: true },
+];
+for (const q of queries) {
+  for (const v of views) {
+    const ctx = await browser.newContext({
+      viewport: v.viewport,
+      deviceScaleFactor: v.dpr,
+      isMobile: !!v.mobile,
+      hasTouch: !!v.mobile,
+    });
+    const page = await ctx.newPage();
+    page.on(
+      'console',
+      (m) => m.type() === 'error' && console.log(`[${v.name}] console error:`, m.text()),
+    );
+    page.on('pageerror', (e) => console.log(`[${v.name}] page error:`, e.message));
+    if (v.projector)
+      await page.addInitScript(() =>
+        localStorage.setItem('curves-lab:settings', '{"projector":true}'),
+      );
+    await page.goto(`${base}?${q}`);
+    await page.waitForSelector('html[data-ready="true"]');
+    await page.waitForTimeout(300);
+    const file = `${shotsDir}/${q.replace(/[^a-z0-9]+/gi, '_')}-${v.name}.png`;
+    await page.screenshot({ path: file, fullPage: !!v.mobile });
+    console.log(file);
+    await ctx.close();
+  }
+}
+await browser.close();
+process.kill(-server.pid);

@@ -1,0 +1,37 @@
+/** Switching a curve's basis without changing its shape: G_to = M_to^-1 · M_from · G_from. */
+
+import type { RationalMatrix } from './rational';
+import { invertExact, multiplyExact, toNumbers } from './rationalMatrix';
+import { basis } from './basisMatrix';
+import type { BasisId } from './basisMatrix';
+import { freezeMatrix, multiply } from './matrix';
+import type { Matrix } from './matrix';
+import { geometryFromMatrix, geometryMatrix } from './geometryVector';
+import type { GeometryVector } from './geometryVector';
+
+const exactMemo = new Map<string, RationalMatrix>();
+const numberMemo = new Map<string, Matrix>();
+
+/** M_to^-1 · M_from, exactly: T·M_from·G_from = T·M_to·G_to for every t. */
+export function conversionMatrix(from: BasisId, to: BasisId): RationalMatrix {
+  const key = `${from}>${to}`;
+  let found = exactMemo.get(key);
+  if (found === undefined) {
+    const inverse = invertExact(basis(to).exact);
+    if (inverse.kind !== 'inverse') throw new Error(`the ${to} basis matrix must be invertible`);
+    found = freezeMatrix(multiplyExact(inverse.inverse, basis(from).exact));
+    exactMemo.set(key, found);
+  }
+  return found;
+}
+
+/** G_to = M_to^-1 · M_from · G_from: the same curve described in the other basis's terms. */
+export function convertGeometry(from: BasisId, to: BasisId, g: GeometryVector): GeometryVector {
+  const key = `${from}>${to}`;
+  let m = numberMemo.get(key);
+  if (m === undefined) {
+    m = freezeMatrix(toNumbers(conversionMatrix(from, to)));
+    numberMemo.set(key, m);
+  }
+  return geometryFromMatrix(multiply(m, geometryMatrix(g)));
+}

@@ -1,0 +1,70 @@
+/** Evaluating Q(t) = T · C from the power-basis coefficients C = M · G (rows a, b, c, d). */
+
+import { columnCount, entry, multiply } from './matrix';
+import type { Matrix } from './matrix';
+
+/** T(t) = [t^3, t^2, t, 1]. */
+export function powers(t: number): readonly [number, number, number, number] {
+  return [t * t * t, t * t, t, 1];
+}
+
+/** C = M · G: rows a, b, c, d, one column per coordinate (any number of them). */
+export function coefficients(m: Matrix, g: Matrix): Matrix {
+  return multiply(m, g);
+}
+
+/** The columns of C, checking it has the four rows a, b, c, d. */
+function columnsOf(c: Matrix): number {
+  if (c.length !== 4) throw new RangeError(`C has the 4 rows a, b, c, d, got ${c.length}`);
+  return columnCount(c);
+}
+
+/** Q(t) = T(t) · C = ((a t + b) t + c) t + d, per column. */
+export function evaluate(c: Matrix, t: number): number[] {
+  return Array.from(
+    { length: columnsOf(c) },
+    (_, j) => ((entry(c, 0, j) * t + entry(c, 1, j)) * t + entry(c, 2, j)) * t + entry(c, 3, j),
+  );
+}
+
+/** Q'(t) = T'(t) · C = [3t^2 2t 1 0] · C = (3a t + 2b) t + c. */
+export function velocity(c: Matrix, t: number): number[] {
+  return Array.from(
+    { length: columnsOf(c) },
+    (_, j) => (3 * entry(c, 0, j) * t + 2 * entry(c, 1, j)) * t + entry(c, 2, j),
+  );
+}
+
+/** Q''(t) = T''(t) · C = [6t 2 0 0] · C = 6a t + 2b. */
+export function acceleration(c: Matrix, t: number): number[] {
+  return Array.from(
+    { length: columnsOf(c) },
+    (_, j) => 6 * entry(c, 0, j) * t + 2 * entry(c, 1, j),
+  );
+}
+
+/**
+ * Fills out with x0, y0, x1, y1, … : n = out.length / 2 samples of a 2D curve at t = i / (n - 1)
+ * (one sample: t = 0). The drawing hot path: C is read into locals once, nothing is allocated.
+ */
+export function sampleCurve(c: Matrix, out: Float64Array): Float64Array {
+  if (columnsOf(c) < 2)
+    throw new RangeError('sampleCurve draws 2D curves: C needs x and y columns');
+  if (out.length % 2 !== 0) throw new RangeError('out holds x, y pairs: its length must be even');
+  const ax = entry(c, 0, 0);
+  const ay = entry(c, 0, 1);
+  const bx = entry(c, 1, 0);
+  const by = entry(c, 1, 1);
+  const cx = entry(c, 2, 0);
+  const cy = entry(c, 2, 1);
+  const dx = entry(c, 3, 0);
+  const dy = entry(c, 3, 1);
+  const n = out.length / 2;
+  const last = Math.max(1, n - 1);
+  for (let i = 0; i < n; i++) {
+    const t = i / last;
+    out[2 * i] = ((ax * t + bx) * t + cx) * t + dx;
+    out[2 * i + 1] = ((ay * t + by) * t + cy) * t + dy;
+  }
+  return out;
+}

@@ -1,0 +1,40 @@
+/** The Hermite basis, derived by the lecture's general procedure rather than typed in. */
+
+import { rationalMatrix } from './rationalMatrix';
+import type { RationalMatrix } from './rational';
+import { basisFromConstraints, constraint } from './constraint';
+import type { Constraint } from './constraint';
+import { freezeMatrix } from './matrix';
+
+/** Q(0) = P1, Q(1) = P4, Q'(0) = R1, Q'(1) = R4: the geometry order P1; P4; R1; R4. */
+export const hermiteConstraints: readonly Constraint[] = Object.freeze([
+  constraint(0, 0),
+  constraint(0, 1),
+  constraint(1, 0),
+  constraint(1, 1),
+]);
+
+let memo: RationalMatrix | undefined;
+
+/** M_h = A^-1 for the Hermite constraints: [[2,-2,1,1],[-3,3,-2,-1],[0,0,1,0],[1,0,0,0]]. */
+export function hermiteBasis(): RationalMatrix {
+  if (memo === undefined) {
+    const result = basisFromConstraints(hermiteConstraints);
+    if (result.kind !== 'inverse') throw new Error('the Hermite constraints must be independent');
+    memo = freezeMatrix(result.inverse);
+  }
+  return memo;
+}
+
+/**
+ * The constraint matrix as the slide prints it (ERRATA item 1): its Q'(0) row reads [0 0 1 1]
+ * instead of T'(0) = [0 0 1 0], so its inverse is not M_h — kept so a scene can show the slip.
+ */
+export function slideHermiteConstraintMatrix(): RationalMatrix {
+  return rationalMatrix([
+    [0, 0, 0, 1],
+    [1, 1, 1, 1],
+    [0, 0, 1, 1],
+    [3, 2, 1, 0],
+  ]);
+}

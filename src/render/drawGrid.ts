@@ -1,0 +1,114 @@
+/** A light grid with labelled axes, in world units, y up. */
+import type { Camera } from './camera';
+import { gridStep, screenToWorld, worldToScreen } from './camera';
+import { formatDecimal } from '../math/format';
+import type { Pen } from './pen';
+import type { Theme } from './palette';
+
+/** Grid label text: short, and never "-0". */
+function tickLabel(value: number, step: number): string {
+  // Snap to the step so 0.30000000000000004 reads 0.3.
+  const snapped = Math.round(value / step) * step;
+  return Math.abs(step) < 1e-3 || Math.abs(snapped) >= 1e5
+    ? snapped.toExponential(1)
+    : formatDecimal(snapped);
+}
+
+/** The drawn grid's step in world units; keyboard steps and drag precision derive from it. */
+export function gridSpacing(scale: number, theme: Theme): number {
+  // Labels grow with the type size (projector mode), so the lines spread out with them.
+  return gridStep(scale, 56 + theme.fontSize * 2);
+}
+
+export function drawGrid(pen: Pen, cam: Camera, theme: Theme): void {
+  const step = gridSpacing(cam.scale, theme);
+  const [left, top] = screenToWorld(cam, 0, 0);
+  const [right, bottom] = screenToWorld(cam, cam.width, cam.height);
+  const firstX = Math.ceil(left / step);
+  const lastX = Math.floor(right / step);
+  const firstY = Math.ceil(bottom / step);
+  const lastY = Math.floor(top / step);
+
+  pen.save();
+  pen.fillStyle = theme.background;
+  pen.fillRect(0, 0, cam.width, cam.height);
+  pen.lineWidth = 1;
+  pen.setLineDash([]);
+  for (let pass = 0; pass < 2; pass++) {
+    pen.strokeStyle = pass === 0 ? theme.gridMinor : theme.gridMajor;
+    pen.beginPath();
+    const sub = pass === 0 ? 5 : 1;
+    const s = step / sub;
+    for (let i = Math.ceil(left / s); i <= Math.floor(right / s); i++) {
+      if (pass === 0 && i % sub === 0) continue;
+      const sx = Math.round(worldToScreen(cam, i * s, 0)[0]) + 0.5;
+      pen.moveTo(sx, 0);
+      pen.lineTo(sx, cam.height);
+    }
+    for (let i = Math.ceil(bottom / s); i <= Math.floor(top / s); i++) {
+      if (pass === 0 && i % sub === 0) continue;
+      const sy = Math.round(worldToScreen(cam, 0, i * s)[1]) + 0.5;
+      pen.moveTo(0, sy);
+      pen.lineTo(cam.width, sy);
+    }
+    pen.stroke();
+  }
+
+  // Axes, and labels pinned to the view's edge when an axis is off-screen.
+  const [originX, originY] = worldToScreen(cam, 0, 0);
+  const pad = 4;
+  const axisX = Math.min(Math.max(originX, 0), cam.width);
+  const axisY = Math.min(Math.max(originY, 0), cam.height);
+  pen.strokeStyle = theme.axis;
+  pen.lineWidth = 1.25 * theme.strokeScale;
+  pen.beginPath();
+  if (originY >= 0 && originY <= cam.height) {
+    pen.moveTo(0, Math.round(originY) + 0.5);
+    pen.lineTo(cam.width, Math.round(originY) + 0.5);
+  }
+  if (originX >= 0 && originX <= cam.width) {
+    pen.moveTo(Math.round(originX) + 0.5, 0);
+    pen.lineTo(Math.round(originX) + 0.5, cam.height);
+  }
+  pen.stroke();
+
+  pen.fillStyle = theme.label;
+  pen.font = `${theme.fontSize}px ${theme.fontFamily}`;
+  const labelY = Math.min(Math.max(axisY + pad, pad), cam.height - theme.fontSize - pad);
+  pen.textAlign = 'center';
+  pen.textBaseline = 'top';
+  for (let i = firstX; i <= lastX; i++) {
+    if (i === 0) continue;
+    const [sx] = worldToScreen(cam, i * step, 0);
+    if (sx < 12 || sx > cam.width - 12) continue;
+    pen.fillText(tickLabel(i * step, step), sx, labelY);
+  }
+  const leftSide = axisX > cam.width - 40;
+  pen.textAlign = leftSide ? 'right' : 'left';
+  pen.textBaseline = 'middle';
+  const labelX = leftSide ? Math.min(axisX - pad, cam.width - pad) : Math.max(axisX + pad, pad);
+  for (let i = firstY; i <= lastY; i++) {
+    if (i === 0) continue;
+    const [, sy] = worldToScreen(cam, 0, i * step);
+    if (sy < 10 || sy > cam.height - 10) continue;
+    pen.fillText(tickLabel(i * step, step), labelX, sy);
+  }
+  if (originX >= 0 && originX <= cam.width && originY >= 0 && originY <= cam.height) {
+    pen.textAlign = 'left';
+    pen.textBaseline = 'top';
+    pen.fillText('0', originX + pad, originY + pad);
+  }
+  // Axis names at the positive ends.
+  pen.font = `italic ${theme.fontSize + 1}px ${theme.fontFamily}`;
+  pen.textAlign = 'right';
+  pen.textBaseline = 'bottom';
+  pen.fillText(
+    'x',
+    cam.width - pad,
+    axisY - pad < theme.fontSize ? axisY + theme.fontSize + 2 * pad : axisY - pad,
+  );
+  pen.textAlign = 'left';
+  pen.textBaseline = 'top';
+  pen.fillText('y', axisX + pad * 2 > cam.width - 20 ? axisX - 14 : axisX + pad * 2, pad);
+  pen.restore();
+}

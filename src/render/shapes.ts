@@ -1,0 +1,144 @@
+/** Primitive marks of the curve view, in canvas CSS px: polylines, arrows, handles. */
+import type { Vec2 } from '../math/vector';
+import type { Camera } from './camera';
+import type { Pen } from './pen';
+
+/** A polyline through world points stored as x0,y0,x1,y1,… (the curve's sample buffer). */
+export function strokeSamples(
+  pen: Pen,
+  cam: Camera,
+  samples: Float64Array,
+  count = samples.length / 2,
+): void {
+  const { width, height, scale, centerX, centerY } = cam;
+  const ox = width / 2 - centerX * scale;
+  const oy = height / 2 + centerY * scale;
+  pen.beginPath();
+  for (let i = 0; i < count; i++) {
+    const sx = ox + samples[2 * i]! * scale;
+    const sy = oy - samples[2 * i + 1]! * scale;
+    if (i === 0) pen.moveTo(sx, sy);
+    else pen.lineTo(sx, sy);
+  }
+  pen.stroke();
+}
+
+/** A polyline or polygon through screen points. */
+export function pathThrough(pen: Pen, points: readonly Vec2[], closed = false): void {
+  pen.beginPath();
+  points.forEach(([x, y], i) => (i === 0 ? pen.moveTo(x, y) : pen.lineTo(x, y)));
+  if (closed) pen.closePath();
+}
+
+/** An arrow from `from` to `to` (screen px) with a filled head scaled to the line width. */
+export function drawArrow(
+  pen: Pen,
+  from: Vec2,
+  to: Vec2,
+  color: string,
+  width: number,
+  dash: readonly number[] = [],
+): void {
+  const dx = to[0] - from[0];
+  const dy = to[1] - from[1];
+  const len = Math.hypot(dx, dy);
+  if (!(len > 0.5)) return;
+  const ux = dx / len;
+  const uy = dy / len;
+  const head = Math.min(len * 0.6, 7 + width * 3);
+  const baseX = to[0] - ux * head;
+  const baseY = to[1] - uy * head;
+  pen.save();
+  pen.strokeStyle = color;
+  pen.fillStyle = color;
+  pen.lineWidth = width;
+  pen.lineCap = 'round';
+  pen.setLineDash(dash);
+  pen.beginPath();
+  pen.moveTo(from[0], from[1]);
+  pen.lineTo(baseX + ux * 1, baseY + uy * 1);
+  pen.stroke();
+  pen.setLineDash([]);
+  pen.beginPath();
+  pen.moveTo(to[0], to[1]);
+  pen.lineTo(baseX - uy * head * 0.45, baseY + ux * head * 0.45);
+  pen.lineTo(baseX + uy * head * 0.45, baseY - ux * head * 0.45);
+  pen.closePath();
+  pen.fill();
+  pen.restore();
+}
+
+export type HandleShape = 'point' | 'tangent';
+
+export interface HandleStyle {
+  readonly color: string;
+  readonly ring: string;
+  readonly radius: number;
+  readonly shape: HandleShape;
+  readonly emphasis: 'none' | 'hover' | 'active';
+}
+
+/** A control handle: a filled disc for a point, a diamond for a tangent tip. */
+export function drawHandle(pen: Pen, at: Vec2, style: HandleStyle): void {
+  const r =
+    style.radius * (style.emphasis === 'active' ? 1.25 : style.emphasis === 'hover' ? 1.12 : 1);
+  const [x, y] = at;
+  pen.save();
+  if (style.emphasis !== 'none') {
+    pen.globalAlpha = 0.18;
+    pen.fillStyle = style.color;
+    pen.beginPath();
+    pen.arc(x, y, r * 2.1, 0, Math.PI * 2);
+    pen.fill();
+    pen.globalAlpha = 1;
+  }
+  pen.beginPath();
+  if (style.shape === 'point') {
+    pen.arc(x, y, r, 0, Math.PI * 2);
+  } else {
+    const d = r * 1.25;
+    pen.moveTo(x, y - d);
+    pen.lineTo(x + d, y);
+    pen.lineTo(x, y + d);
+    pen.lineTo(x - d, y);
+    pen.closePath();
+  }
+  pen.fillStyle = style.color;
+  pen.fill();
+  pen.lineWidth = Math.max(1.5, r * 0.32);
+  pen.strokeStyle = style.ring;
+  pen.stroke();
+  pen.restore();
+}
+
+/** A text label with a halo so it stays readable over grid and curve. */
+export function haloText(
+  pen: Pen,
+  text: string,
+  x: number,
+  y: number,
+  color: string,
+  halo: string,
+  font: string,
+): void {
+  pen.save();
+  pen.font = font;
+  pen.textAlign = 'left';
+  pen.textBaseline = 'bottom';
+  pen.fillStyle = halo;
+  for (const [ox, oy] of [
+    [-1, 0],
+    [1, 0],
+    [0, -1],
+    [0, 1],
+    [-1, -1],
+    [1, 1],
+    [-1, 1],
+    [1, -1],
+  ] as const) {
+    pen.fillText(text, x + ox * 1.5, y + oy * 1.5);
+  }
+  pen.fillStyle = color;
+  pen.fillText(text, x, y);
+  pen.restore();
+}

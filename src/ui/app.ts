@@ -1,0 +1,218 @@
+/**
+ * The app shell: the header with lecture navigation, the scene named by the
+ * URL (or the table of contents), polite notices, keyboard shortcuts for the
+ * lecture hall, and the URL kept in step with the scene's state.
+ */
+import { Disposer, h } from './dom';
+import { createHelpDialog } from './helpDialog';
+import type { Scene, SceneInstance } from './scene';
+import { SCENES, sceneById } from './scenes';
+import { createContents } from './contents';
+import {
+  applyToDocument,
+  onSettingsChange,
+  setProjector,
+  settings,
+  settingsProblem,
+} from './settings';
+import { quote } from './urlState';
+
+const URL_THROTTLE_MS = 250;
+
+export interface App {
+  /** Opens a scene by id (or the contents with undefined), as a new history entry. */
+  go(id: string | undefined): void;
+  destroy(): void;
+}
+
+/** True when a key press belongs to the focused control (typing, sliders, handles). */
+function keyBelongsToControl(target: EventTarget | null): boolean {
+  if (!(target instanceof HTMLElement)) return false;
+  if (target.isContentEditable) return true;
+  if (target.closest('input, select, textarea, [role="slider"], .handle, dialog')) return true;
+  return false;
+}
+
+export function createApp(root: HTMLElement): App {
+  const disposer = new Disposer();
+  applyToDocument();
+
+  const prev = h('button', {
+    type: 'button',
+    class: 'chip nav-prev',
+    'aria-label': 'Previous scene',
+    text: '←',
+  });
+  const next = h('button', {
+    type: 'button',
+    class: 'chip nav-next',
+    'aria-label': 'Next scene',
+    text: '→',
+  });
+  const sceneSelect = h(
+    'select',
+    { class: 'select scene-select', 'aria-label': 'Scene' },
+    h('option', { value: '', text: 'Contents' }),
+    ...SCENES.map((s, i) => h('option', { value: s.id, text: `${i + 1}. ${s.title}` })),
+  );
+  const projector = h('button', {
+    type: 'button',
+    class: 'chip',
+    'aria-pressed': 'false',
+    text: 'Projector',
+  });
+  const helpButton = h('button', {
+    type: 'button',
+    class: 'chip',
+    'aria-label': 'Keyboard help',
+    text: '?',
+  });
+  const header = h(
+    'header',
+    { class: 'app-header' },
+    h('a', { class: 'brand', href: './', text: 'Curves Lab' }),
+    h('nav', { class: 'lecture-nav', 'aria-label': 'Lecture' }, prev, sceneSelect, next),
+    h('div', { class: 'header-actions' }, projector, helpButton),
+  );
+  const notices = h('div', { class: 'notices', role: 'status', 'aria-live': 'polite' });
+  const host = h('div', { class: 'scene-host' });
+  const main = h('main', { class: 'app-main', id: 'main' }, notices, host);
+  const help = createHelpDialog();
+  root.replaceChildren(header, main, help.element);
+
+  const syncSettings = (): void => {
+    projector.setAttribute('aria-pressed', String(settings().projector));
+  };
+  syncSettings();
+  disposer.add(onSettingsChange(syncSettings));
+  disposer.listen(projector, 'click', () => setProjector(!settings().projector));
+  disposer.listen(helpButton, 'click', () => help.open());
+
+  function notify(messages: readonly string[]): void {
+    for (const text of messages) {
+      const close = h('button', {
+        type: 'button',
+        class: 'notice-close',
+        'aria-label': 'Dismiss this message',
+        text: '×',
+      });
+      const item = h('p', { class: 'notice' }, h('span', { text }), close);
+      close.addEventListener('click', () => item.remove());
+      notices.append(item);
+    }
+  }
+
+  let current: { scene: Scene | undefined; instance: SceneInstance } | undefined;
+  let pendingParams: Record<string, string> | undefined;
+  let urlTimer = 0;
+
+  function writeUrl(): void {
+    urlTimer = 0;
+    if (!current?.scene || !pendingParams) return;
+    const query = new URLSearchParams({ scene: current.scene.id, ...pendingParams });
+    const nextUrl = `${location.pathname}?${query.toString()}${location.hash}`;
+    if (nextUrl !== `${location.pathname}${location.search}${location.hash}`) {
+      history.replaceState(history.state, '', nextUrl);
+    }
+  }
+  disposer.add(() => window.clearTimeout(urlTimer));
+
+  function open(params: URLSearchParams): void {
+    if (urlTimer) writeUrl();
+    current?.instance.destroy();
+    host.replaceChildren();
+    notices.replaceChildren();
+    pendingParams = undefined;
+    const requested = params.get('scene');
+    const scene = requested === null ? undefined : sceneById(requested);
+    if (!scene && requested !== null) {
+      notify([`There is no scene ${quote(requested)}; here are the contents instead.`]);
+    }
+    const index = scene ? SCENES.indexOf(scene) : -1;
+    sceneSelect.value = scene?.id ?? '';
+    prev.disabled = index <= 0 && !scene;
+    next.disabled = index === SCENES.length - 1;
+    document.title = scene
+      ? `${scene.title} · Curves Lab`
+      : 'Curves Lab — parametric cubic curves, live';
+    host.dataset.scene = scene?.id ?? 'contents';
+    const context = {
+      params,
+      notify,
+      setParams(p: Readonly<Record<string, string>>) {
+        pendingParams = { ...p };
+        if (!urlTimer) urlTimer = window.setTimeout(writeUrl, URL_THROTTLE_MS);
+      },
+    };
+    const instance = scene ? scene.mount(host, context) : createContents(host, go);
+    current = { scene, instance };
+    if (settingsProblem && !notifiedSettings) {
+      notifiedSettings = true;
+      notify([settingsProblem]);
+    }
+  }
+  let notifiedSettings = false;
+
+  function go(id: string | undefined): void {
+    const url = id ? `${location.pathname}?scene=${encodeURIComponent(id)}` : location.pathname;
+    history.pushState(null, '', url);
+    open(new URLSearchParams(id ? { scene: id } : {}));
+    window.scrollTo(0, 0);
+  }
+
+  /** Steps through the lecture: contents → scenes in order → lab. */
+  function step(delta: 1 | -1): void {
+    const id = current?.scene?.id;
+    const order = [undefined, ...SCENES.map((s) => s.id)];
+    const at = order.indexOf(id);
+    const to = at + delta;
+    if (to < 0 || to >= order.length) return;
+    go(order[to]);
+  }
+
+  disposer.listen(prev, 'click', () => step(-1));
+  disposer.listen(next, 'click', () => step(1));
+  disposer.listen(sceneSelect, 'change', () => go(sceneSelect.value || undefined));
+  disposer.listen(window, 'popstate', () => open(new URLSearchParams(location.search)));
+  disposer.listen(document, 'keydown', (e) => {
+    const ev = e as KeyboardEvent;
+    if (ev.ctrlKey || ev.metaKey || ev.altKey || ev.defaultPrevented) return;
+    // Presentation clickers send PageUp/PageDown: honour them everywhere but in text fields.
+    const inText =
+      ev.target instanceof HTMLElement &&
+      ev.target.closest('input[type="text"], textarea, select, dialog');
+    if ((ev.key === 'PageDown' || ev.key === 'PageUp') && !inText) {
+      ev.preventDefault();
+      step(ev.key === 'PageDown' ? 1 : -1);
+      return;
+    }
+    if (keyBelongsToControl(ev.target)) return;
+    if (ev.key === 'ArrowRight' || ev.key === 'ArrowLeft') {
+      ev.preventDefault();
+      step(ev.key === 'ArrowRight' ? 1 : -1);
+    } else if (ev.key === 'f' || ev.key === 'F') {
+      ev.preventDefault();
+      toggleFullscreen();
+    } else if (ev.key === '?') {
+      ev.preventDefault();
+      help.open();
+    } else if (ev.key === 'p' || ev.key === 'P') {
+      setProjector(!settings().projector);
+    }
+  });
+
+  open(new URLSearchParams(location.search));
+
+  return {
+    go,
+    destroy() {
+      current?.instance.destroy();
+      disposer.dispose();
+    },
+  };
+}
+
+function toggleFullscreen(): void {
+  if (document.fullscreenElement) void document.exitFullscreen().catch(() => undefined);
+  else void document.documentElement.requestFullscreen?.().catch(() => undefined);
+}

@@ -1,0 +1,329 @@
+/**
+ * The blending plot: B(t) = T(t)·M, the four weights of the geometry rows,
+ * over t ∈ [0, 1], with a draggable t cursor and the weights at t as bars.
+ */
+import type { BasisId } from '../math';
+import { basis, blendingPolynomials, blendingValues, formatDecimal } from '../math';
+import { GEOMETRY_COLORS, GEOMETRY_DASHES, GEOMETRY_DASH_NAMES } from '../render/palette';
+import type { Pen } from '../render/pen';
+import { createSurface } from '../render/surface';
+import { colorTex } from '../tex/matrixTex';
+import { bernsteinTex, polynomialTex } from '../tex/polynomialTex';
+import type { CurveFigureState } from './curveState';
+import { Disposer, h } from './dom';
+import { renderTex } from './katexView';
+import { onSettingsChange, theme } from './settings';
+import type { Store } from './store';
+
+export interface BlendingPlot {
+  readonly element: HTMLElement;
+  destroy(): void;
+}
+
+const PLOT_SAMPLES = 121;
+
+interface PlotData {
+  readonly id: BasisId;
+  /** values[j][i] = B_j(i / (PLOT_SAMPLES-1)) */
+  readonly values: readonly Float64Array[];
+  readonly min: number;
+  readonly max: number;
+}
+
+const plotCache = new Map<BasisId, PlotData>();
+
+function plotData(id: BasisId): PlotData {
+  const hit = plotCache.get(id);
+  if (hit) return hit;
+  const m = basis(id).matrix;
+  const values = [0, 1, 2, 3].map(() => new Float64Array(PLOT_SAMPLES));
+  let min = 0;
+  let max = 1;
+  const out = [0, 0, 0, 0];
+  for (let i = 0; i < PLOT_SAMPLES; i++) {
+    blendingValues(m, i / (PLOT_SAMPLES - 1), out);
+    for (let j = 0; j < 4; j++) {
+      const v = out[j]!;
+      values[j]![i] = v;
+      min = Math.min(min, v);
+      max = Math.max(max, v);
+    }
+  }
+  const data = { id, values, min, max };
+  plotCache.set(id, data);
+  return data;
+}
+
+/** The plot of one basis's blending functions; `basisOf` picks which (the figure's own, or a fixed one to compare). */
+export function createBlendingPlot(
+  store: Store<CurveFigureState>,
+  basisOf: (s: CurveFigureState) => BasisId = (s) => s.basis,
+): BlendingPlot {
+  const disposer = new Disposer();
+  const title = h('h3', { class: 'part-title' });
+  const canvas = h('canvas', { class: 'plot-canvas', 'aria-hidden': 'true' });
+  const cursor = h('div', {
+    class: 'plot-slider',
+    role: 'slider',
+    tabindex: 0,
+    'aria-valuemin': 0,
+    'aria-valuemax': 1,
+    'aria-label': 't on the blending plot',
+  });
+  const stage = h('div', { class: 'plot-stage' }, canvas, cursor);
+  const legend = h('ul', { class: 'plot-legend' });
+  const element = h('section', { class: 'part blending-plot' }, title, stage, legend);
+
+  let legendValues: HTMLElement[] = [];
+  let shownBasis: BasisId | undefined;
+
+  const surface = createSurface(canvas, () => draw());
+  disposer.add(() => surface.destroy());
+
+  function rebuildLegend(id: BasisId): void {
+    const b = basis(id);
+    const polys = blendingPolynomials(b.exact);
+    title.textContent = `${b.name} blending functions B(t) = T(t)·M`;
+    legend.replaceChildren();
+    legendValues = polys.map((p, j) => {
+      const color = GEOMETRY_COLORS[j]!;
+      const swatch = h('span', {
+        class: `swatch swatch-${GEOMETRY_DASH_NAMES[j]}`,
+        'aria-hidden': 'true',
+      });
+      swatch.style.setProperty('--swatch-color', color);
+      const formula = h('span', { class: 'legend-formula' });
+      const label = b.labels[j as 0 | 1 | 2 | 3].replace(/^([PR])(\d)$/, '$1_{$2}');
+      // Bernstein polynomials read best factored, as the lecture names them.
+      const poly = id === 'bezier' ? bernsteinTex(3, j) : polynomialTex(p);
+      renderTex(formula, `${colorTex(`\\mathbf{${label}}`, color)}\\colon\\; ${poly}`);
+      const value = h('span', { class: 'legend-value' });
+      legend.append(
+        h(
+          'li',
+          {
+            'aria-label': `weight of ${b.labels[j as 0 | 1 | 2 | 3]}, ${GEOMETRY_DASH_NAMES[j]} line`,
+          },
+          swatch,
+          formula,
+          value,
+        ),
+      );
+      return value;
+    });
+  }
+
+  function layout(): { x0: number; x1: number; y0: number; y1: number; barsX: number } {
+    const th = theme();
+    const barsW = Math.min(120, surface.width * 0.22);
+    return {
+      x0: th.fontSize * 3.2,
+      x1: surface.width - barsW - 16,
+      y0: surface.height - th.fontSize * 2.2,
+      y1: th.fontSize * 1.2,
+      barsX: surface.width - barsW,
+    };
+  }
+
+  function draw(): void {
+    const s = store.get();
+    const id = basisOf(s);
+    if (id !== shownBasis) {
+      shownBasis = id;
+      rebuildLegend(id);
+    }
+    const pen = surface.begin();
+    pen.clearRect(0, 0, surface.width, surface.height);
+    drawPlot(pen, id, s.t);
+    const values = blendingValues(basis(id).matrix, s.t);
+    legendValues.forEach((el, j) => (el.textContent = `= ${formatDecimal(values[j] ?? NaN)}`));
+    cursor.setAttribute('aria-valuenow', formatDecimal(s.t));
+    cursor.setAttribute(
+      'aria-valuetext',
+      `t = ${formatDecimal(s.t)}; weights ${values.map(formatDecimal).join(', ')}`,
+    );
+  }
+
+  function drawPlot(pen: Pen, id: BasisId, t: number): void {
+    const th = theme();
+    const k = th.strokeScale;
+    const data = plotData(id);
+    const { x0, x1, y0, y1, barsX } = layout();
+    const lo = Math.min(0, data.min - 0.05);
+    const hi = Math.max(1, data.max + 0.05);
+    const X = (u: number): number => x0 + u * (x1 - x0);
+    const Y = (v: number): number => y0 - ((v - lo) / (hi - lo)) * (y0 - y1);
+
+    pen.fillStyle = th.background;
+    pen.fillRect(0, 0, surface.width, surface.height);
+    // Grid: t in tenths, weights in quarters.
+    pen.lineWidth = 1;
+    pen.strokeStyle = th.gridMinor;
+    pen.beginPath();
+    for (let i = 0; i <= 10; i++) {
+      pen.moveTo(Math.round(X(i / 10)) + 0.5, y1);
+      pen.lineTo(Math.round(X(i / 10)) + 0.5, y0);
+    }
+    for (let v = Math.ceil(lo * 4) / 4; v <= hi; v += 0.25) {
+      pen.moveTo(x0, Math.round(Y(v)) + 0.5);
+      pen.lineTo(x1, Math.round(Y(v)) + 0.5);
+    }
+    pen.stroke();
+    pen.strokeStyle = th.axis;
+    pen.lineWidth = 1.25 * k;
+    pen.beginPath();
+    pen.moveTo(x0, Math.round(Y(0)) + 0.5);
+    pen.lineTo(x1, Math.round(Y(0)) + 0.5);
+    pen.moveTo(Math.round(x0) + 0.5, y1);
+    pen.lineTo(Math.round(x0) + 0.5, y0);
+    pen.stroke();
+    pen.fillStyle = th.label;
+    pen.font = `${th.fontSize}px ${th.fontFamily}`;
+    pen.textAlign = 'center';
+    pen.textBaseline = 'top';
+    for (const u of [0, 0.5, 1]) pen.fillText(formatDecimal(u), X(u), y0 + 4);
+    pen.font = `italic ${th.fontSize + 1}px ${th.fontFamily}`;
+    pen.fillText('t', X(0.75), y0 + 4);
+    pen.font = `${th.fontSize}px ${th.fontFamily}`;
+    pen.textAlign = 'right';
+    pen.textBaseline = 'middle';
+    for (const v of [0, 0.5, 1])
+      if (v >= lo && v <= hi) pen.fillText(formatDecimal(v), x0 - 5, Y(v));
+
+    // The four functions.
+    data.values.forEach((vals, j) => {
+      pen.save();
+      pen.strokeStyle = GEOMETRY_COLORS[j]!;
+      pen.lineWidth = 2.5 * k;
+      pen.lineCap = 'round';
+      pen.setLineDash(GEOMETRY_DASHES[j]!.map((d) => d * k));
+      pen.beginPath();
+      for (let i = 0; i < vals.length; i++) {
+        const px = X(i / (vals.length - 1));
+        const py = Y(vals[i]!);
+        if (i === 0) pen.moveTo(px, py);
+        else pen.lineTo(px, py);
+      }
+      pen.stroke();
+      pen.restore();
+    });
+
+    // The t cursor and the weights at t.
+    const values = blendingValues(basis(id).matrix, t);
+    const cx = X(t);
+    pen.save();
+    pen.strokeStyle = th.curve;
+    pen.lineWidth = 1.5 * k;
+    pen.beginPath();
+    pen.moveTo(cx, y1 - 4);
+    pen.lineTo(cx, y0);
+    pen.stroke();
+    values.forEach((v, j) => {
+      pen.fillStyle = GEOMETRY_COLORS[j]!;
+      pen.strokeStyle = th.background;
+      pen.lineWidth = 2;
+      pen.beginPath();
+      pen.arc(cx, Y(v), 4.5 * k, 0, Math.PI * 2);
+      pen.fill();
+      pen.stroke();
+    });
+    pen.fillStyle = th.curve;
+    pen.font = `600 ${th.fontSize}px ${th.fontFamily}`;
+    pen.textAlign = cx > (x0 + x1) / 2 ? 'right' : 'left';
+    pen.textBaseline = 'top';
+    pen.fillText(`t = ${formatDecimal(t)}`, cx + (cx > (x0 + x1) / 2 ? -6 : 6), y1 - 4);
+    pen.restore();
+
+    // Bars: the weights at t, each from zero, in the row's colour and pattern.
+    const bw = (surface.width - barsX - 8) / 4;
+    values.forEach((v, j) => {
+      const bx = barsX + j * bw;
+      const top = Y(Math.max(0, v));
+      const bottom = Y(Math.min(0, v));
+      pen.save();
+      pen.fillStyle = GEOMETRY_COLORS[j]!;
+      pen.globalAlpha = 0.85;
+      pen.fillRect(bx + 3, top, bw - 6, Math.max(1, bottom - top));
+      pen.globalAlpha = 1;
+      if (j % 2 === 1) {
+        // A hatch on alternate bars: a cue besides colour.
+        pen.strokeStyle = th.background;
+        pen.lineWidth = 1.5;
+        pen.beginPath();
+        for (let yy = top + 4; yy < bottom; yy += 5) {
+          pen.moveTo(bx + 3, yy);
+          pen.lineTo(bx + bw - 3, yy);
+        }
+        pen.stroke();
+      }
+      pen.restore();
+    });
+    pen.strokeStyle = th.axis;
+    pen.lineWidth = 1;
+    pen.beginPath();
+    pen.moveTo(barsX, Math.round(Y(0)) + 0.5);
+    pen.lineTo(surface.width - 8, Math.round(Y(0)) + 0.5);
+    pen.stroke();
+    pen.fillStyle = th.label;
+    pen.font = `${th.fontSize}px ${th.fontFamily}`;
+    pen.textAlign = 'center';
+    pen.textBaseline = 'top';
+    pen.fillText('weights at t', barsX + (surface.width - barsX - 8) / 2, y0 + 4);
+  }
+
+  // Drag on the plot moves t.
+  let dragging = -1;
+  let rectLeft = 0;
+  const setTFromX = (clientX: number): void => {
+    const { x0, x1 } = layout();
+    const t = Math.min(1, Math.max(0, (clientX - rectLeft - x0) / (x1 - x0)));
+    store.set((s) => ({ ...s, t: Math.round(t * 1000) / 1000, playing: false }));
+  };
+  disposer.listen(stage, 'pointerdown', (e) => {
+    const ev = e as PointerEvent;
+    if (ev.button !== 0) return;
+    dragging = ev.pointerId;
+    stage.setPointerCapture(ev.pointerId);
+    rectLeft = stage.getBoundingClientRect().left;
+    cursor.focus({ preventScroll: true });
+    setTFromX(ev.clientX);
+  });
+  disposer.listen(stage, 'pointermove', (e) => {
+    const ev = e as PointerEvent;
+    if (ev.pointerId === dragging) setTFromX(ev.clientX);
+  });
+  const stop = (e: Event): void => {
+    if ((e as PointerEvent).pointerId === dragging) dragging = -1;
+  };
+  disposer.listen(stage, 'pointerup', stop);
+  disposer.listen(stage, 'pointercancel', stop);
+  disposer.listen(stage, 'lostpointercapture', stop);
+  disposer.listen(cursor, 'keydown', (e) => {
+    const ev = e as KeyboardEvent;
+    const step = ev.shiftKey ? 0.1 : ev.altKey ? 0.001 : 0.01;
+    const delta = { ArrowLeft: -step, ArrowDown: -step, ArrowRight: step, ArrowUp: step }[ev.key];
+    const to = ev.key === 'Home' ? 0 : ev.key === 'End' ? 1 : undefined;
+    if (delta === undefined && to === undefined) return;
+    ev.preventDefault();
+    store.set((s) => ({
+      ...s,
+      playing: false,
+      t: to ?? Math.min(1, Math.max(0, Math.round((s.t + (delta ?? 0)) * 1000) / 1000)),
+    }));
+  });
+
+  disposer.add(
+    store.subscribe((s, prev) => {
+      if (s.t !== prev.t || basisOf(s) !== basisOf(prev)) draw();
+    }),
+  );
+  disposer.add(onSettingsChange(() => draw()));
+
+  return {
+    element,
+    destroy() {
+      disposer.dispose();
+      element.remove();
+    },
+  };
+}

@@ -1,0 +1,369 @@
+/**
+ * A y-up world plane on a canvas with draggable, focusable control points: the
+ * shared stage of every figure that lets a student move points (the curve view,
+ * the spline's ducks, joined segments, …). The figure says what the handles
+ * are, what moving one means, and what to draw; the plane does the rest —
+ * camera (fit, pan, wheel and pinch zoom), Pointer Events with capture, the
+ * keyboard, a polite live region, and crisp high-DPI drawing.
+ */
+import type { Vec2 } from '../math';
+import { formatDecimal } from '../math';
+import type { Camera } from '../render/camera';
+import {
+  boundsOf,
+  fitCamera,
+  panBy,
+  resizeCamera,
+  screenToWorld,
+  worldToScreen,
+  zoomAt,
+} from '../render/camera';
+import { drawGrid, gridSpacing } from '../render/drawGrid';
+import type { Theme } from '../render/palette';
+import type { Pen } from '../render/pen';
+import type { HandleShape } from '../render/shapes';
+import { drawHandle, haloText } from '../render/shapes';
+import { createSurface } from '../render/surface';
+import { Disposer, h } from './dom';
+import { onSettingsChange, theme } from './settings';
+
+export interface PlaneHandle {
+  /** Short name drawn beside it and read aloud ("P1", "R4", "duck 3"). */
+  readonly label: string;
+  readonly position: Vec2;
+  readonly color: string;
+  readonly shape?: HandleShape;
+  /** Accessible name; defaults to "label at (x, y)". */
+  readonly description?: string;
+}
+
+export interface PlaneOptions {
+  /** Accessible name of the figure. */
+  readonly label: string;
+  /** The handles as they are now. */
+  handles(): readonly PlaneHandle[];
+  /** Moves handle `index` to world point `to` (already rounded to the view's precision). */
+  moveHandle(index: number, to: Vec2): void;
+  /** Called when a drag starts; the returned function undoes the drag (Escape). */
+  beginDrag?(index: number): (() => void) | void;
+  /** Draws the figure's content between the grid and the handles. */
+  draw(pen: Pen, camera: Camera, theme: Theme): void;
+  /** World points the view must show when it fits. */
+  fitPoints(): readonly Vec2[];
+  /** What the live region says after a move ("P1 moved to (2, 3)"). */
+  announce?(index: number): string;
+  /** Draw the grid (default true). */
+  readonly grid?: boolean;
+}
+
+export interface Plane {
+  /** The stage: canvas, handle buttons and the fit button. Put it in a figure. */
+  readonly element: HTMLElement;
+  /** The live region; place it anywhere in the figure. */
+  readonly live: HTMLElement;
+  /** Draws now (call from the figure's store frame). */
+  render(): void;
+  /** Draws in the next frame (camera or settings changed). */
+  requestRender(): void;
+  fit(): void;
+  camera(): Camera | undefined;
+  /** Draws the whole picture onto another pen (exports). */
+  drawTo(pen: Pen, width: number, height: number): void;
+  destroy(): void;
+}
+
+export const fmtPoint = (p: Vec2): string => `(${formatDecimal(p[0])}, ${formatDecimal(p[1])})`;
+
+/** Position precision while dragging: a hundredth of the grid step, so numbers stay short. */
+function roundTo(value: number, quantum: number): number {
+  const r = Math.round(value / quantum) * quantum;
+  // Strip binary noise (0.30000000000000004) so the URL and inputs read cleanly.
+  return Number(r.toPrecision(12)) || 0;
+}
+
+export function createPlane(options: PlaneOptions): Plane {
+  const disposer = new Disposer();
+  const canvas = h('canvas', { class: 'plane-canvas', 'aria-hidden': 'true' });
+  const handleLayer = h('div', { class: 'handle-layer' });
+  const live = h('div', { class: 'visually-hidden', 'aria-live': 'polite', role: 'status' });
+  const fitButton = h('button', {
+    class: 'chip fit-button',
+    type: 'button',
+    title: 'Show the whole figure',
+    text: 'Fit view',
+  });
+  const element = h(
+    'div',
+    { class: 'plane', role: 'group', 'aria-label': options.label },
+    canvas,
+    handleLayer,
+    fitButton,
+  );
+
+  let cam: Camera | undefined;
+  let hovered = -1;
+  let active = -1;
+  const buttons: HTMLButtonElement[] = [];
+
+  const surface = createSurface(canvas, () => {
+    if (!cam) fit();
+    else cam = resizeCamera(cam, surface.width, surface.height);
+    render();
+  });
+  disposer.add(() => surface.destroy());
+
+  function fit(): void {
+    if (surface.width < 2) return;
+    const pad = Math.max(36, Math.min(surface.width, surface.height) * 0.08);
+    cam = fitCamera(boundsOf(options.fitPoints()), surface.width, surface.height, pad);
+    render();
+  }
+
+  function syncButtons(handles: readonly PlaneHandle[]): void {
+    while (buttons.length > handles.length) buttons.pop()?.remove();
+    while (buttons.length < handles.length) {
+      const b = h('button', {
+        type: 'button',
+        class: 'handle',
+        'aria-roledescription': 'movable point',
+      });
+      attach(b);
+      handleLayer.append(b);
+      buttons.push(b);
+    }
+    handles.forEach((hd, i) => {
+      const b = buttons[i]!;
+      if (b.dataset.handle !== hd.label) b.dataset.handle = hd.label;
+      b.style.setProperty('--handle-color', hd.color);
+      const name = hd.description ?? `${hd.label} at ${fmtPoint(hd.position)}`;
+      if (b.getAttribute('aria-label') !== name) b.setAttribute('aria-label', name);
+      if (cam) {
+        const [x, y] = worldToScreen(cam, hd.position[0], hd.position[1]);
+        const ok = Number.isFinite(x) && Number.isFinite(y);
+        b.style.transform = `translate(${ok ? x : -9999}px, ${ok ? y : -9999}px)`;
+      }
+    });
+  }
+
+  function drawTo(pen: Pen, width: number, height: number): void {
+    const c = cam
+      ? resizeCamera(cam, width, height)
+      : fitCamera(boundsOf(options.fitPoints()), width, height);
+    const th = theme();
+    if (options.grid !== false) drawGrid(pen, c, th);
+    else {
+      pen.fillStyle = th.background;
+      pen.fillRect(0, 0, width, height);
+    }
+    options.draw(pen, c, th);
+    const k = th.strokeScale;
+    options.handles().forEach((hd, i) => {
+      const at = worldToScreen(c, hd.position[0], hd.position[1]);
+      drawHandle(pen, at, {
+        color: hd.color,
+        ring: th.handleRing,
+        radius: (hd.shape === 'tangent' ? 6 : 7) * Math.sqrt(k),
+        shape: hd.shape ?? 'point',
+        emphasis: i === active ? 'active' : i === hovered ? 'hover' : 'none',
+      });
+      haloText(
+        pen,
+        hd.label,
+        at[0] + 10 * k,
+        at[1] - 6 * k,
+        hd.color,
+        th.background,
+        `700 ${th.fontSize + 2}px ${th.fontFamily}`,
+      );
+    });
+  }
+
+  function render(): void {
+    if (!cam) return;
+    const pen = surface.begin();
+    pen.clearRect(0, 0, surface.width, surface.height);
+    drawTo(pen, surface.width, surface.height);
+    syncButtons(options.handles());
+  }
+
+  let frame = 0;
+  const requestRender = (): void => {
+    if (!frame) frame = requestAnimationFrame(() => ((frame = 0), render()));
+  };
+  disposer.add(() => cancelAnimationFrame(frame));
+  disposer.add(onSettingsChange(requestRender));
+
+  let announceTimer = 0;
+  function announce(index: number): void {
+    // After the frame, so the message reads the new numbers.
+    window.clearTimeout(announceTimer);
+    announceTimer = window.setTimeout(() => {
+      const hd = options.handles()[index];
+      if (!hd) return;
+      live.textContent =
+        options.announce?.(index) ?? `${hd.label} moved to ${fmtPoint(hd.position)}`;
+    }, 60);
+  }
+  disposer.add(() => window.clearTimeout(announceTimer));
+
+  function attach(button: HTMLButtonElement): void {
+    let pointerId = -1;
+    let grab: Vec2 = [0, 0];
+    let undo: (() => void) | void;
+    let left = 0;
+    let top = 0;
+    const index = (): number => buttons.indexOf(button);
+
+    const end = (): void => {
+      if (pointerId === -1) return;
+      if (button.hasPointerCapture(pointerId)) button.releasePointerCapture(pointerId);
+      pointerId = -1;
+      active = -1;
+      undo = undefined;
+      button.classList.remove('dragging');
+      requestRender();
+      announce(index());
+    };
+
+    button.addEventListener('pointerdown', (e) => {
+      if (!cam || e.button !== 0 || pointerId !== -1) return;
+      e.preventDefault();
+      button.focus({ preventScroll: true });
+      pointerId = e.pointerId;
+      button.setPointerCapture(e.pointerId);
+      // Layout is read once per drag, never on a move.
+      const rect = element.getBoundingClientRect();
+      left = rect.left;
+      top = rect.top;
+      const hd = options.handles()[index()];
+      const at = screenToWorld(cam, e.clientX - left, e.clientY - top);
+      grab = hd ? [hd.position[0] - at[0], hd.position[1] - at[1]] : [0, 0];
+      undo = options.beginDrag?.(index());
+      active = index();
+      button.classList.add('dragging');
+      requestRender();
+    });
+    button.addEventListener('pointermove', (e) => {
+      if (e.pointerId !== pointerId || !cam) return;
+      const at = screenToWorld(cam, e.clientX - left, e.clientY - top);
+      const q = gridSpacing(cam.scale, theme()) / 100;
+      options.moveHandle(index(), [roundTo(at[0] + grab[0], q), roundTo(at[1] + grab[1], q)]);
+    });
+    button.addEventListener('pointerup', (e) => e.pointerId === pointerId && end());
+    button.addEventListener('pointercancel', (e) => e.pointerId === pointerId && end());
+    button.addEventListener('lostpointercapture', (e) => e.pointerId === pointerId && end());
+    button.addEventListener('pointerenter', () => ((hovered = index()), requestRender()));
+    button.addEventListener('pointerleave', () => ((hovered = -1), requestRender()));
+    button.addEventListener('keydown', (e) => {
+      if (e.key === 'Escape') {
+        if (pointerId !== -1) {
+          const back = undo;
+          end();
+          back?.();
+        }
+        button.blur();
+        return;
+      }
+      const dir: Record<string, Vec2> = {
+        ArrowLeft: [-1, 0],
+        ArrowRight: [1, 0],
+        ArrowUp: [0, 1],
+        ArrowDown: [0, -1],
+      };
+      const d = dir[e.key];
+      if (!d || !cam) return;
+      e.preventDefault();
+      const step = (gridSpacing(cam.scale, theme()) / 10) * (e.shiftKey ? 10 : e.altKey ? 0.1 : 1);
+      const hd = options.handles()[index()];
+      if (!hd) return;
+      const q = step / 10;
+      options.moveHandle(index(), [
+        roundTo(hd.position[0] + d[0] * step, q),
+        roundTo(hd.position[1] + d[1] * step, q),
+      ]);
+      announce(index());
+    });
+    button.addEventListener('focus', () => ((hovered = index()), requestRender()));
+    button.addEventListener('blur', () => {
+      end();
+      if (hovered === index()) hovered = -1;
+      requestRender();
+    });
+  }
+
+  // Background: drag to pan, wheel or pinch to zoom, double-click to fit.
+  const pointers = new Map<number, Vec2>();
+  let pinch = 0;
+  disposer.listen(canvas, 'pointerdown', (e) => {
+    const ev = e as PointerEvent;
+    if (!cam) return;
+    canvas.setPointerCapture(ev.pointerId);
+    pointers.set(ev.pointerId, [ev.clientX, ev.clientY]);
+    if (pointers.size === 2) {
+      const [a, b] = [...pointers.values()] as [Vec2, Vec2];
+      pinch = Math.hypot(a[0] - b[0], a[1] - b[1]);
+    }
+    canvas.classList.add('panning');
+  });
+  disposer.listen(canvas, 'pointermove', (e) => {
+    const ev = e as PointerEvent;
+    const last = pointers.get(ev.pointerId);
+    if (!last || !cam) return;
+    const now: Vec2 = [ev.clientX, ev.clientY];
+    pointers.set(ev.pointerId, now);
+    if (pointers.size === 1) {
+      cam = panBy(cam, now[0] - last[0], now[1] - last[1]);
+    } else if (pointers.size === 2) {
+      const [a, b] = [...pointers.values()] as [Vec2, Vec2];
+      const dist = Math.hypot(a[0] - b[0], a[1] - b[1]);
+      const rect = element.getBoundingClientRect();
+      if (pinch > 0 && dist > 0)
+        cam = zoomAt(
+          cam,
+          (a[0] + b[0]) / 2 - rect.left,
+          (a[1] + b[1]) / 2 - rect.top,
+          dist / pinch,
+        );
+      pinch = dist;
+    }
+    requestRender();
+  });
+  const release = (e: Event): void => {
+    pointers.delete((e as PointerEvent).pointerId);
+    if (pointers.size < 2) pinch = 0;
+    if (pointers.size === 0) canvas.classList.remove('panning');
+  };
+  disposer.listen(canvas, 'pointerup', release);
+  disposer.listen(canvas, 'pointercancel', release);
+  disposer.listen(canvas, 'lostpointercapture', release);
+  disposer.listen(
+    canvas,
+    'wheel',
+    (e) => {
+      const ev = e as WheelEvent;
+      if (!cam) return;
+      ev.preventDefault();
+      const rect = element.getBoundingClientRect();
+      const factor = Math.exp(-ev.deltaY * (ev.deltaMode === 1 ? 0.05 : 0.0015));
+      cam = zoomAt(cam, ev.clientX - rect.left, ev.clientY - rect.top, factor);
+      requestRender();
+    },
+    { passive: false },
+  );
+  disposer.listen(canvas, 'dblclick', () => fit());
+  disposer.listen(fitButton, 'click', () => fit());
+
+  return {
+    element,
+    live,
+    render,
+    requestRender,
+    fit,
+    camera: () => cam,
+    drawTo,
+    destroy() {
+      disposer.dispose();
+      element.remove();
+    },
+  };
+}

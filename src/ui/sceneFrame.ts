@@ -1,0 +1,70 @@
+/**
+ * The frame every lecture scene shares: a short title, two to four sentences
+ * on what to notice, and — where the slide behind the scene has a slip listed
+ * in ERRATA.md — a friendly "note on the slide" with the correct form.
+ */
+import { h } from './dom';
+import { appendTexText, texParagraph } from './texText';
+
+export interface SlideNote {
+  /** What the slide writes, and what is right; prose with `$…$` math. */
+  readonly text: string;
+}
+
+export interface SceneFrameOptions {
+  readonly title: string;
+  /** Sentences (with `$…$` math) saying what to notice. */
+  readonly intro: readonly string[];
+  readonly notes?: readonly SlideNote[];
+  /** A reset button's action; omitted when the scene has nothing to reset. */
+  readonly onReset?: () => void;
+}
+
+export interface SceneFrame {
+  readonly element: HTMLElement;
+  /** Where the scene puts its figure and controls. */
+  readonly body: HTMLElement;
+  /** The row of controls at the top of the body (Reset sits at its end). */
+  readonly toolbar: HTMLElement;
+}
+
+export function createSceneFrame(options: SceneFrameOptions): SceneFrame {
+  const toolbar = h('div', {
+    class: 'toolbar',
+    role: 'toolbar',
+    'aria-label': `${options.title} controls`,
+  });
+  if (options.onReset) {
+    const reset = h('button', { type: 'button', class: 'chip reset', text: 'Reset' });
+    reset.addEventListener('click', options.onReset);
+    toolbar.append(reset);
+  }
+  const notes = (options.notes ?? []).map((note) =>
+    h(
+      'aside',
+      { class: 'slide-note', 'aria-label': 'Note on the slide' },
+      h('strong', { class: 'slide-note-title', text: 'Note on the slide' }),
+      appendTexText(h('span'), ` ${note.text}`),
+    ),
+  );
+  const head = h(
+    'header',
+    { class: notes.length ? 'scene-head with-notes' : 'scene-head' },
+    h(
+      'div',
+      { class: 'scene-lead' },
+      h('h1', { class: 'scene-title', text: options.title }),
+      h('div', { class: 'scene-intro' }, ...options.intro.map((s) => texParagraph(s))),
+    ),
+    ...(notes.length ? [h('div', { class: 'scene-notes' }, ...notes)] : []),
+  );
+  const body = h('div', { class: 'scene-body' }, toolbar);
+  const element = h('article', { class: 'scene' }, head, body);
+  return { element, body, toolbar };
+}
+
+/** Adds a control before the Reset button, keeping Reset last. */
+export function addControl(frame: SceneFrame, ...controls: HTMLElement[]): void {
+  const reset = frame.toolbar.querySelector('.reset');
+  for (const c of controls) frame.toolbar.insertBefore(c, reset);
+}

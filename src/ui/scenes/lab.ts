@@ -1,0 +1,115 @@
+/**
+ * The lab: one curve, any basis. Switching basis converts G so the shape stays
+ * put; the handles, the blending functions and the matrices change around it.
+ */
+import { BASIS_IDS, basis } from '../../math';
+import type { BasisId } from '../../math';
+import { createCurveWorkbench } from '../curveWorkbench';
+import type { CurveFigureState } from '../curveState';
+import { defaultCurveState, withBasis } from '../curveState';
+import { Disposer, h } from '../dom';
+import type { Scene } from '../scene';
+import { createStore } from '../store';
+import { createTControl } from '../tControl';
+import { curveParams, parseCurveParams } from '../urlState';
+
+/** The state a URL asks for, with defaults (for `fallbackBasis`) for whatever it lacks or garbles. */
+export function initialCurveState(
+  params: URLSearchParams,
+  fallbackBasis: BasisId,
+  defaults: (id: BasisId) => CurveFigureState = defaultCurveState,
+): { state: CurveFigureState; messages: readonly string[] } {
+  const parsed = parseCurveParams(params);
+  const { basis: id = fallbackBasis, geometry, t } = parsed.value;
+  const base = defaults(id);
+  return {
+    state: { ...base, geometry: geometry ?? base.geometry, t: t ?? base.t },
+    messages: parsed.messages,
+  };
+}
+
+/** A labelled checkbox bound to a boolean of the state. */
+export function stateCheckbox(
+  store: ReturnType<typeof createStore<CurveFigureState>>,
+  disposer: Disposer,
+  text: string,
+  key: 'showVelocity' | 'showHull',
+): { label: HTMLLabelElement; input: HTMLInputElement } {
+  const input = h('input', { type: 'checkbox' });
+  input.checked = store.get()[key];
+  disposer.listen(input, 'change', () => store.set((s) => ({ ...s, [key]: input.checked })));
+  disposer.add(store.subscribe((s) => (input.checked = s[key])));
+  return { label: h('label', { class: 'check' }, input, ` ${text}`), input };
+}
+
+export const labScene: Scene = {
+  id: 'lab',
+  title: 'Lab',
+  summary:
+    'Free play: one curve in any basis; switch bases and the shape stays while G is converted.',
+  mount(host, context) {
+    const disposer = new Disposer();
+    const { state, messages } = initialCurveState(context.params, 'bezier');
+    context.notify(messages);
+    const store = createStore(state);
+    disposer.add(() => store.destroy());
+
+    const basisSelect = h(
+      'select',
+      { id: 'lab-basis', class: 'select' },
+      ...BASIS_IDS.map((id) => h('option', { value: id, text: basis(id).name })),
+    );
+    basisSelect.value = state.basis;
+    const velocity = stateCheckbox(store, disposer, 'Velocity', 'showVelocity');
+    const hull = stateCheckbox(store, disposer, 'Convex hull', 'showHull');
+    const compare = h('input', { type: 'checkbox' });
+    const reset = h('button', { type: 'button', class: 'chip', text: 'Reset' });
+    const tControl = createTControl(store);
+    disposer.add(() => tControl.destroy());
+    const toolbar = h(
+      'div',
+      { class: 'toolbar', role: 'toolbar', 'aria-label': 'Lab controls' },
+      h(
+        'div',
+        { class: 'control' },
+        h('label', { for: 'lab-basis', class: 'control-label', text: 'Basis' }),
+        basisSelect,
+      ),
+      tControl.element,
+      velocity.label,
+      hull.label,
+      h('label', { class: 'check' }, compare, ' Compare families'),
+      reset,
+    );
+    const bench = createCurveWorkbench(store);
+    disposer.add(() => bench.destroy());
+    host.append(toolbar, bench.element);
+
+    const sync = (s: CurveFigureState): void => {
+      if (basisSelect.value !== s.basis) basisSelect.value = s.basis;
+      // The hull property belongs to bases whose geometry is all points.
+      hull.input.disabled = s.basis === 'hermite';
+      hull.label.classList.toggle('disabled', s.basis === 'hermite');
+      context.setParams(curveParams(s.basis, s.geometry, s.t));
+    };
+    sync(state);
+    disposer.add(store.subscribe(sync));
+
+    disposer.listen(basisSelect, 'change', () => {
+      const id = basisSelect.value;
+      if (BASIS_IDS.includes(id as BasisId)) store.set((s) => withBasis(s, id as BasisId));
+    });
+    disposer.listen(compare, 'change', () => bench.setCompare(compare.checked));
+    disposer.listen(reset, 'click', () => {
+      store.set((s) => defaultCurveState(s.basis));
+      requestAnimationFrame(() => bench.curve.fit());
+    });
+
+    return {
+      destroy() {
+        disposer.dispose();
+        toolbar.remove();
+      },
+    };
+  },
+};

@@ -1,0 +1,81 @@
+/**
+ * App-wide display settings: projector mode (persisted) and the colour scheme
+ * (from the system). Stored settings are validated; anything else is dropped.
+ */
+import { DARK_THEME, LIGHT_THEME, projectorTheme, type Theme } from '../render/palette';
+
+export interface Settings {
+  readonly projector: boolean;
+  readonly dark: boolean;
+}
+
+const KEY = 'curves-lab:settings';
+const listeners = new Set<() => void>();
+
+function readStored(): { projector: boolean; problem?: string } {
+  try {
+    const raw = window.localStorage?.getItem(KEY);
+    if (raw === null || raw === undefined) return { projector: false };
+    const parsed: unknown = JSON.parse(raw);
+    if (
+      parsed &&
+      typeof parsed === 'object' &&
+      typeof (parsed as { projector?: unknown }).projector === 'boolean'
+    ) {
+      return { projector: (parsed as { projector: boolean }).projector };
+    }
+    window.localStorage.removeItem(KEY);
+    return {
+      projector: false,
+      problem: 'Saved display settings were unreadable and have been reset.',
+    };
+  } catch {
+    // Storage blocked (sandboxed iframe, privacy mode) or corrupt JSON: use defaults.
+    return { projector: false };
+  }
+}
+
+const darkQuery =
+  typeof window !== 'undefined' ? window.matchMedia('(prefers-color-scheme: dark)') : undefined;
+const stored = readStored();
+let current: Settings = { projector: stored.projector, dark: darkQuery?.matches ?? false };
+
+/** A message about discarded stored settings, shown once by the app. */
+export const settingsProblem = stored.problem;
+
+darkQuery?.addEventListener('change', () => {
+  current = { ...current, dark: darkQuery.matches };
+  applyToDocument();
+  listeners.forEach((fn) => fn());
+});
+
+export function settings(): Settings {
+  return current;
+}
+
+export function setProjector(on: boolean): void {
+  if (on === current.projector) return;
+  current = { ...current, projector: on };
+  try {
+    window.localStorage?.setItem(KEY, JSON.stringify({ projector: on }));
+  } catch {
+    // Not persisted where storage is unavailable; the setting still applies.
+  }
+  applyToDocument();
+  listeners.forEach((fn) => fn());
+}
+
+export function onSettingsChange(fn: () => void): () => void {
+  listeners.add(fn);
+  return () => listeners.delete(fn);
+}
+
+export function theme(): Theme {
+  const base = current.dark ? DARK_THEME : LIGHT_THEME;
+  return current.projector ? projectorTheme(base) : base;
+}
+
+export function applyToDocument(root: HTMLElement = document.documentElement): void {
+  root.classList.toggle('projector', current.projector);
+  root.classList.toggle('dark', current.dark);
+}

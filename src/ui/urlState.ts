@@ -1,0 +1,101 @@
+/**
+ * The URL contract of PRODUCT.md: `?scene=<id>&basis=…&g=x1,y1;…;x4,y4&t=…`.
+ * Parsing never throws: each malformed part falls back to its default and
+ * yields a polite message naming what was ignored. Pure: runs in Node.
+ */
+import type { BasisId, GeometryVector, Vec2 } from '../math';
+import { BASIS_IDS, isBasisId } from '../math';
+import { MAX_MAGNITUDE } from './numberInput';
+
+export interface CurveParams {
+  readonly basis?: BasisId;
+  readonly geometry?: GeometryVector;
+  readonly t?: number;
+}
+
+export interface Parsed<T> {
+  readonly value: T;
+  readonly messages: readonly string[];
+}
+
+/** Shortens what the user gave, for quoting it back safely (it is only ever textContent). */
+export function quote(raw: string, max = 24): string {
+  // Control characters would read as garbage (or nothing) in a message: drop them.
+  const clean = Array.from(raw)
+    .filter((ch) => ch.charCodeAt(0) >= 32 && ch.charCodeAt(0) !== 127)
+    .join('');
+  return `“${clean.length > max ? `${clean.slice(0, max)}…` : clean}”`;
+}
+
+/** Reads `basis`, `g` and `t`. `g` is read in the order of the basis it comes with. */
+export function parseCurveParams(params: URLSearchParams): Parsed<CurveParams> {
+  const messages: string[] = [];
+  const out: { basis?: BasisId; geometry?: GeometryVector; t?: number } = {};
+
+  const basisRaw = params.get('basis');
+  if (basisRaw !== null) {
+    if (isBasisId(basisRaw)) out.basis = basisRaw;
+    else
+      messages.push(
+        `Unknown basis ${quote(basisRaw)} ignored; the choices are ${BASIS_IDS.join(', ')}.`,
+      );
+  }
+
+  const gRaw = params.get('g');
+  if (gRaw !== null) {
+    const g = parseGeometry(gRaw);
+    if (g.ok) out.geometry = g.value;
+    else messages.push(`The geometry g=${quote(gRaw)} was ignored: ${g.why}`);
+  }
+
+  const tRaw = params.get('t');
+  if (tRaw !== null) {
+    const t = tRaw.trim() === '' ? NaN : Number(tRaw);
+    if (Number.isFinite(t) && t >= 0 && t <= 1) out.t = t;
+    else messages.push(`t=${quote(tRaw)} was ignored: t is a number from 0 to 1.`);
+  }
+  return { value: out, messages };
+}
+
+function parseGeometry(
+  raw: string,
+): { ok: true; value: GeometryVector } | { ok: false; why: string } {
+  if (raw.length > 400) return { ok: false, why: 'it is far too long.' };
+  const rows = raw.split(';');
+  if (rows.length !== 4)
+    return { ok: false, why: `it needs 4 points separated by “;”, and has ${rows.length}.` };
+  const points: Vec2[] = [];
+  for (const [i, row] of rows.entries()) {
+    const parts = row.split(',');
+    if (parts.length !== 2) return { ok: false, why: `point ${i + 1} needs two numbers, x,y.` };
+    const nums = parts.map((p) => (p.trim() === '' ? NaN : Number(p)));
+    if (!nums.every(Number.isFinite))
+      return { ok: false, why: `point ${i + 1} is not two finite numbers.` };
+    if (nums.some((n) => Math.abs(n) > MAX_MAGNITUDE)) {
+      return {
+        ok: false,
+        why: `point ${i + 1} lies beyond ±${MAX_MAGNITUDE.toLocaleString('en')}.`,
+      };
+    }
+    points.push([nums[0]! === 0 ? 0 : nums[0]!, nums[1]! === 0 ? 0 : nums[1]!]);
+  }
+  return { ok: true, value: points as unknown as GeometryVector };
+}
+
+/** Full precision the URL keeps: enough to restore a dragged point exactly as shown. */
+function urlNumber(x: number): string {
+  return String(Math.round(x * 1e6) / 1e6 || 0);
+}
+
+/** The URL form of a curve's state. */
+export function curveParams(
+  basis: BasisId,
+  geometry: GeometryVector,
+  t: number,
+): Record<string, string> {
+  return {
+    basis,
+    g: geometry.map((p) => `${urlNumber(p[0])},${urlNumber(p[1])}`).join(';'),
+    t: urlNumber(t),
+  };
+}

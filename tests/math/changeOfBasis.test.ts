@@ -1,0 +1,89 @@
+import { describe, expect, it } from 'vitest';
+import fc from 'fast-check';
+import {
+  BASIS_IDS,
+  basis,
+  coefficients,
+  conversionMatrix,
+  convertGeometry,
+  equalsExact,
+  evaluate,
+  geometryMatrix,
+  hermiteFromBezier,
+  identityExact,
+  multiplyExact,
+} from '../../src/math';
+import { RUNS, asStrings, basisId, expectClose, geometry, parameter, sizeOf } from './support';
+
+describe('change of basis: G_to = M_to^-1 · M_from · G_from', () => {
+  it('is M_hb from Bezier to Hermite, and the identity within one basis', () => {
+    expect(asStrings(conversionMatrix('bezier', 'hermite'))).toEqual(
+      asStrings(hermiteFromBezier()),
+    );
+    for (const id of BASIS_IDS) {
+      expect(equalsExact(conversionMatrix(id, id), identityExact(4))).toBe(true);
+    }
+  });
+
+  it('gives Bezier points P2 = P1 + R1/3 and P3 = P4 - R4/3 from Hermite geometry', () => {
+    expect(asStrings(conversionMatrix('hermite', 'bezier'))).toEqual([
+      ['1', '0', '0', '0'],
+      ['1', '0', '1/3', '0'],
+      ['0', '1', '0', '-1/3'],
+      ['0', '1', '0', '0'],
+    ]);
+  });
+
+  it('composes: from → via → to equals from → to, exactly', () => {
+    for (const from of BASIS_IDS) {
+      for (const via of BASIS_IDS) {
+        for (const to of BASIS_IDS) {
+          const composed = multiplyExact(conversionMatrix(via, to), conversionMatrix(from, via));
+          expect(equalsExact(composed, conversionMatrix(from, to))).toBe(true);
+        }
+      }
+    }
+  });
+
+  it('round-trips Hermite ↔ Bezier', () => {
+    fc.assert(
+      fc.property(geometry, (g) => {
+        const size = sizeOf(g);
+        const back = convertGeometry('bezier', 'hermite', convertGeometry('hermite', 'bezier', g));
+        back.forEach((row, i) => expectClose(row, g[i] ?? [], size));
+        const again = convertGeometry('hermite', 'bezier', convertGeometry('bezier', 'hermite', g));
+        again.forEach((row, i) => expectClose(row, g[i] ?? [], size));
+      }),
+      RUNS,
+    );
+  });
+
+  it('keeps the shape for any pair of bases, and converting back is the identity', () => {
+    fc.assert(
+      fc.property(basisId, basisId, geometry, parameter, (from, to, g, t) => {
+        const converted = convertGeometry(from, to, g);
+        const size = sizeOf([...g, ...converted]) * 10;
+        const before = evaluate(coefficients(basis(from).matrix, geometryMatrix(g)), t);
+        const after = evaluate(coefficients(basis(to).matrix, geometryMatrix(converted)), t);
+        expectClose(after, before, size);
+        convertGeometry(to, from, converted).forEach((row, i) =>
+          expectClose(row, g[i] ?? [], size),
+        );
+      }),
+      RUNS,
+    );
+  });
+
+  it('hands out memoised, frozen matrices and fresh geometry', () => {
+    const m = conversionMatrix('bspline', 'bezier');
+    expect(conversionMatrix('bspline', 'bezier')).toBe(m);
+    expect(Object.isFrozen(m[0])).toBe(true);
+    const g = [
+      [0, 0],
+      [1, 0],
+      [1, 1],
+      [0, 1],
+    ] as const;
+    expect(convertGeometry('bezier', 'bezier', g)[0]).not.toBe(g[0]);
+  });
+});

@@ -1,0 +1,149 @@
+import { describe, expect, it } from 'vitest';
+import fc from 'fast-check';
+import {
+  acceleration,
+  basis,
+  coefficients,
+  evaluate,
+  geometryMatrix,
+  hermiteBasis,
+  powers,
+  sampleCurve,
+  toNumbers,
+  velocity,
+} from '../../src/math';
+import type { GeometryVector, Matrix, Vec2 } from '../../src/math';
+import { RUNS, basisId, coordinate, expectClose, geometry, parameter, sizeOf } from './support';
+
+/** C for Q(t) = (t^3, 2t^2 - t + 5): rows a, b, c, d. */
+const C: Matrix = [
+  [1, 0],
+  [0, 2],
+  [0, -1],
+  [0, 5],
+];
+
+const anyC = fc
+  .tuple(point2(), point2(), point2(), point2())
+  .map((rows) => rows.map((r) => [...r]));
+function point2() {
+  return fc.tuple(coordinate, coordinate);
+}
+
+describe('Q(t) = T · C', () => {
+  it('has T(t) = [t^3, t^2, t, 1] as a row', () => {
+    expect(powers(2)).toEqual([8, 4, 2, 1]);
+    expect(powers(0)).toEqual([0, 0, 0, 1]);
+  });
+
+  it('computes C = M · G for any number of columns (room for z)', () => {
+    const g3d = [
+      [0, 0, 0],
+      [1, 0, 2],
+      [0, 0, 0],
+      [0, 0, 0],
+    ];
+    const c = coefficients(toNumbers(hermiteBasis()), g3d);
+    expect(c).toEqual([
+      [-2, 0, -4],
+      [3, 0, 6],
+      [0, 0, 0],
+      [0, 0, 0],
+    ]);
+    expect(evaluate(c, 1)).toEqual([1, 0, 2]);
+  });
+
+  it("evaluates Q, Q' = T'·C and Q'' = T''·C by Horner", () => {
+    expect(evaluate(C, 2)).toEqual([8, 11]);
+    expect(velocity(C, 2)).toEqual([12, 7]);
+    expect(acceleration(C, 2)).toEqual([12, 4]);
+  });
+
+  it('refuses a C without the four rows a, b, c, d', () => {
+    expect(() => evaluate([[1, 2]], 0)).toThrow(RangeError);
+    expect(() => velocity([], 0)).toThrow(RangeError);
+  });
+
+  it('has derivatives that match central finite differences', () => {
+    fc.assert(
+      fc.property(anyC, fc.double({ min: 0.01, max: 0.99, noNaN: true }), (c, t) => {
+        const h = 1e-5;
+        const size = sizeOf(c);
+        const difference = (f: (c: Matrix, t: number) => number[]) =>
+          [0, 1].map((j) => ((f(c, t + h)[j] ?? 0) - (f(c, t - h)[j] ?? 0)) / (2 * h));
+        expectClose(velocity(c, t), difference(evaluate), size, 1e-6);
+        expectClose(acceleration(c, t), difference(velocity), size, 1e-6);
+      }),
+      RUNS,
+    );
+  });
+
+  it('is affine invariant: transforming G (points affinely, tangents linearly) transforms Q', () => {
+    const affine = fc.tuple(
+      fc.tuple(coordinate, coordinate, coordinate, coordinate).map((x) => x.map((v) => v / 100)),
+      point2(),
+    );
+    fc.assert(
+      fc.property(basisId, geometry, affine, parameter, (id, g, [[p, q, r, s], shift], t) => {
+        const b = basis(id);
+        const linear = (v: Vec2): Vec2 => [p! * v[0] + q! * v[1], r! * v[0] + s! * v[1]];
+        const moved = g.map((row, i) => {
+          const image = linear(row);
+          return b.roles[i] === 'point' ? [image[0] + shift[0], image[1] + shift[1]] : image;
+        }) as unknown as GeometryVector;
+        const [x = 0, y = 0] = evaluate(coefficients(b.matrix, geometryMatrix(g)), t);
+        const image = linear([x, y]);
+        const expected = [image[0] + shift[0], image[1] + shift[1]];
+        const actual = evaluate(coefficients(b.matrix, geometryMatrix(moved)), t);
+        expectClose(actual, expected, sizeOf([...g, shift, ...moved]) * 20, 1e-9);
+      }),
+      RUNS,
+    );
+  });
+});
+
+describe('sampleCurve (the drawing hot path)', () => {
+  it('fills x0, y0, x1, y1, … at t = i / (n - 1), both ends included', () => {
+    const out = sampleCurve(C, new Float64Array(6));
+    expect([...out]).toEqual([0, 5, 0.125, 5, 1, 6]);
+    expect([...sampleCurve(C, new Float64Array(2))]).toEqual([0, 5]);
+    expect([...sampleCurve(C, new Float64Array(0))]).toEqual([]);
+  });
+
+  it('returns the buffer it was given', () => {
+    const out = new Float64Array(8);
+    expect(sampleCurve(C, out)).toBe(out);
+  });
+
+  it('refuses an odd buffer and a curve without x and y', () => {
+    expect(() => sampleCurve(C, new Float64Array(3))).toThrow(RangeError);
+    expect(() => sampleCurve([[1], [2], [3], [4]], new Float64Array(4))).toThrow(RangeError);
+  });
+
+  it('agrees with evaluate, whatever the buffer held before', () => {
+    fc.assert(
+      fc.property(
+        anyC,
+        fc.integer({ min: 1, max: 40 }),
+        fc.double({ noNaN: false }),
+        (c, n, garbage) => {
+          const fresh = sampleCurve(c, new Float64Array(2 * n));
+          const reused = sampleCurve(c, new Float64Array(2 * n).fill(garbage));
+          expect([...reused]).toEqual([...fresh]);
+          for (let i = 0; i < n; i++) {
+            const t = n === 1 ? 0 : i / (n - 1);
+            expectClose([fresh[2 * i]!, fresh[2 * i + 1]!], evaluate(c, t), sizeOf(c));
+          }
+        },
+      ),
+      RUNS,
+    );
+  });
+
+  it('returns fresh arrays from evaluate, velocity and powers', () => {
+    const q = evaluate(C, 0);
+    q[0] = 99;
+    expect(evaluate(C, 0)).toEqual([0, 5]);
+    expect(powers(1)).not.toBe(powers(1));
+  });
+});

@@ -1,0 +1,65 @@
+import { describe, expect, it } from 'vitest';
+import fc from 'fast-check';
+import { Rational, formatDecimal, formatPolynomial, formatRational } from '../../src/math';
+import { RUNS } from './support';
+
+describe('formatDecimal: geometry-derived numbers', () => {
+  it('shows at most 3 decimals with trailing zeros dropped', () => {
+    expect(formatDecimal(2)).toBe('2');
+    expect(formatDecimal(-0.5)).toBe('-0.5');
+    expect(formatDecimal(4 / 3)).toBe('1.333');
+    expect(formatDecimal(2 / 3)).toBe('0.667');
+    expect(formatDecimal(10.1)).toBe('10.1');
+    expect(formatDecimal(1234567)).toBe('1234567');
+  });
+
+  it('never shows a signed zero', () => {
+    expect(formatDecimal(-0)).toBe('0');
+    expect(formatDecimal(1e-4)).toBe('0');
+    expect(formatDecimal(-1e-4)).toBe('0');
+    expect(formatDecimal(-0.0004999)).toBe('0');
+  });
+
+  it('shows a dash, never NaN, for non-finite values', () => {
+    expect(formatDecimal(Number.NaN)).toBe('—');
+    expect(formatDecimal(Infinity)).toBe('—');
+    expect(formatDecimal(-Infinity)).toBe('—');
+  });
+
+  it('is within half a thousandth of the value, with no trailing zeros', () => {
+    fc.assert(
+      fc.property(fc.double({ min: -1e6, max: 1e6, noNaN: true }), (x) => {
+        const text = formatDecimal(x);
+        expect(text).toMatch(/^-?\d+(\.\d{0,2}[1-9])?$/);
+        expect(text).not.toBe('-0');
+        expect(Math.abs(Number(text) - x)).toBeLessThanOrEqual(0.0005 + 1e-9 * Math.abs(x));
+      }),
+      RUNS,
+    );
+  });
+});
+
+describe('formatRational: exact basis entries', () => {
+  it('shows fractions reduced, integers plain', () => {
+    expect(formatRational(Rational.of(3, 2))).toBe('3/2');
+    expect(formatRational(Rational.of(-2, 2))).toBe('-1');
+    expect(formatRational(Rational.ZERO)).toBe('0');
+  });
+});
+
+describe('formatPolynomial: blending functions as plain text', () => {
+  const p = (...cs: (number | Rational)[]) =>
+    cs.map((c) => (c instanceof Rational ? c : Rational.of(c)));
+
+  it('writes the lecture form', () => {
+    expect(formatPolynomial(p(2, -3, 0, 1))).toBe('2t^3 - 3t^2 + 1');
+    expect(formatPolynomial(p(-1, 0, 1, 0))).toBe('-t^3 + t');
+    expect(formatPolynomial(p(Rational.of(-1, 6), 0, Rational.of(1, 2), -1))).toBe(
+      '-(1/6)t^3 + (1/2)t - 1',
+    );
+    expect(formatPolynomial(p(0, 0, Rational.of(1, 2)))).toBe('1/2');
+    expect(formatPolynomial(p(0, 0))).toBe('0');
+    expect(formatPolynomial([])).toBe('0');
+    expect(formatPolynomial(p(1, -1), 'u')).toBe('u - 1');
+  });
+});

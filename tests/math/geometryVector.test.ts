@@ -1,0 +1,54 @@
+import { describe, expect, it } from 'vitest';
+import fc from 'fast-check';
+import { geometryFromMatrix, geometryMatrix } from '../../src/math';
+import type { GeometryVector } from '../../src/math';
+import { RUNS, geometry } from './support';
+
+describe('the geometry vector G', () => {
+  const g: GeometryVector = [
+    [0, 0],
+    [4, 0],
+    [1, 2],
+    [1, -2],
+  ];
+
+  it('is a 4×2 matrix: one row per geometry element, columns x and y', () => {
+    expect(geometryMatrix(g)).toEqual([
+      [0, 0],
+      [4, 0],
+      [1, 2],
+      [1, -2],
+    ]);
+  });
+
+  it('reads back from the x, y columns of any 4-row matrix', () => {
+    expect(
+      geometryFromMatrix([
+        [1, 2, 9],
+        [3, 4, 9],
+        [5, 6, 9],
+        [7, 8, 9],
+      ]),
+    ).toEqual([
+      [1, 2],
+      [3, 4],
+      [5, 6],
+      [7, 8],
+    ]);
+    expect(() => geometryFromMatrix([[1, 2]])).toThrow(RangeError);
+    expect(() => geometryFromMatrix([[1], [2], [3], [4]])).toThrow(RangeError);
+  });
+
+  it('round-trips through fresh arrays', () => {
+    fc.assert(
+      fc.property(geometry, (vector) => {
+        const m = geometryMatrix(vector);
+        const back = geometryFromMatrix(m);
+        expect(back).toEqual(vector);
+        expect(m[0]).not.toBe(vector[0]);
+        expect(back[0]).not.toBe(m[0]);
+      }),
+      RUNS,
+    );
+  });
+});

@@ -1,0 +1,16 @@
+import { defineConfig } from 'vitest/config';
+
+export default defineConfig({
+  test: {
+    // e2e/ holds Playwright specs; Vitest must not collect them.
+    include: ['tests/**/*.test.ts'],
+    environment: 'node',
+    // Property tests run 1000 cases each; a busy 2-core machine needs headroom.
+    testTimeout: 60_000,
+    coverage: {
+      provider: 'v8',
+      include: ['src/math/**/*.ts', 'src/tex/**/*.ts'],
+      reporter: ['text-summary', 'text'],
+    },
+  },
+});
