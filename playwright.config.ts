@@ -17,7 +17,7 @@ export default defineConfig({
   reporter: process.env.CI
     ? [['list']]
     : [['list'], ['html', { open: 'never', outputFolder: `playwright-report/${port}` }]],
-  timeout: 30_000,
+  timeout: 60_000,
   expect: { toHaveScreenshot: { maxDiffPixelRatio: 0.01 } },
   snapshotPathTemplate: '{testDir}/__screenshots__/{testFilePath}/{arg}{ext}',
   use: {

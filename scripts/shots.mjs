@@ -43,9 +43,15 @@ const views = [
   { name: 'phone', viewport: { width: 390, height: 844 }, dpr: 2, mobile: true },
   { name: 'projector', viewport: { width: 1920, height: 1080 }, dpr: 1, projector: true },
 ];
+// CURVES_LAB_SHOTS_EXTRA=1 adds a dark-scheme desktop view and a tablet.
+if (process.env.CURVES_LAB_SHOTS_EXTRA) {
+  views.push({ name: 'dark', viewport: { width: 1280, height: 800 }, dpr: 1, dark: true });
+  views.push({ name: 'tablet', viewport: { width: 820, height: 1180 }, dpr: 2, mobile: true });
+}
 for (const q of queries) {
   for (const v of views) {
     const ctx = await browser.newContext({
+      colorScheme: v.dark ? 'dark' : 'light',
       viewport: v.viewport,
       deviceScaleFactor: v.dpr,
       isMobile: !!v.mobile,

@@ -4,8 +4,15 @@
  * with a dash pattern so colour is never the only cue.
  */
 
-/** One entry per row of the geometry vector G (and column of M). */
-export const GEOMETRY_COLORS = ['#0072B2', '#D55E00', '#009E73', '#CC79A7'] as const;
+/**
+ * One entry per row of the geometry vector G (and column of M): Okabe–Ito's
+ * blue, vermillion, bluish green and reddish purple, darkened so that text in
+ * them (matrix rows, labels) reads at 5:1 or more on white.
+ */
+export const GEOMETRY_COLORS = ['#0072B2', '#B84F00', '#007A5A', '#A8468A'] as const;
+
+/** The same hues lightened for the dark scheme (7:1 or more on its background). */
+export const DARK_GEOMETRY_COLORS = ['#56B4E9', '#FF9A5C', '#3FD4A6', '#E8A6D0'] as const;
 
 /** Canvas dash patterns in CSS px, one per row of G: solid, dashed, dotted, dash-dot. */
 export const GEOMETRY_DASHES: readonly (readonly number[])[] = [[], [9, 5], [2, 4], [10, 4, 2, 4]];
@@ -14,6 +21,8 @@ export const GEOMETRY_DASHES: readonly (readonly number[])[] = [[], [9, 5], [2, 
 export const GEOMETRY_DASH_NAMES = ['solid', 'dashed', 'dotted', 'dash-dot'] as const;
 
 export interface Theme {
+  /** The colours of the rows of G, for this scheme. */
+  readonly geometry: readonly string[];
   readonly background: string;
   readonly gridMinor: string;
   readonly gridMajor: string;
@@ -35,6 +44,7 @@ export interface Theme {
 const FONT = 'system-ui, -apple-system, "Segoe UI", Roboto, "Helvetica Neue", Arial, sans-serif';
 
 export const LIGHT_THEME: Theme = {
+  geometry: GEOMETRY_COLORS,
   background: '#ffffff',
   gridMinor: '#eef0f3',
   gridMajor: '#dde1e7',
@@ -53,6 +63,7 @@ export const LIGHT_THEME: Theme = {
 
 export const DARK_THEME: Theme = {
   ...LIGHT_THEME,
+  geometry: DARK_GEOMETRY_COLORS,
   background: '#15191f',
   gridMinor: '#1f252d',
   gridMajor: '#2b323c',

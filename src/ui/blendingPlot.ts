@@ -4,7 +4,7 @@
  */
 import type { BasisId } from '../math';
 import { basis, blendingPolynomials, blendingValues, formatDecimal } from '../math';
-import { GEOMETRY_COLORS, GEOMETRY_DASHES, GEOMETRY_DASH_NAMES } from '../render/palette';
+import { GEOMETRY_DASHES, GEOMETRY_DASH_NAMES } from '../render/palette';
 import type { Pen } from '../render/pen';
 import { createSurface } from '../render/surface';
 import { colorTex } from '../tex/matrixTex';
@@ -86,7 +86,7 @@ export function createBlendingPlot(
     title.textContent = `${b.name} blending functions B(t) = T(t)·M`;
     legend.replaceChildren();
     legendValues = polys.map((p, j) => {
-      const color = GEOMETRY_COLORS[j]!;
+      const color = theme().geometry[j]!;
       const swatch = h('span', {
         class: `swatch swatch-${GEOMETRY_DASH_NAMES[j]}`,
         'aria-hidden': 'true',
@@ -193,7 +193,7 @@ export function createBlendingPlot(
     // The four functions.
     data.values.forEach((vals, j) => {
       pen.save();
-      pen.strokeStyle = GEOMETRY_COLORS[j]!;
+      pen.strokeStyle = th.geometry[j]!;
       pen.lineWidth = 2.5 * k;
       pen.lineCap = 'round';
       pen.setLineDash(GEOMETRY_DASHES[j]!.map((d) => d * k));
@@ -219,7 +219,7 @@ export function createBlendingPlot(
     pen.lineTo(cx, y0);
     pen.stroke();
     values.forEach((v, j) => {
-      pen.fillStyle = GEOMETRY_COLORS[j]!;
+      pen.fillStyle = th.geometry[j]!;
       pen.strokeStyle = th.background;
       pen.lineWidth = 2;
       pen.beginPath();
@@ -241,7 +241,7 @@ export function createBlendingPlot(
       const top = Y(Math.max(0, v));
       const bottom = Y(Math.min(0, v));
       pen.save();
-      pen.fillStyle = GEOMETRY_COLORS[j]!;
+      pen.fillStyle = th.geometry[j]!;
       pen.globalAlpha = 0.85;
       pen.fillRect(bx + 3, top, bw - 6, Math.max(1, bottom - top));
       pen.globalAlpha = 1;
@@ -317,7 +317,13 @@ export function createBlendingPlot(
       if (s.t !== prev.t || basisOf(s) !== basisOf(prev)) draw();
     }),
   );
-  disposer.add(onSettingsChange(() => draw()));
+  disposer.add(
+    onSettingsChange(() => {
+      // The legend's TeX carries the colours of the scheme: build it again.
+      shownBasis = undefined;
+      draw();
+    }),
+  );
 
   return {
     element,

@@ -9,13 +9,13 @@ import { convexHull } from '../math/convexHull';
 import type { Camera } from '../render/camera';
 import { worldToScreen } from '../render/camera';
 import type { Theme } from '../render/palette';
-import { GEOMETRY_COLORS } from '../render/palette';
 import type { Pen } from '../render/pen';
 import { drawArrow, haloText, pathThrough, strokeSamples } from '../render/shapes';
 import type { CurveFigureState } from './curveState';
 import { derive, handlesOf, moveHandle } from './curveState';
 import { Disposer, h } from './dom';
 import { createPlane, fmtPoint } from './plane';
+import { theme } from './settings';
 import type { Store } from './store';
 
 export interface CurveView {
@@ -49,7 +49,7 @@ export function drawCurveFigure(pen: Pen, cam: Camera, th: Theme, s: CurveFigure
     // Tangents as arrows a third of their length (see handlesOf): R1 leaves P1, R4 arrives at P4.
     for (const hd of handlesOf(s.basis, s.geometry)) {
       if (hd.role !== 'tangent' || !hd.anchor) continue;
-      const color = GEOMETRY_COLORS[hd.row] ?? th.curve;
+      const color = th.geometry[hd.row] ?? th.curve;
       if (hd.row === 2) drawArrow(pen, scr(hd.anchor), scr(hd.position), color, 2 * k);
       else drawArrow(pen, scr(hd.position), scr(hd.anchor), color, 2 * k);
     }
@@ -122,7 +122,7 @@ export function createCurveView(store: Store<CurveFigureState>, label = 'Curve')
       return handlesOf(s.basis, s.geometry).map((hd) => ({
         label: hd.label,
         position: hd.position,
-        color: GEOMETRY_COLORS[hd.row] ?? '#333',
+        color: theme().geometry[hd.row] ?? '#333',
         shape: hd.role === 'tangent' ? 'tangent' : 'point',
         description:
           hd.role === 'tangent'

@@ -5,7 +5,6 @@
  */
 import { basis, formatDecimal } from '../math';
 import type { Vec2 } from '../math';
-import { GEOMETRY_COLORS } from '../render/palette';
 import type { CurveFigureState } from './curveState';
 import { withRow } from './curveState';
 import { Disposer, h } from './dom';
@@ -81,7 +80,7 @@ export function createGeometryTable(store: Store<CurveFigureState>): GeometryTab
         h('span', { class: 'row-swatch', 'aria-hidden': 'true' }),
         label,
       );
-      th.style.setProperty('--row-color', GEOMETRY_COLORS[row] ?? '#333');
+      th.style.setProperty('--row-color', `var(--geometry-${row})`);
       body.append(h('tr', {}, th, h('td', {}, cells[0]!), h('td', {}, cells[1]!)));
       return cells;
     });

@@ -4,13 +4,13 @@
  * Rows of G and columns of M wear their geometry row's colour.
  */
 import { basis, evaluate, geometryMatrix } from '../math';
-import { GEOMETRY_COLORS } from '../render/palette';
 import { decimalCells, exactCells, powersCells } from '../tex/curveTex';
 import { bmatrix, colorTex } from '../tex/matrixTex';
 import type { CurveFigureState } from './curveState';
 import { derive } from './curveState';
 import { Disposer, h } from './dom';
 import { LiveMatrix, LiveTex, renderTex } from './katexView';
+import { onSettingsChange, theme } from './settings';
 import type { Store } from './store';
 
 export type MatrixName = 'T' | 'M' | 'G' | 'C' | 'Q';
@@ -86,7 +86,7 @@ export function createMatrixPanel(store: Store<CurveFigureState>): MatrixPanel {
     renderTex(captions.C, `\\text{rows } a, b, c, d`);
     renderTex(captions.Q, `[\\,x \\;\\; y\\,]`);
     const labels = b.labels.map((l, i) =>
-      colorTex(`\\mathbf{${l[0]}}_{${l.slice(1)}}`, GEOMETRY_COLORS[i]),
+      colorTex(`\\mathbf{${l[0]}}_{${l.slice(1)}}`, theme().geometry[i]),
     );
     renderTex(rowLabels, `\\begin{matrix}${labels.join('\\\\')}\\end{matrix}`);
   }
@@ -99,14 +99,21 @@ export function createMatrixPanel(store: Store<CurveFigureState>): MatrixPanel {
     }
     const { c } = derive(s);
     f.T.live.set(powersCells(s.t));
-    f.M.live.set(bmatrix(exactCells(b.exact), { columnColors: GEOMETRY_COLORS }));
-    f.G.live.set(decimalCells(geometryMatrix(s.geometry)), { rowColors: GEOMETRY_COLORS });
+    const colors = theme().geometry;
+    f.M.live.set(bmatrix(exactCells(b.exact), { columnColors: colors }));
+    f.G.live.set(decimalCells(geometryMatrix(s.geometry)), { rowColors: colors });
     f.C.live.set(decimalCells(c));
     f.Q.live.set(decimalCells([evaluate(c, s.t)]));
   }
 
   update(store.get());
   disposer.add(store.subscribe((s) => update(s)));
+  disposer.add(
+    onSettingsChange(() => {
+      shownBasis = '';
+      update(store.get());
+    }),
+  );
 
   return {
     element,
