@@ -28,3 +28,4 @@ export * from './continuity';
 export * from './naturalSpline';
 export * from './format';
 export * from './convexHull';
+export * from './segmentChain';

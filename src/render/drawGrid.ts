@@ -80,7 +80,7 @@ export function drawGrid(pen: Pen, cam: Camera, theme: Theme): void {
   for (let i = firstX; i <= lastX; i++) {
     if (i === 0) continue;
     const [sx] = worldToScreen(cam, i * step, 0);
-    if (sx < 12 || sx > cam.width - 12) continue;
+    if (sx < 12 || sx > cam.width - 28) continue; // leave room for the axis name
     pen.fillText(tickLabel(i * step, step), sx, labelY);
   }
   const leftSide = axisX > cam.width - 40;
@@ -90,7 +90,7 @@ export function drawGrid(pen: Pen, cam: Camera, theme: Theme): void {
   for (let i = firstY; i <= lastY; i++) {
     if (i === 0) continue;
     const [, sy] = worldToScreen(cam, 0, i * step);
-    if (sy < 10 || sy > cam.height - 10) continue;
+    if (sy < theme.fontSize + 14 || sy > cam.height - 10) continue; // room for the axis name
     pen.fillText(tickLabel(i * step, step), labelX, sy);
   }
   if (originX >= 0 && originX <= cam.width && originY >= 0 && originY <= cam.height) {

@@ -72,6 +72,9 @@ export interface Plane {
   destroy(): void;
 }
 
+/** Above this many handles only the hovered or dragged one is labelled. */
+export const LABEL_LIMIT = 40;
+
 export const fmtPoint = (p: Vec2): string => `(${formatDecimal(p[0])}, ${formatDecimal(p[1])})`;
 
 /** Position precision while dragging: a hundredth of the grid step, so numbers stay short. */
@@ -119,8 +122,14 @@ export function createPlane(options: PlaneOptions): Plane {
     render();
   }
 
+  // What each button was last given, so a render writes only what changed.
+  const shown: { color: string; transform: string; label: string; name: string }[] = [];
+
   function syncButtons(handles: readonly PlaneHandle[]): void {
-    while (buttons.length > handles.length) buttons.pop()?.remove();
+    while (buttons.length > handles.length) {
+      buttons.pop()?.remove();
+      shown.pop();
+    }
     while (buttons.length < handles.length) {
       const b = h('button', {
         type: 'button',
@@ -130,22 +139,29 @@ export function createPlane(options: PlaneOptions): Plane {
       attach(b);
       handleLayer.append(b);
       buttons.push(b);
+      shown.push({ color: '', transform: '', label: '', name: '' });
     }
     handles.forEach((hd, i) => {
       const b = buttons[i]!;
-      if (b.dataset.handle !== hd.label) b.dataset.handle = hd.label;
-      b.style.setProperty('--handle-color', hd.color);
+      const was = shown[i]!;
+      if (was.label !== hd.label) b.dataset.handle = was.label = hd.label;
+      if (was.color !== hd.color) b.style.setProperty('--handle-color', (was.color = hd.color));
       const name = hd.description ?? `${hd.label} at ${fmtPoint(hd.position)}`;
-      if (b.getAttribute('aria-label') !== name) b.setAttribute('aria-label', name);
+      if (was.name !== name) b.setAttribute('aria-label', (was.name = name));
       if (cam) {
         const [x, y] = worldToScreen(cam, hd.position[0], hd.position[1]);
         const ok = Number.isFinite(x) && Number.isFinite(y);
-        b.style.transform = `translate(${ok ? x : -9999}px, ${ok ? y : -9999}px)`;
+        const transform = `translate(${ok ? x : -9999}px, ${ok ? y : -9999}px)`;
+        if (was.transform !== transform) b.style.transform = was.transform = transform;
       }
     });
   }
 
   function drawTo(pen: Pen, width: number, height: number): void {
+    paint(pen, width, height, options.handles());
+  }
+
+  function paint(pen: Pen, width: number, height: number, handles: readonly PlaneHandle[]): void {
     const c = cam
       ? resizeCamera(cam, width, height)
       : fitCamera(boundsOf(options.fitPoints()), width, height);
@@ -157,7 +173,9 @@ export function createPlane(options: PlaneOptions): Plane {
     }
     options.draw(pen, c, th);
     const k = th.strokeScale;
-    options.handles().forEach((hd, i) => {
+    // Past a few dozen points, names would only clutter: label the one in hand.
+    const labelAll = handles.length <= LABEL_LIMIT;
+    handles.forEach((hd, i) => {
       const at = worldToScreen(c, hd.position[0], hd.position[1]);
       drawHandle(pen, at, {
         color: hd.color,
@@ -166,6 +184,7 @@ export function createPlane(options: PlaneOptions): Plane {
         shape: hd.shape ?? 'point',
         emphasis: i === active ? 'active' : i === hovered ? 'hover' : 'none',
       });
+      if (!labelAll && i !== active && i !== hovered) return;
       haloText(
         pen,
         hd.label,
@@ -182,8 +201,9 @@ export function createPlane(options: PlaneOptions): Plane {
     if (!cam) return;
     const pen = surface.begin();
     pen.clearRect(0, 0, surface.width, surface.height);
-    drawTo(pen, surface.width, surface.height);
-    syncButtons(options.handles());
+    const handles = options.handles();
+    paint(pen, surface.width, surface.height, handles);
+    syncButtons(handles);
   }
 
   let frame = 0;

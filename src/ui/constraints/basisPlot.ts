@@ -1,0 +1,208 @@
+/**
+ * The blending functions of the student's basis, B(t) = T(t)·M: one polynomial per
+ * geometry row, plotted over 0 ≤ t ≤ 1 with the constraints' t marked, and written
+ * exactly in the legend. At a value constraint's t its own function is 1, the others 0.
+ */
+import type { RationalMatrix } from '../../math';
+import { blendingPolynomials, blendingValues, formatDecimal, toNumbers } from '../../math';
+import { GEOMETRY_COLORS, GEOMETRY_DASHES, GEOMETRY_DASH_NAMES } from '../../render/palette';
+import { createSurface } from '../../render/surface';
+import { colorTex } from '../../tex/matrixTex';
+import { polynomialTex } from '../../tex/polynomialTex';
+import { Disposer, h } from '../dom';
+import { renderTex } from '../katexView';
+import { onSettingsChange, theme } from '../settings';
+import type { Store } from '../store';
+import { slotLabel, slotT } from './constraintSet';
+import type { ConstraintsState } from './state';
+import { derive } from './state';
+
+export interface BasisPlot {
+  readonly element: HTMLElement;
+  destroy(): void;
+}
+
+const SAMPLES = 121;
+
+export function createBasisPlot(store: Store<ConstraintsState>): BasisPlot {
+  const disposer = new Disposer();
+  const canvas = h('canvas', { class: 'plot-canvas', 'aria-hidden': 'true' });
+  const stage = h('div', { class: 'plot-stage cs-plot-stage' }, canvas);
+  const legend = h('ul', { class: 'plot-legend cs-plot-legend' });
+  const empty = h('p', {
+    class: 'cs-empty',
+    text: 'No blending functions: without M = A⁻¹ there is nothing to plot.',
+  });
+  const element = h(
+    'section',
+    { class: 'part blending-plot cs-plot' },
+    h('h2', { class: 'part-title', text: 'Your blending functions B(t) = T(t)·M' }),
+    stage,
+    legend,
+    empty,
+  );
+
+  const surface = createSurface(canvas, () => draw());
+  disposer.add(() => surface.destroy());
+
+  let shownInverse: RationalMatrix | undefined;
+  let shownSlots: ConstraintsState['slots'] | undefined;
+
+  function rebuildLegend(s: ConstraintsState, m: RationalMatrix | undefined): void {
+    legend.replaceChildren();
+    stage.hidden = !m;
+    empty.hidden = !!m;
+    if (!m) return;
+    blendingPolynomials(m).forEach((p, j) => {
+      const color = GEOMETRY_COLORS[j]!;
+      const swatch = h('span', {
+        class: `swatch swatch-${GEOMETRY_DASH_NAMES[j]}`,
+        'aria-hidden': 'true',
+      });
+      swatch.style.setProperty('--swatch-color', color);
+      const formula = h('span', { class: 'legend-formula' });
+      renderTex(formula, `${colorTex(`B_{${j + 1}}`, color)}(t) = ${polynomialTex(p)}`);
+      const what = h('span', {
+        class: 'legend-value',
+        text: `weight of G${j + 1} = ${slotLabel(s.slots[j as 0])}`,
+      });
+      legend.append(
+        h(
+          'li',
+          { 'aria-label': `B${j + 1}, the weight of G${j + 1}, ${GEOMETRY_DASH_NAMES[j]} line` },
+          swatch,
+          formula,
+          what,
+        ),
+      );
+    });
+  }
+
+  function draw(): void {
+    const s = store.get();
+    const d = derive(s);
+    const inverse = d.result.kind === 'inverse' ? d.result.inverse : undefined;
+    if (inverse !== shownInverse || s.slots !== shownSlots) {
+      shownInverse = inverse;
+      shownSlots = s.slots;
+      rebuildLegend(s, inverse);
+    }
+    if (!inverse || surface.width < 2) return;
+    const m = toNumbers(inverse);
+    const th = theme();
+    const k = th.strokeScale;
+    const pen = surface.begin();
+    pen.clearRect(0, 0, surface.width, surface.height);
+    pen.fillStyle = th.background;
+    pen.fillRect(0, 0, surface.width, surface.height);
+
+    const values = [0, 1, 2, 3].map(() => new Float64Array(SAMPLES));
+    let lo = 0;
+    let hi = 1;
+    const out: number[] = [];
+    for (let i = 0; i < SAMPLES; i++) {
+      blendingValues(m, i / (SAMPLES - 1), out);
+      out.forEach((v, j) => {
+        values[j]![i] = v;
+        lo = Math.min(lo, v);
+        hi = Math.max(hi, v);
+      });
+    }
+    lo -= 0.05;
+    hi += 0.05;
+    const x0 = th.fontSize * 3.2;
+    const x1 = surface.width - 14;
+    const y0 = surface.height - th.fontSize * 2.2;
+    const y1 = th.fontSize * 1.6;
+    const X = (u: number): number => x0 + u * (x1 - x0);
+    const Y = (v: number): number => y0 - ((v - lo) / (hi - lo)) * (y0 - y1);
+
+    // Grid: t in tenths; weights at every half (quarters when the range is small).
+    const stepV = hi - lo > 4 ? 1 : hi - lo > 2 ? 0.5 : 0.25;
+    pen.lineWidth = 1;
+    pen.strokeStyle = th.gridMinor;
+    pen.beginPath();
+    for (let i = 0; i <= 10; i++) {
+      pen.moveTo(Math.round(X(i / 10)) + 0.5, y1);
+      pen.lineTo(Math.round(X(i / 10)) + 0.5, y0);
+    }
+    for (let v = Math.ceil(lo / stepV) * stepV; v <= hi; v += stepV) {
+      pen.moveTo(x0, Math.round(Y(v)) + 0.5);
+      pen.lineTo(x1, Math.round(Y(v)) + 0.5);
+    }
+    pen.stroke();
+    pen.strokeStyle = th.axis;
+    pen.lineWidth = 1.25 * k;
+    pen.beginPath();
+    pen.moveTo(x0, Math.round(Y(0)) + 0.5);
+    pen.lineTo(x1, Math.round(Y(0)) + 0.5);
+    pen.moveTo(Math.round(x0) + 0.5, y1);
+    pen.lineTo(Math.round(x0) + 0.5, y0);
+    pen.stroke();
+
+    pen.fillStyle = th.label;
+    pen.font = `${th.fontSize}px ${th.fontFamily}`;
+    pen.textAlign = 'right';
+    pen.textBaseline = 'middle';
+    for (let v = Math.ceil(lo); v <= hi; v += 1) pen.fillText(formatDecimal(v), x0 - 5, Y(v));
+    pen.textAlign = 'center';
+    pen.textBaseline = 'top';
+    pen.fillText('0', X(0), y0 + 4);
+    pen.fillText('1', X(1), y0 + 4);
+    pen.font = `italic ${th.fontSize + 1}px ${th.fontFamily}`;
+    pen.fillText('t', X(0.5), y0 + 4);
+
+    // The constraints' t: where the basis was told something.
+    const ts = [...new Map(s.slots.map((x) => [slotT(x).toString(), slotT(x)])).values()];
+    pen.save();
+    pen.strokeStyle = th.axis;
+    pen.setLineDash([3, 4]);
+    pen.lineWidth = 1.25 * k;
+    pen.font = `600 ${th.fontSize}px ${th.fontFamily}`;
+    pen.fillStyle = th.label;
+    pen.textBaseline = 'bottom';
+    for (const t of ts) {
+      const x = Math.round(X(t.toNumber())) + 0.5;
+      pen.beginPath();
+      pen.moveTo(x, y1);
+      pen.lineTo(x, y0);
+      pen.stroke();
+      pen.textAlign = t.toNumber() < 0.05 ? 'left' : t.toNumber() > 0.95 ? 'right' : 'center';
+      pen.fillText(`t = ${t.toString()}`, x, y1 - 2);
+    }
+    pen.restore();
+
+    values.forEach((vals, j) => {
+      pen.save();
+      pen.strokeStyle = GEOMETRY_COLORS[j]!;
+      pen.lineWidth = 2.5 * k;
+      pen.lineCap = 'round';
+      pen.setLineDash(GEOMETRY_DASHES[j]!.map((x) => x * k));
+      pen.beginPath();
+      for (let i = 0; i < vals.length; i++) {
+        const px = X(i / (vals.length - 1));
+        const py = Y(vals[i]!);
+        if (i === 0) pen.moveTo(px, py);
+        else pen.lineTo(px, py);
+      }
+      pen.stroke();
+      pen.restore();
+    });
+  }
+
+  disposer.add(
+    store.subscribe((s, prev) => {
+      if (s.slots !== prev.slots) draw();
+    }),
+  );
+  disposer.add(onSettingsChange(() => draw()));
+  draw();
+
+  return {
+    element,
+    destroy() {
+      disposer.dispose();
+      element.remove();
+    },
+  };
+}

@@ -1,0 +1,393 @@
+/**
+ * The cubic scene's panels: Q(t) = T·C and Q'(t) = T'·C as live matrices, the coefficient
+ * matrix C as labelled inputs ("a x" … "d y"), the t control, and the lecture's question
+ * "How many constraints determine a cubic?" as a check-yourself prompt.
+ */
+import type { Matrix } from '../../math';
+import { evaluate, formatDecimal, powers, velocity } from '../../math';
+import { GEOMETRY_COLORS } from '../../render/palette';
+import { decimalCells } from '../../tex/curveTex';
+import { bmatrix, colorTex } from '../../tex/matrixTex';
+import { Disposer, h } from '../dom';
+import { LiveTex, renderTex } from '../katexView';
+import { MAX_MAGNITUDE, parseNumber } from '../numberInput';
+import type { Store } from '../store';
+import { appendTexText, texParagraph } from '../texText';
+import type { CubicState } from './state';
+import { ROW_NAMES, withEntry } from './state';
+
+export interface Panel {
+  readonly element: HTMLElement;
+  destroy(): void;
+}
+
+/** One column of C as a polynomial in t with decimals: "2t^3 - 3t^2 + 6t + 2". */
+export function decimalPolynomialTex(c: Matrix, column: number): string {
+  const terms: string[] = [];
+  ['t^3', 't^2', 't', ''].forEach((power, i) => {
+    const x = c[i]?.[column] ?? 0;
+    const text = formatDecimal(Math.abs(x));
+    if (text === '0') return;
+    const body = power && text === '1' ? power : `${text}${power}`;
+    const negative = x < 0;
+    terms.push(
+      terms.length === 0 ? (negative ? `-${body}` : body) : `${negative ? '-' : '+'} ${body}`,
+    );
+  });
+  return terms.length ? terms.join(' ') : '0';
+}
+
+const op = (tex: string): HTMLElement => {
+  const el = h('span', { class: 'op' });
+  renderTex(el, tex);
+  return el;
+};
+
+function factor(name: string, caption: string): { box: HTMLElement; live: LiveTex } {
+  const el = h('span', { class: 'matrix', 'data-matrix': name });
+  const cap = h('span', { class: 'caption' });
+  renderTex(cap, caption);
+  return { box: h('span', { class: 'factor' }, el, cap), live: new LiveTex(el) };
+}
+
+const ROW_COLORS = GEOMETRY_COLORS;
+
+/** Q(t) = T·C and Q'(t) = T'·C, every factor live, plus x(t) and y(t) written out. */
+export function createCubicMatrices(store: Store<CubicState>): Panel {
+  const disposer = new Disposer();
+  const T = factor('T', '\\mathbf{T}(t) = [t^3\\;\\, t^2\\;\\, t\\;\\, 1]');
+  const C = factor('C', '\\text{rows } a, b, c, d');
+  const Q = factor('Q', '[\\,x \\;\\; y\\,]');
+  const dT = factor("T'", "\\mathbf{T}'(t) = [3t^2\\;\\, 2t\\;\\, 1\\;\\, 0]");
+  const dQ = factor("Q'", "[\\,x' \\;\\; y'\\,]");
+  const labels = h('span', { class: 'row-labels', 'aria-hidden': 'true' });
+  renderTex(
+    labels,
+    `\\begin{matrix}${ROW_NAMES.map((n, i) => colorTex(n, ROW_COLORS[i])).join('\\\\')}\\end{matrix}`,
+  );
+  C.box.insertBefore(labels, C.box.lastChild);
+  const xPoly = h('span', { class: 'cubic-poly-line' });
+  const yPoly = h('span', { class: 'cubic-poly-line' });
+  const element = h(
+    'section',
+    {
+      class: 'part matrix-panel cubic-matrices',
+      'aria-label': 'Q(t) = T·C and Q′(t) = T′·C, live',
+    },
+    h(
+      'div',
+      { class: 'matrix-row' },
+      h(
+        'span',
+        { class: 'matrix-group' },
+        op('\\mathbf{Q}(t) = \\mathbf{T}\\,\\mathbf{C} ='),
+        T.box,
+        C.box,
+        op('='),
+        Q.box,
+      ),
+    ),
+    h(
+      'div',
+      { class: 'matrix-row' },
+      h(
+        'span',
+        { class: 'matrix-group' },
+        op("\\mathbf{Q}'(t) = \\mathbf{T}'\\,\\mathbf{C} ="),
+        dT.box,
+        op('\\mathbf{C} ='),
+        dQ.box,
+      ),
+    ),
+    h('p', { class: 'cubic-poly' }, xPoly, yPoly),
+  );
+  const xTex = new LiveTex(xPoly);
+  const yTex = new LiveTex(yPoly);
+
+  function update(s: CubicState): void {
+    const t = s.t;
+    T.live.set(bmatrix([powers(t).map(formatDecimal)]));
+    dT.live.set(bmatrix([[3 * t * t, 2 * t, 1, 0].map(formatDecimal)]));
+    C.live.set(bmatrix(decimalCells(s.c), { rowColors: ROW_COLORS }));
+    Q.live.set(bmatrix(decimalCells([evaluate(s.c, t)])));
+    dQ.live.set(bmatrix(decimalCells([velocity(s.c, t)])));
+    xTex.set(`x(t) = ${decimalPolynomialTex(s.c, 0)}`);
+    yTex.set(`y(t) = ${decimalPolynomialTex(s.c, 1)}`);
+  }
+  update(store.get());
+  disposer.add(store.subscribe((s) => update(s)));
+  return {
+    element,
+    destroy() {
+      disposer.dispose();
+      element.remove();
+    },
+  };
+}
+
+/** What each row of C means for the curve: the power of t it multiplies, and what it is. */
+const ROW_ROLES = ['× t³', '× t²', '× t — Q′(0)', '× 1 — Q(0)'] as const;
+
+/** C as a table of labelled inputs, two-way with dragging. */
+export function createCoefficientTable(store: Store<CubicState>): Panel {
+  const disposer = new Disposer();
+  const message = h('p', { class: 'field-message', role: 'status', 'aria-live': 'polite' });
+  const inputs = ROW_NAMES.map((name) =>
+    (['x', 'y'] as const).map((axis) =>
+      h('input', {
+        type: 'text',
+        inputmode: 'decimal',
+        autocomplete: 'off',
+        spellcheck: 'false',
+        'aria-label': `${name} ${axis}`,
+      }),
+    ),
+  );
+  const body = h(
+    'tbody',
+    {},
+    ...inputs.map((cells, i) => {
+      const th = h(
+        'th',
+        { scope: 'row' },
+        h('span', { class: 'row-swatch', 'aria-hidden': 'true' }),
+        h('i', { text: ROW_NAMES[i] }),
+        h('span', { class: 'cubic-role', text: ` ${ROW_ROLES[i]}` }),
+      );
+      th.style.setProperty('--row-color', ROW_COLORS[i] ?? '#333');
+      return h('tr', {}, th, h('td', {}, cells[0]!), h('td', {}, cells[1]!));
+    }),
+  );
+  const table = h(
+    'table',
+    { class: 'geometry-table cubic-coefficients' },
+    h('caption', { class: 'part-title', text: 'Coefficient matrix C: type a number' }),
+    h(
+      'thead',
+      {},
+      h(
+        'tr',
+        {},
+        h('th', { scope: 'col', text: 'Row' }),
+        h('th', { scope: 'col', text: 'x' }),
+        h('th', { scope: 'col', text: 'y' }),
+      ),
+    ),
+    body,
+  );
+  const element = h('section', { class: 'part geometry cubic-table' }, table, message);
+
+  function commit(input: HTMLInputElement, i: number, j: number): void {
+    const parsed = parseNumber(input.value);
+    const s = store.get();
+    const old = s.c[i]?.[j] ?? 0;
+    const label = `${ROW_NAMES[i]} ${j === 0 ? 'x' : 'y'}`;
+    if (!parsed.ok) {
+      input.setAttribute('aria-invalid', 'true');
+      message.textContent = `${label}: ${parsed.message} Keeping ${formatDecimal(old)}.`;
+      return;
+    }
+    input.removeAttribute('aria-invalid');
+    message.textContent = parsed.clamped
+      ? `${label}: numbers are kept within ±${MAX_MAGNITUDE.toLocaleString('en')}; using ${formatDecimal(parsed.value)}.`
+      : '';
+    if (parsed.value !== old) store.set({ ...s, c: withEntry(s.c, i, j, parsed.value) });
+  }
+
+  inputs.forEach((cells, i) =>
+    cells.forEach((input, j) => {
+      disposer.listen(input, 'input', () => commit(input, i, j));
+      disposer.listen(input, 'blur', () => {
+        input.removeAttribute('aria-invalid');
+        show(store.get());
+      });
+      disposer.listen(input, 'keydown', (e) => {
+        if ((e as KeyboardEvent).key !== 'Escape') return;
+        input.removeAttribute('aria-invalid');
+        message.textContent = '';
+        show(store.get(), true);
+      });
+    }),
+  );
+
+  function show(s: CubicState, force = false): void {
+    inputs.forEach((cells, i) =>
+      cells.forEach((input, j) => {
+        if (!force && document.activeElement === input) return;
+        const text = formatDecimal(s.c[i]?.[j] ?? 0);
+        if (input.value !== text) input.value = text;
+      }),
+    );
+  }
+  show(store.get());
+  disposer.add(store.subscribe((s, prev) => (s.c !== prev.c ? show(s) : undefined)));
+  return {
+    element,
+    destroy() {
+      disposer.dispose();
+      element.remove();
+    },
+  };
+}
+
+/** Seconds for t to run from 0 to 1 while playing. */
+const SWEEP_SECONDS = 4;
+
+/** The t slider with its value and Play, in the lab's vocabulary (classes t-control …). */
+export function createCubicTControl(store: Store<CubicState>): Panel {
+  const disposer = new Disposer();
+  const slider = h('input', {
+    id: 'cubic-t',
+    type: 'range',
+    min: 0,
+    max: 1,
+    step: 0.001,
+    class: 't-slider',
+  });
+  const output = h('output', { for: 'cubic-t', class: 't-value' });
+  const play = h('button', { type: 'button', class: 'chip play', 'aria-pressed': 'false' });
+  const element = h(
+    'div',
+    { class: 'control t-control' },
+    h('label', { for: 'cubic-t', class: 'control-label' }, h('i', { text: 't' })),
+    slider,
+    output,
+    play,
+  );
+  disposer.listen(slider, 'input', () => {
+    const t = Number(slider.value);
+    if (Number.isFinite(t)) store.set((s) => ({ ...s, t, playing: false }));
+  });
+  disposer.listen(play, 'click', () =>
+    store.set((s) => ({ ...s, playing: !s.playing, t: !s.playing && s.t >= 1 ? 0 : s.t })),
+  );
+
+  let frame = 0;
+  let last = 0;
+  const tick = (now: number): void => {
+    frame = 0;
+    const s = store.get();
+    if (!s.playing) return;
+    const dt = last ? Math.min(0.1, (now - last) / 1000) : 0;
+    last = now;
+    const t = s.t + dt / SWEEP_SECONDS;
+    store.set({ ...s, t: t >= 1 ? t - 1 : Math.round(t * 1e4) / 1e4 });
+    frame = requestAnimationFrame(tick);
+  };
+  function show(s: CubicState): void {
+    const text = String(s.t);
+    if (slider.value !== text) slider.value = text;
+    output.textContent = formatDecimal(s.t);
+    play.textContent = s.playing ? 'Pause' : 'Play';
+    play.setAttribute('aria-pressed', String(s.playing));
+    play.setAttribute(
+      'aria-label',
+      s.playing ? 'Pause the moving point' : 'Play: move the point along the curve',
+    );
+    if (s.playing && !frame) {
+      last = 0;
+      frame = requestAnimationFrame(tick);
+    }
+  }
+  show(store.get());
+  disposer.add(store.subscribe((s) => show(s)));
+  disposer.add(() => cancelAnimationFrame(frame));
+  disposer.listen(document, 'visibilitychange', () => {
+    if (document.hidden && store.get().playing) store.set((s) => ({ ...s, playing: false }));
+  });
+  return {
+    element,
+    destroy() {
+      disposer.dispose();
+      element.remove();
+    },
+  };
+}
+
+/** The feedback for a typed guess: right, right for both coordinates together, or a hint. */
+export function guessFeedback(text: string): string {
+  const n = Number(text.trim());
+  if (text.trim() === '' || !Number.isFinite(n)) return 'Type a number, then Check.';
+  if (n === 4) return 'Yes: four — per coordinate. Show the answer for why.';
+  if (n === 8)
+    return 'That counts x and y together: 8 numbers. But one set of four constraints fixes both at once — per coordinate it is 4.';
+  if (n === 12)
+    return 'That counts x, y and z together. Per coordinate it is 4, and one set of four constraints fixes all three.';
+  if (n < 4)
+    return `Not quite: with ${n} you can't pin down all of a, b, c and d. Count the unknowns in x(t).`;
+  return `More than needed: x(t) has only four unknowns, so a fifth condition would repeat or contradict the others.`;
+}
+
+/** "How many constraints determine a cubic?" — guess, check, and reveal the answer. */
+export function createConstraintPrompt(): Panel {
+  const disposer = new Disposer();
+  const guess = h('input', {
+    id: 'cubic-guess',
+    type: 'text',
+    inputmode: 'numeric',
+    autocomplete: 'off',
+    class: 'cubic-guess',
+  });
+  const check = h('button', { type: 'button', class: 'chip', text: 'Check' });
+  const feedback = h('p', { class: 'cubic-feedback', role: 'status', 'aria-live': 'polite' });
+  const reveal = h('button', {
+    type: 'button',
+    class: 'chip primary',
+    'aria-expanded': 'false',
+    'aria-controls': 'cubic-answer',
+    text: 'Show the answer',
+  });
+  const answer = h(
+    'div',
+    { id: 'cubic-answer', class: 'cubic-answer', hidden: true },
+    appendTexText(
+      h('p', {}, h('strong', { text: 'Four, per coordinate.' }), ' '),
+      "$x(t) = a_x t^3 + b_x t^2 + c_x t + d_x$ has four unknown coefficients, so it takes four independent conditions — values $Q(t)$ or derivatives $Q'(t)$, $Q''(t)$ at chosen $t$ — to fix them. The same four conditions fix $y(t)$ (and $z(t)$) at once.",
+    ),
+    texParagraph(
+      'That is why $\\mathbf{C}$ has four rows $a, b, c, d$, and why the geometry vector $\\mathbf{G}$ has four rows too: $\\mathbf{C} = \\mathbf{M}\\,\\mathbf{G}$.',
+    ),
+    h(
+      'p',
+      {},
+      'Which four, and how they become a basis matrix: ',
+      h('a', { href: '?scene=constraints', text: 'the constraints scene →' }),
+    ),
+  );
+  const element = h(
+    'section',
+    { class: 'part cubic-prompt', 'aria-labelledby': 'cubic-prompt-title' },
+    h('h2', { class: 'part-title', id: 'cubic-prompt-title', text: 'Check yourself' }),
+    h('p', { class: 'cubic-question', text: 'How many constraints determine a cubic Q(t)?' }),
+    h(
+      'div',
+      { class: 'cubic-guess-row' },
+      h('label', { for: 'cubic-guess', class: 'control-label', text: 'Your answer' }),
+      guess,
+      check,
+      reveal,
+    ),
+    feedback,
+    answer,
+  );
+  const checkGuess = (): void => {
+    feedback.textContent = guessFeedback(guess.value);
+  };
+  disposer.listen(check, 'click', checkGuess);
+  disposer.listen(guess, 'keydown', (e) => {
+    if ((e as KeyboardEvent).key === 'Enter') checkGuess();
+  });
+  disposer.listen(reveal, 'click', () => {
+    const open = answer.hidden;
+    answer.hidden = !open;
+    reveal.setAttribute('aria-expanded', String(open));
+    reveal.textContent = open ? 'Hide the answer' : 'Show the answer';
+  });
+  return {
+    element,
+    destroy() {
+      disposer.dispose();
+      element.remove();
+    },
+  };
+}
