@@ -2,6 +2,7 @@
 import 'katex/dist/katex.min.css';
 import './styles.css';
 import { createApp } from './ui/app';
+import './ui/benchHooks';
 
 const root = document.getElementById('app');
 if (root) {

@@ -21,26 +21,40 @@ function columnsOf(c: Matrix): number {
 
 /** Q(t) = T(t) · C = ((a t + b) t + c) t + d, per column. */
 export function evaluate(c: Matrix, t: number): number[] {
-  return Array.from(
-    { length: columnsOf(c) },
-    (_, j) => ((entry(c, 0, j) * t + entry(c, 1, j)) * t + entry(c, 2, j)) * t + entry(c, 3, j),
-  );
+  const [a, b, cc, d] = rowsOf(c);
+  const out = new Array<number>(a.length);
+  // Horner, column by column; rows were checked once by rowsOf, not per entry.
+  for (let j = 0; j < a.length; j++) out[j] = ((a[j]! * t + b[j]!) * t + cc[j]!) * t + d[j]!;
+  return out;
 }
 
 /** Q'(t) = T'(t) · C = [3t^2 2t 1 0] · C = (3a t + 2b) t + c. */
 export function velocity(c: Matrix, t: number): number[] {
-  return Array.from(
-    { length: columnsOf(c) },
-    (_, j) => (3 * entry(c, 0, j) * t + 2 * entry(c, 1, j)) * t + entry(c, 2, j),
-  );
+  const [a, b, cc] = rowsOf(c);
+  const out = new Array<number>(a.length);
+  for (let j = 0; j < a.length; j++) out[j] = (3 * a[j]! * t + 2 * b[j]!) * t + cc[j]!;
+  return out;
 }
 
 /** Q''(t) = T''(t) · C = [6t 2 0 0] · C = 6a t + 2b. */
 export function acceleration(c: Matrix, t: number): number[] {
-  return Array.from(
-    { length: columnsOf(c) },
-    (_, j) => 6 * entry(c, 0, j) * t + 2 * entry(c, 1, j),
-  );
+  const [a, b] = rowsOf(c);
+  const out = new Array<number>(a.length);
+  for (let j = 0; j < a.length; j++) out[j] = 6 * a[j]! * t + 2 * b[j]!;
+  return out;
+}
+
+/** The four rows a, b, c, d of C, each of the same length (a ragged C is a bug: RangeError). */
+function rowsOf(
+  c: Matrix,
+): readonly [readonly number[], readonly number[], readonly number[], readonly number[]] {
+  const [a, b, cc, d] = c;
+  if (c.length !== 4 || !a || !b || !cc || !d)
+    throw new RangeError('C needs the four rows a, b, c, d');
+  const n = a.length;
+  if (b.length !== n || cc.length !== n || d.length !== n)
+    throw new RangeError('matrix rows have different lengths');
+  return [a, b, cc, d];
 }
 
 /**

@@ -1,0 +1,357 @@
+// The browser half of `npm run bench`: headless Chromium on the built app, measured in the page.
+// The app exposes its frame probe with `?bench=1` (src/ui/benchHooks.ts); an init script records
+// input events, store flushes, frames and long tasks with performance.now().
+import { chromium } from '@playwright/test';
+import { quantile } from './stats.mjs';
+
+/** Chromium's flags as playwright.config.ts has them: no sandbox, no GPU, no background traffic. */
+export const CHROMIUM_ARGS = [
+  '--no-sandbox',
+  '--disable-gpu',
+  '--disable-quic',
+  '--no-first-run',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+];
+
+export const VIEWPORT = { width: 1280, height: 800 };
+
+export async function launch(executablePath) {
+  return chromium.launch({ executablePath, args: CHROMIUM_ARGS });
+}
+
+/** Runs in the page before the app: the recorder. Kept free of outside references. */
+function recorder() {
+  const rec = { inputs: [], flushes: [], callbacks: [], frames: [], longTasks: [] };
+  window.__benchRec = rec;
+  // Every animation-frame callback's frame time and end: a frame's work may go on after the
+  // store's flush (a figure that draws in its own callback).
+  const raf = window.requestAnimationFrame.bind(window);
+  window.requestAnimationFrame = (callback) =>
+    raf((ts) => {
+      const start = performance.now();
+      try {
+        callback(ts);
+      } finally {
+        rec.callbacks.push([ts, performance.now(), start]);
+      }
+    });
+  // [dispatched, timeStamp, handled]: capturing on window is the first listener to see the
+  // event, bubbling on window the last (after the app's own handlers).
+  const seen = new WeakMap();
+  const onInput = (e) => {
+    const entry = [performance.now(), e.timeStamp, NaN];
+    seen.set(e, entry);
+    rec.inputs.push(entry);
+  };
+  const onHandled = (e) => {
+    const entry = seen.get(e);
+    if (entry) entry[2] = performance.now();
+  };
+  for (const type of ['pointermove', 'keydown']) {
+    window.addEventListener(type, onInput, { capture: true });
+    window.addEventListener(type, onHandled);
+  }
+  try {
+    new PerformanceObserver((list) => {
+      for (const e of list.getEntries()) rec.longTasks.push([e.startTime, e.duration]);
+    }).observe({ type: 'longtask', buffered: true });
+  } catch {
+    // No long-task timing in this browser: the count stays 0 and the bench says so.
+    rec.noLongTasks = true;
+  }
+  let api;
+  Object.defineProperty(window, '__curvesLabBench', {
+    configurable: true,
+    get: () => api,
+    set(value) {
+      api = value;
+      value.frameProbe.onFlush = (startedAt, endedAt) => {
+        rec.flushes.push([startedAt, endedAt]);
+      };
+    },
+  });
+  rec.startFrames = () => {
+    rec.frames = [];
+    rec.framesOn = true;
+    const loop = (ts) => {
+      rec.frames.push(ts);
+      if (rec.framesOn) requestAnimationFrame(loop);
+    };
+    requestAnimationFrame(loop);
+  };
+}
+
+async function openPage(browser, url, { bench = true } = {}) {
+  const context = await browser.newContext({ viewport: VIEWPORT, deviceScaleFactor: 1 });
+  const page = await context.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
+  if (bench) await page.addInitScript(recorder);
+  await page.goto(url);
+  await page.waitForSelector('html[data-ready="true"]', { timeout: 60_000 });
+  return { page, context, errors };
+}
+
+/** Input events a second that reached the page. */
+function moveRate(inputs) {
+  if (inputs.length < 2) return NaN;
+  return ((inputs.length - 1) * 1000) / (inputs[inputs.length - 1][0] - inputs[0][0]);
+}
+
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+
+/**
+ * One sample per frame that did work, for the first input event of that frame:
+ * - work: the app's handlers of the frame's input events (dispatch to the last listener) plus
+ *   the frame's scripts from the start of the store's flush to the end of the frame's last
+ *   animation-frame callback (a figure may draw in its own) — all the work the input causes in
+ *   that frame, without the wait for the frame;
+ * - latency: from the event's dispatch to the end of those scripts (the wait included);
+ * - flush: from the dispatch to the end of the store's flush alone;
+ * - fromStamp: from the event's timeStamp (when the browser took it) to the end of the scripts.
+ */
+export function frameSamples(rec, from = -Infinity, to = Infinity) {
+  const inputs = rec.inputs.filter(([t]) => t >= from && t <= to);
+  const callbacks = rec.callbacks.slice().sort((a, b) => a[1] - b[1]);
+  const frameEnd = new Map();
+  for (const [ts, end] of callbacks) frameEnd.set(ts, Math.max(frameEnd.get(ts) ?? end, end));
+  const groups = new Map();
+  let i = -1;
+  for (const [startedAt, endedAt] of rec.flushes.slice().sort((a, b) => a[0] - b[0])) {
+    while (i + 1 < inputs.length && inputs[i + 1][0] <= startedAt) i++;
+    if (i < 0 || startedAt > to) continue;
+    groups.set(i, Math.max(groups.get(i) ?? -Infinity, endedAt));
+  }
+  const work = [];
+  const latency = [];
+  const flush = [];
+  const fromStamp = [];
+  for (const [k, flushEnd] of groups) {
+    const [dispatched, stamp] = inputs[k];
+    // The flush's own callback: the first to end at or after the flush.
+    const own = callbacks.find(([, end]) => end >= flushEnd);
+    const scriptsStart = own ? own[2] : dispatched;
+    const scriptsEnd = own ? Math.max(flushEnd, frameEnd.get(own[0])) : flushEnd;
+    let handlers = 0;
+    for (let j = k; j < inputs.length && inputs[j][0] < scriptsStart; j++) {
+      const [at, , handled] = inputs[j];
+      if (Number.isFinite(handled)) handlers += Math.min(handled, scriptsStart) - at;
+    }
+    work.push(handlers + (scriptsEnd - Math.max(scriptsStart, dispatched)));
+    latency.push(scriptsEnd - dispatched);
+    flush.push(flushEnd - dispatched);
+    fromStamp.push(scriptsEnd - stamp);
+  }
+  return { work, latency, flush, fromStamp, inputs: inputs.length };
+}
+
+export const summary = (values) => ({
+  median: quantile(values, 0.5),
+  p95: quantile(values, 0.95),
+  max: values.length ? Math.max(...values) : NaN,
+  count: values.length,
+});
+
+/** Whether the curve, the blending plot and the five matrices are all inside the viewport. */
+async function labVisibility(page) {
+  return page.evaluate(() => {
+    const inside = (el) => {
+      const r = el.getBoundingClientRect();
+      return r.width > 0 && r.height > 0 && r.top >= 0 && r.left >= 0 && r.bottom <= innerHeight;
+    };
+    const matrices = [...document.querySelectorAll('[data-matrix]')];
+    const canvases = [...document.querySelectorAll('canvas')];
+    return {
+      matrices: matrices.map((m) => m.dataset.matrix).join(''),
+      allVisible: matrices.length === 5 && matrices.every(inside) && canvases.length >= 2,
+      canvasesVisible: canvases.filter(inside).length,
+    };
+  });
+}
+
+/**
+ * A scripted drag of handle P2 in the lab: `moves` pointer moves at `rate` a second along a
+ * loop, by page.mouse (real input events through the browser). naive: every matrix typeset
+ * again on every update.
+ */
+export async function dragRun(browser, base, { naive, moves, rate }) {
+  const { page, context, errors } = await openPage(browser, `${base}?scene=lab&bench=1`);
+  try {
+    const hooked = await page.evaluate((on) => {
+      const api = window.__curvesLabBench;
+      if (!api) return false;
+      api.naive(on);
+      return true;
+    }, naive);
+    if (!hooked)
+      throw new Error('the page has no window.__curvesLabBench: is benchHooks imported?');
+    const visible = await labVisibility(page);
+    const box = await page.locator('[data-handle="P2"]').boundingBox();
+    if (!box) throw new Error('no [data-handle="P2"] in the lab');
+    const cx = box.x + box.width / 2;
+    const cy = box.y + box.height / 2;
+    await page.mouse.move(cx, cy);
+    await sleep(100);
+    const before = await page.evaluate(() => ({
+      t: performance.now(),
+      renders: window.__curvesLabBench.texStats.renders,
+      cellUpdates: window.__curvesLabBench.texStats.cellUpdates,
+    }));
+    await page.mouse.down();
+    await page.evaluate(() => window.__benchRec.startFrames());
+    const interval = 1000 / rate;
+    const t0 = Date.now();
+    // Sent on the clock, not after the previous one is acknowledged, as a real mouse does; the
+    // browser keeps their order.
+    const sent = [];
+    for (let i = 1; i <= moves; i++) {
+      const wait = t0 + i * interval - Date.now();
+      if (wait > 1) await sleep(wait);
+      // A loop of 140 × 100 px that starts and ends at the handle, once every 2.5 s.
+      const a = (2 * Math.PI * i) / (2.5 * rate);
+      sent.push(page.mouse.move(cx + 70 * Math.sin(a), cy + 50 * (1 - Math.cos(a))));
+    }
+    await Promise.all(sent);
+    await sleep(100);
+    await page.mouse.up();
+    const rec = await page.evaluate((b) => {
+      const r = window.__benchRec;
+      r.framesOn = false;
+      const after = performance.now();
+      return {
+        ...r,
+        from: b.t,
+        to: after,
+        renders: window.__curvesLabBench.texStats.renders - b.renders,
+        cellUpdates: window.__curvesLabBench.texStats.cellUpdates - b.cellUpdates,
+      };
+    }, before);
+    const samples = frameSamples(rec, rec.from, rec.to);
+    const frames = rec.frames;
+    const deltas = frames.slice(1).map((t, k) => t - frames[k]);
+    // Frames after the first second of the drag (the issue's window).
+    const late = deltas.filter((_, k) => frames[k + 1] - frames[0] >= 1000);
+    const longTasks = rec.longTasks.filter(([t]) => t >= rec.from && t <= rec.to);
+    return {
+      visible,
+      samples,
+      framesOver: late.filter((d) => d > 16.7).length,
+      framesDropped: late.filter((d) => d > 1.5 * (1000 / 60)).length,
+      frameCount: late.length,
+      longestFrame: late.length ? Math.max(...late) : NaN,
+      longTasks: longTasks.length,
+      longTaskSupported: !rec.noLongTasks,
+      rendersPerFrame: rec.renders / Math.max(1, samples.work.length),
+      cellUpdatesPerFrame: rec.cellUpdates / Math.max(1, samples.work.length),
+      movesPerSec: moveRate(rec.inputs.filter(([t]) => t >= rec.from && t <= rec.to)),
+      errors,
+    };
+  } finally {
+    await context.close();
+  }
+}
+
+/**
+ * Startup of the lab on a fresh context (a first visit): navigation to the app's mark
+ * `curves-lab:first-render` (canvas drawn, matrices typeset, fonts in), and what it loaded.
+ */
+export async function startupRun(browser, base, path) {
+  const context = await browser.newContext({ viewport: VIEWPORT, deviceScaleFactor: 1 });
+  const page = await context.newPage();
+  const requests = [];
+  page.on('request', (r) => requests.push({ url: r.url(), type: r.resourceType() }));
+  try {
+    await page.goto(`${base}${path}`);
+    const mark = path.includes('bench-blank') ? 'bench:blank' : 'curves-lab:first-render';
+    const handle = await page.waitForFunction(
+      (name) => performance.getEntriesByName(name)[0]?.startTime,
+      mark,
+      { timeout: 60_000, polling: 16 },
+    );
+    const ms = await handle.jsonValue();
+    // Let late font requests (first layout of KaTeX's glyphs) arrive.
+    await sleep(300);
+    const fcp = await page.evaluate(
+      () => performance.getEntriesByName('first-contentful-paint')[0]?.startTime ?? NaN,
+    );
+    return { ms, fcp, requests };
+  } finally {
+    await context.close();
+  }
+}
+
+/**
+ * A scene with n points or segments, from its URL: `moves` small pointer moves of the handle
+ * near the middle of the figure, each left to render before the next; the time from each move
+ * to the end of the update it caused.
+ */
+export async function sceneRun(browser, base, { query, moves }) {
+  const { page, context, errors } = await openPage(browser, `${base}?${query}&bench=1`);
+  try {
+    // A figure may show its handles only when few segments are in view: zoom in on the middle.
+    for (let i = 0; i < 16; i++) {
+      const zoom = await page.evaluate(() => {
+        if (document.querySelector('[data-handle]')) return undefined;
+        const canvas = document
+          .querySelector('.handle-layer')
+          ?.parentElement?.querySelector('canvas');
+        const r = canvas?.getBoundingClientRect();
+        return r ? { x: r.left + r.width / 2, y: r.top + r.height / 2 } : undefined;
+      });
+      if (!zoom) break;
+      await page.mouse.move(zoom.x, zoom.y);
+      await page.mouse.wheel(0, -600);
+      await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => setTimeout(r, 0))));
+    }
+    const state = await page.evaluate(() => {
+      const all = [...document.querySelectorAll('[data-handle]')];
+      const middle = all[Math.floor(all.length / 2)];
+      const r = middle?.getBoundingClientRect();
+      // Handles may overlap when there are many: grab whichever one is on top there.
+      const x = r ? r.left + r.width / 2 : 0;
+      const y = r ? r.top + r.height / 2 : 0;
+      const top = r ? document.elementFromPoint(x, y)?.closest('[data-handle]') : null;
+      return {
+        hooked: Boolean(window.__curvesLabBench),
+        handles: all.length,
+        notices: [...document.querySelectorAll('.notice')].map((n) => n.textContent ?? ''),
+        at: top ? { x, y, label: top.dataset.handle } : undefined,
+      };
+    });
+    if (!state.hooked) return { ok: false, why: 'no bench hooks in the page' };
+    if (state.notices.length) return { ok: false, why: `the scene said: ${state.notices[0]}` };
+    if (state.handles === 0) return { ok: false, why: 'no handle on the page, even zoomed in' };
+    if (errors.length) return { ok: false, why: `page error: ${errors[0]}` };
+    if (!state.at)
+      return { ok: false, why: 'no handle can be grabbed in the middle of the figure' };
+    const { x, y } = state.at;
+    await page.mouse.move(x, y);
+    await page.mouse.down();
+    const from = await page.evaluate(() => performance.now());
+    for (let i = 1; i <= moves; i++) {
+      // A small circle, radius 8 px: every move changes the geometry.
+      const a = (2 * Math.PI * i) / moves;
+      await page.mouse.move(x + 8 * Math.sin(a), y + 8 * (1 - Math.cos(a)));
+      // Until the frame is rendered: one move, one update.
+      await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => setTimeout(r, 0))));
+    }
+    await page.mouse.up();
+    const rec = await page.evaluate(() => window.__benchRec);
+    const samples = frameSamples(rec, from, Infinity);
+    if (samples.work.length < moves / 2) {
+      return { ok: false, why: `only ${samples.work.length} of ${moves} moves caused an update` };
+    }
+    return {
+      ok: true,
+      median: quantile(samples.work, 0.5),
+      samples,
+      handle: state.at.label,
+      errors,
+    };
+  } finally {
+    await context.close();
+  }
+}
