@@ -43,6 +43,10 @@ const views = [
   { name: 'phone', viewport: { width: 390, height: 844 }, dpr: 2, mobile: true },
   { name: 'projector', viewport: { width: 1920, height: 1080 }, dpr: 1, projector: true },
 ];
+// CURVES_LAB_SHOTS_720=1 takes only 1280×720 (the smallest lecture-hall projector).
+if (process.env.CURVES_LAB_SHOTS_720) {
+  views.splice(0, views.length, { name: '720', viewport: { width: 1280, height: 720 }, dpr: 1 });
+}
 // CURVES_LAB_SHOTS_EXTRA=1 adds a dark-scheme desktop view and a tablet.
 if (process.env.CURVES_LAB_SHOTS_EXTRA) {
   views.push({ name: 'dark', viewport: { width: 1280, height: 800 }, dpr: 1, dark: true });

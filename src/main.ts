@@ -3,6 +3,7 @@ import 'katex/dist/katex.min.css';
 import './styles.css';
 import { createApp } from './ui/app';
 import './ui/benchHooks';
+import './embed/registerServiceWorker';
 
 const root = document.getElementById('app');
 if (root) {

@@ -4,6 +4,8 @@
  * lecture hall, and the URL kept in step with the scene's state.
  */
 import { Disposer, h } from './dom';
+import { copyMatricesTex, downloadFigurePng, downloadFigureSvg } from './export';
+import { openEmbedDialog } from './exportEmbedDialog';
 import { createHelpDialog } from './helpDialog';
 import type { Scene, SceneInstance } from './scene';
 import { SCENES, sceneById } from './scenes';
@@ -67,12 +69,27 @@ export function createApp(root: HTMLElement): App {
     'aria-label': 'Keyboard help',
     text: '?',
   });
+  const chip = (text: string, label: string): HTMLButtonElement =>
+    h('button', { type: 'button', class: 'chip export-chip', 'aria-label': label, text });
+  const embedButton = chip('Embed', 'Embed this figure in a course page');
+  const pngButton = chip('PNG', 'Download the figure as a PNG image');
+  const svgButton = chip('SVG', 'Download the figure as an SVG drawing');
+  const texButton = chip('TeX', 'Copy the matrices as TeX');
   const header = h(
     'header',
     { class: 'app-header' },
     h('a', { class: 'brand', href: './', text: 'Curves Lab' }),
     h('nav', { class: 'lecture-nav', 'aria-label': 'Lecture' }, prev, sceneSelect, next),
-    h('div', { class: 'header-actions' }, projector, helpButton),
+    h(
+      'div',
+      { class: 'header-actions' },
+      embedButton,
+      pngButton,
+      svgButton,
+      texButton,
+      projector,
+      helpButton,
+    ),
   );
   const notices = h('div', { class: 'notices', role: 'status', 'aria-live': 'polite' });
   const host = h('div', { class: 'scene-host' });
@@ -146,6 +163,9 @@ export function createApp(root: HTMLElement): App {
     };
     const instance = scene ? scene.mount(host, context) : createContents(host, go);
     current = { scene, instance };
+    embedButton.disabled = !scene;
+    pngButton.disabled = svgButton.disabled = !instance.figure;
+    texButton.disabled = !host.querySelector('[data-matrix]');
     if (settingsProblem && !notifiedSettings) {
       notifiedSettings = true;
       notify([settingsProblem]);
@@ -170,6 +190,31 @@ export function createApp(root: HTMLElement): App {
     go(order[to]);
   }
 
+  const currentParams = (): Record<string, string> => ({
+    ...Object.fromEntries(new URLSearchParams(location.search)),
+    ...pendingParams,
+  });
+  disposer.listen(embedButton, 'click', () => {
+    const s = current?.scene;
+    if (s) void openEmbedDialog({ scene: s.id, params: currentParams(), title: s.title });
+  });
+  disposer.listen(pngButton, 'click', () => {
+    const f = current?.instance.figure;
+    if (f) void downloadFigurePng(f, current?.scene?.id);
+  });
+  disposer.listen(svgButton, 'click', () => {
+    const f = current?.instance.figure;
+    if (f) downloadFigureSvg(f, current?.scene?.id);
+  });
+  disposer.listen(texButton, 'click', () => {
+    void copyMatricesTex(host, current?.scene?.id).then((how) =>
+      notify([
+        how === 'copied'
+          ? 'The matrices are on the clipboard as TeX.'
+          : 'The matrices were saved as a .tex file.',
+      ]),
+    );
+  });
   disposer.listen(prev, 'click', () => step(-1));
   disposer.listen(next, 'click', () => step(1));
   disposer.listen(sceneSelect, 'change', () => go(sceneSelect.value || undefined));

@@ -77,6 +77,9 @@ export function createBlendingPlot(
   let legendValues: HTMLElement[] = [];
   let shownBasis: BasisId | undefined;
 
+  // The legend exists from the start, so the figure's height is known before the first frame.
+  shownBasis = basisOf(store.get());
+  rebuildLegend(shownBasis);
   const surface = createSurface(canvas, () => draw());
   disposer.add(() => surface.destroy());
 

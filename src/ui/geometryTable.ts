@@ -111,7 +111,7 @@ export function createGeometryTable(store: Store<CurveFigureState>): GeometryTab
       p.forEach((v, col) => {
         const input = inputs[row]?.[col];
         if (!input) return;
-        if (!force && document.activeElement === input) return;
+        if (!force && input.matches(':focus')) return;
         const text = formatDecimal(v);
         if (input.value !== text) input.value = text;
       });

@@ -1,4 +1,5 @@
 /** What a scene is to the app: an id for the URL, a title, and a mount function. */
+import type { ExportableFigure } from './export';
 
 export interface SceneContext {
   /** The URL's parameters when the scene opened. */
@@ -10,6 +11,8 @@ export interface SceneContext {
 }
 
 export interface SceneInstance {
+  /** The scene's main picture, for PNG and SVG export (absent where there is none). */
+  readonly figure?: ExportableFigure;
   destroy(): void;
 }
 

@@ -43,9 +43,12 @@ let current: Settings = { projector: stored.projector, dark: darkQuery?.matches 
 /** A message about discarded stored settings, shown once by the app. */
 export const settingsProblem = stored.problem;
 
+// Only the app styles the document; an embedded figure must leave the host page alone.
+let appliedTo: HTMLElement | undefined;
+
 darkQuery?.addEventListener('change', () => {
   current = { ...current, dark: darkQuery.matches };
-  applyToDocument();
+  if (appliedTo) applyToDocument(appliedTo);
   listeners.forEach((fn) => fn());
 });
 
@@ -61,7 +64,7 @@ export function setProjector(on: boolean): void {
   } catch {
     // Not persisted where storage is unavailable; the setting still applies.
   }
-  applyToDocument();
+  if (appliedTo) applyToDocument(appliedTo);
   listeners.forEach((fn) => fn());
 }
 
@@ -76,6 +79,7 @@ export function theme(): Theme {
 }
 
 export function applyToDocument(root: HTMLElement = document.documentElement): void {
+  appliedTo = root;
   root.classList.toggle('projector', current.projector);
   root.classList.toggle('dark', current.dark);
 }

@@ -119,7 +119,7 @@ export function createGeometryRows(store: Store<ConstraintsState>): GeometryRows
     inputs.forEach((cells, row) =>
       cells.forEach((input, col) => {
         input.disabled = !determined;
-        if (!force && document.activeElement === input) return;
+        if (!force && input.matches(':focus')) return;
         const text = formatDecimal(s.geometry[row as 0][col as 0]);
         if (input.value !== text) input.value = text;
       }),

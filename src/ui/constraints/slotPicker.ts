@@ -210,7 +210,7 @@ export function createSlotPicker(store: Store<ConstraintsState>): SlotPicker {
     s.slots.forEach((x, i) => {
       const row = rows[i]!;
       // While t is being typed, stay "another t" even when it passes a menu t (the 1 of 1/4).
-      const typing = !force && document.activeElement === row.tInput;
+      const typing = !force && row.tInput.matches(':focus');
       const value =
         typing && x.kind === 'constraint'
           ? `${KINDS[x.constraint.derivative]!.prefix}*`
@@ -218,7 +218,7 @@ export function createSlotPicker(store: Store<ConstraintsState>): SlotPicker {
       if (row.select.value !== value) row.select.value = value;
       const custom = value.endsWith('*');
       row.tField.hidden = !custom;
-      if (custom && x.kind === 'constraint' && (force || document.activeElement !== row.tInput)) {
+      if (custom && x.kind === 'constraint' && (force || !row.tInput.matches(':focus'))) {
         const text = x.constraint.t.toString();
         if (row.tInput.value !== text) row.tInput.value = text;
       }

@@ -213,7 +213,7 @@ export function createCoefficientTable(store: Store<CubicState>): Panel {
   function show(s: CubicState, force = false): void {
     inputs.forEach((cells, i) =>
       cells.forEach((input, j) => {
-        if (!force && document.activeElement === input) return;
+        if (!force && input.matches(':focus')) return;
         const text = formatDecimal(s.c[i]?.[j] ?? 0);
         if (input.value !== text) input.value = text;
       }),

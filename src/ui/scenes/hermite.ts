@@ -83,6 +83,7 @@ export const hermiteScene: Scene = {
     disposer.add(store.subscribe(sync));
 
     return {
+      figure: bench.curve,
       destroy() {
         disposer.dispose();
         frame.element.remove();

@@ -106,6 +106,7 @@ export const labScene: Scene = {
     });
 
     return {
+      figure: bench.curve,
       destroy() {
         disposer.dispose();
         toolbar.remove();

@@ -644,7 +644,7 @@ export const representationsScene: Scene = {
       if (!previous || previous.c !== s.c) {
         explicitPlane.render();
         const ys = explicitValues(s.c);
-        if (document.activeElement !== cInput) {
+        if (!cInput.matches(':focus')) {
           cInput.value = fmt(s.c);
           cInput.removeAttribute('aria-invalid');
           cMessage.textContent = '';

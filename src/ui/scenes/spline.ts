@@ -287,7 +287,7 @@ export const splineScene: Scene = {
           [r.y, d[1]],
         ] as const) {
           // Never overwrite what the student is typing.
-          if (document.activeElement !== input && input.getAttribute('aria-invalid') !== 'true')
+          if (!input.matches(':focus') && input.getAttribute('aria-invalid') !== 'true')
             input.value = String(v);
         }
         const before = ps[i - 1];

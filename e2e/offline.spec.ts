@@ -1,0 +1,147 @@
+/**
+ * The lecture hall without network: `curves-lab.html` opened from disk with
+ * every network request refused, and the hosted app reloaded after its server
+ * is gone (the service worker's cache).
+ */
+import { readFile } from 'node:fs/promises';
+import { createServer, type Server } from 'node:http';
+import type { AddressInfo, Socket } from 'node:net';
+import { extname, join, resolve } from 'node:path';
+import { pathToFileURL } from 'node:url';
+import type { Page } from '@playwright/test';
+import { expect, readNumbers, test } from './fixtures';
+
+const DIST = resolve(process.env.CURVES_LAB_DIST ?? 'dist');
+
+type Mat = number[][];
+const mul = (a: Mat, b: Mat): Mat =>
+  a.map((row) => b[0]!.map((_, j) => row.reduce((sum, v, k) => sum + v * b[k]![j]!, 0)));
+const M_B: Mat = [
+  [-1, 3, -3, 1],
+  [3, -6, 3, 0],
+  [-3, 3, 0, 0],
+  [1, 0, 0, 0],
+];
+
+/** True once a KaTeX_Main face has loaded (FontFaceSet.check is true for unknown families too). */
+function katexMainLoaded(page: Page): Promise<boolean> {
+  return page.evaluate(() =>
+    [...document.fonts].some(
+      (f) => f.family.replace(/"/g, '') === 'KaTeX_Main' && f.status === 'loaded',
+    ),
+  );
+}
+
+async function dragBy(page: Page, label: string, dx: number, dy: number): Promise<void> {
+  const box = await page.locator(`[data-handle="${label}"]`).boundingBox();
+  if (!box) throw new Error(`no handle ${label}`);
+  const x = box.x + box.width / 2;
+  const y = box.y + box.height / 2;
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  await page.mouse.move(x + dx, y + dy, { steps: 6 });
+  await page.mouse.up();
+}
+
+test('curves-lab.html from disk, with the network refused, renders the lab and follows a drag', async ({
+  page,
+  context,
+}) => {
+  const refused: string[] = [];
+  await context.route('**', (route) => {
+    const url = route.request().url();
+    if (url.startsWith('file:')) return route.continue();
+    refused.push(url);
+    return route.abort();
+  });
+  const file = pathToFileURL(join(DIST, 'curves-lab.html')).href;
+  await page.goto(`${file}?scene=lab&basis=bezier&g=0,0;1,3;4,3;5,0&t=0.25`);
+  await page.waitForSelector('html[data-ready="true"]');
+
+  const g0 = await readNumbers(page, 'G');
+  expect(g0).toEqual([
+    [0, 0],
+    [1, 3],
+    [4, 3],
+    [5, 0],
+  ]);
+  // KaTeX's fonts came inlined: the matrices are typeset in KaTeX_Main, not a fallback.
+  expect(await katexMainLoaded(page)).toBe(true);
+
+  await dragBy(page, 'P2', 30, -20);
+  await expect.poll(async () => (await readNumbers(page, 'G'))[1]).not.toEqual([1, 3]);
+  const g1 = await readNumbers(page, 'G');
+  expect(g1[1]![0]).toBeGreaterThan(1);
+  expect(g1[1]![1]).toBeGreaterThan(3);
+  expect([g1[0], g1[2], g1[3]]).toEqual([g0[0], g0[2], g0[3]]);
+  const c = await readNumbers(page, 'C');
+  mul(M_B, g1).forEach((row, i) =>
+    row.forEach((v, j) => expect(Math.abs(c[i]![j]! - v)).toBeLessThanOrEqual(0.0005 + 1e-9)),
+  );
+  // Self-contained: not one request left the file.
+  expect(refused).toEqual([]);
+});
+
+const TYPES: Record<string, string> = {
+  '.html': 'text/html; charset=utf-8',
+  '.js': 'text/javascript',
+  '.css': 'text/css',
+  '.svg': 'image/svg+xml',
+  '.woff2': 'font/woff2',
+  '.txt': 'text/plain',
+};
+
+/** The built site on a server of the test's own, so the test can take it away. */
+async function serveDist(): Promise<{ origin: string; close(): Promise<void> }> {
+  const sockets = new Set<Socket>();
+  const server: Server = createServer((req, res) => {
+    const path = decodeURIComponent(new URL(req.url ?? '/', 'http://x').pathname);
+    const file = join(DIST, path.endsWith('/') ? `${path}index.html` : path);
+    readFile(file).then(
+      (body) =>
+        res
+          .writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream' })
+          .end(body),
+      () => res.writeHead(path === '/favicon.ico' ? 204 : 404).end(),
+    );
+  });
+  server.on('connection', (s) => {
+    sockets.add(s);
+    s.on('close', () => sockets.delete(s));
+  });
+  await new Promise<void>((r) => server.listen(0, '127.0.0.1', r));
+  return {
+    origin: `http://127.0.0.1:${(server.address() as AddressInfo).port}`,
+    close: () =>
+      new Promise<void>((r) => {
+        server.close(() => r());
+        sockets.forEach((s) => s.destroy());
+      }),
+  };
+}
+
+test('the hosted app works offline after a first visit (service worker)', async ({ page }) => {
+  const site = await serveDist();
+  try {
+    await page.goto(`${site.origin}/?scene=hermite`);
+    await page.waitForSelector('html[data-ready="true"]');
+    // The app registers its worker itself; registering again is harmless where it already did.
+    await page.evaluate(async () => {
+      await navigator.serviceWorker.register('./sw.js');
+      await navigator.serviceWorker.ready;
+    });
+    await page.waitForFunction(() => navigator.serviceWorker.controller !== null);
+  } finally {
+    await site.close();
+  }
+  // The server is gone: the page, a scene not visited yet, its scripts and fonts come from the cache.
+  await page.goto(`${site.origin}/?scene=bezier&g=0,0;1,3;4,3;5,0&t=0.5`);
+  await page.waitForSelector('html[data-ready="true"]');
+  expect(await readNumbers(page, 'G')).toEqual([
+    [0, 0],
+    [1, 3],
+    [4, 3],
+    [5, 0],
+  ]);
+  expect(await katexMainLoaded(page)).toBe(true);
+});

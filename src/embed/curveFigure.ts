@@ -1,0 +1,289 @@
+/**
+ * A single-curve figure for embedding (scenes lab, hermite, bezier): the
+ * curve lab's parts — curve view, blending plot, live matrices, geometry
+ * table, controls — composed around one store, showing the parts asked for.
+ * Each scene keeps the rules its app URL has, so `?scene=hermite&g=…` and
+ * `<curves-figure scene="hermite" g="…">` show the same figure.
+ */
+import type { BasisId } from '../math';
+import { BASIS_IDS, basis } from '../math';
+import { createBlendingPlot } from '../ui/blendingPlot';
+import type { CurveFigureState } from '../ui/curveState';
+import { DEFAULT_T, defaultCurveState, withBasis } from '../ui/curveState';
+import type { CurveView } from '../ui/curveView';
+import { createCurveView } from '../ui/curveView';
+import { Disposer, h } from '../ui/dom';
+import { createGeometryTable } from '../ui/geometryTable';
+import { createMatrixPanel } from '../ui/matrixPanel';
+import { HERMITE_DEFAULT } from '../ui/scenes/hermite';
+import { initialCurveState, stateCheckbox } from '../ui/scenes/lab';
+import type { Store } from '../ui/store';
+import { createStore } from '../ui/store';
+import { createTControl } from '../ui/tControl';
+import { parseCurveParams, quote } from '../ui/urlState';
+import type { PartName } from '../ui/exportSnippets';
+import { CURVE_FIGURE_SCENES } from '../ui/exportSnippets';
+
+export const CURVE_SCENES = CURVE_FIGURE_SCENES;
+export type CurveSceneId = (typeof CURVE_SCENES)[number];
+
+export const isCurveScene = (id: string): id is CurveSceneId =>
+  (CURVE_SCENES as readonly string[]).includes(id);
+
+interface SceneRules {
+  readonly title: string;
+  readonly fallbackBasis: BasisId;
+  /** The one basis the scene shows, converting geometry given in another; none for the lab. */
+  readonly fixedBasis?: BasisId;
+  defaults(id: BasisId): CurveFigureState;
+}
+
+const RULES: Record<CurveSceneId, SceneRules> = {
+  lab: { title: 'Curve lab', fallbackBasis: 'bezier', defaults: defaultCurveState },
+  hermite: {
+    title: 'Hermite curve',
+    fallbackBasis: 'hermite',
+    fixedBasis: 'hermite',
+    defaults: (id) =>
+      id === 'hermite'
+        ? { ...defaultCurveState('hermite'), geometry: HERMITE_DEFAULT }
+        : defaultCurveState(id),
+  },
+  bezier: {
+    title: 'Bezier curve',
+    fallbackBasis: 'bezier',
+    fixedBasis: 'bezier',
+    defaults: (id) => ({ ...defaultCurveState(id), showHull: true, showVelocity: false }),
+  },
+};
+
+export interface CurveFigure {
+  readonly element: HTMLElement;
+  readonly store: Store<CurveFigureState>;
+  /** The curve view, when the `curve` part shows (exports draw it). */
+  readonly view: CurveView | undefined;
+  /** The element holding the `[data-matrix]` factors, when the `matrices` part shows. */
+  readonly matrices: HTMLElement | undefined;
+  /** Applies a changed attribute; returns polite messages about what was ignored. */
+  apply(name: 'basis' | 'g' | 't', value: string | null): string[];
+  destroy(): void;
+}
+
+/** The state for a scene from URL-style parameters, with the scene's own rules. */
+export function curveSceneState(
+  scene: CurveSceneId,
+  params: URLSearchParams,
+): { state: CurveFigureState; messages: string[] } {
+  const rules = RULES[scene];
+  const p = new URLSearchParams(params);
+  // The Hermite scene is Hermite by definition (as in the app): a basis is not asked for.
+  if (scene === 'hermite') p.delete('basis');
+  const { state, messages } = initialCurveState(p, rules.fallbackBasis, (id) => rules.defaults(id));
+  const out = [...messages];
+  if (rules.fixedBasis && state.basis !== rules.fixedBasis) {
+    if (p.get('g') !== null) {
+      out.push(
+        `The geometry was given in ${basis(state.basis).name} terms; it is shown as the same curve’s ${basis(rules.fixedBasis).name} geometry.`,
+      );
+    }
+    return { state: withBasis(state, rules.fixedBasis), messages: out };
+  }
+  return { state, messages: out };
+}
+
+/**
+ * Defers a table's updates while one of its inputs has focus inside a shadow
+ * root: the table asks `document.activeElement`, which there is the shadow
+ * host, and would otherwise rewrite "1." to "1" under the reader's cursor.
+ * Its blur handler shows the latest numbers when focus leaves.
+ */
+function deferWhileTyping<S>(store: Store<S>, region: () => HTMLElement | undefined): Store<S> {
+  return {
+    ...store,
+    subscribe(listener) {
+      return store.subscribe((s, prev) => {
+        const el = region();
+        const root = el?.getRootNode();
+        const active = root instanceof ShadowRoot ? root.activeElement : null;
+        if (el && active instanceof HTMLInputElement && el.contains(active)) return;
+        listener(s, prev);
+      });
+    },
+  };
+}
+
+/**
+ * The blending plot writes its legend (four typeset rows) on its first draw,
+ * which waits for the canvas's first ResizeObserver callback: the figure would
+ * grow by those rows after it was laid out. A t that differs for one
+ * synchronous flush makes the plot draw, and so write the legend, now; the
+ * state is then put back as it was. (A plot that built its legend when
+ * created would need none of this.)
+ */
+function primeBlendingLegend(store: Store<CurveFigureState>): void {
+  const s = store.get();
+  store.set({ ...s, t: s.t === 0 ? 1 : 0 });
+  store.flush();
+  store.set(s);
+  store.flush();
+}
+
+export function createCurveFigure(
+  scene: CurveSceneId,
+  params: URLSearchParams,
+  parts: ReadonlySet<PartName>,
+  notify: (messages: readonly string[]) => void,
+): CurveFigure {
+  const rules = RULES[scene];
+  const disposer = new Disposer();
+  const initial = curveSceneState(scene, params);
+  notify(initial.messages);
+  const store = createStore(initial.state);
+  disposer.add(() => store.destroy());
+
+  const element = h('div', { class: 'cf-figure', 'data-figure': scene });
+  let view: CurveView | undefined;
+
+  if (parts.has('controls')) element.append(controls());
+
+  const grid = h('div', { class: 'cf-grid' });
+  const side = h('div', { class: 'cf-side' });
+  if (parts.has('curve')) {
+    const b = basis(initial.state.basis);
+    view = createCurveView(
+      store,
+      `${b.name} curve: drag the handles, or focus one and use the arrow keys`,
+    );
+    const v = view;
+    disposer.add(() => v.destroy());
+    grid.append(h('div', { class: 'cf-curve' }, view.element));
+  }
+  if (parts.has('plot')) {
+    const plot = createBlendingPlot(store);
+    disposer.add(() => plot.destroy());
+    side.append(plot.element);
+    primeBlendingLegend(store);
+  }
+  if (parts.has('table')) {
+    const ref: { table?: HTMLElement } = {};
+    const table = createGeometryTable(deferWhileTyping(store, () => ref.table));
+    ref.table = table.element;
+    disposer.add(() => table.destroy());
+    side.append(table.element);
+  }
+  if (side.childElementCount) grid.append(side);
+  // Side by side only when there is both a picture and something to put beside it.
+  grid.classList.toggle('two-up', Boolean(view) && side.childElementCount > 0);
+
+  let matrices: HTMLElement | undefined;
+  if (parts.has('matrices')) {
+    const panel = createMatrixPanel(store);
+    disposer.add(() => panel.destroy());
+    matrices = panel.element;
+    grid.append(h('div', { class: 'cf-matrices' }, panel.element));
+  }
+  if (grid.childElementCount) element.append(grid);
+
+  function controls(): HTMLElement {
+    const tControl = createTControl(store);
+    disposer.add(() => tControl.destroy());
+    const bar = h('div', {
+      class: 'toolbar',
+      role: 'toolbar',
+      'aria-label': `${rules.title} controls`,
+    });
+    if (!rules.fixedBasis) {
+      const select = h(
+        'select',
+        { class: 'select', 'aria-label': 'Basis' },
+        ...BASIS_IDS.map((id) => h('option', { value: id, text: basis(id).name })),
+      );
+      select.value = store.get().basis;
+      disposer.listen(select, 'change', () => {
+        const id = select.value;
+        if ((BASIS_IDS as readonly string[]).includes(id))
+          store.set((s) => withBasis(s, id as BasisId));
+      });
+      disposer.add(
+        store.subscribe((s) => {
+          if (select.value !== s.basis) select.value = s.basis;
+        }),
+      );
+      bar.append(
+        h(
+          'label',
+          { class: 'control' },
+          h('span', { class: 'control-label', text: 'Basis' }),
+          select,
+        ),
+      );
+    }
+    bar.append(tControl.element);
+    bar.append(stateCheckbox(store, disposer, 'Velocity', 'showVelocity').label);
+    if (rules.fixedBasis !== 'hermite') {
+      const hull = stateCheckbox(store, disposer, 'Convex hull', 'showHull');
+      const sync = (s: CurveFigureState): void => {
+        // The hull property belongs to bases whose geometry is all points.
+        hull.input.disabled = s.basis === 'hermite';
+        hull.label.classList.toggle('disabled', s.basis === 'hermite');
+      };
+      sync(store.get());
+      disposer.add(store.subscribe(sync));
+      bar.append(hull.label);
+    }
+    const reset = h('button', { type: 'button', class: 'chip', text: 'Reset' });
+    // Back to what the page asked for (its attributes or URL), not to the app's defaults.
+    disposer.listen(reset, 'click', () => {
+      store.set(curveSceneState(scene, params).state);
+      requestAnimationFrame(() => view?.fit());
+    });
+    bar.append(reset);
+    return bar;
+  }
+
+  function apply(name: 'basis' | 'g' | 't', value: string | null): string[] {
+    const s = store.get();
+    if (name === 't') {
+      if (value === null) {
+        store.set({ ...s, t: DEFAULT_T });
+        return [];
+      }
+      const parsed = parseCurveParams(new URLSearchParams({ t: value }));
+      if (parsed.value.t !== undefined) store.set({ ...s, t: parsed.value.t });
+      return [...parsed.messages];
+    }
+    if (name === 'g') {
+      if (value === null) {
+        store.set({ ...s, geometry: rules.defaults(s.basis).geometry });
+        return [];
+      }
+      const parsed = parseCurveParams(new URLSearchParams({ g: value }));
+      if (parsed.value.geometry) store.set({ ...s, geometry: parsed.value.geometry });
+      return [...parsed.messages];
+    }
+    // basis: the lab switches (the shape stays, G is converted); the lecture scenes keep theirs.
+    if (rules.fixedBasis) {
+      return value === null || value === rules.fixedBasis
+        ? []
+        : [
+            `This figure shows the ${basis(rules.fixedBasis).name} form; basis=${quote(value)} was ignored.`,
+          ];
+    }
+    const target = value ?? rules.fallbackBasis;
+    const parsed = parseCurveParams(new URLSearchParams({ basis: target }));
+    if (parsed.value.basis) store.set(withBasis(s, parsed.value.basis));
+    return [...parsed.messages];
+  }
+
+  return {
+    element,
+    store,
+    view,
+    matrices,
+    apply,
+    destroy() {
+      disposer.dispose();
+      element.remove();
+    },
+  };
+}

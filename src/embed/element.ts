@@ -1,0 +1,387 @@
+/**
+ * `<curves-figure>`: one live figure of the lecture in any page.
+ *
+ *   <curves-figure scene="hermite" g="0,0;4,0;3,6;3,-6" t="0.3"
+ *                  parts="curve plot matrices" projector></curves-figure>
+ *
+ * Attributes are the app's URL state (`scene`, `basis`, `g`, `t`; `params` for
+ * a scene's other settings), plus `parts` and `projector`. Changing one updates
+ * the figure live; what the reader changes comes back out as attributes and as
+ * a `change` event ({ scene, basis, g, geometry, t, params }). The figure lives
+ * in a shadow root, so the page's CSS cannot reach it nor its CSS leak out;
+ * removing the element releases every listener, observer and frame it held.
+ */
+import type { GeometryVector } from '../math';
+import type { CurveFigureState } from '../ui/curveState';
+import type { CurveView } from '../ui/curveView';
+import { h } from '../ui/dom';
+import { figurePng, figureSvg, matricesTexDocument } from '../ui/export';
+import { SCENES, sceneById } from '../ui/scenes';
+import { onSettingsChange, settings } from '../ui/settings';
+import { curveParams, quote } from '../ui/urlState';
+import type { CurveFigure } from './curveFigure';
+import { createCurveFigure, isCurveScene } from './curveFigure';
+import {
+  essentialFontsSettled,
+  katexFontsReady,
+  loadEssentialFonts,
+  registerKatexFonts,
+} from './fonts';
+import { parseParts } from './parts';
+import type { SceneFigure } from './sceneFigure';
+import { createSceneFigure } from './sceneFigure';
+import { adoptFigureStyles } from './shadowStyles';
+
+export const TAG_NAME = 'curves-figure';
+
+/** What a `change` event carries, and what `element.state` returns. */
+export interface CurvesFigureDetail {
+  readonly scene: string;
+  readonly basis?: string;
+  /** The geometry as the `g` attribute writes it: `x1,y1;x2,y2;x3,y3;x4,y4`. */
+  readonly g?: string;
+  /** The same rows as numbers, in the lecture's order for the basis. */
+  readonly geometry?: readonly (readonly [number, number])[];
+  readonly t?: number;
+  /** Everything the figure would put in the app's URL. */
+  readonly params: Readonly<Record<string, string>>;
+}
+
+const OBSERVED = ['scene', 'basis', 'g', 't', 'parts', 'projector', 'params'] as const;
+type Observed = (typeof OBSERVED)[number];
+const CURVE_KEYS = ['basis', 'g', 't'] as const;
+
+type Mounted =
+  | { readonly kind: 'curve'; readonly scene: string; readonly figure: CurveFigure }
+  | { readonly kind: 'scene'; readonly scene: string; readonly figure: SceneFigure }
+  | { readonly kind: 'none'; readonly scene: string };
+
+const flag = (value: string | null): boolean =>
+  value !== null && !/^(false|0|off|no)$/i.test(value.trim());
+
+function curveDetail(scene: string, s: CurveFigureState): CurvesFigureDetail {
+  const params = curveParams(s.basis, s.geometry, s.t);
+  return {
+    scene,
+    basis: s.basis,
+    g: params.g ?? '',
+    geometry: (s.geometry as GeometryVector).map((p) => [p[0], p[1]] as const),
+    t: s.t,
+    params,
+  };
+}
+
+const keyOf = (detail: CurvesFigureDetail): string =>
+  `${detail.scene}?${new URLSearchParams(Object.entries(detail.params).sort()).toString()}`;
+
+export class CurvesFigureElement extends HTMLElement {
+  static get observedAttributes(): readonly string[] {
+    return OBSERVED;
+  }
+
+  readonly #shadow: ShadowRoot;
+  readonly #root: HTMLDivElement;
+  readonly #notices: HTMLDivElement;
+  readonly #body: HTMLDivElement;
+  #mounted: Mounted | undefined;
+  #teardown: (() => void)[] = [];
+  /** True while the figure writes its own attributes, so it does not react to itself. */
+  #reflecting = false;
+  /** The state last announced or set from outside: a `change` fires only when it moves. */
+  #known = '';
+  #detail: CurvesFigureDetail = { scene: 'lab', params: {} };
+  #readyFrame = 0;
+  #ready: Promise<void> = Promise.resolve();
+
+  constructor() {
+    super();
+    this.#shadow = this.attachShadow({ mode: 'open' });
+    adoptFigureStyles(this.#shadow);
+    this.#notices = h('div', { class: 'notices', role: 'status', 'aria-live': 'polite' });
+    this.#body = h('div', { class: 'cf-body' });
+    this.#root = h('div', { class: 'cf-root' }, this.#notices, this.#body);
+    this.#shadow.append(this.#root);
+  }
+
+  connectedCallback(): void {
+    this.#syncTheme();
+    this.#teardown.push(onSettingsChange(() => this.#syncTheme()));
+    const onClick = (e: Event): void => this.#followSceneLink(e);
+    this.#shadow.addEventListener('click', onClick);
+    this.#teardown.push(() => this.#shadow.removeEventListener('click', onClick));
+    // Laid out once, with KaTeX's own fonts: no reflow when they arrive.
+    const doc = this.ownerDocument;
+    registerKatexFonts(doc);
+    if (essentialFontsSettled(doc)) {
+      this.#build();
+      return;
+    }
+    let live = true;
+    this.#teardown.push(() => (live = false));
+    const waited = loadEssentialFonts(doc).then(() => {
+      if (live && this.isConnected) this.#build();
+    });
+    this.#ready = waited.then(() => this.#ready);
+  }
+
+  disconnectedCallback(): void {
+    this.#unmount();
+    while (this.#teardown.length) this.#teardown.pop()?.();
+  }
+
+  attributeChangedCallback(name: string, old: string | null, value: string | null): void {
+    if (this.#reflecting || old === value || !this.isConnected || !this.#mounted) return;
+    const attr = name as Observed;
+    if (attr === 'projector') {
+      this.#syncTheme();
+      return;
+    }
+    const m = this.#mounted;
+    if (m.kind === 'curve' && (attr === 'basis' || attr === 'g' || attr === 't')) {
+      this.#notify(m.figure.apply(attr, value));
+      this.#detail = curveDetail(m.scene, m.figure.store.get());
+      this.#known = keyOf(this.#detail);
+      return;
+    }
+    // A new scene, other parts, or a whole scene's settings: build the figure afresh.
+    this.#build();
+  }
+
+  // Properties mirror the attributes; the state ones read the live figure.
+  get scene(): string {
+    return this.getAttribute('scene') ?? 'lab';
+  }
+  set scene(id: string) {
+    this.setAttribute('scene', id);
+  }
+  get basis(): string | null {
+    return this.#detail.basis ?? this.getAttribute('basis');
+  }
+  set basis(id: string) {
+    this.setAttribute('basis', id);
+  }
+  get g(): string | null {
+    return this.#detail.g ?? this.getAttribute('g');
+  }
+  set g(rows: string) {
+    this.setAttribute('g', rows);
+  }
+  get t(): number | null {
+    return this.#detail.t ?? (this.hasAttribute('t') ? Number(this.getAttribute('t')) : null);
+  }
+  set t(value: number | string) {
+    this.setAttribute('t', String(value));
+  }
+  get parts(): string {
+    return this.getAttribute('parts') ?? '';
+  }
+  set parts(list: string) {
+    this.setAttribute('parts', list);
+  }
+  get projector(): boolean {
+    return flag(this.getAttribute('projector'));
+  }
+  set projector(on: boolean) {
+    this.toggleAttribute('projector', on);
+  }
+  /** The figure's state now: what a `change` event would carry. */
+  get state(): CurvesFigureDetail {
+    return this.#detail;
+  }
+  /** Resolves once the figure has drawn and KaTeX's fonts are in. */
+  get ready(): Promise<void> {
+    return this.#ready;
+  }
+
+  /** The curve view as a PNG at `scale`× (2 by default). */
+  toPNG(scale = 2): Promise<Blob> {
+    const view = this.#curveView();
+    if (!view) return Promise.reject(new Error(this.#noPicture()));
+    return figurePng(view, scale);
+  }
+
+  /** The curve view as an SVG document (vector, with its handles). */
+  toSVG(): string {
+    const view = this.#curveView();
+    if (!view) throw new Error(this.#noPicture());
+    return figureSvg(view, `Curves Lab — ${this.#detail.scene}`);
+  }
+
+  /** The live matrices as TeX: one `name = \begin{bmatrix}…\end{bmatrix}` line each. */
+  toTeX(): string {
+    if (this.#mounted?.kind === 'curve') this.#mounted.figure.store.flush();
+    return matricesTexDocument(this.#shadow, `Curves Lab — ${this.#detail.scene}`);
+  }
+
+  #curveView(): CurveView | undefined {
+    const m = this.#mounted;
+    if (m?.kind !== 'curve') return undefined;
+    m.figure.store.flush();
+    return m.figure.view;
+  }
+
+  #noPicture(): string {
+    return this.#mounted?.kind === 'curve'
+      ? 'This figure does not show its curve (add "curve" to its parts).'
+      : 'Pictures are exported from the single-curve figures (lab, hermite, bezier).';
+  }
+
+  #syncTheme(): void {
+    this.#root.classList.toggle('dark', settings().dark);
+    this.#root.classList.toggle('projector', this.projector);
+  }
+
+  #notify(messages: readonly string[]): void {
+    for (const text of messages) {
+      const close = h('button', {
+        type: 'button',
+        class: 'notice-close',
+        'aria-label': 'Dismiss this message',
+        text: '×',
+      });
+      const item = h('p', { class: 'notice' }, h('span', { text }), close);
+      close.addEventListener('click', () => item.remove());
+      this.#notices.append(item);
+    }
+  }
+
+  #unmount(): void {
+    cancelAnimationFrame(this.#readyFrame);
+    this.#readyFrame = 0;
+    const m = this.#mounted;
+    this.#mounted = undefined;
+    if (m && m.kind !== 'none') m.figure.destroy();
+    this.#body.replaceChildren();
+    this.#notices.replaceChildren();
+  }
+
+  #build(): void {
+    this.#unmount();
+    const scene = this.getAttribute('scene')?.trim() || 'lab';
+    const params = new URLSearchParams(this.getAttribute('params') ?? '');
+    params.set('scene', scene);
+    for (const key of CURVE_KEYS) {
+      const value = this.getAttribute(key);
+      if (value !== null) params.set(key, value);
+    }
+    const notify = (messages: readonly string[]): void => this.#notify(messages);
+
+    if (isCurveScene(scene)) {
+      const { parts, messages } = parseParts(this.getAttribute('parts'));
+      notify(messages);
+      const figure = createCurveFigure(scene, params, parts, notify);
+      this.#body.append(figure.element);
+      this.#mounted = { kind: 'curve', scene, figure };
+      this.#detail = curveDetail(scene, figure.store.get());
+      this.#known = keyOf(this.#detail);
+      figure.store.subscribe((s) => this.#announce(curveDetail(scene, s)));
+    } else {
+      const found = sceneById(scene);
+      if (found) {
+        if (this.hasAttribute('parts')) {
+          notify([
+            `parts chooses among the parts of the single-curve figures (lab, hermite, bezier); the ${found.title} scene is shown whole.`,
+          ]);
+        }
+        let mounting = true;
+        this.#detail = { scene, params: {} };
+        this.#known = keyOf(this.#detail);
+        const figure = createSceneFigure(found, params, notify, (p) => {
+          const detail = sceneDetail(scene, p);
+          if (mounting) {
+            this.#detail = detail;
+            this.#known = keyOf(detail);
+          } else this.#announce(detail);
+        });
+        mounting = false;
+        this.#body.append(figure.element);
+        this.#mounted = { kind: 'scene', scene, figure };
+      } else {
+        notify([
+          `There is no scene ${quote(scene)}. A figure can show ${SCENES.map((s) => s.id).join(', ')}.`,
+        ]);
+        this.#detail = { scene, params: {} };
+        this.#mounted = { kind: 'none', scene };
+      }
+    }
+
+    this.#ready = new Promise((resolve) => {
+      this.#readyFrame = requestAnimationFrame(() => {
+        this.#readyFrame = 0;
+        void katexFontsReady(this.ownerDocument).then(resolve);
+      });
+    });
+  }
+
+  /** A change made inside the figure: written back to the attributes, then announced. */
+  #announce(detail: CurvesFigureDetail): void {
+    const key = keyOf(detail);
+    this.#detail = detail;
+    if (key === this.#known) return;
+    this.#known = key;
+    this.#reflect(detail);
+    this.dispatchEvent(new CustomEvent<CurvesFigureDetail>('change', { detail, bubbles: true }));
+  }
+
+  #reflect(detail: CurvesFigureDetail): void {
+    const rest = new URLSearchParams();
+    const set: Record<string, string> = {};
+    for (const [key, value] of Object.entries(detail.params)) {
+      if ((CURVE_KEYS as readonly string[]).includes(key)) set[key] = value;
+      else if (key !== 'scene') rest.set(key, value);
+    }
+    if (this.#mounted?.kind === 'scene' && (rest.size > 0 || this.hasAttribute('params'))) {
+      set.params = rest.toString();
+    }
+    this.#reflecting = true;
+    try {
+      for (const [key, value] of Object.entries(set)) {
+        if (this.getAttribute(key) !== value) this.setAttribute(key, value);
+      }
+    } finally {
+      this.#reflecting = false;
+    }
+  }
+
+  /** The summary scene links to scenes as `?scene=…`: in a figure, that opens the scene here. */
+  #followSceneLink(event: Event): void {
+    const target = event.composedPath()[0];
+    const link = target instanceof Element ? target.closest('a[href]') : null;
+    const href = link?.getAttribute('href') ?? '';
+    if (!href.startsWith('?')) return;
+    const next = new URLSearchParams(href.slice(1)).get('scene');
+    if (!next) return;
+    event.preventDefault();
+    // The old scene's settings do not belong to the new one; quietly, then one rebuild.
+    this.#reflecting = true;
+    try {
+      for (const key of [...CURVE_KEYS, 'params', 'parts']) this.removeAttribute(key);
+    } finally {
+      this.#reflecting = false;
+    }
+    if (this.getAttribute('scene') === next) this.#build();
+    else this.setAttribute('scene', next);
+  }
+}
+
+function sceneDetail(scene: string, p: Readonly<Record<string, string>>): CurvesFigureDetail {
+  const t = p.t === undefined ? undefined : Number(p.t);
+  return {
+    scene,
+    params: p,
+    ...(p.basis !== undefined ? { basis: p.basis } : {}),
+    ...(p.g !== undefined ? { g: p.g } : {}),
+    ...(t !== undefined && Number.isFinite(t) ? { t } : {}),
+  };
+}
+
+/** Defines the element once (a page may load the script twice). */
+export function defineCurvesFigure(registry: CustomElementRegistry = customElements): void {
+  if (!registry.get(TAG_NAME)) registry.define(TAG_NAME, CurvesFigureElement);
+}
+
+declare global {
+  interface HTMLElementTagNameMap {
+    'curves-figure': CurvesFigureElement;
+  }
+}

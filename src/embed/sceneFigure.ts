@@ -1,0 +1,35 @@
+/**
+ * Any other scene of the lecture, embedded whole: the scene mounts into the
+ * figure as it mounts into the app, with the figure standing in for the app's
+ * URL (its `params` come from the element's attributes, and what the scene
+ * records with setParams comes back out as attributes and `change` events).
+ */
+import { h } from '../ui/dom';
+import type { Scene, SceneInstance } from '../ui/scene';
+
+export interface SceneFigure {
+  readonly element: HTMLElement;
+  destroy(): void;
+}
+
+export function createSceneFigure(
+  scene: Scene,
+  params: URLSearchParams,
+  notify: (messages: readonly string[]) => void,
+  onParams: (params: Readonly<Record<string, string>>) => void,
+): SceneFigure {
+  // The scene's own stylesheet is scoped under [data-scene="<id>"], as in the app.
+  const element = h('div', { class: 'scene-host cf-scene', 'data-scene': scene.id });
+  const instance: SceneInstance = scene.mount(element, {
+    params,
+    notify,
+    setParams: (p) => onParams({ ...p }),
+  });
+  return {
+    element,
+    destroy() {
+      instance.destroy();
+      element.remove();
+    },
+  };
+}

@@ -1,0 +1,232 @@
+/**
+ * A Pen that writes SVG: the same drawing code that paints the canvas records
+ * its paths, fills, strokes and labels as vector elements (the export of the
+ * curve view). Canvas semantics kept: one current path per beginPath, state
+ * saved and restored as a stack, arcs in the canvas's y-down angle sense.
+ */
+import type { Pen } from './pen';
+
+interface PenState {
+  fillStyle: string;
+  strokeStyle: string;
+  lineWidth: number;
+  font: string;
+  textAlign: CanvasTextAlign;
+  textBaseline: CanvasTextBaseline;
+  lineCap: CanvasLineCap;
+  lineJoin: CanvasLineJoin;
+  globalAlpha: number;
+  dash: number[];
+}
+
+const TAU = Math.PI * 2;
+
+/** Coordinates to a hundredth of a pixel: exact enough, and short. */
+const num = (v: number): string => String(Math.round(v * 100) / 100 || 0);
+
+export function escapeXml(text: string): string {
+  return text
+    .replace(/&/g, '&amp;')
+    .replace(/</g, '&lt;')
+    .replace(/>/g, '&gt;')
+    .replace(/"/g, '&quot;');
+}
+
+const ANCHOR: Record<CanvasTextAlign, string> = {
+  left: 'start',
+  start: 'start',
+  center: 'middle',
+  right: 'end',
+  end: 'end',
+};
+
+const BASELINE: Record<CanvasTextBaseline, string> = {
+  top: 'text-before-edge',
+  hanging: 'hanging',
+  middle: 'central',
+  alphabetic: 'alphabetic',
+  ideographic: 'ideographic',
+  bottom: 'text-after-edge',
+};
+
+const paint = (style: unknown): string => (typeof style === 'string' ? style : '#000');
+
+export class SvgPen implements Pen {
+  fillStyle: string | CanvasGradient | CanvasPattern = '#000000';
+  strokeStyle: string | CanvasGradient | CanvasPattern = '#000000';
+  lineWidth = 1;
+  font = '10px sans-serif';
+  textAlign: CanvasTextAlign = 'start';
+  textBaseline: CanvasTextBaseline = 'alphabetic';
+  lineCap: CanvasLineCap = 'butt';
+  lineJoin: CanvasLineJoin = 'miter';
+  globalAlpha = 1;
+
+  private dash: number[] = [];
+  private readonly stack: PenState[] = [];
+  private path = '';
+  private current: [number, number] | undefined;
+  private subpathStart: [number, number] | undefined;
+  private readonly elements: string[] = [];
+
+  constructor(
+    readonly width: number,
+    readonly height: number,
+    /** Read by screen readers and file browsers. */
+    readonly title = 'Curves Lab figure',
+  ) {}
+
+  save(): void {
+    this.stack.push({
+      fillStyle: paint(this.fillStyle),
+      strokeStyle: paint(this.strokeStyle),
+      lineWidth: this.lineWidth,
+      font: this.font,
+      textAlign: this.textAlign,
+      textBaseline: this.textBaseline,
+      lineCap: this.lineCap,
+      lineJoin: this.lineJoin,
+      globalAlpha: this.globalAlpha,
+      dash: [...this.dash],
+    });
+  }
+
+  restore(): void {
+    const s = this.stack.pop();
+    if (!s) return;
+    this.fillStyle = s.fillStyle;
+    this.strokeStyle = s.strokeStyle;
+    this.lineWidth = s.lineWidth;
+    this.font = s.font;
+    this.textAlign = s.textAlign;
+    this.textBaseline = s.textBaseline;
+    this.lineCap = s.lineCap;
+    this.lineJoin = s.lineJoin;
+    this.globalAlpha = s.globalAlpha;
+    this.dash = s.dash;
+  }
+
+  beginPath(): void {
+    this.path = '';
+    this.current = undefined;
+    this.subpathStart = undefined;
+  }
+
+  closePath(): void {
+    if (!this.current) return;
+    this.path += 'Z';
+    this.current = this.subpathStart;
+  }
+
+  moveTo(x: number, y: number): void {
+    if (!Number.isFinite(x) || !Number.isFinite(y)) return;
+    this.path += `M${num(x)} ${num(y)}`;
+    this.current = [x, y];
+    this.subpathStart = [x, y];
+  }
+
+  lineTo(x: number, y: number): void {
+    if (!Number.isFinite(x) || !Number.isFinite(y)) return;
+    if (!this.current) {
+      this.moveTo(x, y);
+      return;
+    }
+    this.path += `L${num(x)} ${num(y)}`;
+    this.current = [x, y];
+  }
+
+  rect(x: number, y: number, w: number, h: number): void {
+    this.moveTo(x, y);
+    this.lineTo(x + w, y);
+    this.lineTo(x + w, y + h);
+    this.lineTo(x, y + h);
+    this.closePath();
+  }
+
+  arc(
+    x: number,
+    y: number,
+    radius: number,
+    startAngle: number,
+    endAngle: number,
+    counterclockwise = false,
+  ): void {
+    if (![x, y, radius, startAngle, endAngle].every(Number.isFinite) || radius < 0) return;
+    const at = (a: number): [number, number] => [
+      x + radius * Math.cos(a),
+      y + radius * Math.sin(a),
+    ];
+    const start = at(startAngle);
+    // Like the canvas, an arc joins the current point with a straight line.
+    if (this.current) this.lineTo(start[0], start[1]);
+    else this.moveTo(start[0], start[1]);
+    const travel = counterclockwise ? startAngle - endAngle : endAngle - startAngle;
+    const sweepFlag = counterclockwise ? 0 : 1;
+    const r = num(radius);
+    if (travel >= TAU) {
+      // A full circle: two half arcs (one SVG arc cannot end where it starts).
+      const half = at(startAngle + (counterclockwise ? -Math.PI : Math.PI));
+      this.path += `A${r} ${r} 0 1 ${sweepFlag} ${num(half[0])} ${num(half[1])}`;
+      this.path += `A${r} ${r} 0 1 ${sweepFlag} ${num(start[0])} ${num(start[1])}`;
+      this.current = start;
+      return;
+    }
+    const amount = ((travel % TAU) + TAU) % TAU;
+    const end = at(startAngle + (counterclockwise ? -amount : amount));
+    this.path += `A${r} ${r} 0 ${amount > Math.PI ? 1 : 0} ${sweepFlag} ${num(end[0])} ${num(end[1])}`;
+    this.current = end;
+  }
+
+  fill(_fillRule?: unknown): void {
+    if (!this.path) return;
+    this.elements.push(
+      `<path d="${this.path}" fill="${escapeXml(paint(this.fillStyle))}"${this.alpha()}/>`,
+    );
+  }
+
+  stroke(_path?: unknown): void {
+    if (!this.path) return;
+    this.elements.push(`<path d="${this.path}" fill="none"${this.strokeAttributes()}/>`);
+  }
+
+  fillRect(x: number, y: number, w: number, h: number): void {
+    this.elements.push(
+      `<rect x="${num(x)}" y="${num(y)}" width="${num(w)}" height="${num(h)}" fill="${escapeXml(paint(this.fillStyle))}"${this.alpha()}/>`,
+    );
+  }
+
+  fillText(text: string, x: number, y: number, _maxWidth?: number): void {
+    this.elements.push(
+      `<text x="${num(x)}" y="${num(y)}" fill="${escapeXml(paint(this.fillStyle))}" style="font: ${escapeXml(this.font)}" text-anchor="${ANCHOR[this.textAlign]}" dominant-baseline="${BASELINE[this.textBaseline]}"${this.alpha()}>${escapeXml(text)}</text>`,
+    );
+  }
+
+  setLineDash(segments: number[]): void {
+    // The canvas ignores a pattern with a negative or non-finite entry, and repeats an odd one.
+    if (!segments.every((v) => Number.isFinite(v) && v >= 0)) return;
+    this.dash = segments.length % 2 ? [...segments, ...segments] : [...segments];
+  }
+
+  /** The finished document. */
+  toString(): string {
+    const w = num(this.width);
+    const h = num(this.height);
+    return (
+      `<svg xmlns="http://www.w3.org/2000/svg" width="${w}" height="${h}" viewBox="0 0 ${w} ${h}">` +
+      `<title>${escapeXml(this.title)}</title>${this.elements.join('')}</svg>`
+    );
+  }
+
+  private alpha(): string {
+    return this.globalAlpha < 1 ? ` opacity="${num(this.globalAlpha)}"` : '';
+  }
+
+  private strokeAttributes(): string {
+    let out = ` stroke="${escapeXml(paint(this.strokeStyle))}" stroke-width="${num(this.lineWidth)}"`;
+    if (this.lineCap !== 'butt') out += ` stroke-linecap="${this.lineCap}"`;
+    if (this.lineJoin !== 'miter') out += ` stroke-linejoin="${this.lineJoin}"`;
+    if (this.dash.length && this.dash.some((d) => d > 0))
+      out += ` stroke-dasharray="${this.dash.map(num).join(' ')}"`;
+    return out + this.alpha();
+  }
+}
