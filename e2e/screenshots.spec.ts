@@ -1,0 +1,50 @@
+/**
+ * Reference screenshots of the lab (desktop, phone, projector), taken after the
+ * fonts are ready. They are made on this machine kind (Debian's Chromium) and
+ * compared in CI; refresh them with `npm run test:e2e -- --update-snapshots`
+ * after a deliberate visual change, and look at them before committing.
+ */
+import { expect, openApp, test } from './fixtures';
+
+const LAB = 'scene=lab&basis=bezier&g=0,0;1,3;5,4;6,1&t=0.3';
+
+async function settle(page: import('@playwright/test').Page): Promise<void> {
+  await page.evaluate(() => document.fonts.ready);
+  // Two frames: the store's render and the canvases' resize redraw.
+  await page.evaluate(
+    () => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))),
+  );
+}
+
+test.describe('reference screenshots', () => {
+  test('lab, desktop 1280×800', async ({ page }) => {
+    await page.setViewportSize({ width: 1280, height: 800 });
+    await openApp(page, LAB);
+    await settle(page);
+    await expect(page).toHaveScreenshot('lab-desktop.png');
+  });
+
+  test('lab, Hermite, projector 1920×1080', async ({ page }) => {
+    await page.addInitScript(() =>
+      localStorage.setItem('curves-lab:settings', '{"projector":true}'),
+    );
+    await page.setViewportSize({ width: 1920, height: 1080 });
+    await openApp(page, 'scene=lab&basis=hermite&g=0,0;6,1;3,9;3,-9&t=0.3');
+    await settle(page);
+    await expect(page).toHaveScreenshot('lab-projector.png');
+  });
+});
+
+test.describe('reference screenshots on a phone', () => {
+  test.use({
+    viewport: { width: 390, height: 844 },
+    deviceScaleFactor: 2,
+    isMobile: true,
+    hasTouch: true,
+  });
+  test('lab, phone 390×844', async ({ page }) => {
+    await openApp(page, LAB);
+    await settle(page);
+    await expect(page).toHaveScreenshot('lab-phone.png', { fullPage: true });
+  });
+});
