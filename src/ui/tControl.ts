@@ -1,6 +1,5 @@
 /** The t control: a slider 0..1, its value, and play/pause to sweep t along the curve. */
 import { formatDecimal } from '../math';
-import type { CurveFigureState } from './curveState';
 import { Disposer, h } from './dom';
 import type { Store } from './store';
 
@@ -14,7 +13,13 @@ const SWEEP_SECONDS = 4;
 
 let idCounter = 0;
 
-export function createTControl(store: Store<CurveFigureState>): TControl {
+/** Any figure state with a parameter t and a playing flag: the lab's curve, the cubic scene, …. */
+export interface PlayableT {
+  readonly t: number;
+  readonly playing: boolean;
+}
+
+export function createTControl<S extends PlayableT>(store: Store<S>): TControl {
   const disposer = new Disposer();
   const id = `t-slider-${++idCounter}`;
   const slider = h('input', { id, type: 'range', min: 0, max: 1, step: 0.001, class: 't-slider' });
@@ -50,7 +55,7 @@ export function createTControl(store: Store<CurveFigureState>): TControl {
     frame = requestAnimationFrame(tick);
   };
 
-  function show(s: CurveFigureState): void {
+  function show(s: S): void {
     const text = String(s.t);
     if (slider.value !== text) slider.value = text;
     output.textContent = formatDecimal(s.t);

@@ -11,13 +11,13 @@ import {
   createConstraintPrompt,
   createCoefficientTable,
   createCubicMatrices,
-  createCubicTControl,
 } from '../cubic/panels';
 import { createCubicFigure } from '../cubic/cubicFigure';
 import type { CubicState } from '../cubic/state';
 import { cubicParams, defaultCubicState, parseCubicParams } from '../cubic/state';
 import { Disposer, h } from '../dom';
 import type { Scene } from '../scene';
+import { createTControl } from '../tControl';
 import { addControl, createSceneFrame } from '../sceneFrame';
 import { createStore } from '../store';
 
@@ -45,7 +45,7 @@ export const cubicScene: Scene = {
       },
     });
 
-    const tControl = createCubicTControl(store);
+    const tControl = createTControl(store);
     const sum = h('input', { type: 'checkbox', id: 'cubic-sum' });
     addControl(
       frame,
