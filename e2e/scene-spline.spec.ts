@@ -179,6 +179,9 @@ test('dragging a duck keeps the strip through every duck and C2 at the dragged o
 
   // The URL follows (throttled); D2 moved by about (1, 1.5) and the others stayed.
   await expect.poll(() => urlDucks(page)[1]![1], { timeout: 3000 }).toBeGreaterThan(3.3);
+  // The URL is written at most every 250 ms, so an early read can hold a point from
+  // mid-drag: wait until the write after the release has landed.
+  await page.waitForTimeout(400);
   const ducks = urlDucks(page);
   expect(ducks).toHaveLength(5);
   expect(ducks[1]![0]).toBeCloseTo(3, 0);

@@ -2,6 +2,7 @@
  * The blending plot: B(t) = T(t)·M, the four weights of the geometry rows,
  * over t ∈ [0, 1], with a draggable t cursor and the weights at t as bars.
  */
+import { drawPlotFrame } from '../render/plotFrame';
 import type { BasisId } from '../math';
 import { basis, blendingPolynomials, blendingValues, formatDecimal } from '../math';
 import { GEOMETRY_DASHES, GEOMETRY_DASH_NAMES } from '../render/palette';
@@ -160,26 +161,7 @@ export function createBlendingPlot(
     pen.fillStyle = th.background;
     pen.fillRect(0, 0, surface.width, surface.height);
     // Grid: t in tenths, weights in quarters.
-    pen.lineWidth = 1;
-    pen.strokeStyle = th.gridMinor;
-    pen.beginPath();
-    for (let i = 0; i <= 10; i++) {
-      pen.moveTo(Math.round(X(i / 10)) + 0.5, y1);
-      pen.lineTo(Math.round(X(i / 10)) + 0.5, y0);
-    }
-    for (let v = Math.ceil(lo * 4) / 4; v <= hi; v += 0.25) {
-      pen.moveTo(x0, Math.round(Y(v)) + 0.5);
-      pen.lineTo(x1, Math.round(Y(v)) + 0.5);
-    }
-    pen.stroke();
-    pen.strokeStyle = th.axis;
-    pen.lineWidth = 1.25 * k;
-    pen.beginPath();
-    pen.moveTo(x0, Math.round(Y(0)) + 0.5);
-    pen.lineTo(x1, Math.round(Y(0)) + 0.5);
-    pen.moveTo(Math.round(x0) + 0.5, y1);
-    pen.lineTo(Math.round(x0) + 0.5, y0);
-    pen.stroke();
+    drawPlotFrame(pen, { x0, x1, y0, y1, X, Y, lo, hi }, th, 0.25);
     pen.fillStyle = th.label;
     pen.font = `${th.fontSize}px ${th.fontFamily}`;
     pen.textAlign = 'center';

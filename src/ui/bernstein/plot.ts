@@ -3,6 +3,7 @@
  * stacked areas filling the unit square (Σ B_i = 1), with a t cursor to drag or move by
  * keyboard, and the chosen function's mirror pair B_{n−i,n} drawn against it.
  */
+import { drawPlotFrame } from '../../render/plotFrame';
 import { bernstein, formatDecimal } from '../../math';
 import type { Theme } from '../../render/palette';
 import type { Pen } from '../../render/pen';
@@ -88,26 +89,7 @@ export function createBernsteinPlot(store: Store<BernsteinState>): BernsteinPlot
     pen.fillStyle = th.background;
     pen.fillRect(0, 0, surface.width, surface.height);
     // Grid: t in tenths, values in quarters.
-    pen.lineWidth = 1;
-    pen.strokeStyle = th.gridMinor;
-    pen.beginPath();
-    for (let q = 0; q <= 10; q++) {
-      pen.moveTo(Math.round(X(q / 10)) + 0.5, y1);
-      pen.lineTo(Math.round(X(q / 10)) + 0.5, y0);
-    }
-    for (let q = 1; q <= 4; q++) {
-      pen.moveTo(x0, Math.round(Y(q / 4)) + 0.5);
-      pen.lineTo(x1, Math.round(Y(q / 4)) + 0.5);
-    }
-    pen.stroke();
-    pen.strokeStyle = th.axis;
-    pen.lineWidth = 1.25 * k;
-    pen.beginPath();
-    pen.moveTo(x0, Math.round(Y(0)) + 0.5);
-    pen.lineTo(x1, Math.round(Y(0)) + 0.5);
-    pen.moveTo(Math.round(x0) + 0.5, y1);
-    pen.lineTo(Math.round(x0) + 0.5, y0);
-    pen.stroke();
+    drawPlotFrame(pen, { x0, x1, y0, y1, X, Y, lo: 0.25, hi: 1 }, th, 0.25);
     // The mirror of the symmetry B_i(t) = B_{n−i}(1 − t).
     pen.save();
     pen.strokeStyle = th.polygon;

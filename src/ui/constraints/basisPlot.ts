@@ -3,6 +3,7 @@
  * geometry row, plotted over 0 ≤ t ≤ 1 with the constraints' t marked, and written
  * exactly in the legend. At a value constraint's t its own function is 1, the others 0.
  */
+import { drawPlotFrame } from '../../render/plotFrame';
 import type { RationalMatrix } from '../../math';
 import { blendingPolynomials, blendingValues, formatDecimal, toNumbers } from '../../math';
 import { GEOMETRY_COLORS, GEOMETRY_DASHES, GEOMETRY_DASH_NAMES } from '../../render/palette';
@@ -119,26 +120,7 @@ export function createBasisPlot(store: Store<ConstraintsState>): BasisPlot {
 
     // Grid: t in tenths; weights at every half (quarters when the range is small).
     const stepV = hi - lo > 4 ? 1 : hi - lo > 2 ? 0.5 : 0.25;
-    pen.lineWidth = 1;
-    pen.strokeStyle = th.gridMinor;
-    pen.beginPath();
-    for (let i = 0; i <= 10; i++) {
-      pen.moveTo(Math.round(X(i / 10)) + 0.5, y1);
-      pen.lineTo(Math.round(X(i / 10)) + 0.5, y0);
-    }
-    for (let v = Math.ceil(lo / stepV) * stepV; v <= hi; v += stepV) {
-      pen.moveTo(x0, Math.round(Y(v)) + 0.5);
-      pen.lineTo(x1, Math.round(Y(v)) + 0.5);
-    }
-    pen.stroke();
-    pen.strokeStyle = th.axis;
-    pen.lineWidth = 1.25 * k;
-    pen.beginPath();
-    pen.moveTo(x0, Math.round(Y(0)) + 0.5);
-    pen.lineTo(x1, Math.round(Y(0)) + 0.5);
-    pen.moveTo(Math.round(x0) + 0.5, y1);
-    pen.lineTo(Math.round(x0) + 0.5, y0);
-    pen.stroke();
+    drawPlotFrame(pen, { x0, x1, y0, y1, X, Y, lo, hi }, th, stepV);
 
     pen.fillStyle = th.label;
     pen.font = `${th.fontSize}px ${th.fontFamily}`;
