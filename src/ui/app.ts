@@ -135,7 +135,9 @@ export function createApp(root: HTMLElement): App {
   disposer.add(() => window.clearTimeout(urlTimer));
 
   function open(params: URLSearchParams): void {
-    if (urlTimer) writeUrl();
+    // A write still pending belongs to the scene being left: by now the URL is the new one.
+    window.clearTimeout(urlTimer);
+    urlTimer = 0;
     current?.instance.destroy();
     host.replaceChildren();
     notices.replaceChildren();
@@ -175,6 +177,11 @@ export function createApp(root: HTMLElement): App {
 
   function go(id: string | undefined): void {
     const url = id ? `${location.pathname}?scene=${encodeURIComponent(id)}` : location.pathname;
+    // Settle the scene being left in its own history entry first, then push the new one.
+    if (urlTimer) {
+      window.clearTimeout(urlTimer);
+      writeUrl();
+    }
     history.pushState(null, '', url);
     open(new URLSearchParams(id ? { scene: id } : {}));
     window.scrollTo(0, 0);
