@@ -26,6 +26,16 @@ export async function openApp(page: Page, query = ''): Promise<void> {
   await page.waitForSelector('html[data-ready="true"]');
 }
 
+/**
+ * Waits until the frame after the last input has been drawn: the app batches every change
+ * into one requestAnimationFrame, so after two frames nothing from earlier input is pending.
+ */
+export async function settled(page: Page): Promise<void> {
+  await page.evaluate(
+    () => new Promise<void>((r) => requestAnimationFrame(() => requestAnimationFrame(() => r()))),
+  );
+}
+
 /** The cells of `[data-matrix=name]`, read from the TeX source KaTeX keeps in its MathML. */
 export async function readMatrix(page: Page, name: string, within = 'body'): Promise<string[][]> {
   const tex = await page

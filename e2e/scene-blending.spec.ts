@@ -5,7 +5,7 @@
  * in one figure must move the other to the same Q(t).
  */
 import type { Locator, Page } from '@playwright/test';
-import { expect, openApp, readMatrix, readNumbers, test } from './fixtures';
+import { expect, openApp, readMatrix, readNumbers, settled, test } from './fixtures';
 
 /** The arch, given in Bezier terms: P1 (0, 0), P2 (1, 3), P3 (4, 3), P4 (5, 0). */
 const ARCH = 'scene=blending&basis=bezier&g=0,0;1,3;4,3;5,0&t=0.5';
@@ -212,8 +212,8 @@ test('dragging P2 in the Bezier figure turns R1 in the Hermite one; Q(t) stays s
   await page.mouse.down();
   await page.mouse.move(start.x + 30, start.y - 25, { steps: 6 });
   await page.mouse.up();
-
-  await expect(p2).not.toHaveAttribute('aria-label', 'P2 at (1, 3)');
+  // Read where the drag ended, not a frame drawn between two of its moves.
+  await settled(page);
   const label = (await p2.getAttribute('aria-label'))!;
   const [px, py] = /\((-?[\d.]+), (-?[\d.]+)\)/.exec(label)!.slice(1).map(Number);
   expect(px).toBeGreaterThan(1);
@@ -228,8 +228,12 @@ test('dragging P2 in the Bezier figure turns R1 in the Hermite one; Q(t) stays s
   // Q(½) = (P1 + 3P2 + 3P3 + P4)/8, the same in both figures.
   await expectSameQ(page, [(3 * px! + 17) / 8, (3 * py! + 9) / 8]);
   // The URL records G in the basis just edited.
+  // The URL records G in the basis just edited (written at most every 250 ms, so an earlier
+  // write may still show a point of the drag on its way).
   await expect.poll(() => new URL(page.url()).searchParams.get('basis')).toBe('bezier');
-  expect(new URL(page.url()).searchParams.get('g')?.split(';')[1]).toBe(`${px},${py}`);
+  await expect
+    .poll(() => new URL(page.url()).searchParams.get('g')?.split(';')[1])
+    .toBe(`${px},${py}`);
 });
 
 test('dragging P4 in the Hermite figure moves P4 and P3 in the Bezier one', async ({ page }) => {
@@ -251,7 +255,7 @@ test('dragging P4 in the Hermite figure moves P4 and P3 in the Bezier one', asyn
   );
   await expectSameQ(page, [(3 + 3 * (x! - 1) + x!) / 8, 2.25]);
   await expect.poll(() => new URL(page.url()).searchParams.get('basis')).toBe('hermite');
-  expect(new URL(page.url()).searchParams.get('g')).toBe(`0,0;${x},0;3,9;3,-9`);
+  await expect.poll(() => new URL(page.url()).searchParams.get('g')).toBe(`0,0;${x},0;3,9;3,-9`);
 });
 
 test('a Hermite URL restores the same curve in both figures', async ({ page }) => {

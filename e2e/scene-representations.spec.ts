@@ -128,6 +128,7 @@ test('the probe reads f(x, y) = x² + y² − 4 and its sign', async ({ page }) 
   const probe = handle(page, 'P');
   await probe.focus();
   await probe.press('Shift+ArrowUp');
+  await expect(probe).not.toHaveAttribute('aria-label', /\(0, 2\)/);
   const label = (await probe.getAttribute('aria-label')) ?? '';
   const m = /\((-?[\d.]+), (-?[\d.]+)\)/.exec(label);
   expect(m, label).not.toBeNull();
