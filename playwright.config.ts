@@ -3,6 +3,9 @@ import { defineConfig, devices } from '@playwright/test';
 // scripts/run-e2e.mjs finds the browser and passes it here; Playwright's own
 // environment variables and `channel` cannot point at Debian's Chromium.
 const executablePath = process.env.CURVES_LAB_CHROMIUM ?? '/usr/bin/chromium';
+// The headless shell and the full browser place text a subpixel apart: one set of reference
+// screenshots for each (scripts/find-browser.mjs prefers the shell).
+const browserKind = /headless/.test(executablePath) ? 'headless-shell' : 'chromium';
 // Parallel work on one machine can use its own build folder and port.
 const port = Number(process.env.CURVES_LAB_PORT ?? 4173);
 const outDir = process.env.CURVES_LAB_DIST ?? 'dist';
@@ -19,7 +22,7 @@ export default defineConfig({
     : [['list'], ['html', { open: 'never', outputFolder: `playwright-report/${port}` }]],
   timeout: 60_000,
   expect: { toHaveScreenshot: { maxDiffPixelRatio: 0.01 } },
-  snapshotPathTemplate: '{testDir}/__screenshots__/{testFilePath}/{arg}{ext}',
+  snapshotPathTemplate: `{testDir}/__screenshots__/${browserKind}/{testFilePath}/{arg}{ext}`,
   use: {
     baseURL: `http://127.0.0.1:${port}/`,
     launchOptions: {
@@ -32,9 +35,15 @@ export default defineConfig({
         '--disable-background-networking',
         '--disable-component-update',
         '--disable-sync',
+        // Chromium 156 prewarms the omnibox popups as WebUI renderers in every headless browser:
+        // a third of the browser's CPU during the suite, for a toolbar no test can see.
+        '--disable-features=WebUIOmniboxPopup,WebUIOmniboxAimPopup,WebUIOmniboxFullPopup',
       ],
     },
-    trace: 'retain-on-failure',
+    // A failing test keeps its action log, console and network; a screenshot is taken only
+    // then. DOM snapshots and screencast frames on every action cost 40 % of the suite's time.
+    trace: { mode: 'retain-on-failure', screenshots: false, snapshots: false },
+    screenshot: 'only-on-failure',
     // The service worker precaches the whole app on every fresh context: seconds of CPU per
     // test on a 2-core CI machine. The specs about offline use and the CSP allow it again.
     serviceWorkers: 'block',
