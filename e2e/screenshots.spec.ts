@@ -1,8 +1,10 @@
 /**
- * Reference screenshots of the lab (desktop, phone, projector) and of every
- * scene (desktop, projector), taken after the fonts are ready. They are made on this machine kind (Debian's Chromium) and
- * compared in CI; refresh them with `npm run test:e2e -- --update-snapshots`
- * after a deliberate visual change, and look at them before committing.
+ * Reference screenshots of the lab (desktop, phone, projector) and of every scene (desktop,
+ * projector), taken after the fonts are ready. They are made on this machine kind, one set for
+ * Debian's chromium-headless-shell and one for its chromium (their text sits a subpixel
+ * apart), and compared in CI; after a deliberate visual change refresh both with
+ * `npm run test:e2e -- screenshots --update-snapshots` (and again with
+ * CHROMIUM_PATH=/usr/bin/chromium), and look at them before committing.
  */
 import { expect, openApp, test } from './fixtures';
 import { SCENE_ORDER } from './sceneOrder';

@@ -1,11 +1,18 @@
-// Finds a Chromium for Playwright: CHROMIUM_PATH, else Debian's /usr/bin/chromium,
-// else a browser Playwright installed itself. Returns undefined when there is none.
+// Finds a Chromium for Playwright: CHROMIUM_PATH, else Debian's browsers, else a browser
+// Playwright installed itself. Returns undefined when there is none.
+//
+// Tests prefer Debian's chromium-headless-shell, the same headless build Playwright itself
+// runs: no browser UI to draw, so the suite needs about a fifth less CPU than with the full
+// browser. The bench measures the full browser, which is what students run.
 import { existsSync } from 'node:fs';
 
-export async function findBrowser() {
+const SHELL = '/usr/bin/chromium-headless-shell';
+const FULL = ['/usr/bin/chromium', '/usr/bin/chromium-browser'];
+
+export async function findBrowser({ headlessShell = false } = {}) {
   const fromEnv = process.env.CHROMIUM_PATH;
   if (fromEnv) return existsSync(fromEnv) ? fromEnv : undefined;
-  for (const candidate of ['/usr/bin/chromium', '/usr/bin/chromium-browser']) {
+  for (const candidate of headlessShell ? [SHELL, ...FULL] : [...FULL, SHELL]) {
     if (existsSync(candidate)) return candidate;
   }
   try {
@@ -18,5 +25,10 @@ export async function findBrowser() {
   return undefined;
 }
 
+/** The kind of browser at `path`: reference screenshots are kept per kind (their text differs). */
+export function browserKind(path) {
+  return /headless/.test(path) ? 'headless-shell' : 'chromium';
+}
+
 export const NO_BROWSER_MESSAGE =
-  'No Chromium found: install one with `apt-get install chromium` (Debian/Ubuntu) or `npx playwright install chromium` (elsewhere), or point CHROMIUM_PATH at a Chromium binary.';
+  'No Chromium found: install one with `apt-get install chromium-headless-shell chromium` (Debian/Ubuntu) or `npx playwright install chromium` (elsewhere), or point CHROMIUM_PATH at a Chromium binary.';

@@ -3,7 +3,7 @@ import { spawnSync } from 'node:child_process';
 import { existsSync } from 'node:fs';
 import { findBrowser, NO_BROWSER_MESSAGE } from './find-browser.mjs';
 
-const browser = await findBrowser();
+const browser = await findBrowser({ headlessShell: true });
 if (!browser) {
   console.error(NO_BROWSER_MESSAGE);
   process.exit(1);
