@@ -218,6 +218,51 @@ test.describe('screen readers', () => {
     await expect(page.locator('.katex > .katex-mathml > math')).toHaveCount(katex);
   });
 
+  test('the other figures state their geometry and their point too', async ({ page }) => {
+    const described = (selector: string) => page.locator(`${selector} .plane-description`);
+
+    // Representations at c = 1, u = 1, P = (1.5, 1): numbers worked out by hand.
+    await openApp(page, 'scene=representations&c=1&u=1&probe=1.5,1');
+    await expect(described('[data-view="explicit"]')).toContainText(
+      'x = 1 meets the circle at 2 points: y = 1.732 and y = -1.732.',
+    );
+    // f(1.5, 1) = 2.25 + 1 − 4 = −0.75.
+    await expect(described('[data-view="implicit"]')).toContainText(
+      'The probe P at (1.5, 1): f = -0.75, inside the circle.',
+    );
+    // (2 cos 1, 2 sin 1) = (1.081, 1.683).
+    await expect(described('[data-view="parametric"]')).toContainText(
+      'At u = 1 the point is (1.081, 1.683).',
+    );
+
+    // Constraints, the Hermite set: Q(½) = (P1 + P4)/2 + (R1 − R4)/8 = (4.5, 2.5).
+    await openApp(page, 'scene=constraints');
+    await expect(described('.cs-curve')).toHaveText(
+      "The curve of your basis with G1 = Q(0) = (2, 4), G2 = Q(1) = (7, 1), G3 = Q'(0) = (6, 0), G4 = Q'(1) = (6, 0). Q(0) = (2, 4), Q(1/2) = (4.5, 2.5), Q(1) = (7, 1).",
+    );
+
+    // Continuity: the default chain at t = 0.5, where the view's readout says Q = (2.5, 2.875).
+    await openApp(page, 'scene=continuity');
+    const chain = described('.continuity-figure');
+    await expect(chain).toContainText('2 Bezier segments, joined with C0 held.');
+    await expect(chain).toContainText(
+      'segment 1: P1 = (0, 0), P2 = (1, 3), P3 = (4, 4), P4 = (5, 2)',
+    );
+    await expect(chain).toContainText('Joint 1: C0 holds; G1, C1, G2, C2 fail.');
+    await expect(chain).toContainText('Q(0.5) = (2.5, 2.875), on segment 1 at its own t = 0.5.');
+
+    // Spline: the ducks, and at the chosen duck the numbers of the readout's table.
+    await openApp(page, 'scene=spline');
+    const spline = described('.spline-figure');
+    await expect(spline).toContainText(
+      'Natural cubic spline through 6 ducks: D1 at (0, 1.2), D2 at (2, 2.6), D3 at (4, 2.8)',
+    );
+    const cell = (order: number) => page.locator(`[data-readout="d${order}-left"]`).textContent();
+    await expect(spline).toContainText(
+      `At duck D3, the same on both sides: Q = ${await cell(0)}, Q′ = ${await cell(1)}, Q″ = ${await cell(2)}.`,
+    );
+  });
+
   test('a keyboard move is described after a pause, a drag on release, never on every move', async ({
     page,
   }) => {

@@ -22,6 +22,17 @@ export interface BasisCurve {
   destroy(): void;
 }
 
+/** The figure in words: each geometry row with its constraint, and Q at t = 0, ½ and 1. */
+export function describeBasisCurve(s: ConstraintsState): string {
+  const rows = s.geometry
+    .map((g, i) => `G${i + 1} = ${slotLabel(s.slots[i as 0])} = ${fmtPoint(g)}`)
+    .join(', ');
+  const d = derive(s);
+  if (!d.c) return `${rows}. No curve: these constraints do not determine one.`;
+  const q = (t: number): string => fmtPoint(evaluate(d.c!, t) as unknown as Vec2);
+  return `The curve of your basis with ${rows}. Q(0) = ${q(0)}, Q(1/2) = ${q(0.5)}, Q(1) = ${q(1)}.`;
+}
+
 export function createBasisCurve(store: Store<ConstraintsState>): BasisCurve {
   const disposer = new Disposer();
   const legend = h('p', { class: 'curve-legend' });
@@ -47,6 +58,7 @@ export function createBasisCurve(store: Store<ConstraintsState>): BasisCurve {
         };
       });
     },
+    describe: () => describeBasisCurve(store.get()),
     beginDrag(index) {
       const before = store.get();
       dragAnchor = figureHandles(before)[index]?.anchor;

@@ -26,6 +26,7 @@ import {
   handlePosition,
   handleRefs,
   locate,
+  rowLabel,
 } from './chainState';
 
 /** Okabe–Ito pairs that alternate along the path, for light and dark backgrounds. */
@@ -224,6 +225,7 @@ export function createChainFigure(
       for (let i = 0; i + 1 < samples.length; i += 8) points.push([samples[i]!, samples[i + 1]!]);
       return points;
     },
+    describe: () => describeChain(store.get(), curves, options.describeJoint()),
     announce(index) {
       const hd = handles[index];
       if (!hd) return '';
@@ -279,6 +281,34 @@ export function createChainFigure(
       element.remove();
     },
   };
+}
+
+/** Up to this many segments, the text alternative names every control point. */
+const DESCRIBED_SEGMENTS = 4;
+const described = new Float64Array(2);
+
+/** The figure in words: the segments and their points, the joint's levels, and Q(t). */
+export function describeChain(s: ChainState, curves: ChainCurves, joint: string): string {
+  const n = Math.min(curves.count, s.segments.length);
+  const kind = s.basis === 'bezier' ? 'Bezier' : 'Hermite';
+  const join = s.level === 'none' ? 'free' : `joined with ${s.level} held`;
+  const parts = [`${n} ${kind} segments, ${join}`];
+  if (n <= DESCRIBED_SEGMENTS) {
+    const rows = s.segments
+      .slice(0, n)
+      .map(
+        (g, k) =>
+          `segment ${k + 1}: ${g.map((p, r) => `${rowLabel(s.basis, k, r)} = ${fmtPoint(p)}`).join(', ')}`,
+      );
+    parts.push(rows.join('; '));
+  }
+  let text = `${parts.join('. ')}. ${joint}`.trim();
+  if (n > 0) {
+    const { segment, u } = locate(s.t, n);
+    curves.at(segment, u, 0, described);
+    text += ` Q(${formatDecimal(s.t)}) = ${fmtPoint([described[0]!, described[1]!])}, on segment ${segment + 1} at its own t = ${formatDecimal(u)}.`;
+  }
+  return text;
 }
 
 const POLYGON_DASH = [6, 5];

@@ -15,7 +15,7 @@ import { drawHandle, haloText } from '../../render/shapes';
 import { colorTex } from '../../tex/matrixTex';
 import { Disposer, h } from '../dom';
 import { renderTex } from '../katexView';
-import { parseNumber } from '../numberInput';
+import { bindNumberField } from '../numberField';
 import type { Plane, PlaneHandle } from '../plane';
 import { createPlane } from '../plane';
 import type { RepresentationsState } from '../representations/circle';
@@ -361,9 +361,14 @@ export const representationsScene: Scene = {
       type: 'text',
       inputmode: 'decimal',
       class: 'repr-number',
-      'aria-describedby': 'repr-c-message',
     });
-    const cMessage = h('span', { id: 'repr-c-message', class: 'field-message', role: 'alert' });
+    // The app's one field rule (numberField): refused or clamped, said politely beside it.
+    const cMessage = h('span', {
+      id: 'repr-c-message',
+      class: 'field-message',
+      role: 'status',
+      'aria-live': 'polite',
+    });
     const countOut = h('strong', { 'data-explicit': 'count' });
     const countUnit = h('span');
     const yList = h('span', { class: 'y-list' });
@@ -381,6 +386,8 @@ export const representationsScene: Scene = {
       },
       draw: (pen, cam, th) => drawExplicit(pen, cam, th, store.get()),
       fitPoints: () => FRAME,
+      describe: () =>
+        `The circle x² + y² = 4 written as two halves, y = +√(4 − x²) and y = −√(4 − x²). ${explicitSentence(store.get())}`,
       announce: () => explicitSentence(store.get()),
     });
     let explicitFor: RepresentationsState | undefined;
@@ -448,6 +455,12 @@ export const representationsScene: Scene = {
       },
       draw: (pen, cam, th) => drawImplicit(pen, cam, th, store.get()),
       fitPoints: () => FRAME,
+      describe: () => {
+        const [x, y] = store.get().probe;
+        const f = implicitValue(x, y);
+        const side = f < 0 ? 'inside the circle' : f > 0 ? 'outside the circle' : 'on the curve';
+        return `The circle as the level set f(x, y) = x² + y² − 4 = 0, with f < 0 inside and f > 0 outside. The probe P at ${fmtPair([x, y])}: f = ${fmt(f)}, ${side}.`;
+      },
       announce: () => {
         const s = store.get();
         return `P at ${fmtPair(s.probe)}: f = ${fmt(implicitValue(s.probe[0], s.probe[1]))}`;
@@ -523,6 +536,10 @@ export const representationsScene: Scene = {
       },
       draw: (pen, cam, th) => drawParametric(pen, cam, th, store.get()),
       fitPoints: () => FRAME,
+      describe: () => {
+        const s = store.get();
+        return `The circle traced by (f(u), g(u)) = (2 cos u, 2 sin u) for 0 ≤ u ≤ 2π. At u = ${fmt(s.u)} the point is ${fmtPair(parametricPoint(s.u))}.`;
+      },
       announce: () => {
         const s = store.get();
         return `u = ${fmt(s.u)}: the point is ${fmtPair(parametricPoint(s.u))}`;
@@ -605,19 +622,22 @@ export const representationsScene: Scene = {
     }
 
     // Inputs.
-    disposer.listen(cInput, 'change', () => {
-      const r = parseNumber(cInput.value, C_LIMIT);
-      if (!r.ok) {
-        cInput.setAttribute('aria-invalid', 'true');
-        cMessage.textContent = r.message;
-        return;
-      }
-      cInput.removeAttribute('aria-invalid');
-      cMessage.textContent = r.clamped ? `c stays within ±${C_LIMIT}.` : '';
-      store.set((s) => ({ ...s, c: r.value }));
-      // Show the value actually used, even when it equals the old one.
-      cInput.value = fmt(r.value);
-    });
+    bindNumberField(
+      cInput,
+      {
+        label: () => 'c',
+        current: () => store.get().c,
+        commit: (c) => store.set((s) => ({ ...s, c })),
+        message: cMessage,
+        restore: () => {
+          cInput.value = fmt(store.get().c);
+        },
+        max: C_LIMIT,
+        format: fmt,
+        on: 'change',
+      },
+      disposer,
+    );
     disposer.listen(uSlider, 'input', () => {
       const u = Number(uSlider.value);
       if (Number.isFinite(u)) store.set((s) => ({ ...s, u, playing: false }));

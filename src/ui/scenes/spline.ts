@@ -28,12 +28,31 @@ import {
   removeDuck,
   splineParams,
 } from '../spline/ducks';
-import { createReadout, fmtVector } from '../spline/readout';
+import { createReadout, duckSides, fmtVector } from '../spline/readout';
 import { COMB_COLOR, createStripPainter } from '../spline/strip';
 
 /** Okabe–Ito blue and vermilion; their lighter kin on a dark page. */
 const duckColor = (): string => (settings().dark ? '#56B4E9' : '#0072B2');
 const selectedColor = (): string => (settings().dark ? '#E69F00' : '#D55E00');
+
+/** Up to this many ducks, the text alternative names each one. */
+const DESCRIBED_DUCKS = 12;
+
+/** The bench in words: the ducks, and Q, Q′, Q″ of the strip at the chosen duck. */
+function describeSpline(s: SplineState, pieces: readonly Matrix[]): string {
+  const n = s.ducks.length;
+  const list =
+    n <= DESCRIBED_DUCKS
+      ? `: ${s.ducks.map((d, i) => `${duckLabel(i)} at ${fmtPoint(d)}`).join(', ')}`
+      : '';
+  const sides = duckSides(pieces, s.selected);
+  const at = sides.left ?? sides.right;
+  if (!at) return `Natural cubic spline through ${n} ducks${list}.`;
+  const [q, v, a] = at.map(fmtVector);
+  const where =
+    sides.left && sides.right ? 'the same on both sides' : 'a free end, where Q″ = 0';
+  return `Natural cubic spline through ${n} ducks${list}. At duck ${duckLabel(s.selected)}, ${where}: Q = ${q}, Q′ = ${v}, Q″ = ${a}.`;
+}
 
 export const splineScene: Scene = {
   id: 'spline',
@@ -149,6 +168,7 @@ export const splineScene: Scene = {
           drawArrow(pen, [x, y], tip, th.velocity, 2.5 * k);
         }
       },
+      describe: () => describeSpline(store.get(), piecesFor(store.get().ducks)),
       fitPoints() {
         const s = store.get();
         const pts: Vec2[] = [...s.ducks];
