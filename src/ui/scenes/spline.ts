@@ -49,8 +49,7 @@ function describeSpline(s: SplineState, pieces: readonly Matrix[]): string {
   const at = sides.left ?? sides.right;
   if (!at) return `Natural cubic spline through ${n} ducks${list}.`;
   const [q, v, a] = at.map(fmtVector);
-  const where =
-    sides.left && sides.right ? 'the same on both sides' : 'a free end, where Q″ = 0';
+  const where = sides.left && sides.right ? 'the same on both sides' : 'a free end, where Q″ = 0';
   return `Natural cubic spline through ${n} ducks${list}. At duck ${duckLabel(s.selected)}, ${where}: Q = ${q}, Q′ = ${v}, Q″ = ${a}.`;
 }
 
