@@ -1,4 +1,5 @@
-import { defineConfig, devices } from '@playwright/test';
+import { defineConfig } from '@playwright/test';
+import { APP_CONTEXT, PORT as port } from './e2e/contextOptions';
 
 // scripts/run-e2e.mjs finds the browser and passes it here; Playwright's own
 // environment variables and `channel` cannot point at Debian's Chromium.
@@ -7,7 +8,6 @@ const executablePath = process.env.CURVES_LAB_CHROMIUM ?? '/usr/bin/chromium';
 // screenshots for each (scripts/find-browser.mjs prefers the shell).
 const browserKind = /headless/.test(executablePath) ? 'headless-shell' : 'chromium';
 // Parallel work on one machine can use its own build folder and port.
-const port = Number(process.env.CURVES_LAB_PORT ?? 4173);
 const outDir = process.env.CURVES_LAB_DIST ?? 'dist';
 
 export default defineConfig({
@@ -24,7 +24,6 @@ export default defineConfig({
   expect: { toHaveScreenshot: { maxDiffPixelRatio: 0.01 } },
   snapshotPathTemplate: `{testDir}/__screenshots__/${browserKind}/{testFilePath}/{arg}{ext}`,
   use: {
-    baseURL: `http://127.0.0.1:${port}/`,
     launchOptions: {
       executablePath,
       args: [
@@ -44,14 +43,11 @@ export default defineConfig({
     // then. DOM snapshots and screencast frames on every action cost 40 % of the suite's time.
     trace: { mode: 'retain-on-failure', screenshots: false, snapshots: false },
     screenshot: 'only-on-failure',
-    // The service worker precaches the whole app on every fresh context: seconds of CPU per
-    // test on a 2-core CI machine. The specs about offline use and the CSP allow it again.
-    serviceWorkers: 'block',
   },
   projects: [
     {
       name: 'chromium',
-      use: { ...devices['Desktop Chrome'], viewport: { width: 1280, height: 800 } },
+      use: APP_CONTEXT,
     },
   ],
   webServer: {

@@ -5,6 +5,10 @@ export default defineConfig({
     // e2e/ holds Playwright specs; Vitest must not collect them.
     include: ['tests/**/*.test.ts'],
     environment: 'node',
+    // The tests share no state through modules (the math is pure; UI tests build their own
+    // stores), so one module graph per worker thread serves every file: 28 s -> 11 s here.
+    pool: 'threads',
+    isolate: false,
     // Property tests run 1000 cases each; a busy 2-core machine needs headroom.
     testTimeout: 60_000,
     coverage: {

@@ -6,7 +6,7 @@
 import katex from 'katex';
 import type { Page } from '@playwright/test';
 import { GEOMETRY_COLORS, LIGHT_THEME } from '../src/render/palette';
-import { expect, parseBmatrix, test, texNumber } from './fixtures';
+import { expect, parseBmatrix, sharedPageTest as test, texNumber } from './fixtures';
 
 const URL_STATE = 'scene=hermite&g=0,0;4,0;3,6;3,-6&t=0.5&parts=curve%20plot%20matrices';
 

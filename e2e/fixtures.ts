@@ -3,20 +3,64 @@
  * exception, and can read a live matrix's numbers from its KaTeX MathML copy.
  */
 import { test as base, expect, type Page } from '@playwright/test';
+import { APP_CONTEXT } from './contextOptions';
 
 export const test = base.extend<{ consoleErrors: string[] }>({
   consoleErrors: [
     async ({ page }, use) => {
       const errors: string[] = [];
-      page.on('console', (m) => {
+      const onConsole = (m: { type(): string; text(): string }): void => {
         if (m.type() === 'error') errors.push(m.text());
-      });
-      page.on('pageerror', (e) => errors.push(`uncaught: ${e.message}`));
+      };
+      const onPageError = (e: Error): void => {
+        errors.push(`uncaught: ${e.message}`);
+      };
+      page.on('console', onConsole);
+      page.on('pageerror', onPageError);
       await use(errors);
+      // The page may be shared with the next test (sharedPageTest): leave no listener behind.
+      page.off('console', onConsole);
+      page.off('pageerror', onPageError);
       expect(errors, 'console errors').toEqual([]);
     },
     { auto: true },
   ],
+});
+
+/**
+ * The same, on one page per worker instead of a fresh context and page per test: for specs
+ * whose tests only open app URLs and act on what they show (no test.use, init scripts,
+ * routes, media emulation or viewport changes). The next test's first goto then loads the
+ * app from the cache instead of cold — about half a second less per test on a 2-core machine.
+ * Each test leaves the page blank, its storage cleared and no key or button held.
+ */
+export const sharedPageTest = test.extend<object, { sharedPage: Page }>({
+  sharedPage: [
+    async ({ browser }, use) => {
+      const context = await browser.newContext(APP_CONTEXT);
+      await use(await context.newPage());
+      await context.close();
+    },
+    { scope: 'worker' },
+  ],
+  page: async ({ sharedPage }, use, testInfo) => {
+    await use(sharedPage);
+    if (testInfo.status !== testInfo.expectedStatus) {
+      await testInfo.attach('screenshot', {
+        body: await sharedPage.screenshot(),
+        contentType: 'image/png',
+      });
+    }
+    if (sharedPage.url().startsWith('http')) {
+      await sharedPage.evaluate(() => {
+        localStorage.clear();
+        sessionStorage.clear();
+      });
+    }
+    await sharedPage.mouse.up();
+    for (const key of ['Shift', 'Alt', 'Control', 'Meta']) await sharedPage.keyboard.up(key);
+    await sharedPage.goto('about:blank');
+  },
 });
 export { expect };
 

@@ -4,7 +4,7 @@
  * control reached, and the numbers checked after every key.
  */
 import type { Page } from '@playwright/test';
-import { expect, openApp, readMatrix, readNumbers, test } from './fixtures';
+import { expect, openApp, readMatrix, readNumbers, sharedPageTest as test } from './fixtures';
 
 const BEZIER_ARCH = 'scene=lab&basis=bezier&g=0,0;1,3;4,3;5,0&t=0.25';
 const M_H = [

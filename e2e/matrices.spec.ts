@@ -3,7 +3,7 @@
  * (src/ui/katexView.ts, LiveMatrix). These tests hold it to the standard of a
  * fresh KaTeX typeset: same text, same MathML, same pixels.
  */
-import { expect, openApp, readMatrix, test } from './fixtures';
+import { expect, openApp, readMatrix, sharedPageTest as test } from './fixtures';
 
 const NAMES = ['T', 'G', 'C', 'Q'] as const;
 

@@ -4,7 +4,7 @@
  * it, and in the matrices and the URL — and clamps huge magnitudes, saying so.
  */
 import type { Locator, Page } from '@playwright/test';
-import { expect, openApp, readMatrix, test } from './fixtures';
+import { expect, openApp, readMatrix, sharedPageTest as test } from './fixtures';
 
 /** Text typed, and the reason the message must give (after "<label>: "). */
 const REFUSED: readonly [string, string][] = [

@@ -4,7 +4,7 @@
  * obeys B_i(t) = B_{n−i}(1 − t), and the degree and t move by keyboard, pointer and URL.
  */
 import type { Locator, Page } from '@playwright/test';
-import { expect, openApp, test } from './fixtures';
+import { expect, openApp, sharedPageTest as test } from './fixtures';
 
 /** formatDecimal of the math core: at most 3 decimals, trailing zeros dropped, no "-0". */
 function fmt(x: number): string {

@@ -5,7 +5,7 @@
  * dragging, using the keyboard and moving t.
  */
 import type { Locator, Page } from '@playwright/test';
-import { expect, openApp, readMatrix, readNumbers, test } from './fixtures';
+import { expect, openApp, readMatrix, readNumbers, sharedPageTest as test } from './fixtures';
 
 type Mat = number[][];
 

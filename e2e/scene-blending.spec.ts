@@ -5,7 +5,14 @@
  * in one figure must move the other to the same Q(t).
  */
 import type { Locator, Page } from '@playwright/test';
-import { expect, openApp, readMatrix, readNumbers, settled, test } from './fixtures';
+import {
+  expect,
+  openApp,
+  readMatrix,
+  readNumbers,
+  settled,
+  sharedPageTest as test,
+} from './fixtures';
 
 /** The arch, given in Bezier terms: P1 (0, 0), P2 (1, 3), P3 (4, 3), P4 (5, 0). */
 const ARCH = 'scene=blending&basis=bezier&g=0,0;1,3;4,3;5,0&t=0.5';

@@ -5,7 +5,7 @@
  * with the mouse and with the keyboard alone, and the curve's handles move G as they should.
  */
 import type { Locator, Page } from '@playwright/test';
-import { expect, openApp, readMatrix, readNumbers, test } from './fixtures';
+import { expect, openApp, readMatrix, readNumbers, sharedPageTest as test } from './fixtures';
 
 type Cells = string[][];
 

@@ -4,7 +4,7 @@
  * hand, the URL restores the chain, and malformed URLs fall back politely.
  */
 import type { Locator, Page } from '@playwright/test';
-import { expect, openApp, test } from './fixtures';
+import { expect, openApp, sharedPageTest as test } from './fixtures';
 
 type Point = [number, number];
 type Chain = Point[][];

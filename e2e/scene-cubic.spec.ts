@@ -4,7 +4,7 @@
  * power of t; dragging a row's tip changes that row alone; the question reveals its answer.
  */
 import type { Locator, Page } from '@playwright/test';
-import { expect, openApp, readMatrix, readNumbers, test } from './fixtures';
+import { expect, openApp, readMatrix, readNumbers, sharedPageTest as test } from './fixtures';
 
 /** a = (1, 2), b = (−3, 0), c = (2, 1), d = (0, 4), at t = 1/2. */
 const URL_STATE = 'scene=cubic&C=1,2;-3,0;2,1;0,4&t=0.5';

@@ -4,7 +4,7 @@
  * and the parametric point is (2 cos u, 2 sin u) — from the URL, typing, dragging, the slider.
  */
 import type { Locator, Page } from '@playwright/test';
-import { expect, openApp, test } from './fixtures';
+import { expect, openApp, sharedPageTest as test } from './fixtures';
 
 /** formatDecimal of the math core: at most 3 decimals, trailing zeros dropped, no "-0". */
 function fmt(x: number): string {

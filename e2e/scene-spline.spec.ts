@@ -5,7 +5,7 @@
  * and removing ducks.
  */
 import type { Locator, Page } from '@playwright/test';
-import { expect, openApp, test } from './fixtures';
+import { expect, openApp, sharedPageTest as test } from './fixtures';
 
 type P = [number, number];
 
