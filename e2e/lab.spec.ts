@@ -4,7 +4,7 @@
  * switching basis, moving points with the keyboard and moving t.
  */
 import type { Locator, Page } from '@playwright/test';
-import { expect, openApp, readMatrix, readNumbers, test } from './fixtures';
+import { expect, openApp, readMatrix, readNumbers, sharedPageTest, test } from './fixtures';
 
 type Mat = number[][];
 
@@ -111,7 +111,7 @@ const plotCursor = (page: Page): Locator =>
   page.locator('[role=slider][aria-label="t on the blending plot"]').first();
 const liveRegion = (page: Page): Locator => page.locator('.curve-view [aria-live="polite"]');
 
-test('a URL state shows G, C = M·G, T and Q(t) as computed by hand', async ({ page }) => {
+sharedPageTest('a URL state shows G, C = M·G, T and Q(t) as computed by hand', async ({ page }) => {
   await openApp(page, ARCH);
   await expect(page.getByLabel('Basis')).toHaveValue('bezier');
   expect(await readMatrix(page, 'G')).toEqual([
@@ -157,212 +157,215 @@ test('a URL state shows G, C = M·G, T and Q(t) as computed by hand', async ({ p
   await expect(plotCursor(page)).toHaveAttribute('aria-valuenow', '0.25');
 });
 
-test('dragging P2 with the mouse moves G by offset/scale and C, Q and the URL follow', async ({
-  page,
-}) => {
-  await openApp(page, ARCH);
-  const scale = await viewScale(page, 'P1', 'P4', 5);
-  expect(scale).toBeGreaterThan(10);
-  const p2 = handle(page, 'P2');
-  const start = await centre(p2);
-  const [dx, dy] = [70, 45]; // right and down on screen: +x, -y in the world
-  await page.mouse.move(start.x, start.y);
-  await page.mouse.down();
-  await page.mouse.move(start.x + dx, start.y + dy, { steps: 8 });
-  await page.mouse.up();
+sharedPageTest(
+  'dragging P2 with the mouse moves G by offset/scale and C, Q and the URL follow',
+  async ({ page }) => {
+    await openApp(page, ARCH);
+    const scale = await viewScale(page, 'P1', 'P4', 5);
+    expect(scale).toBeGreaterThan(10);
+    const p2 = handle(page, 'P2');
+    const start = await centre(p2);
+    const [dx, dy] = [70, 45]; // right and down on screen: +x, -y in the world
+    await page.mouse.move(start.x, start.y);
+    await page.mouse.down();
+    await page.mouse.move(start.x + dx, start.y + dy, { steps: 8 });
+    await page.mouse.up();
 
-  const want: Mat = ARCH_G.map((r) => r.slice());
-  want[1] = [1 + dx / scale, 3 - dy / scale];
-  await expect.poll(async () => (await readNumbers(page, 'G'))[1]![0]).not.toBe(1);
-  const g = await readNumbers(page, 'G');
-  expectClose(g, want, 0.05, 'G after the drag');
-  // Only P2 moved, and the handle followed the pointer on screen.
-  expect([g[0], g[2], g[3]]).toEqual([ARCH_G[0], ARCH_G[2], ARCH_G[3]]);
-  const end = await centre(p2);
-  expect(Math.abs(end.x - (start.x + dx))).toBeLessThan(2);
-  expect(Math.abs(end.y - (start.y + dy))).toBeLessThan(2);
-  // The table shows exactly the numbers of G.
-  expect(await inputCells(page)).toEqual(await readMatrix(page, 'G'));
-  await expectConsistent(page, M_B, 0.25);
-  // Q moved: it is no longer Q of the arch.
-  expect(await readMatrix(page, 'Q')).not.toEqual([['1.063', '1.688']]);
-  // The live region reports the release with the new numbers.
-  const [gx, gy] = (await readMatrix(page, 'G'))[1]!;
-  await expect(liveRegion(page)).toHaveText(`P2 moved to (${gx}, ${gy})`);
+    const want: Mat = ARCH_G.map((r) => r.slice());
+    want[1] = [1 + dx / scale, 3 - dy / scale];
+    await expect.poll(async () => (await readNumbers(page, 'G'))[1]![0]).not.toBe(1);
+    const g = await readNumbers(page, 'G');
+    expectClose(g, want, 0.05, 'G after the drag');
+    // Only P2 moved, and the handle followed the pointer on screen.
+    expect([g[0], g[2], g[3]]).toEqual([ARCH_G[0], ARCH_G[2], ARCH_G[3]]);
+    const end = await centre(p2);
+    expect(Math.abs(end.x - (start.x + dx))).toBeLessThan(2);
+    expect(Math.abs(end.y - (start.y + dy))).toBeLessThan(2);
+    // The table shows exactly the numbers of G.
+    expect(await inputCells(page)).toEqual(await readMatrix(page, 'G'));
+    await expectConsistent(page, M_B, 0.25);
+    // Q moved: it is no longer Q of the arch.
+    expect(await readMatrix(page, 'Q')).not.toEqual([['1.063', '1.688']]);
+    // The live region reports the release with the new numbers.
+    const [gx, gy] = (await readMatrix(page, 'G'))[1]!;
+    await expect(liveRegion(page)).toHaveText(`P2 moved to (${gx}, ${gy})`);
 
-  // The URL follows (throttled 250 ms).
-  await expect
-    .poll(() => urlGeometry(page)?.[1], { timeout: 2000, intervals: [100] })
-    .not.toEqual([1, 3]);
-  const url = new URL(page.url());
-  expect(url.searchParams.get('scene')).toBe('lab');
-  expect(url.searchParams.get('basis')).toBe('bezier');
-  expect(url.searchParams.get('t')).toBe('0.25');
-  expectClose(urlGeometry(page)!, g, DISPLAY_TOL, 'URL g');
-});
+    // The URL follows (throttled 250 ms).
+    await expect
+      .poll(() => urlGeometry(page)?.[1], { timeout: 2000, intervals: [100] })
+      .not.toEqual([1, 3]);
+    const url = new URL(page.url());
+    expect(url.searchParams.get('scene')).toBe('lab');
+    expect(url.searchParams.get('basis')).toBe('bezier');
+    expect(url.searchParams.get('t')).toBe('0.25');
+    expectClose(urlGeometry(page)!, g, DISPLAY_TOL, 'URL g');
+  },
+);
 
-test('typing into P1 x moves the point and the matrices; bad input is refused politely', async ({
-  page,
-}) => {
-  await openApp(page, ARCH);
-  const scale = await viewScale(page, 'P1', 'P4', 5);
-  const before = await centre(handle(page, 'P1'));
-  const p1x = page.getByLabel('P1 x', { exact: true });
+sharedPageTest(
+  'typing into P1 x moves the point and the matrices; bad input is refused politely',
+  async ({ page }) => {
+    await openApp(page, ARCH);
+    const scale = await viewScale(page, 'P1', 'P4', 5);
+    const before = await centre(handle(page, 'P1'));
+    const p1x = page.getByLabel('P1 x', { exact: true });
 
-  await p1x.fill('2');
-  await expect
-    .poll(() => readMatrix(page, 'G'))
-    .toEqual([
+    await p1x.fill('2');
+    await expect
+      .poll(() => readMatrix(page, 'G'))
+      .toEqual([
+        ['2', '0'],
+        ['1', '3'],
+        ['4', '3'],
+        ['5', '0'],
+      ]);
+    // By hand with P1 = (2, 0): a = (-2+3-12+5, 0) = (-6, 0), b = (6-6+12, -9) = (12, -9),
+    // c = (-6+3, 9) = (-3, 9), d = (2, 0).
+    expect(await readMatrix(page, 'C')).toEqual([
+      ['-6', '0'],
+      ['12', '-9'],
+      ['-3', '9'],
       ['2', '0'],
+    ]);
+    // Q(0.25) = (-6/64 + 12/16 - 3/4 + 2, -9/16 + 9/4) = (1.90625, 1.6875).
+    expect(await readMatrix(page, 'Q')).toEqual([['1.906', '1.688']]);
+    // The handle moved right by 2 world units on screen, and not up or down.
+    const after = await centre(handle(page, 'P1'));
+    expect(after.x - before.x).toBeCloseTo(2 * scale, 0);
+    expect(after.y).toBeCloseTo(before.y, 0);
+    await expect(page.locator('.field-message')).toHaveText('');
+
+    // Garbage: refused beside the field, G unchanged.
+    await p1x.fill('abc');
+    const message = page.locator('.field-message');
+    await expect(message).toContainText('not a number');
+    await expect(message).toContainText('Keeping 2');
+    await expect(p1x).toHaveAttribute('aria-invalid', 'true');
+    expect((await readMatrix(page, 'G'))[0]).toEqual(['2', '0']);
+    expect((await readMatrix(page, 'C'))[3]).toEqual(['2', '0']);
+
+    // Too large: clamped to ±1,000,000, with a message.
+    await p1x.fill('1e9');
+    await expect(message).toContainText('1,000,000');
+    await expect(message).toContainText('using 1000000');
+    await expect.poll(async () => (await readMatrix(page, 'G'))[0]).toEqual(['1000000', '0']);
+    await expect(p1x).not.toHaveAttribute('aria-invalid', 'true');
+    await expectConsistent(page, M_B, 0.25);
+    // d = P1 exactly, a = -P1 + 3P2 - 3P3 + P4 = -1000000 + 3 - 12 + 5.
+    expect((await readMatrix(page, 'C'))[0]![0]).toBe('-1000004');
+  },
+);
+
+sharedPageTest(
+  'switching basis converts G and keeps Q(t); the round trip returns the Bezier G',
+  async ({ page }) => {
+    await openApp(page, ARCH);
+    const q = [['1.063', '1.688']];
+    const p1Before = await centre(handle(page, 'P1'));
+    const p2Before = await centre(handle(page, 'P2'));
+    const p3Before = await centre(handle(page, 'P3'));
+    const p4Before = await centre(handle(page, 'P4'));
+    const select = page.getByLabel('Basis');
+
+    // Bezier → Hermite: G_h = [P1; P4; R1; R4], R1 = 3(P2 - P1) = (3, 9), R4 = 3(P4 - P3) = (3, -9).
+    await select.selectOption('hermite');
+    await expect
+      .poll(() => readMatrix(page, 'G'))
+      .toEqual([
+        ['0', '0'],
+        ['5', '0'],
+        ['3', '9'],
+        ['3', '-9'],
+      ]);
+    expect(await readMatrix(page, 'M')).toEqual([
+      ['2', '-2', '1', '1'],
+      ['-3', '3', '-2', '-1'],
+      ['0', '0', '1', '0'],
+      ['1', '0', '0', '0'],
+    ]);
+    expect(await readMatrix(page, 'Q')).toEqual(q);
+    // Same curve, so the same power-basis coefficients.
+    expect(await readMatrix(page, 'C')).toEqual([
+      ['-4', '0'],
+      ['6', '-9'],
+      ['3', '9'],
+      ['0', '0'],
+    ]);
+    await expect(page.getByLabel('R1 x', { exact: true })).toHaveValue('3');
+    await expect(page.getByLabel('R4 y', { exact: true })).toHaveValue('-9');
+    // The tangent handles sit at P1 + R1/3 and P4 - R4/3, i.e. relative to the endpoints
+    // exactly where the Bezier P2 and P3 were drawn.
+    const [p1, p4] = [await centre(handle(page, 'P1')), await centre(handle(page, 'P4'))];
+    const [r1, r4] = [await centre(handle(page, 'R1')), await centre(handle(page, 'R4'))];
+    expect(r1.x - p1.x).toBeCloseTo(p2Before.x - p1Before.x, 0);
+    expect(r1.y - p1.y).toBeCloseTo(p2Before.y - p1Before.y, 0);
+    expect(r4.x - p4.x).toBeCloseTo(p3Before.x - p4Before.x, 0);
+    expect(r4.y - p4.y).toBeCloseTo(p3Before.y - p4Before.y, 0);
+    await expect(handle(page, 'P2')).toHaveCount(0);
+
+    // Hermite → Catmull-Rom: the segment runs P2 → P3 with tangents (P3 - P1)/2, (P4 - P2)/2,
+    // so P2 = (0, 0), P3 = (5, 0), P1 = P3 - 2R1 = (-1, -18), P4 = P2 + 2R4 = (6, -18).
+    await select.selectOption('catmull-rom');
+    await expect
+      .poll(() => readMatrix(page, 'G'))
+      .toEqual([
+        ['-1', '-18'],
+        ['0', '0'],
+        ['5', '0'],
+        ['6', '-18'],
+      ]);
+    expect(await readMatrix(page, 'M')).toEqual([
+      ['-\\frac{1}{2}', '\\frac{3}{2}', '-\\frac{3}{2}', '\\frac{1}{2}'],
+      ['1', '-\\frac{5}{2}', '2', '-\\frac{1}{2}'],
+      ['-\\frac{1}{2}', '0', '\\frac{1}{2}', '0'],
+      ['0', '1', '0', '0'],
+    ]);
+    expect(await readMatrix(page, 'Q')).toEqual(q);
+
+    // Catmull-Rom → B-spline. The Bezier points of a B-spline segment are
+    // B1 = (D1 + 4D2 + D3)/6, B2 = (2D2 + D3)/3, B3 = (D2 + 2D3)/3, B4 = (D2 + 4D3 + D4)/6;
+    // solved for the arch: D2 = 2B2 - B3 = (-2, 3), D3 = 2B3 - B2 = (7, 3),
+    // D1 = 6B1 - 4D2 - D3 = (1, -15), D4 = 6B4 - 4D3 - D2 = (4, -15).
+    await select.selectOption('bspline');
+    await expect
+      .poll(() => readMatrix(page, 'G'))
+      .toEqual([
+        ['1', '-15'],
+        ['-2', '3'],
+        ['7', '3'],
+        ['4', '-15'],
+      ]);
+    expect(await readMatrix(page, 'M')).toEqual([
+      ['-\\frac{1}{6}', '\\frac{1}{2}', '-\\frac{1}{2}', '\\frac{1}{6}'],
+      ['\\frac{1}{2}', '-1', '\\frac{1}{2}', '0'],
+      ['-\\frac{1}{2}', '0', '\\frac{1}{2}', '0'],
+      ['\\frac{1}{6}', '\\frac{2}{3}', '\\frac{1}{6}', '0'],
+    ]);
+    expect(await readMatrix(page, 'Q')).toEqual(q);
+    expect(await readMatrix(page, 'C')).toEqual([
+      ['-4', '0'],
+      ['6', '-9'],
+      ['3', '9'],
+      ['0', '0'],
+    ]);
+
+    // … and back to Bezier: the original G.
+    await select.selectOption('bezier');
+    await expect.poll(() => readNumbers(page, 'G')).toEqual(ARCH_G);
+    expect(await readMatrix(page, 'Q')).toEqual(q);
+    expect(await inputCells(page)).toEqual([
+      ['0', '0'],
       ['1', '3'],
       ['4', '3'],
       ['5', '0'],
     ]);
-  // By hand with P1 = (2, 0): a = (-2+3-12+5, 0) = (-6, 0), b = (6-6+12, -9) = (12, -9),
-  // c = (-6+3, 9) = (-3, 9), d = (2, 0).
-  expect(await readMatrix(page, 'C')).toEqual([
-    ['-6', '0'],
-    ['12', '-9'],
-    ['-3', '9'],
-    ['2', '0'],
-  ]);
-  // Q(0.25) = (-6/64 + 12/16 - 3/4 + 2, -9/16 + 9/4) = (1.90625, 1.6875).
-  expect(await readMatrix(page, 'Q')).toEqual([['1.906', '1.688']]);
-  // The handle moved right by 2 world units on screen, and not up or down.
-  const after = await centre(handle(page, 'P1'));
-  expect(after.x - before.x).toBeCloseTo(2 * scale, 0);
-  expect(after.y).toBeCloseTo(before.y, 0);
-  await expect(page.locator('.field-message')).toHaveText('');
+    // The URL carries the basis and the converted G.
+    await expect.poll(() => new URL(page.url()).searchParams.get('basis')).toBe('bezier');
+    await expect.poll(() => urlGeometry(page)).toEqual(ARCH_G);
+  },
+);
 
-  // Garbage: refused beside the field, G unchanged.
-  await p1x.fill('abc');
-  const message = page.locator('.field-message');
-  await expect(message).toContainText('not a number');
-  await expect(message).toContainText('Keeping 2');
-  await expect(p1x).toHaveAttribute('aria-invalid', 'true');
-  expect((await readMatrix(page, 'G'))[0]).toEqual(['2', '0']);
-  expect((await readMatrix(page, 'C'))[3]).toEqual(['2', '0']);
-
-  // Too large: clamped to ±1,000,000, with a message.
-  await p1x.fill('1e9');
-  await expect(message).toContainText('1,000,000');
-  await expect(message).toContainText('using 1000000');
-  await expect.poll(async () => (await readMatrix(page, 'G'))[0]).toEqual(['1000000', '0']);
-  await expect(p1x).not.toHaveAttribute('aria-invalid', 'true');
-  await expectConsistent(page, M_B, 0.25);
-  // d = P1 exactly, a = -P1 + 3P2 - 3P3 + P4 = -1000000 + 3 - 12 + 5.
-  expect((await readMatrix(page, 'C'))[0]![0]).toBe('-1000004');
-});
-
-test('switching basis converts G and keeps Q(t); the round trip returns the Bezier G', async ({
-  page,
-}) => {
-  await openApp(page, ARCH);
-  const q = [['1.063', '1.688']];
-  const p1Before = await centre(handle(page, 'P1'));
-  const p2Before = await centre(handle(page, 'P2'));
-  const p3Before = await centre(handle(page, 'P3'));
-  const p4Before = await centre(handle(page, 'P4'));
-  const select = page.getByLabel('Basis');
-
-  // Bezier → Hermite: G_h = [P1; P4; R1; R4], R1 = 3(P2 - P1) = (3, 9), R4 = 3(P4 - P3) = (3, -9).
-  await select.selectOption('hermite');
-  await expect
-    .poll(() => readMatrix(page, 'G'))
-    .toEqual([
-      ['0', '0'],
-      ['5', '0'],
-      ['3', '9'],
-      ['3', '-9'],
-    ]);
-  expect(await readMatrix(page, 'M')).toEqual([
-    ['2', '-2', '1', '1'],
-    ['-3', '3', '-2', '-1'],
-    ['0', '0', '1', '0'],
-    ['1', '0', '0', '0'],
-  ]);
-  expect(await readMatrix(page, 'Q')).toEqual(q);
-  // Same curve, so the same power-basis coefficients.
-  expect(await readMatrix(page, 'C')).toEqual([
-    ['-4', '0'],
-    ['6', '-9'],
-    ['3', '9'],
-    ['0', '0'],
-  ]);
-  await expect(page.getByLabel('R1 x', { exact: true })).toHaveValue('3');
-  await expect(page.getByLabel('R4 y', { exact: true })).toHaveValue('-9');
-  // The tangent handles sit at P1 + R1/3 and P4 - R4/3, i.e. relative to the endpoints
-  // exactly where the Bezier P2 and P3 were drawn.
-  const [p1, p4] = [await centre(handle(page, 'P1')), await centre(handle(page, 'P4'))];
-  const [r1, r4] = [await centre(handle(page, 'R1')), await centre(handle(page, 'R4'))];
-  expect(r1.x - p1.x).toBeCloseTo(p2Before.x - p1Before.x, 0);
-  expect(r1.y - p1.y).toBeCloseTo(p2Before.y - p1Before.y, 0);
-  expect(r4.x - p4.x).toBeCloseTo(p3Before.x - p4Before.x, 0);
-  expect(r4.y - p4.y).toBeCloseTo(p3Before.y - p4Before.y, 0);
-  await expect(handle(page, 'P2')).toHaveCount(0);
-
-  // Hermite → Catmull-Rom: the segment runs P2 → P3 with tangents (P3 - P1)/2, (P4 - P2)/2,
-  // so P2 = (0, 0), P3 = (5, 0), P1 = P3 - 2R1 = (-1, -18), P4 = P2 + 2R4 = (6, -18).
-  await select.selectOption('catmull-rom');
-  await expect
-    .poll(() => readMatrix(page, 'G'))
-    .toEqual([
-      ['-1', '-18'],
-      ['0', '0'],
-      ['5', '0'],
-      ['6', '-18'],
-    ]);
-  expect(await readMatrix(page, 'M')).toEqual([
-    ['-\\frac{1}{2}', '\\frac{3}{2}', '-\\frac{3}{2}', '\\frac{1}{2}'],
-    ['1', '-\\frac{5}{2}', '2', '-\\frac{1}{2}'],
-    ['-\\frac{1}{2}', '0', '\\frac{1}{2}', '0'],
-    ['0', '1', '0', '0'],
-  ]);
-  expect(await readMatrix(page, 'Q')).toEqual(q);
-
-  // Catmull-Rom → B-spline. The Bezier points of a B-spline segment are
-  // B1 = (D1 + 4D2 + D3)/6, B2 = (2D2 + D3)/3, B3 = (D2 + 2D3)/3, B4 = (D2 + 4D3 + D4)/6;
-  // solved for the arch: D2 = 2B2 - B3 = (-2, 3), D3 = 2B3 - B2 = (7, 3),
-  // D1 = 6B1 - 4D2 - D3 = (1, -15), D4 = 6B4 - 4D3 - D2 = (4, -15).
-  await select.selectOption('bspline');
-  await expect
-    .poll(() => readMatrix(page, 'G'))
-    .toEqual([
-      ['1', '-15'],
-      ['-2', '3'],
-      ['7', '3'],
-      ['4', '-15'],
-    ]);
-  expect(await readMatrix(page, 'M')).toEqual([
-    ['-\\frac{1}{6}', '\\frac{1}{2}', '-\\frac{1}{2}', '\\frac{1}{6}'],
-    ['\\frac{1}{2}', '-1', '\\frac{1}{2}', '0'],
-    ['-\\frac{1}{2}', '0', '\\frac{1}{2}', '0'],
-    ['\\frac{1}{6}', '\\frac{2}{3}', '\\frac{1}{6}', '0'],
-  ]);
-  expect(await readMatrix(page, 'Q')).toEqual(q);
-  expect(await readMatrix(page, 'C')).toEqual([
-    ['-4', '0'],
-    ['6', '-9'],
-    ['3', '9'],
-    ['0', '0'],
-  ]);
-
-  // … and back to Bezier: the original G.
-  await select.selectOption('bezier');
-  await expect.poll(() => readNumbers(page, 'G')).toEqual(ARCH_G);
-  expect(await readMatrix(page, 'Q')).toEqual(q);
-  expect(await inputCells(page)).toEqual([
-    ['0', '0'],
-    ['1', '3'],
-    ['4', '3'],
-    ['5', '0'],
-  ]);
-  // The URL carries the basis and the converted G.
-  await expect.poll(() => new URL(page.url()).searchParams.get('basis')).toBe('bezier');
-  await expect.poll(() => urlGeometry(page)).toEqual(ARCH_G);
-});
-
-test('switching basis leaves the curve where it is on screen', async ({ page }) => {
+sharedPageTest('switching basis leaves the curve where it is on screen', async ({ page }) => {
   // Issue 3: "the shape stays exactly where it is, only the handles and the matrices change".
   await openApp(page, ARCH);
   const before = {
@@ -392,108 +395,115 @@ test('switching basis leaves the curve where it is on screen', async ({ page }) 
   }
 });
 
-test('a focused handle moves by a tenth of the grid step per arrow key and is announced', async ({
-  page,
-}) => {
-  await openApp(page, ARCH);
-  const scale = await viewScale(page, 'P1', 'P4', 5);
-  const step = gridStep(scale) / 10;
-  const fmt = (x: number): string => String(Math.round(x * 1000) / 1000);
+sharedPageTest(
+  'a focused handle moves by a tenth of the grid step per arrow key and is announced',
+  async ({ page }) => {
+    await openApp(page, ARCH);
+    const scale = await viewScale(page, 'P1', 'P4', 5);
+    const step = gridStep(scale) / 10;
+    const fmt = (x: number): string => String(Math.round(x * 1000) / 1000);
 
-  // Reached by Tab, in order, right after the toolbar's last control.
-  await page.getByRole('button', { name: 'Reset' }).focus();
-  await page.keyboard.press('Tab');
-  const p1 = handle(page, 'P1');
-  await expect(p1).toBeFocused();
+    // Reached by Tab, in order, right after the toolbar's last control.
+    await page.getByRole('button', { name: 'Reset' }).focus();
+    await page.keyboard.press('Tab');
+    const p1 = handle(page, 'P1');
+    await expect(p1).toBeFocused();
 
-  await page.keyboard.press('ArrowRight');
-  await expect.poll(async () => (await readMatrix(page, 'G'))[0]).toEqual([fmt(step), '0']);
-  await expect(liveRegion(page)).toHaveText(`P1 moved to (${fmt(step)}, 0)`);
+    await page.keyboard.press('ArrowRight');
+    await expect.poll(async () => (await readMatrix(page, 'G'))[0]).toEqual([fmt(step), '0']);
+    await expect(liveRegion(page)).toHaveText(`P1 moved to (${fmt(step)}, 0)`);
 
-  await page.keyboard.press('Shift+ArrowRight');
-  await expect.poll(async () => (await readMatrix(page, 'G'))[0]).toEqual([fmt(11 * step), '0']);
+    await page.keyboard.press('Shift+ArrowRight');
+    await expect.poll(async () => (await readMatrix(page, 'G'))[0]).toEqual([fmt(11 * step), '0']);
 
-  await page.keyboard.press('Alt+ArrowRight');
-  await expect.poll(async () => (await readMatrix(page, 'G'))[0]).toEqual([fmt(11.1 * step), '0']);
+    await page.keyboard.press('Alt+ArrowRight');
+    await expect
+      .poll(async () => (await readMatrix(page, 'G'))[0])
+      .toEqual([fmt(11.1 * step), '0']);
 
-  await page.keyboard.press('ArrowUp');
-  await expect
-    .poll(async () => (await readMatrix(page, 'G'))[0])
-    .toEqual([fmt(11.1 * step), fmt(step)]);
-  await expect(liveRegion(page)).toHaveText(`P1 moved to (${fmt(11.1 * step)}, ${fmt(step)})`);
-  await expect(page.getByLabel('P1 x', { exact: true })).toHaveValue(fmt(11.1 * step));
-  await expect(page.getByLabel('P1 y', { exact: true })).toHaveValue(fmt(step));
-  // Only P1 moved, and C = M·G with the new P1.
-  expect((await readNumbers(page, 'G')).slice(1)).toEqual(ARCH_G.slice(1));
-  await expectConsistent(page, M_B, 0.25);
-  expect((await readNumbers(page, 'C'))[3]).toEqual([Number(fmt(11.1 * step)), Number(fmt(step))]);
+    await page.keyboard.press('ArrowUp');
+    await expect
+      .poll(async () => (await readMatrix(page, 'G'))[0])
+      .toEqual([fmt(11.1 * step), fmt(step)]);
+    await expect(liveRegion(page)).toHaveText(`P1 moved to (${fmt(11.1 * step)}, ${fmt(step)})`);
+    await expect(page.getByLabel('P1 x', { exact: true })).toHaveValue(fmt(11.1 * step));
+    await expect(page.getByLabel('P1 y', { exact: true })).toHaveValue(fmt(step));
+    // Only P1 moved, and C = M·G with the new P1.
+    expect((await readNumbers(page, 'G')).slice(1)).toEqual(ARCH_G.slice(1));
+    await expectConsistent(page, M_B, 0.25);
+    expect((await readNumbers(page, 'C'))[3]).toEqual([
+      Number(fmt(11.1 * step)),
+      Number(fmt(step)),
+    ]);
 
-  await page.keyboard.press('Escape');
-  await expect(p1).not.toBeFocused();
-  // Escape after a keyboard move keeps the move.
-  expect((await readMatrix(page, 'G'))[0]).toEqual([fmt(11.1 * step), fmt(step)]);
+    await page.keyboard.press('Escape');
+    await expect(p1).not.toBeFocused();
+    // Escape after a keyboard move keeps the move.
+    expect((await readMatrix(page, 'G'))[0]).toEqual([fmt(11.1 * step), fmt(step)]);
 
-  // Tab order continues P1 → P2.
-  await p1.focus();
-  await page.keyboard.press('Tab');
-  await expect(handle(page, 'P2')).toBeFocused();
-});
+    // Tab order continues P1 → P2.
+    await p1.focus();
+    await page.keyboard.press('Tab');
+    await expect(handle(page, 'P2')).toBeFocused();
+  },
+);
 
-test('the t slider and the blending plot cursor set t; T, Q and the weights follow', async ({
-  page,
-}) => {
-  await openApp(page, ARCH);
-  const t = slider(page);
-  await t.fill('0.5');
-  // T(½) = [0.125, 0.25, 0.5, 1]; Q(½) = (P1 + 3P2 + 3P3 + P4)/8 = (20/8, 18/8).
-  await expect.poll(() => readMatrix(page, 'T')).toEqual([['0.125', '0.25', '0.5', '1']]);
-  expect(await readMatrix(page, 'Q')).toEqual([['2.5', '2.25']]);
-  await expect(plotCursor(page)).toHaveAttribute('aria-valuenow', '0.5');
-  await expect(page.locator('.t-control output')).toHaveText('0.5');
-  // The Bernstein weights at ½: 1/8, 3/8, 3/8, 1/8.
-  await expect(page.locator('.blending-plot .legend-value')).toHaveText([
-    '= 0.125',
-    '= 0.375',
-    '= 0.375',
-    '= 0.125',
-  ]);
+sharedPageTest(
+  'the t slider and the blending plot cursor set t; T, Q and the weights follow',
+  async ({ page }) => {
+    await openApp(page, ARCH);
+    const t = slider(page);
+    await t.fill('0.5');
+    // T(½) = [0.125, 0.25, 0.5, 1]; Q(½) = (P1 + 3P2 + 3P3 + P4)/8 = (20/8, 18/8).
+    await expect.poll(() => readMatrix(page, 'T')).toEqual([['0.125', '0.25', '0.5', '1']]);
+    expect(await readMatrix(page, 'Q')).toEqual([['2.5', '2.25']]);
+    await expect(plotCursor(page)).toHaveAttribute('aria-valuenow', '0.5');
+    await expect(page.locator('.t-control output')).toHaveText('0.5');
+    // The Bernstein weights at ½: 1/8, 3/8, 3/8, 1/8.
+    await expect(page.locator('.blending-plot .legend-value')).toHaveText([
+      '= 0.125',
+      '= 0.375',
+      '= 0.375',
+      '= 0.125',
+    ]);
 
-  // Keyboard on the slider: one step of 0.001.
-  await t.focus();
-  await page.keyboard.press('ArrowRight');
-  await expect(plotCursor(page)).toHaveAttribute('aria-valuenow', '0.501');
-  // 0.501² = 0.251001, 0.501³ = 0.125751501.
-  expect(await readMatrix(page, 'T')).toEqual([['0.126', '0.251', '0.501', '1']]);
-  await expectConsistent(page, M_B, 0.501);
+    // Keyboard on the slider: one step of 0.001.
+    await t.focus();
+    await page.keyboard.press('ArrowRight');
+    await expect(plotCursor(page)).toHaveAttribute('aria-valuenow', '0.501');
+    // 0.501² = 0.251001, 0.501³ = 0.125751501.
+    expect(await readMatrix(page, 'T')).toEqual([['0.126', '0.251', '0.501', '1']]);
+    await expectConsistent(page, M_B, 0.501);
 
-  // Dragging on the plot: to the far left is t = 0 (Q = P1), to the far right t = 1 (Q = P4).
-  const stage = page.locator('.blending-plot .plot-stage').first();
-  const box = (await stage.boundingBox())!;
-  const y = box.y + box.height / 2;
-  await page.mouse.move(box.x + box.width * 0.4, y);
-  await page.mouse.down();
-  await expect(plotCursor(page)).not.toHaveAttribute('aria-valuenow', '0.501');
-  const mid = Number(await plotCursor(page).getAttribute('aria-valuenow'));
-  expect(mid).toBeGreaterThan(0);
-  expect(mid).toBeLessThan(1);
-  await expect(slider(page)).toHaveValue(String(mid));
-  await expectConsistent(page, M_B, mid);
-  await page.mouse.move(box.x + box.width * 0.55, y, { steps: 4 });
-  await expect
-    .poll(async () => Number(await plotCursor(page).getAttribute('aria-valuenow')))
-    .toBeGreaterThan(mid);
-  await page.mouse.move(box.x + 1, y, { steps: 4 });
-  await expect(plotCursor(page)).toHaveAttribute('aria-valuenow', '0');
-  expect(await readMatrix(page, 'T')).toEqual([['0', '0', '0', '1']]);
-  expect(await readMatrix(page, 'Q')).toEqual([['0', '0']]);
-  await page.mouse.move(box.x + box.width - 2, y, { steps: 4 });
-  await page.mouse.up();
-  await expect(plotCursor(page)).toHaveAttribute('aria-valuenow', '1');
-  expect(await readMatrix(page, 'T')).toEqual([['1', '1', '1', '1']]);
-  expect(await readMatrix(page, 'Q')).toEqual([['5', '0']]);
-  await expect(slider(page)).toHaveValue('1');
-  await expect.poll(() => new URL(page.url()).searchParams.get('t')).toBe('1');
-});
+    // Dragging on the plot: to the far left is t = 0 (Q = P1), to the far right t = 1 (Q = P4).
+    const stage = page.locator('.blending-plot .plot-stage').first();
+    const box = (await stage.boundingBox())!;
+    const y = box.y + box.height / 2;
+    await page.mouse.move(box.x + box.width * 0.4, y);
+    await page.mouse.down();
+    await expect(plotCursor(page)).not.toHaveAttribute('aria-valuenow', '0.501');
+    const mid = Number(await plotCursor(page).getAttribute('aria-valuenow'));
+    expect(mid).toBeGreaterThan(0);
+    expect(mid).toBeLessThan(1);
+    await expect(slider(page)).toHaveValue(String(mid));
+    await expectConsistent(page, M_B, mid);
+    await page.mouse.move(box.x + box.width * 0.55, y, { steps: 4 });
+    await expect
+      .poll(async () => Number(await plotCursor(page).getAttribute('aria-valuenow')))
+      .toBeGreaterThan(mid);
+    await page.mouse.move(box.x + 1, y, { steps: 4 });
+    await expect(plotCursor(page)).toHaveAttribute('aria-valuenow', '0');
+    expect(await readMatrix(page, 'T')).toEqual([['0', '0', '0', '1']]);
+    expect(await readMatrix(page, 'Q')).toEqual([['0', '0']]);
+    await page.mouse.move(box.x + box.width - 2, y, { steps: 4 });
+    await page.mouse.up();
+    await expect(plotCursor(page)).toHaveAttribute('aria-valuenow', '1');
+    expect(await readMatrix(page, 'T')).toEqual([['1', '1', '1', '1']]);
+    expect(await readMatrix(page, 'Q')).toEqual([['5', '0']]);
+    await expect(slider(page)).toHaveValue('1');
+    await expect.poll(() => new URL(page.url()).searchParams.get('t')).toBe('1');
+  },
+);
 
 test.describe('on a phone', () => {
   test.use({ hasTouch: true, isMobile: true, viewport: { width: 390, height: 844 } });
@@ -612,41 +622,44 @@ test.describe('URL robustness', () => {
   });
 });
 
-test('Reset restores the default geometry and t, in the current basis', async ({ page }) => {
-  await openApp(page, 'scene=lab&basis=hermite&g=1,1;4,2;2,0;0,2&t=0.8');
-  await page.getByLabel('P1 y', { exact: true }).fill('-3');
-  await expect.poll(async () => (await readMatrix(page, 'G'))[0]).toEqual(['1', '-3']);
+sharedPageTest(
+  'Reset restores the default geometry and t, in the current basis',
+  async ({ page }) => {
+    await openApp(page, 'scene=lab&basis=hermite&g=1,1;4,2;2,0;0,2&t=0.8');
+    await page.getByLabel('P1 y', { exact: true }).fill('-3');
+    await expect.poll(async () => (await readMatrix(page, 'G'))[0]).toEqual(['1', '-3']);
 
-  await page.getByRole('button', { name: 'Reset' }).click();
-  // The default S-bend in Hermite terms: P1 = (0, 0), P4 = (6, 1),
-  // R1 = 3(P2 - P1) = (3, 9), R4 = 3(P4 - P3) = (3, -9).
-  await expect
-    .poll(() => readMatrix(page, 'G'))
-    .toEqual([
-      ['0', '0'],
-      ['6', '1'],
+    await page.getByRole('button', { name: 'Reset' }).click();
+    // The default S-bend in Hermite terms: P1 = (0, 0), P4 = (6, 1),
+    // R1 = 3(P2 - P1) = (3, 9), R4 = 3(P4 - P3) = (3, -9).
+    await expect
+      .poll(() => readMatrix(page, 'G'))
+      .toEqual([
+        ['0', '0'],
+        ['6', '1'],
+        ['3', '9'],
+        ['3', '-9'],
+      ]);
+    await expect(page.getByLabel('Basis')).toHaveValue('hermite');
+    expect(await readMatrix(page, 'T')).toEqual([['0.027', '0.09', '0.3', '1']]);
+    expect(await readMatrix(page, 'C')).toEqual([
+      ['-6', '-2'],
+      ['9', '-6'],
       ['3', '9'],
-      ['3', '-9'],
+      ['0', '0'],
     ]);
-  await expect(page.getByLabel('Basis')).toHaveValue('hermite');
-  expect(await readMatrix(page, 'T')).toEqual([['0.027', '0.09', '0.3', '1']]);
-  expect(await readMatrix(page, 'C')).toEqual([
-    ['-6', '-2'],
-    ['9', '-6'],
-    ['3', '9'],
-    ['0', '0'],
-  ]);
-  expect(await readMatrix(page, 'Q')).toEqual([['1.548', '2.106']]);
-  await expect(slider(page)).toHaveValue('0.3');
-  await expect(page.getByLabel('P1 y', { exact: true })).toHaveValue('0');
-  await expect(page.getByLabel('R4 y', { exact: true })).toHaveValue('-9');
-  await expect
-    .poll(() => urlGeometry(page))
-    .toEqual([
-      [0, 0],
-      [6, 1],
-      [3, 9],
-      [3, -9],
-    ]);
-  await expect.poll(() => new URL(page.url()).searchParams.get('t')).toBe('0.3');
-});
+    expect(await readMatrix(page, 'Q')).toEqual([['1.548', '2.106']]);
+    await expect(slider(page)).toHaveValue('0.3');
+    await expect(page.getByLabel('P1 y', { exact: true })).toHaveValue('0');
+    await expect(page.getByLabel('R4 y', { exact: true })).toHaveValue('-9');
+    await expect
+      .poll(() => urlGeometry(page))
+      .toEqual([
+        [0, 0],
+        [6, 1],
+        [3, 9],
+        [3, -9],
+      ]);
+    await expect.poll(() => new URL(page.url()).searchParams.get('t')).toBe('0.3');
+  },
+);
