@@ -1,5 +1,6 @@
 import { defineConfig } from '@playwright/test';
 import { APP_CONTEXT, PORT as port } from './e2e/contextOptions';
+import { CHROMIUM_ARGS } from './scripts/chromium-args.mjs';
 
 // scripts/run-e2e.mjs finds the browser and passes it here; Playwright's own
 // environment variables and `channel` cannot point at Debian's Chromium.
@@ -26,18 +27,7 @@ export default defineConfig({
   use: {
     launchOptions: {
       executablePath,
-      args: [
-        '--no-sandbox',
-        '--disable-gpu',
-        '--disable-quic',
-        '--no-first-run',
-        '--disable-background-networking',
-        '--disable-component-update',
-        '--disable-sync',
-        // Chromium 156 prewarms the omnibox popups as WebUI renderers in every headless browser:
-        // a third of the browser's CPU during the suite, for a toolbar no test can see.
-        '--disable-features=WebUIOmniboxPopup,WebUIOmniboxAimPopup,WebUIOmniboxFullPopup',
-      ],
+      args: [...CHROMIUM_ARGS],
     },
     // A failing test keeps its action log, console and network; a screenshot is taken only
     // then. DOM snapshots and screencast frames on every action cost 40 % of the suite's time.

@@ -2,18 +2,10 @@
 // The app exposes its frame probe with `?bench=1` (src/ui/benchHooks.ts); an init script records
 // input events, store flushes, frames and long tasks with performance.now().
 import { chromium } from '@playwright/test';
+import { CHROMIUM_ARGS } from '../scripts/chromium-args.mjs';
 import { quantile } from './stats.mjs';
 
-/** Chromium's flags as playwright.config.ts has them: no sandbox, no GPU, no background traffic. */
-export const CHROMIUM_ARGS = [
-  '--no-sandbox',
-  '--disable-gpu',
-  '--disable-quic',
-  '--no-first-run',
-  '--disable-background-networking',
-  '--disable-component-update',
-  '--disable-sync',
-];
+export { CHROMIUM_ARGS };
 
 export const VIEWPORT = { width: 1280, height: 800 };
 
