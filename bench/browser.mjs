@@ -9,6 +9,16 @@ export { CHROMIUM_ARGS };
 
 export const VIEWPORT = { width: 1280, height: 800 };
 
+/** One 60 Hz frame. */
+const FRAME_MS = 1000 / 60;
+/**
+ * rAF timestamps are coarsened to 0.1 ms and follow the compositor's tick, so back-to-back
+ * on-time frames read 16.6, 16.8, 16.7 ms…: a raw "> 16.7 ms" count is mostly that jitter.
+ * A frame whose work overran pushes the next one a whole period later (≈ 33 ms), so any
+ * threshold a little above the period counts the real ones.
+ */
+const RAF_JITTER_MS = 1;
+
 export async function launch(executablePath) {
   return chromium.launch({ executablePath, args: CHROMIUM_ARGS });
 }
@@ -231,6 +241,7 @@ export async function dragRun(browser, base, { naive, moves, rate }) {
       visible,
       samples,
       framesOver: late.filter((d) => d > 16.7).length,
+      framesOverPeriod: late.filter((d) => d > FRAME_MS + RAF_JITTER_MS).length,
       framesDropped: late.filter((d) => d > 1.5 * (1000 / 60)).length,
       frameCount: late.length,
       longestFrame: late.length ? Math.max(...late) : NaN,

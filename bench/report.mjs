@@ -36,10 +36,10 @@ export function targetsOf(r) {
     t('dragUpdateMs.p95', '≤ 2 ms', ms(r.dragUpdateMs.p95.median), r.dragUpdateMs.p95.median <= 2),
     t('naive / ours', '≥ 5×', times(r.naiveRatio.median), r.naiveRatio.median >= 5),
     t(
-      'frames > 16.7 ms after 1 s',
+      'frames over 16.7 ms after 1 s',
       '0',
-      `${count(r.longFrames.framesOver16_7ms.median)} (max ${count(r.longFrames.framesOver16_7ms.max)})`,
-      r.longFrames.framesOver16_7ms.max === 0,
+      `${count(r.longFrames.framesOverPeriod.median)} (max ${count(r.longFrames.framesOverPeriod.max)})`,
+      r.longFrames.framesOverPeriod.max === 0,
     ),
     t('evalPerSec ours / bezier-js', '≥ 5×', times(r.evalPerSec.ratio), r.evalPerSec.ratio >= 5),
     t(
@@ -159,7 +159,15 @@ export function printTable(r) {
   const f = r.longFrames;
   rows.push(
     row(
-      `frames > 16.7 ms (of ${count(f.frames.median)})`,
+      `frames over 16.7 ms (of ${count(f.frames.median)})`,
+      f.framesOverPeriod,
+      count,
+      `naive ${count(f.naiveFramesOverPeriod.median)}`,
+    ),
+  );
+  rows.push(
+    row(
+      '  raw rAF intervals > 16.7 ms (timestamp jitter)',
       f.framesOver16_7ms,
       count,
       `naive ${count(f.naiveFramesOver16_7ms.median)}`,

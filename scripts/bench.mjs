@@ -92,6 +92,8 @@ try {
   results.longFrames = {
     windowSec: DRAG.moves / DRAG.rate,
     framesOver16_7ms: spread(ours.map((r) => r.framesOver)),
+    framesOverPeriod: spread(ours.map((r) => r.framesOverPeriod)),
+    naiveFramesOverPeriod: spread(naive.map((r) => r.framesOverPeriod)),
     framesDropped: spread(ours.map((r) => r.framesDropped)),
     longestFrameMs: spread(ours.map((r) => r.longestFrame)),
     longTasks: spread(ours.map((r) => r.longTasks)),
