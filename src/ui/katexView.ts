@@ -148,8 +148,8 @@ export class LiveMatrix {
     // The sign is as before (the common case while dragging): only the digits' text changes.
     const parts = negative ? 2 : 1;
     if (nodes.html.childElementCount === parts && nodes.math.childElementCount === parts) {
-      nodes.html.lastElementChild!.textContent = digits;
-      nodes.math.lastElementChild!.textContent = digits;
+      setText(nodes.html.lastElementChild!, digits);
+      setText(nodes.math.lastElementChild!, digits);
       return;
     }
     const doc = this.element.ownerDocument;
@@ -172,4 +172,12 @@ export class LiveMatrix {
       nodes.math.replaceChildren(mn);
     }
   }
+}
+
+/** Rewrites an element's one text node in place (no node is created or dropped). */
+function setText(el: Element, text: string): void {
+  const only = el.firstChild;
+  if (only && only === el.lastChild && only.nodeType === Node.TEXT_NODE) {
+    if ((only as Text).data !== text) (only as Text).data = text;
+  } else el.textContent = text;
 }

@@ -220,15 +220,77 @@ export function createPlane(options: PlaneOptions): Plane {
     paint(pen, width, height, options.handles());
   }
 
-  function paint(pen: Pen, width: number, height: number, handles: readonly PlaneHandle[]): void {
+  // The grid changes with the camera, the size and the theme only: while a point is dragged
+  // it is copied from a bitmap drawn once, instead of stroking and labelling every line again.
+  let gridBitmap: OffscreenCanvas | undefined;
+  let gridKey = '';
+  function drawGridOnScreen(pen: CanvasRenderingContext2D, c: Camera, th: Theme): void {
+    const dpr = surface.dpr;
+    // An OffscreenCanvas is no DOM node, so a figure holds no detached element for it.
+    if (typeof OffscreenCanvas === 'undefined' || canvas.width === 0 || canvas.height === 0) {
+      drawGrid(pen, c, th);
+      return;
+    }
+    const key = [
+      c.scale,
+      c.centerX,
+      c.centerY,
+      c.width,
+      c.height,
+      dpr,
+      canvas.width,
+      canvas.height,
+      th.background,
+      th.gridMinor,
+      th.gridMajor,
+      th.axis,
+      th.label,
+      th.fontSize,
+      th.fontFamily,
+      th.strokeScale,
+    ].join(' ');
+    if (key !== gridKey || !gridBitmap) {
+      gridBitmap ??= new OffscreenCanvas(canvas.width, canvas.height);
+      gridBitmap.width = canvas.width;
+      gridBitmap.height = canvas.height;
+      const g = gridBitmap.getContext('2d');
+      if (!g) {
+        drawGrid(pen, c, th);
+        return;
+      }
+      g.setTransform(dpr, 0, 0, dpr, 0, 0);
+      drawGrid(g as unknown as Pen, c, th);
+      gridKey = key;
+    }
+    pen.save();
+    pen.setTransform(1, 0, 0, 1, 0, 0);
+    pen.drawImage(gridBitmap, 0, 0);
+    pen.restore();
+  }
+  disposer.add(() => {
+    // Let the bitmap's pixels go with the figure.
+    if (gridBitmap) gridBitmap.width = gridBitmap.height = 0;
+    gridBitmap = undefined;
+  });
+
+  function paint(
+    pen: Pen,
+    width: number,
+    height: number,
+    handles: readonly PlaneHandle[],
+    screen?: CanvasRenderingContext2D,
+  ): void {
     const c = cam
       ? resizeCamera(cam, width, height)
       : fitCamera(boundsOf(options.fitPoints()), width, height);
     const th = figureTheme.current();
     // The stroke scale in use, for tests and for authors checking the projector setting.
-    canvas.dataset.strokeScale = String(th.strokeScale);
-    if (options.grid !== false) drawGrid(pen, c, th);
-    else {
+    const scale = String(th.strokeScale);
+    if (canvas.dataset.strokeScale !== scale) canvas.dataset.strokeScale = scale;
+    if (options.grid !== false) {
+      if (screen) drawGridOnScreen(screen, c, th);
+      else drawGrid(pen, c, th);
+    } else {
       pen.fillStyle = th.background;
       pen.fillRect(0, 0, width, height);
     }
@@ -334,7 +396,7 @@ export function createPlane(options: PlaneOptions): Plane {
     const pen = surface.begin();
     pen.clearRect(0, 0, surface.width, surface.height);
     const handles = options.handles();
-    paint(pen, surface.width, surface.height, handles);
+    paint(pen, surface.width, surface.height, handles, pen);
     syncButtons(handles);
     // A point in hand is described when it is let go, not while it moves.
     if (active !== -1) window.clearTimeout(describeTimer);
