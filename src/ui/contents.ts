@@ -19,7 +19,8 @@ export function createContents(host: HTMLElement, go: (id: string) => void): Sce
       'a',
       { class: 'card', href: `?scene=${scene.id}`, 'data-scene': scene.id },
       canvas,
-      h('span', { class: 'card-number', text: scene.id === 'lab' ? 'Lab' : String(i + 1) }),
+      // The lab is free play, not a step of the lecture: it has no number (its title says Lab).
+      ...(scene.id === 'lab' ? [] : [h('span', { class: 'card-number', text: String(i + 1) })]),
       h('span', { class: 'card-title', text: scene.title }),
       h('span', { class: 'card-summary', text: scene.summary }),
     );
