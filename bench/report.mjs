@@ -36,7 +36,7 @@ export function targetsOf(r) {
     t('dragUpdateMs.p95', '≤ 2 ms', ms(r.dragUpdateMs.p95.median), r.dragUpdateMs.p95.median <= 2),
     t('naive / ours', '≥ 5×', times(r.naiveRatio.median), r.naiveRatio.median >= 5),
     t(
-      'frames over 16.7 ms after 1 s',
+      'frames over one 60 Hz period (> 17.7 ms) after 1 s',
       '0',
       `${count(r.longFrames.framesOverPeriod.median)} (max ${count(r.longFrames.framesOverPeriod.max)})`,
       r.longFrames.framesOverPeriod.max === 0,
@@ -159,7 +159,7 @@ export function printTable(r) {
   const f = r.longFrames;
   rows.push(
     row(
-      `frames over 16.7 ms (of ${count(f.frames.median)})`,
+      `frames over one 60 Hz period, > 17.7 ms (of ${count(f.frames.median)})`,
       f.framesOverPeriod,
       count,
       `naive ${count(f.naiveFramesOverPeriod.median)}`,

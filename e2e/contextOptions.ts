@@ -11,6 +11,9 @@ export const APP_CONTEXT = {
   ...devices['Desktop Chrome'],
   viewport: { width: 1280, height: 800 },
   baseURL: `http://127.0.0.1:${PORT}/`,
+  // What Playwright's own page fixture sets, so the shared page starts from the same.
+  colorScheme: 'light',
+  locale: 'en-US',
   // The service worker precaches the whole app on every fresh context: seconds of CPU per
   // test on a 2-core CI machine. The specs about offline use and the CSP allow it again.
   serviceWorkers: 'block',

@@ -32,7 +32,8 @@ export const test = base.extend<{ consoleErrors: string[] }>({
  * whose tests only open app URLs and act on what they show (no test.use, init scripts,
  * routes, media emulation or viewport changes). The next test's first goto then loads the
  * app from the cache instead of cold — about half a second less per test on a 2-core machine.
- * Each test leaves the page blank, its storage cleared and no key or button held.
+ * Each test leaves the page blank, its storage cleared, no key or button held and the
+ * pointer in the corner.
  */
 export const sharedPageTest = test.extend<object, { sharedPage: Page }>({
   sharedPage: [
@@ -43,14 +44,10 @@ export const sharedPageTest = test.extend<object, { sharedPage: Page }>({
     },
     { scope: 'worker' },
   ],
-  page: async ({ sharedPage }, use, testInfo) => {
+  page: async ({ sharedPage }, use) => {
+    // (A failing test's screenshot comes from the config's screenshot: 'only-on-failure',
+    // which covers every open page, this one too.)
     await use(sharedPage);
-    if (testInfo.status !== testInfo.expectedStatus) {
-      await testInfo.attach('screenshot', {
-        body: await sharedPage.screenshot(),
-        contentType: 'image/png',
-      });
-    }
     if (sharedPage.url().startsWith('http')) {
       await sharedPage.evaluate(() => {
         localStorage.clear();
@@ -58,6 +55,8 @@ export const sharedPageTest = test.extend<object, { sharedPage: Page }>({
       });
     }
     await sharedPage.mouse.up();
+    // The pointer leaves the figures, so no handle of the next test starts out hovered.
+    await sharedPage.mouse.move(0, 0);
     for (const key of ['Shift', 'Alt', 'Control', 'Meta']) await sharedPage.keyboard.up(key);
     await sharedPage.goto('about:blank');
   },

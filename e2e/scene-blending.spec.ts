@@ -234,7 +234,6 @@ test('dragging P2 in the Bezier figure turns R1 in the Hermite one; Q(t) stays s
   await expect(handle(page, H, 'R4')).toHaveAttribute('aria-label', 'Tangent R4 = (3, -9), handle');
   // Q(½) = (P1 + 3P2 + 3P3 + P4)/8, the same in both figures.
   await expectSameQ(page, [(3 * px! + 17) / 8, (3 * py! + 9) / 8]);
-  // The URL records G in the basis just edited.
   // The URL records G in the basis just edited (written at most every 250 ms, so an earlier
   // write may still show a point of the drag on its way).
   await expect.poll(() => new URL(page.url()).searchParams.get('basis')).toBe('bezier');

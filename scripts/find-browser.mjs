@@ -25,10 +25,5 @@ export async function findBrowser({ headlessShell = false } = {}) {
   return undefined;
 }
 
-/** The kind of browser at `path`: reference screenshots are kept per kind (their text differs). */
-export function browserKind(path) {
-  return /headless/.test(path) ? 'headless-shell' : 'chromium';
-}
-
 export const NO_BROWSER_MESSAGE =
   'No Chromium found: install one with `apt-get install chromium-headless-shell chromium` (Debian/Ubuntu) or `npx playwright install chromium` (elsewhere), or point CHROMIUM_PATH at a Chromium binary.';

@@ -251,8 +251,9 @@ export function createPlane(options: PlaneOptions): Plane {
     ].join(' ');
     if (key !== gridKey || !gridBitmap) {
       gridBitmap ??= new OffscreenCanvas(canvas.width, canvas.height);
-      gridBitmap.width = canvas.width;
-      gridBitmap.height = canvas.height;
+      // Resized only when the canvas was (drawGrid paints every pixel, so no clear is needed).
+      if (gridBitmap.width !== canvas.width) gridBitmap.width = canvas.width;
+      if (gridBitmap.height !== canvas.height) gridBitmap.height = canvas.height;
       const g = gridBitmap.getContext('2d');
       if (!g) {
         drawGrid(pen, c, th);
