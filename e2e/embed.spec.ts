@@ -8,7 +8,7 @@
 import { createServer, type Server } from 'node:http';
 import type { AddressInfo } from 'node:net';
 import type { Locator, Page } from '@playwright/test';
-import { expect, parseBmatrix, test, texNumber } from './fixtures';
+import { expect, parseBmatrix, sharedPageTest, test, texNumber } from './fixtures';
 
 const HOSTILE_CSS = '* { all: revert; font-size: 40px; } canvas { display: none }';
 
@@ -124,166 +124,168 @@ const TWO_FIGURES = `<p id="host-text">Week 3 — Hermite and Bezier curves</p>
 <p id="between">Between the figures.</p>
 <curves-figure id="bezier" scene="bezier" g="0,0;1,3;4,3;5,0" t="0.5" parts="curve matrices"></curves-figure>`;
 
-test('two figures on a hostile page of another origin render their own numbers, independently', async ({
-  page,
-}) => {
-  await openHost(page, TWO_FIGURES);
-  await figuresReady(page);
-  const hermite = page.locator('#hermite');
-  const bezier = page.locator('#bezier');
+sharedPageTest(
+  'two figures on a hostile page of another origin render their own numbers, independently',
+  async ({ page }) => {
+    await openHost(page, TWO_FIGURES);
+    await figuresReady(page);
+    const hermite = page.locator('#hermite');
+    const bezier = page.locator('#bezier');
 
-  // Each shows the state its attributes give, with C = M·G and Q = T·C.
-  const gH = [
-    [0, 0],
-    [4, 0],
-    [3, 6],
-    [3, -6],
-  ];
-  const gB = [
-    [0, 0],
-    [1, 3],
-    [4, 3],
-    [5, 0],
-  ];
-  expect(await matrixOf(hermite, 'G')).toEqual(gH);
-  expect(await matrixOf(hermite, 'M')).toEqual(M_H);
-  expectClose(await matrixOf(hermite, 'C'), mul(M_H, gH), 'hermite C');
-  expectClose(await matrixOf(hermite, 'Q'), [[1.116, 1.26]], 'hermite Q(0.3)');
-  expect(await matrixOf(bezier, 'G')).toEqual(gB);
-  expect(await matrixOf(bezier, 'M')).toEqual(M_B);
-  expectClose(await matrixOf(bezier, 'Q'), [[2.5, 2.25]], 'bezier Q(0.5)');
-  // parts="curve matrices": no plot, no controls in the second figure.
-  await expect(bezier.locator('.blending-plot')).toHaveCount(0);
-  await expect(bezier.locator('.toolbar')).toHaveCount(0);
-  await expect(hermite.locator('.blending-plot')).toHaveCount(1);
+    // Each shows the state its attributes give, with C = M·G and Q = T·C.
+    const gH = [
+      [0, 0],
+      [4, 0],
+      [3, 6],
+      [3, -6],
+    ];
+    const gB = [
+      [0, 0],
+      [1, 3],
+      [4, 3],
+      [5, 0],
+    ];
+    expect(await matrixOf(hermite, 'G')).toEqual(gH);
+    expect(await matrixOf(hermite, 'M')).toEqual(M_H);
+    expectClose(await matrixOf(hermite, 'C'), mul(M_H, gH), 'hermite C');
+    expectClose(await matrixOf(hermite, 'Q'), [[1.116, 1.26]], 'hermite Q(0.3)');
+    expect(await matrixOf(bezier, 'G')).toEqual(gB);
+    expect(await matrixOf(bezier, 'M')).toEqual(M_B);
+    expectClose(await matrixOf(bezier, 'Q'), [[2.5, 2.25]], 'bezier Q(0.5)');
+    // parts="curve matrices": no plot, no controls in the second figure.
+    await expect(bezier.locator('.blending-plot')).toHaveCount(0);
+    await expect(bezier.locator('.toolbar')).toHaveCount(0);
+    await expect(hermite.locator('.blending-plot')).toHaveCount(1);
 
-  // The page's CSS does not reach in: canvases show, type is the figure's own size.
-  for (const figure of [hermite, bezier]) {
-    const canvas = figure.locator('canvas.plane-canvas');
-    await expect(canvas).toBeVisible();
-    const box = await canvas.boundingBox();
-    expect(box!.width).toBeGreaterThan(300);
-    expect(box!.height).toBeGreaterThan(200);
-    const rootSize = await figure
-      .locator('.cf-root')
-      .evaluate((el) => getComputedStyle(el).fontSize);
-    expect(rootSize).toBe('15px');
-  }
-  // …and the canvas is drawn: the curve's ink is there, not just the background.
-  const inked = await page.evaluate(() => {
-    const canvas = document
-      .querySelector('#bezier')!
-      .shadowRoot!.querySelector('canvas.plane-canvas') as HTMLCanvasElement;
-    const data = canvas.getContext('2d')!.getImageData(0, 0, canvas.width, canvas.height).data;
-    let dark = 0;
-    for (let i = 0; i < data.length; i += 4) if (data[i]! < 80 && data[i + 1]! < 80) dark++;
-    return dark;
-  });
-  expect(inked).toBeGreaterThan(500);
-  // KaTeX's fonts are in the document's font set (the FontFace API), and loaded.
-  expect(
-    await page.evaluate(() =>
-      [...document.fonts].some(
-        (f) => f.family.replace(/"/g, '') === 'KaTeX_Main' && f.status === 'loaded',
-      ),
-    ),
-  ).toBe(true);
-
-  // The page itself is untouched: its text, its styles, its <head> and <html>.
-  await expect(page.locator('#host-text')).toHaveText('Week 3 — Hermite and Bezier curves');
-  expect(await page.locator('#host-text').evaluate((el) => getComputedStyle(el).fontSize)).toBe(
-    '40px',
-  );
-  expect(await page.evaluate(() => document.head.querySelectorAll('style, link').length)).toBe(1);
-  expect(await page.evaluate(() => document.documentElement.getAttribute('class'))).toBeNull();
-
-  // Independent: dragging P4 of the Hermite figure changes its G only.
-  await drag(page, hermite.locator('[data-handle="P4"]'), 40, -30);
-  await expect.poll(async () => (await matrixOf(hermite, 'G'))[1]).not.toEqual([4, 0]);
-  const moved = await matrixOf(hermite, 'G');
-  expect(moved[1]![0]).toBeGreaterThan(4);
-  expect(moved[1]![1]).toBeGreaterThan(0);
-  expect(moved.filter((_, i) => i !== 1)).toEqual(gH.filter((_, i) => i !== 1));
-  expectClose(await matrixOf(hermite, 'C'), mul(M_H, moved), 'hermite C after the drag');
-  expect(await matrixOf(bezier, 'G')).toEqual(gB);
-});
-
-test('attributes drive a figure live, read back, and a change event reports the reader’s edits', async ({
-  page,
-}) => {
-  await openHost(
-    page,
-    '<curves-figure id="lab" scene="lab" basis="bezier" g="0,0;1,3;4,3;5,0" t="0.5"></curves-figure>',
-  );
-  await figuresReady(page);
-  const lab = page.locator('#lab');
-  await page.evaluate(() => {
-    const w = window as unknown as { events: unknown[] };
-    w.events = [];
-    document.querySelector('#lab')!.addEventListener('change', (e) => {
-      w.events.push((e as CustomEvent).detail);
+    // The page's CSS does not reach in: canvases show, type is the figure's own size.
+    for (const figure of [hermite, bezier]) {
+      const canvas = figure.locator('canvas.plane-canvas');
+      await expect(canvas).toBeVisible();
+      const box = await canvas.boundingBox();
+      expect(box!.width).toBeGreaterThan(300);
+      expect(box!.height).toBeGreaterThan(200);
+      const rootSize = await figure
+        .locator('.cf-root')
+        .evaluate((el) => getComputedStyle(el).fontSize);
+      expect(rootSize).toBe('15px');
+    }
+    // …and the canvas is drawn: the curve's ink is there, not just the background.
+    const inked = await page.evaluate(() => {
+      const canvas = document
+        .querySelector('#bezier')!
+        .shadowRoot!.querySelector('canvas.plane-canvas') as HTMLCanvasElement;
+      const data = canvas.getContext('2d')!.getImageData(0, 0, canvas.width, canvas.height).data;
+      let dark = 0;
+      for (let i = 0; i < data.length; i += 4) if (data[i]! < 80 && data[i + 1]! < 80) dark++;
+      return dark;
     });
-  });
+    expect(inked).toBeGreaterThan(500);
+    // KaTeX's fonts are in the document's font set (the FontFace API), and loaded.
+    expect(
+      await page.evaluate(() =>
+        [...document.fonts].some(
+          (f) => f.family.replace(/"/g, '') === 'KaTeX_Main' && f.status === 'loaded',
+        ),
+      ),
+    ).toBe(true);
 
-  // t: T(0.25) = [1/64, 1/16, 1/4, 1].
-  await lab.evaluate((el) => el.setAttribute('t', '0.25'));
-  await expect.poll(async () => (await matrixOf(lab, 'T'))[0]).toEqual([0.016, 0.063, 0.25, 1]);
-  expectClose(
-    await matrixOf(lab, 'Q'),
-    mul([[1 / 64, 1 / 16, 1 / 4, 1]], mul(M_B, await matrixOf(lab, 'G'))),
-    'Q(0.25)',
-  );
-  // g: a new geometry, every factor follows.
-  await lab.evaluate((el) => el.setAttribute('g', '1,1;2,5;6,5;7,1'));
-  await expect
-    .poll(() => matrixOf(lab, 'G'))
-    .toEqual([
-      [1, 1],
-      [2, 5],
-      [6, 5],
-      [7, 1],
-    ]);
-  // basis: the shape stays, G is converted (Hermite rows P1;P4;R1;R4 with R = 3·(ΔP)).
-  await lab.evaluate((el) => el.setAttribute('basis', 'hermite'));
-  await expect
-    .poll(() => matrixOf(lab, 'G'))
-    .toEqual([
-      [1, 1],
-      [7, 1],
-      [3, 12],
-      [3, -12],
-    ]);
-  await expect(lab.locator('select')).toHaveValue('hermite');
-  // A malformed value is refused politely and the figure keeps its state.
-  await lab.evaluate((el) => el.setAttribute('t', 'soon'));
-  await expect(lab.locator('.notice')).toContainText('t=“soon” was ignored');
-  expect((await matrixOf(lab, 'T'))[0]).toEqual([0.016, 0.063, 0.25, 1]);
-  // Setting attributes is the author's doing: no change event for it.
-  expect(await page.evaluate(() => (window as unknown as { events: unknown[] }).events)).toEqual(
-    [],
-  );
+    // The page itself is untouched: its text, its styles, its <head> and <html>.
+    await expect(page.locator('#host-text')).toHaveText('Week 3 — Hermite and Bezier curves');
+    expect(await page.locator('#host-text').evaluate((el) => getComputedStyle(el).fontSize)).toBe(
+      '40px',
+    );
+    expect(await page.evaluate(() => document.head.querySelectorAll('style, link').length)).toBe(1);
+    expect(await page.evaluate(() => document.documentElement.getAttribute('class'))).toBeNull();
 
-  // The reader drags P1: the attributes read back the new state, and one event said so.
-  await drag(page, lab.locator('[data-handle="P1"]'), -30, 30);
-  await expect
-    .poll(() => lab.evaluate((el) => el.getAttribute('g')))
-    .not.toBe('1,1;7,1;3,12;3,-12');
-  const g = await matrixOf(lab, 'G');
-  const attr = await lab.evaluate((el) => el.getAttribute('g'));
-  expect(attr).toBe(g.map((row) => row.join(',')).join(';'));
-  const detail = await page.evaluate(() => {
-    const events = (
-      window as unknown as { events: { scene: string; basis: string; g: string; t: number }[] }
-    ).events;
-    return events[events.length - 1];
-  });
-  expect(detail).toMatchObject({ scene: 'lab', basis: 'hermite', g: attr, t: 0.25 });
-  expect(await lab.evaluate((el) => (el as unknown as { g: string }).g)).toBe(attr);
+    // Independent: dragging P4 of the Hermite figure changes its G only.
+    await drag(page, hermite.locator('[data-handle="P4"]'), 40, -30);
+    await expect.poll(async () => (await matrixOf(hermite, 'G'))[1]).not.toEqual([4, 0]);
+    const moved = await matrixOf(hermite, 'G');
+    expect(moved[1]![0]).toBeGreaterThan(4);
+    expect(moved[1]![1]).toBeGreaterThan(0);
+    expect(moved.filter((_, i) => i !== 1)).toEqual(gH.filter((_, i) => i !== 1));
+    expectClose(await matrixOf(hermite, 'C'), mul(M_H, moved), 'hermite C after the drag');
+    expect(await matrixOf(bezier, 'G')).toEqual(gB);
+  },
+);
 
-  // scene: the element becomes another figure.
-  await lab.evaluate((el) => el.setAttribute('scene', 'bernstein'));
-  await expect(lab.locator('[data-scene="bernstein"]')).toBeVisible();
-});
+sharedPageTest(
+  'attributes drive a figure live, read back, and a change event reports the reader’s edits',
+  async ({ page }) => {
+    await openHost(
+      page,
+      '<curves-figure id="lab" scene="lab" basis="bezier" g="0,0;1,3;4,3;5,0" t="0.5"></curves-figure>',
+    );
+    await figuresReady(page);
+    const lab = page.locator('#lab');
+    await page.evaluate(() => {
+      const w = window as unknown as { events: unknown[] };
+      w.events = [];
+      document.querySelector('#lab')!.addEventListener('change', (e) => {
+        w.events.push((e as CustomEvent).detail);
+      });
+    });
+
+    // t: T(0.25) = [1/64, 1/16, 1/4, 1].
+    await lab.evaluate((el) => el.setAttribute('t', '0.25'));
+    await expect.poll(async () => (await matrixOf(lab, 'T'))[0]).toEqual([0.016, 0.063, 0.25, 1]);
+    expectClose(
+      await matrixOf(lab, 'Q'),
+      mul([[1 / 64, 1 / 16, 1 / 4, 1]], mul(M_B, await matrixOf(lab, 'G'))),
+      'Q(0.25)',
+    );
+    // g: a new geometry, every factor follows.
+    await lab.evaluate((el) => el.setAttribute('g', '1,1;2,5;6,5;7,1'));
+    await expect
+      .poll(() => matrixOf(lab, 'G'))
+      .toEqual([
+        [1, 1],
+        [2, 5],
+        [6, 5],
+        [7, 1],
+      ]);
+    // basis: the shape stays, G is converted (Hermite rows P1;P4;R1;R4 with R = 3·(ΔP)).
+    await lab.evaluate((el) => el.setAttribute('basis', 'hermite'));
+    await expect
+      .poll(() => matrixOf(lab, 'G'))
+      .toEqual([
+        [1, 1],
+        [7, 1],
+        [3, 12],
+        [3, -12],
+      ]);
+    await expect(lab.locator('select')).toHaveValue('hermite');
+    // A malformed value is refused politely and the figure keeps its state.
+    await lab.evaluate((el) => el.setAttribute('t', 'soon'));
+    await expect(lab.locator('.notice')).toContainText('t=“soon” was ignored');
+    expect((await matrixOf(lab, 'T'))[0]).toEqual([0.016, 0.063, 0.25, 1]);
+    // Setting attributes is the author's doing: no change event for it.
+    expect(await page.evaluate(() => (window as unknown as { events: unknown[] }).events)).toEqual(
+      [],
+    );
+
+    // The reader drags P1: the attributes read back the new state, and one event said so.
+    await drag(page, lab.locator('[data-handle="P1"]'), -30, 30);
+    await expect
+      .poll(() => lab.evaluate((el) => el.getAttribute('g')))
+      .not.toBe('1,1;7,1;3,12;3,-12');
+    const g = await matrixOf(lab, 'G');
+    const attr = await lab.evaluate((el) => el.getAttribute('g'));
+    expect(attr).toBe(g.map((row) => row.join(',')).join(';'));
+    const detail = await page.evaluate(() => {
+      const events = (
+        window as unknown as { events: { scene: string; basis: string; g: string; t: number }[] }
+      ).events;
+      return events[events.length - 1];
+    });
+    expect(detail).toMatchObject({ scene: 'lab', basis: 'hermite', g: attr, t: 0.25 });
+    expect(await lab.evaluate((el) => (el as unknown as { g: string }).g)).toBe(attr);
+
+    // scene: the element becomes another figure.
+    await lab.evaluate((el) => el.setAttribute('scene', 'bernstein'));
+    await expect(lab.locator('[data-scene="bernstein"]')).toBeVisible();
+  },
+);
 
 /** Counts what figures hold on window, document and media queries, plus observers and frames. */
 const INSTRUMENT = () => {
@@ -401,11 +403,11 @@ test('removing figures releases every listener, observer and animation frame', a
   expect((await snapshot()).frames).toBe(after.frames);
 });
 
-test('the iframe embed runs under sandbox="allow-scripts" and reports its height', async ({
-  page,
-}) => {
-  const src = appUrl('embed.html?scene=hermite&g=0,0;4,0;3,6;3,-6&t=0.5&parts=curve%20matrices');
-  const html = `<!doctype html><html><head><meta charset="utf-8"><title>LMS page</title></head><body>
+sharedPageTest(
+  'the iframe embed runs under sandbox="allow-scripts" and reports its height',
+  async ({ page }) => {
+    const src = appUrl('embed.html?scene=hermite&g=0,0;4,0;3,6;3,-6&t=0.5&parts=curve%20matrices');
+    const html = `<!doctype html><html><head><meta charset="utf-8"><title>LMS page</title></head><body>
 <p>Before the figure.</p>
 <iframe id="frame" src="${src}" title="Hermite curve" sandbox="allow-scripts" style="width: 900px; height: 300px; border: 0"></iframe>
 <script>
@@ -415,72 +417,74 @@ test('the iframe embed runs under sandbox="allow-scripts" and reports its height
       if (f.contentWindow === e.source && e.data?.type === 'curves-lab:height') { window.heights.push(e.data.height); f.style.height = e.data.height + 'px'; }
   });
 </script></body></html>`;
-  await openPage(page, html);
-  const frame = page.frameLocator('#frame');
-  await expect(frame.locator('[data-matrix="G"] annotation')).toHaveCount(1);
-  const tex = await frame.locator('[data-matrix="G"] annotation').textContent();
-  expect(parseBmatrix(tex ?? '').map((r) => r.map(texNumber))).toEqual([
-    [0, 0],
-    [4, 0],
-    [3, 6],
-    [3, -6],
-  ]);
-  const q = await frame.locator('[data-matrix="Q"] annotation').textContent();
-  expect(parseBmatrix(q ?? '').map((r) => r.map(texNumber))).toEqual([[2, 1.5]]);
-  // The frame told its parent its height, and the host script applied it.
-  await expect
-    .poll(() => page.evaluate(() => (window as unknown as { heights: number[] }).heights.length))
-    .toBeGreaterThan(0);
-  const reported = await page.evaluate(() => {
-    const h = (window as unknown as { heights: number[] }).heights;
-    return h[h.length - 1]!;
-  });
-  expect(reported).toBeGreaterThan(400);
-  await expect.poll(() => page.locator('#frame').evaluate((f) => f.clientHeight)).toBe(reported);
-  // The frame is sandboxed for real: an opaque origin, no storage.
-  const origin = await page.frame({ url: /embed\.html/ })!.evaluate(() => self.origin);
-  expect(origin).toBe('null');
-});
+    await openPage(page, html);
+    const frame = page.frameLocator('#frame');
+    await expect(frame.locator('[data-matrix="G"] annotation')).toHaveCount(1);
+    const tex = await frame.locator('[data-matrix="G"] annotation').textContent();
+    expect(parseBmatrix(tex ?? '').map((r) => r.map(texNumber))).toEqual([
+      [0, 0],
+      [4, 0],
+      [3, 6],
+      [3, -6],
+    ]);
+    const q = await frame.locator('[data-matrix="Q"] annotation').textContent();
+    expect(parseBmatrix(q ?? '').map((r) => r.map(texNumber))).toEqual([[2, 1.5]]);
+    // The frame told its parent its height, and the host script applied it.
+    await expect
+      .poll(() => page.evaluate(() => (window as unknown as { heights: number[] }).heights.length))
+      .toBeGreaterThan(0);
+    const reported = await page.evaluate(() => {
+      const h = (window as unknown as { heights: number[] }).heights;
+      return h[h.length - 1]!;
+    });
+    expect(reported).toBeGreaterThan(400);
+    await expect.poll(() => page.locator('#frame').evaluate((f) => f.clientHeight)).toBe(reported);
+    // The frame is sandboxed for real: an opaque origin, no storage.
+    const origin = await page.frame({ url: /embed\.html/ })!.evaluate(() => self.origin);
+    expect(origin).toBe('null');
+  },
+);
 
-test('a figure appears at its final height (no layout shift), and its table takes typed decimals', async ({
-  page,
-}) => {
-  await openHost(page, '<main id="course" style="width: 880px"></main>');
-  // Every height the figure ever takes, from insertion on (fonts not loaded yet).
-  await page.evaluate(() => {
-    const w = window as unknown as { heights: number[] };
-    w.heights = [];
-    const el = document.createElement('curves-figure');
-    el.setAttribute('scene', 'lab');
-    el.setAttribute('basis', 'catmull-rom');
-    el.setAttribute('parts', 'curve plot matrices table controls');
-    // The page's `all: revert` makes the element inline: watch the block it sits in.
-    const course = document.querySelector('#course')!;
-    new ResizeObserver(([entry]) => w.heights.push(entry!.borderBoxSize[0]!.blockSize)).observe(
-      course,
-    );
-    course.append(el);
-  });
-  await figuresReady(page);
-  await page.waitForTimeout(400);
-  const heights = await page.evaluate(() => (window as unknown as { heights: number[] }).heights);
-  // Empty until it can be laid out with its fonts, then one height, kept.
-  const shown = heights.filter((hgt) => hgt > 0);
-  expect(shown.length).toBeGreaterThan(0);
-  expect(shown[0]!).toBeGreaterThan(400);
-  expect(Math.max(...shown) - Math.min(...shown)).toBeLessThanOrEqual(1);
+sharedPageTest(
+  'a figure appears at its final height (no layout shift), and its table takes typed decimals',
+  async ({ page }) => {
+    await openHost(page, '<main id="course" style="width: 880px"></main>');
+    // Every height the figure ever takes, from insertion on (fonts not loaded yet).
+    await page.evaluate(() => {
+      const w = window as unknown as { heights: number[] };
+      w.heights = [];
+      const el = document.createElement('curves-figure');
+      el.setAttribute('scene', 'lab');
+      el.setAttribute('basis', 'catmull-rom');
+      el.setAttribute('parts', 'curve plot matrices table controls');
+      // The page's `all: revert` makes the element inline: watch the block it sits in.
+      const course = document.querySelector('#course')!;
+      new ResizeObserver(([entry]) => w.heights.push(entry!.borderBoxSize[0]!.blockSize)).observe(
+        course,
+      );
+      course.append(el);
+    });
+    await figuresReady(page);
+    await page.waitForTimeout(400);
+    const heights = await page.evaluate(() => (window as unknown as { heights: number[] }).heights);
+    // Empty until it can be laid out with its fonts, then one height, kept.
+    const shown = heights.filter((hgt) => hgt > 0);
+    expect(shown.length).toBeGreaterThan(0);
+    expect(shown[0]!).toBeGreaterThan(400);
+    expect(Math.max(...shown) - Math.min(...shown)).toBeLessThanOrEqual(1);
 
-  // Inside the shadow root the table must not rewrite "1." under the cursor.
-  // (The lab's Catmull-Rom default has P1 = (0, -17): the Bezier S-bend, converted.)
-  const field = page.getByRole('textbox', { name: 'P1 x' });
-  await field.click();
-  await field.press('ControlOrMeta+a');
-  await field.pressSequentially('1.25');
-  await expect(field).toHaveValue('1.25');
-  await expect
-    .poll(async () => (await matrixOf(page.locator('curves-figure'), 'G'))[0])
-    .toEqual([1.25, -17]);
-});
+    // Inside the shadow root the table must not rewrite "1." under the cursor.
+    // (The lab's Catmull-Rom default has P1 = (0, -17): the Bezier S-bend, converted.)
+    const field = page.getByRole('textbox', { name: 'P1 x' });
+    await field.click();
+    await field.press('ControlOrMeta+a');
+    await field.pressSequentially('1.25');
+    await expect(field).toHaveValue('1.25');
+    await expect
+      .poll(async () => (await matrixOf(page.locator('curves-figure'), 'G'))[0])
+      .toEqual([1.25, -17]);
+  },
+);
 
 test('embed.html without parameters: the docs, with live examples and snippets to copy', async ({
   page,

@@ -1,5 +1,5 @@
 /** Lecture mode: the scenes in the lecture's order, by keyboard and clicker, with the URL following. */
-import { expect, openApp, test } from './fixtures';
+import { expect, openApp, sharedPageTest, test } from './fixtures';
 import { SCENE_ORDER } from './sceneOrder';
 
 const ORDER = SCENE_ORDER;
@@ -7,28 +7,31 @@ const ORDER = SCENE_ORDER;
 const sceneOf = (page: import('@playwright/test').Page) =>
   page.locator('.scene-host').getAttribute('data-scene');
 
-test('arrow keys walk through every scene in lecture order and back', async ({ page }) => {
-  test.setTimeout(120_000);
-  await openApp(page);
-  expect(await sceneOf(page)).toBe('contents');
-  for (const id of ORDER) {
+sharedPageTest(
+  'arrow keys walk through every scene in lecture order and back',
+  async ({ page }) => {
+    test.setTimeout(120_000);
+    await openApp(page);
+    expect(await sceneOf(page)).toBe('contents');
+    for (const id of ORDER) {
+      await page.locator('body').press('ArrowRight');
+      await expect(page.locator('.scene-host')).toHaveAttribute('data-scene', id);
+      expect(new URL(page.url()).searchParams.get('scene')).toBe(id);
+      // Move focus off any control the scene focused, as a clicker user never clicks.
+      await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
+    }
+    // At the end, further steps stay on the last scene.
     await page.locator('body').press('ArrowRight');
-    await expect(page.locator('.scene-host')).toHaveAttribute('data-scene', id);
-    expect(new URL(page.url()).searchParams.get('scene')).toBe(id);
-    // Move focus off any control the scene focused, as a clicker user never clicks.
-    await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
-  }
-  // At the end, further steps stay on the last scene.
-  await page.locator('body').press('ArrowRight');
-  await expect(page.locator('.scene-host')).toHaveAttribute('data-scene', 'lab');
-  for (const id of [...ORDER].reverse().slice(1)) {
+    await expect(page.locator('.scene-host')).toHaveAttribute('data-scene', 'lab');
+    for (const id of [...ORDER].reverse().slice(1)) {
+      await page.locator('body').press('ArrowLeft');
+      await expect(page.locator('.scene-host')).toHaveAttribute('data-scene', id);
+      await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
+    }
     await page.locator('body').press('ArrowLeft');
-    await expect(page.locator('.scene-host')).toHaveAttribute('data-scene', id);
-    await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
-  }
-  await page.locator('body').press('ArrowLeft');
-  await expect(page.locator('.scene-host')).toHaveAttribute('data-scene', 'contents');
-});
+    await expect(page.locator('.scene-host')).toHaveAttribute('data-scene', 'contents');
+  },
+);
 
 test('a presentation clicker (Page Down / Page Up) steps even while a control has focus', async ({
   page,
@@ -44,13 +47,16 @@ test('a presentation clicker (Page Down / Page Up) steps even while a control ha
   await expect(page.locator('.scene-host')).toHaveAttribute('data-scene', 'blending');
 });
 
-test('arrow keys on a control point move the point, not the lecture', async ({ page }) => {
-  await openApp(page, 'scene=lab');
-  await page.locator('[data-handle="P1"]').focus();
-  await page.keyboard.press('ArrowRight');
-  await expect(page.locator('.scene-host')).toHaveAttribute('data-scene', 'lab');
-  await expect(page.getByLabel('P1 x', { exact: true })).not.toHaveValue('0');
-});
+sharedPageTest(
+  'arrow keys on a control point move the point, not the lecture',
+  async ({ page }) => {
+    await openApp(page, 'scene=lab');
+    await page.locator('[data-handle="P1"]').focus();
+    await page.keyboard.press('ArrowRight');
+    await expect(page.locator('.scene-host')).toHaveAttribute('data-scene', 'lab');
+    await expect(page.getByLabel('P1 x', { exact: true })).not.toHaveValue('0');
+  },
+);
 
 test('? opens the keyboard help; the projector setting persists across a reload', async ({
   page,
@@ -75,30 +81,31 @@ test('? opens the keyboard help; the projector setting persists across a reload'
   expect(projectorSize).toBeGreaterThan(15); // 19 px against 15 px without it
 });
 
-test('the table of contents lists every scene with a preview, and a card opens its scene', async ({
-  page,
-}) => {
-  await openApp(page);
-  const ids = await page
-    .locator('.card')
-    .evaluateAll((cards) => cards.map((c) => c.getAttribute('data-scene')));
-  expect(ids).toEqual(ORDER);
-  // Each preview was drawn (a blank canvas would be one colour).
-  const drawn = await page.locator('.card canvas').evaluateAll((canvases) =>
-    canvases.map((c) => {
-      const ctx = (c as HTMLCanvasElement).getContext('2d')!;
-      const data = ctx.getImageData(
-        0,
-        0,
-        (c as HTMLCanvasElement).width,
-        (c as HTMLCanvasElement).height,
-      ).data;
-      let ink = 0;
-      for (let i = 3; i < data.length; i += 4) if (data[i]! > 0) ink++;
-      return ink;
-    }),
-  );
-  for (const ink of drawn) expect(ink).toBeGreaterThan(200);
-  await page.locator('.card[data-scene="bezier"]').click();
-  await expect(page.locator('.scene-host')).toHaveAttribute('data-scene', 'bezier');
-});
+sharedPageTest(
+  'the table of contents lists every scene with a preview, and a card opens its scene',
+  async ({ page }) => {
+    await openApp(page);
+    const ids = await page
+      .locator('.card')
+      .evaluateAll((cards) => cards.map((c) => c.getAttribute('data-scene')));
+    expect(ids).toEqual(ORDER);
+    // Each preview was drawn (a blank canvas would be one colour).
+    const drawn = await page.locator('.card canvas').evaluateAll((canvases) =>
+      canvases.map((c) => {
+        const ctx = (c as HTMLCanvasElement).getContext('2d')!;
+        const data = ctx.getImageData(
+          0,
+          0,
+          (c as HTMLCanvasElement).width,
+          (c as HTMLCanvasElement).height,
+        ).data;
+        let ink = 0;
+        for (let i = 3; i < data.length; i += 4) if (data[i]! > 0) ink++;
+        return ink;
+      }),
+    );
+    for (const ink of drawn) expect(ink).toBeGreaterThan(200);
+    await page.locator('.card[data-scene="bezier"]').click();
+    await expect(page.locator('.scene-host')).toHaveAttribute('data-scene', 'bezier');
+  },
+);
