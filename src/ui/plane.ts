@@ -155,10 +155,14 @@ export function createPlane(options: PlaneOptions): Plane {
     layoutStale = true;
     // A new window size refits a fitted view, so a narrower window does not crop the figure;
     // a few pixels of layout (a basis switch, a longer legend) leave the camera be.
-    if (!cam || (fitted && windowResized)) fit();
-    else cam = resizeCamera(cam, surface.width, surface.height);
+    const refit = fitted && windowResized;
     windowResized = false;
-    render();
+    // fit() paints; painting again here drew every new figure twice.
+    if (refit || !cam) fit();
+    else {
+      cam = resizeCamera(cam, surface.width, surface.height);
+      render();
+    }
   });
   disposer.add(() => surface.destroy());
 
@@ -222,8 +226,11 @@ export function createPlane(options: PlaneOptions): Plane {
 
   // The grid changes with the camera, the size and the theme only: while a point is dragged
   // it is copied from a bitmap drawn once, instead of stroking and labelling every line again.
+  // A grid painted only once (a figure opened and looked at) is drawn straight on screen: the
+  // bitmap, as large as the canvas, is made when the same grid is painted a second time.
   let gridBitmap: OffscreenCanvas | undefined;
   let gridKey = '';
+  let lastGridKey = '';
   function drawGridOnScreen(pen: CanvasRenderingContext2D, c: Camera, th: Theme): void {
     const dpr = surface.dpr;
     // An OffscreenCanvas is no DOM node, so a figure holds no detached element for it.
@@ -250,6 +257,11 @@ export function createPlane(options: PlaneOptions): Plane {
       th.strokeScale,
     ].join(' ');
     if (key !== gridKey || !gridBitmap) {
+      if (key !== lastGridKey) {
+        lastGridKey = key;
+        drawGrid(pen, c, th);
+        return;
+      }
       gridBitmap ??= new OffscreenCanvas(canvas.width, canvas.height);
       // Resized only when the canvas was (drawGrid paints every pixel, so no clear is needed).
       if (gridBitmap.width !== canvas.width) gridBitmap.width = canvas.width;
