@@ -29,9 +29,12 @@ export default defineConfig({
       executablePath,
       args: [...CHROMIUM_ARGS],
     },
-    // A failing test keeps its action log, console and network; a screenshot is taken only
-    // then. DOM snapshots and screencast frames on every action cost 40 % of the suite's time.
-    trace: { mode: 'retain-on-failure', screenshots: false, snapshots: false },
+    // Locally a failing test keeps its action log, console and network; a screenshot is taken
+    // only then. DOM snapshots and screencast frames on every action cost 40 % of the suite's
+    // time. CI keeps only what it prints (the error and its call log), so it records no trace.
+    trace: process.env.CI
+      ? 'off'
+      : { mode: 'retain-on-failure', screenshots: false, snapshots: false },
     screenshot: 'only-on-failure',
   },
   projects: [
