@@ -4,7 +4,15 @@
  * switching basis, moving points with the keyboard and moving t.
  */
 import type { Locator, Page } from '@playwright/test';
-import { expect, openApp, readMatrix, readNumbers, sharedPageTest, test } from './fixtures';
+import {
+  expect,
+  openApp,
+  readMatrix,
+  readNumbers,
+  settled,
+  sharedPageTest,
+  test,
+} from './fixtures';
 
 type Mat = number[][];
 
@@ -170,10 +178,11 @@ sharedPageTest(
     await page.mouse.down();
     await page.mouse.move(start.x + dx, start.y + dy, { steps: 8 });
     await page.mouse.up();
+    // The store draws on the next frame: two frames later the page shows where the drag ended.
+    await settled(page);
 
     const want: Mat = ARCH_G.map((r) => r.slice());
     want[1] = [1 + dx / scale, 3 - dy / scale];
-    await expect.poll(async () => (await readNumbers(page, 'G'))[1]![0]).not.toBe(1);
     const g = await readNumbers(page, 'G');
     expectClose(g, want, 0.05, 'G after the drag');
     // Only P2 moved, and the handle followed the pointer on screen.
@@ -190,10 +199,13 @@ sharedPageTest(
     const [gx, gy] = (await readMatrix(page, 'G'))[1]!;
     await expect(liveRegion(page)).toHaveText(`P2 moved to (${gx}, ${gy})`);
 
-    // The URL follows (throttled 250 ms).
+    // The URL follows (throttled 250 ms), to where the drag ended: a write from mid-drag may
+    // stand there first.
+    const within = (a: Mat | undefined): boolean =>
+      !!a && a.every((row, i) => row.every((v, j) => Math.abs(v - g[i]![j]!) <= DISPLAY_TOL));
     await expect
-      .poll(() => urlGeometry(page)?.[1], { timeout: 2000, intervals: [100] })
-      .not.toEqual([1, 3]);
+      .poll(() => within(urlGeometry(page)), { timeout: 2000, intervals: [100] })
+      .toBe(true);
     const url = new URL(page.url());
     expect(url.searchParams.get('scene')).toBe('lab');
     expect(url.searchParams.get('basis')).toBe('bezier');

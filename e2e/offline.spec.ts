@@ -9,7 +9,7 @@ import type { AddressInfo, Socket } from 'node:net';
 import { extname, join, resolve } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import type { Page } from '@playwright/test';
-import { expect, readNumbers, test } from './fixtures';
+import { expect, readNumbers, settled, test } from './fixtures';
 
 // The service worker is under test here (playwright.config.ts blocks it elsewhere).
 test.use({ serviceWorkers: 'allow' });
@@ -72,7 +72,8 @@ test('curves-lab.html from disk, with the network refused, renders the lab and f
   expect(await katexMainLoaded(page)).toBe(true);
 
   await dragBy(page, 'P2', 30, -20);
-  await expect.poll(async () => (await readNumbers(page, 'G'))[1]).not.toEqual([1, 3]);
+  // Where the drag ended, G and C from the same frame.
+  await settled(page);
   const g1 = await readNumbers(page, 'G');
   expect(g1[1]![0]).toBeGreaterThan(1);
   expect(g1[1]![1]).toBeGreaterThan(3);

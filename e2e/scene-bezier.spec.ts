@@ -5,7 +5,14 @@
  * dragging, using the keyboard and moving t.
  */
 import type { Locator, Page } from '@playwright/test';
-import { expect, openApp, readMatrix, readNumbers, sharedPageTest as test } from './fixtures';
+import {
+  expect,
+  openApp,
+  readMatrix,
+  readNumbers,
+  settled,
+  sharedPageTest as test,
+} from './fixtures';
 
 type Mat = number[][];
 
@@ -194,8 +201,9 @@ test('dragging P2 sets R1 = 3(P2 − P1) in G_h; R4, P1, P4 stay; de Casteljau s
   await page.mouse.down();
   await page.mouse.move(start.x + dx, start.y + dy, { steps: 8 });
   await page.mouse.up();
+  // The store draws on the next frame: two frames later the page shows where the drag ended.
+  await settled(page);
 
-  await expect.poll(async () => (await readNumbers(page, 'G', PANEL))[1]).not.toEqual([1, 3]);
   const g = await readNumbers(page, 'G', PANEL);
   const [p2x, p2y] = g[1]!;
   expect(Math.abs(p2x! - (1 + dx / scale))).toBeLessThan(0.05);
