@@ -31,6 +31,7 @@ declare global {
     __pwned?: unknown;
     __injected?: string[];
     __show?: (query: string) => Promise<Shown>;
+    __showAll?: (queries: readonly string[]) => Promise<Shown[]>;
   }
 }
 
@@ -82,6 +83,12 @@ async function installHarness(page: Page): Promise<void> {
         nonFinite: text.match(/NaN|Infinity|undefined/g) ?? [],
       };
     };
+    // One round trip for a whole group: the cases still run one after another in the page.
+    window.__showAll = async (queries) => {
+      const shown: Shown[] = [];
+      for (const query of queries) shown.push(await window.__show!(query));
+      return shown;
+    };
   });
 }
 
@@ -131,24 +138,31 @@ for (let part = 0; part < PARTS; part++) {
     for (const group of groups.filter((_, i) => i % PARTS === part)) {
       const none: FuzzVariant = { bad: [], refused: [], repeated: [] };
       const valid = queries(group, none).valid;
-      const alone = await page.evaluate((q) => window.__show!(q), valid);
-      expect(alone.scene, valid).toBe(group.scene);
-      expect(alone.notices, valid).toEqual([]);
-      expect(alone.nonFinite, valid).toEqual([]);
-      for (const v of group.variants) {
-        const query = queries(group, v).withBad;
-        const shown = await page.evaluate((q) => window.__show!(q), query);
+      const withBad = group.variants.map((v) => queries(group, v).withBad);
+      const [alone, ...all] = await page.evaluate(
+        (qs) => window.__showAll!(qs),
+        [valid, ...withBad],
+      );
+      expect(alone!.scene, valid).toBe(group.scene);
+      expect(alone!.notices, valid).toEqual([]);
+      expect(alone!.nonFinite, valid).toEqual([]);
+      for (const [k, v] of group.variants.entries()) {
+        const query = withBad[k]!;
+        const shown = all[k]!;
         cases++;
         expect(shown.scene, query).toBe(group.scene);
         expectNotices(shown, query, v);
         // The fallback touched the bad parts only: the scene shows what the valid parts show.
-        expect(shown.fingerprint, query).toBe(alone.fingerprint);
+        expect(shown.fingerprint, query).toBe(alone!.fingerprint);
         expect(shown.nonFinite, query).toEqual([]);
       }
     }
-    for (const raw of unknownScenes.filter((_, i) => i % PARTS === part)) {
-      const query = `scene=${raw}&t=0.5`;
-      const shown = await page.evaluate((q) => window.__show!(q), query);
+    const unknown = unknownScenes
+      .filter((_, i) => i % PARTS === part)
+      .map((raw) => `scene=${raw}&t=0.5`);
+    const unknownShown = await page.evaluate((qs) => window.__showAll!(qs), unknown);
+    for (const [k, query] of unknown.entries()) {
+      const shown = unknownShown[k]!;
       cases++;
       expect(shown.scene, query).toBe('contents');
       const said = quote(new URLSearchParams(query).get('scene') ?? '');
