@@ -1,6 +1,7 @@
 /** Primitive marks of the curve view, in canvas CSS px: polylines, arrows, handles. */
 import type { Vec2 } from '../math/vector';
 import type { Camera } from './camera';
+import type { Theme } from './palette';
 import type { Pen } from './pen';
 
 /** A polyline through world points stored as x0,y0,x1,y1,… (the curve's sample buffer). */
@@ -151,6 +152,40 @@ export function haloText(
   pen.fillStyle = color;
   pen.fillText(text, x, y);
   pen.restore();
+}
+
+/**
+ * The moving point Q(t): a ring in the point colour over the background, and its label
+ * (`Q(0.3)`) beside it, `labelDy` px below the centre (negative: above). `k` is the theme's
+ * stroke scale.
+ */
+export function drawMovingPoint(
+  pen: Pen,
+  at: Vec2,
+  label: string,
+  th: Theme,
+  k: number,
+  radius: number,
+  labelDy: number,
+): void {
+  pen.save();
+  pen.fillStyle = th.background;
+  pen.strokeStyle = th.point;
+  pen.lineWidth = 3 * k;
+  pen.beginPath();
+  pen.arc(at[0], at[1], radius * k, 0, Math.PI * 2);
+  pen.fill();
+  pen.stroke();
+  pen.restore();
+  haloText(
+    pen,
+    label,
+    at[0] + 10 * k,
+    at[1] + labelDy * k,
+    th.point,
+    th.background,
+    `600 ${th.fontSize + 1}px ${th.fontFamily}`,
+  );
 }
 
 /**

@@ -10,7 +10,7 @@ import type { Camera } from '../render/camera';
 import { worldToScreen } from '../render/camera';
 import type { Theme } from '../render/palette';
 import type { Pen } from '../render/pen';
-import { drawArrow, haloText, pathThrough, strokeSamples } from '../render/shapes';
+import { drawArrow, drawMovingPoint, pathThrough, strokeSamples } from '../render/shapes';
 import type { CurveFigureState } from './curveState';
 import { derive, handlesOf, moveHandle } from './curveState';
 import { Disposer, h } from './dom';
@@ -111,25 +111,7 @@ export function drawCurveFigure(pen: Pen, cam: Camera, th: Theme, s: CurveFigure
       [7, 4],
     );
   }
-  const [qx, qy] = scr(q);
-  pen.save();
-  pen.fillStyle = th.background;
-  pen.strokeStyle = th.point;
-  pen.lineWidth = 3 * k;
-  pen.beginPath();
-  pen.arc(qx, qy, 6 * k, 0, Math.PI * 2);
-  pen.fill();
-  pen.stroke();
-  pen.restore();
-  haloText(
-    pen,
-    `Q(${formatDecimal(s.t)})`,
-    qx + 10 * k,
-    qy - 8 * k,
-    th.point,
-    th.background,
-    `600 ${th.fontSize + 1}px ${th.fontFamily}`,
-  );
+  drawMovingPoint(pen, scr(q), `Q(${formatDecimal(s.t)})`, th, k, 6, -8);
 }
 
 /** The figure in words: the basis, each row of G, and Q(t) — what the picture shows. */

@@ -10,7 +10,7 @@ import { screenToWorld, worldToScreen } from '../../render/camera';
 import type { Theme } from '../../render/palette';
 import { DARK_THEME } from '../../render/palette';
 import type { Pen } from '../../render/pen';
-import { drawArrow, haloText } from '../../render/shapes';
+import { drawArrow, drawMovingPoint, haloText } from '../../render/shapes';
 import { h } from '../dom';
 import type { Plane, PlaneHandle } from '../plane';
 import { createPlane, fmtPoint } from '../plane';
@@ -437,22 +437,5 @@ export function drawChain(
     2.25 * k,
     [7, 4],
   );
-  pen.save();
-  pen.fillStyle = th.background;
-  pen.strokeStyle = th.point;
-  pen.lineWidth = 3 * k;
-  pen.beginPath();
-  pen.arc(q[0], q[1], 6.5 * k, 0, Math.PI * 2);
-  pen.fill();
-  pen.stroke();
-  pen.restore();
-  haloText(
-    pen,
-    `Q(${formatDecimal(s.t)})`,
-    q[0] + 10 * k,
-    q[1] + 22 * k,
-    th.point,
-    th.background,
-    `600 ${th.fontSize + 1}px ${th.fontFamily}`,
-  );
+  drawMovingPoint(pen, q, `Q(${formatDecimal(s.t)})`, th, k, 6.5, 22);
 }

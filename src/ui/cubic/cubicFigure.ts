@@ -7,7 +7,7 @@ import type { Vec2 } from '../../math';
 import { evaluate, formatDecimal, sampleCurve, velocity } from '../../math';
 import { worldToScreen } from '../../render/camera';
 import { GEOMETRY_DASHES } from '../../render/palette';
-import { drawArrow, haloText, strokeSamples } from '../../render/shapes';
+import { drawArrow, drawMovingPoint, haloText, strokeSamples } from '../../render/shapes';
 import { Disposer, h } from '../dom';
 import { createPlane, fmtPoint } from '../plane';
 import { theme } from '../settings';
@@ -129,25 +129,7 @@ export function createCubicFigure(store: Store<CubicState>): CubicFigure {
         2.5 * k,
         [7, 4],
       );
-      const [qx, qy] = scr(q);
-      pen.save();
-      pen.fillStyle = th.background;
-      pen.strokeStyle = th.point;
-      pen.lineWidth = 3 * k;
-      pen.beginPath();
-      pen.arc(qx, qy, 6 * k, 0, Math.PI * 2);
-      pen.fill();
-      pen.stroke();
-      pen.restore();
-      haloText(
-        pen,
-        `Q(${formatDecimal(s.t)})`,
-        qx + 10 * k,
-        qy + 20 * k,
-        th.point,
-        th.background,
-        `600 ${th.fontSize + 1}px ${th.fontFamily}`,
-      );
+      drawMovingPoint(pen, scr(q), `Q(${formatDecimal(s.t)})`, th, k, 6, 20);
     },
     fitPoints() {
       const s = store.get();
