@@ -162,6 +162,26 @@ self.addEventListener('fetch', (event) => {
 `;
 }
 
+/**
+ * `vite preview` serves every file as `no-cache`, so each page load asks again for all twenty
+ * of its files. Vite names every file under `assets/` by its content hash: one name is one
+ * content forever, so they may be kept for a year unasked (what a static host should send too). Pages,
+ * `sw.js` and the embed's fixed names stay `no-cache`.
+ */
+function immutableAssets(): Plugin {
+  return {
+    name: 'curves-lab:immutable-assets',
+    configurePreviewServer(server) {
+      server.middlewares.use((req, res, next) => {
+        if (req.url?.startsWith('/assets/')) {
+          res.setHeader('Cache-Control', 'public, max-age=31536000, immutable');
+        }
+        next();
+      });
+    },
+  };
+}
+
 /** Runs the embed, iframe and single-file builds after the app build, into its outDir. */
 function extraBuilds(): Plugin {
   let outDir = '';
@@ -273,7 +293,7 @@ function extraBuilds(): Plugin {
 export default defineConfig({
   // Relative asset URLs, so the static build works from any path (and from disk).
   base: './',
-  plugins: [katexWoff2Only(), extraBuilds()],
+  plugins: [katexWoff2Only(), extraBuilds(), immutableAssets()],
   build: {
     target: 'es2022',
     assetsInlineLimit: 0,
