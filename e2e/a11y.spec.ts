@@ -159,6 +159,15 @@ test.describe('axe: WCAG 2.1 A/AA, zero violations', () => {
     await figureReady();
     await settled(page);
     await check(page, 'embed docs', found);
+    await page.emulateMedia({ colorScheme: 'dark' });
+    await settled(page);
+    await check(page, 'embed docs, dark', found);
+    await page.emulateMedia({ colorScheme: 'light' });
+    // The docs page is checked. Its own figures go, so that axe, which walks the whole
+    // document's tree on every run, walks one figure and not four.
+    await page.evaluate(() =>
+      document.querySelectorAll('curves-figure:not(#a11y-figure)').forEach((el) => el.remove()),
+    );
     for (const projector of [false, true]) {
       for (const id of ids) {
         await page.evaluate(
@@ -180,9 +189,6 @@ test.describe('axe: WCAG 2.1 A/AA, zero violations', () => {
         );
       }
     }
-    await page.emulateMedia({ colorScheme: 'dark' });
-    await settled(page);
-    await check(page, 'embed docs, dark', found);
     expect(found, found.join('\n')).toEqual([]);
   });
 });
