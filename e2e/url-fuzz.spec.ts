@@ -112,9 +112,6 @@ function expectNotices(shown: Shown, query: string, v: FuzzVariant): void {
   }
 }
 
-// A trace of 500 page states costs more than the cases; a failure names its URL instead.
-test.use({ trace: 'off' });
-
 const groups: FuzzGroup[] = sampleGroups(GROUPS, SEED, VARIANTS);
 const unknownScenes = fc.sample(UNKNOWN_SCENES, { numRuns: 40, seed: SEED });
 
