@@ -1,6 +1,6 @@
 import { defineConfig } from '@playwright/test';
 import { APP_CONTEXT, PORT as port } from './e2e/contextOptions';
-import { CHROMIUM_ARGS } from './scripts/chromium-args.mjs';
+import { chromiumArgs } from './scripts/chromium-args.mjs';
 
 // scripts/run-e2e.mjs finds the browser and passes it here; Playwright's own
 // environment variables and `channel` cannot point at Debian's Chromium.
@@ -27,7 +27,7 @@ export default defineConfig({
   use: {
     launchOptions: {
       executablePath,
-      args: [...CHROMIUM_ARGS],
+      args: chromiumArgs(executablePath),
     },
     // Locally a failing test keeps its action log, console and network; a screenshot is taken
     // only then. DOM snapshots and screencast frames on every action cost 40 % of the suite's

@@ -2,10 +2,10 @@
 // The app exposes its frame probe with `?bench=1` (src/ui/benchHooks.ts); an init script records
 // input events, store flushes, frames and long tasks with performance.now().
 import { chromium } from '@playwright/test';
-import { CHROMIUM_ARGS } from '../scripts/chromium-args.mjs';
+import { chromiumArgs } from '../scripts/chromium-args.mjs';
 import { quantile } from './stats.mjs';
 
-export { CHROMIUM_ARGS };
+export { chromiumArgs };
 
 export const VIEWPORT = { width: 1280, height: 800 };
 
@@ -20,7 +20,7 @@ const FRAME_MS = 1000 / 60;
 const RAF_JITTER_MS = 1;
 
 export async function launch(executablePath) {
-  return chromium.launch({ executablePath, args: CHROMIUM_ARGS });
+  return chromium.launch({ executablePath, args: chromiumArgs(executablePath) });
 }
 
 /** Runs in the page before the app: the recorder. Kept free of outside references. */

@@ -9,7 +9,7 @@ import { rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { CHROMIUM_ARGS } from '../bench/browser.mjs';
+import { chromiumArgs } from '../bench/browser.mjs';
 import { buildApp, startPreview } from '../bench/server.mjs';
 import { median } from '../bench/stats.mjs';
 import { findBrowser, NO_BROWSER_MESSAGE } from './find-browser.mjs';
@@ -30,7 +30,7 @@ const { base, stop } = await startPreview(root, outDir, PORT);
 const url = `${base}?scene=lab`;
 const chrome = await launch({
   chromePath,
-  chromeFlags: ['--headless=new', ...CHROMIUM_ARGS],
+  chromeFlags: ['--headless=new', ...chromiumArgs(chromePath)],
   logLevel: 'silent',
 });
 

@@ -3,6 +3,7 @@
 import { chromium } from '@playwright/test';
 import { spawn } from 'node:child_process';
 import { mkdirSync } from 'node:fs';
+import { chromiumArgs } from './chromium-args.mjs';
 import { findBrowser, NO_BROWSER_MESSAGE } from './find-browser.mjs';
 
 const executablePath = await findBrowser();
@@ -35,7 +36,7 @@ for (let i = 0; i < 50; i++) {
 }
 const shotsDir = process.env.CURVES_LAB_SHOTS ?? 'shots';
 mkdirSync(shotsDir, { recursive: true });
-const browser = await chromium.launch({ executablePath, args: ['--no-sandbox', '--disable-gpu'] });
+const browser = await chromium.launch({ executablePath, args: chromiumArgs(executablePath) });
 const queries = process.argv.slice(2);
 if (queries.length === 0) queries.push('scene=lab');
 const views = [
