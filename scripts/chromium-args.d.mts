@@ -1,1 +1,2 @@
-export declare const CHROMIUM_ARGS: readonly string[];
+/** The switches for the browser at `executablePath` (see chromium-args.mjs). */
+export declare function chromiumArgs(executablePath: string): string[];

@@ -1,5 +1,5 @@
 // The Chromium switches the e2e suite and the bench launch with, in one place.
-export const CHROMIUM_ARGS = [
+const CHROMIUM_ARGS = [
   '--no-sandbox',
   '--disable-gpu',
   '--disable-quic',
