@@ -46,3 +46,30 @@ export function blendingSecondDerivativeValues(m: Matrix, t: number, out: number
   for (let j = 0; j < columns; j++) out[j] = 6 * entry(m, 0, j) * t + 2 * entry(m, 1, j);
   return out;
 }
+
+/** A plot's worth of B(t): `values[j][i] = B_j(i / (samples − 1))`, and the range they span with [0, 1]. */
+export interface BlendingSamples {
+  readonly values: readonly Float64Array[];
+  readonly min: number;
+  readonly max: number;
+}
+
+/** Samples every blending function at `samples` evenly spaced t from 0 to 1. */
+export function sampleBlending(m: Matrix, samples: number): BlendingSamples {
+  if (!Number.isInteger(samples) || samples < 2) throw new RangeError('at least 2 samples');
+  const columns = checkBasis(m);
+  const values = Array.from({ length: columns }, () => new Float64Array(samples));
+  let min = 0;
+  let max = 1;
+  const out: number[] = [];
+  for (let i = 0; i < samples; i++) {
+    blendingValues(m, i / (samples - 1), out);
+    for (let j = 0; j < columns; j++) {
+      const v = out[j]!;
+      values[j]![i] = v;
+      min = Math.min(min, v);
+      max = Math.max(max, v);
+    }
+  }
+  return { values, min, max };
+}

@@ -2,10 +2,11 @@
  * The blending plot: B(t) = T(t)·M, the four weights of the geometry rows,
  * over t ∈ [0, 1], with a draggable t cursor and the weights at t as bars.
  */
+import { drawBlendingCurves } from '../render/blendingCurves';
 import { drawPlotFrame } from '../render/plotFrame';
-import type { BasisId } from '../math';
-import { basis, blendingPolynomials, blendingValues, formatDecimal } from '../math';
-import { GEOMETRY_DASHES, GEOMETRY_DASH_NAMES } from '../render/palette';
+import type { BasisId, BlendingSamples } from '../math';
+import { basis, blendingPolynomials, blendingValues, formatDecimal, sampleBlending } from '../math';
+import { GEOMETRY_DASH_NAMES } from '../render/palette';
 import type { Pen } from '../render/pen';
 import { createSurface } from '../render/surface';
 import { colorTex } from '../tex/matrixTex';
@@ -14,6 +15,7 @@ import type { CurveFigureState } from './curveState';
 import { Disposer, h } from './dom';
 import { scrubT } from './plotScrub';
 import { renderTex } from './katexView';
+import { lineSwatch } from './lineSwatch';
 import type { FigureTheme } from './figureTheme';
 import { APP_THEME } from './figureTheme';
 import type { Store } from './store';
@@ -25,35 +27,12 @@ export interface BlendingPlot {
 
 const PLOT_SAMPLES = 121;
 
-interface PlotData {
-  readonly id: BasisId;
-  /** values[j][i] = B_j(i / (PLOT_SAMPLES-1)) */
-  readonly values: readonly Float64Array[];
-  readonly min: number;
-  readonly max: number;
-}
+/** Each basis's curves, sampled once: the plot redraws on every change of t. */
+const plotCache = new Map<BasisId, BlendingSamples>();
 
-const plotCache = new Map<BasisId, PlotData>();
-
-function plotData(id: BasisId): PlotData {
-  const hit = plotCache.get(id);
-  if (hit) return hit;
-  const m = basis(id).matrix;
-  const values = [0, 1, 2, 3].map(() => new Float64Array(PLOT_SAMPLES));
-  let min = 0;
-  let max = 1;
-  const out = [0, 0, 0, 0];
-  for (let i = 0; i < PLOT_SAMPLES; i++) {
-    blendingValues(m, i / (PLOT_SAMPLES - 1), out);
-    for (let j = 0; j < 4; j++) {
-      const v = out[j]!;
-      values[j]![i] = v;
-      min = Math.min(min, v);
-      max = Math.max(max, v);
-    }
-  }
-  const data = { id, values, min, max };
-  plotCache.set(id, data);
+function plotData(id: BasisId): BlendingSamples {
+  let data = plotCache.get(id);
+  if (!data) plotCache.set(id, (data = sampleBlending(basis(id).matrix, PLOT_SAMPLES)));
   return data;
 }
 
@@ -95,11 +74,6 @@ export function createBlendingPlot(
     legend.replaceChildren();
     legendValues = polys.map((p, j) => {
       const color = theme().geometry[j]!;
-      const swatch = h('span', {
-        class: `swatch swatch-${GEOMETRY_DASH_NAMES[j]}`,
-        'aria-hidden': 'true',
-      });
-      swatch.style.setProperty('--swatch-color', color);
       const formula = h('span', { class: 'legend-formula' });
       const label = b.labels[j as 0 | 1 | 2 | 3].replace(/^([PR])(\d)$/, '$1_{$2}');
       // Bernstein polynomials read best factored, as the lecture names them.
@@ -112,7 +86,7 @@ export function createBlendingPlot(
           {
             'aria-label': `weight of ${b.labels[j as 0 | 1 | 2 | 3]}, ${GEOMETRY_DASH_NAMES[j]} line`,
           },
-          swatch,
+          lineSwatch(j, color),
           formula,
           value,
         ),
@@ -181,22 +155,7 @@ export function createBlendingPlot(
       if (v >= lo && v <= hi) pen.fillText(formatDecimal(v), x0 - 5, Y(v));
 
     // The four functions.
-    data.values.forEach((vals, j) => {
-      pen.save();
-      pen.strokeStyle = th.geometry[j]!;
-      pen.lineWidth = 2.5 * k;
-      pen.lineCap = 'round';
-      pen.setLineDash(GEOMETRY_DASHES[j]!.map((d) => d * k));
-      pen.beginPath();
-      for (let i = 0; i < vals.length; i++) {
-        const px = X(i / (vals.length - 1));
-        const py = Y(vals[i]!);
-        if (i === 0) pen.moveTo(px, py);
-        else pen.lineTo(px, py);
-      }
-      pen.stroke();
-      pen.restore();
-    });
+    drawBlendingCurves(pen, data.values, { X, Y }, th);
 
     // The t cursor and the weights at t.
     const values = blendingValues(basis(id).matrix, t);

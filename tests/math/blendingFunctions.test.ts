@@ -14,6 +14,7 @@ import {
   evaluatePolynomial,
   formatPolynomial,
   hermiteBasis,
+  sampleBlending,
   toNumbers,
 } from '../../src/math';
 import { RUNS, expectClose, parameter } from './support';
@@ -37,6 +38,21 @@ describe('blending functions B(t) = T(t) · M', () => {
       '-3t^3 + 3t^2',
       't^3',
     ]);
+  });
+
+  it('are sampled for a plot at evenly spaced t, with the range they span together with [0, 1]', () => {
+    const m = toNumbers(hermiteBasis());
+    const { values, min, max } = sampleBlending(m, 5);
+    expect(values.map((v) => [...v])).toEqual(
+      [0, 1, 2, 3].map((j) => [0, 0.25, 0.5, 0.75, 1].map((t) => blendingValues(m, t)[j])),
+    );
+    // Hermite's tangent weights dip to -4/27 at t = 2/3 (between samples) and reach 4/27 at 1/3.
+    expect(min).toBe(Math.min(...values.flatMap((v) => [...v])));
+    expect(max).toBe(1);
+    expect(min).toBeLessThan(0);
+    const bspline = sampleBlending(basis('bspline').matrix, 3);
+    expect([bspline.min, bspline.max]).toEqual([0, 1]);
+    expect(() => sampleBlending(m, 1)).toThrow(RangeError);
   });
 
   it('weigh Hermite geometry at t = 1/2 by [1/2, 1/2, 1/8, -1/8]', () => {

@@ -3,15 +3,17 @@
  * geometry row, plotted over 0 ≤ t ≤ 1 with the constraints' t marked, and written
  * exactly in the legend. At a value constraint's t its own function is 1, the others 0.
  */
+import { drawBlendingCurves } from '../../render/blendingCurves';
 import { drawPlotFrame } from '../../render/plotFrame';
 import type { RationalMatrix } from '../../math';
-import { blendingPolynomials, blendingValues, formatDecimal, toNumbers } from '../../math';
-import { GEOMETRY_COLORS, GEOMETRY_DASHES, GEOMETRY_DASH_NAMES } from '../../render/palette';
+import { blendingPolynomials, formatDecimal, sampleBlending, toNumbers } from '../../math';
+import { GEOMETRY_DASH_NAMES } from '../../render/palette';
 import { createSurface } from '../../render/surface';
 import { colorTex } from '../../tex/matrixTex';
 import { polynomialTex } from '../../tex/polynomialTex';
 import { Disposer, h } from '../dom';
 import { renderTex } from '../katexView';
+import { lineSwatch } from '../lineSwatch';
 import { onSettingsChange, theme } from '../settings';
 import type { Store } from '../store';
 import { slotLabel, slotT } from './constraintSet';
@@ -55,12 +57,8 @@ export function createBasisPlot(store: Store<ConstraintsState>): BasisPlot {
     empty.hidden = !!m;
     if (!m) return;
     blendingPolynomials(m).forEach((p, j) => {
-      const color = GEOMETRY_COLORS[j]!;
-      const swatch = h('span', {
-        class: `swatch swatch-${GEOMETRY_DASH_NAMES[j]}`,
-        'aria-hidden': 'true',
-      });
-      swatch.style.setProperty('--swatch-color', color);
+      // The scheme's own colours, as the curves have: the legend is built again when it changes.
+      const color = theme().geometry[j]!;
       const formula = h('span', { class: 'legend-formula' });
       renderTex(formula, `${colorTex(`B_{${j + 1}}`, color)}(t) = ${polynomialTex(p)}`);
       const what = h('span', {
@@ -71,7 +69,7 @@ export function createBasisPlot(store: Store<ConstraintsState>): BasisPlot {
         h(
           'li',
           { 'aria-label': `B${j + 1}, the weight of G${j + 1}, ${GEOMETRY_DASH_NAMES[j]} line` },
-          swatch,
+          lineSwatch(j, color),
           formula,
           what,
         ),
@@ -97,20 +95,9 @@ export function createBasisPlot(store: Store<ConstraintsState>): BasisPlot {
     pen.fillStyle = th.background;
     pen.fillRect(0, 0, surface.width, surface.height);
 
-    const values = [0, 1, 2, 3].map(() => new Float64Array(SAMPLES));
-    let lo = 0;
-    let hi = 1;
-    const out: number[] = [];
-    for (let i = 0; i < SAMPLES; i++) {
-      blendingValues(m, i / (SAMPLES - 1), out);
-      out.forEach((v, j) => {
-        values[j]![i] = v;
-        lo = Math.min(lo, v);
-        hi = Math.max(hi, v);
-      });
-    }
-    lo -= 0.05;
-    hi += 0.05;
+    const { values, min, max } = sampleBlending(m, SAMPLES);
+    const lo = min - 0.05;
+    const hi = max + 0.05;
     const x0 = th.fontSize * 3.2;
     const x1 = surface.width - 14;
     const y0 = surface.height - th.fontSize * 2.2;
@@ -154,22 +141,7 @@ export function createBasisPlot(store: Store<ConstraintsState>): BasisPlot {
     }
     pen.restore();
 
-    values.forEach((vals, j) => {
-      pen.save();
-      pen.strokeStyle = th.geometry[j]!;
-      pen.lineWidth = 2.5 * k;
-      pen.lineCap = 'round';
-      pen.setLineDash(GEOMETRY_DASHES[j]!.map((x) => x * k));
-      pen.beginPath();
-      for (let i = 0; i < vals.length; i++) {
-        const px = X(i / (vals.length - 1));
-        const py = Y(vals[i]!);
-        if (i === 0) pen.moveTo(px, py);
-        else pen.lineTo(px, py);
-      }
-      pen.stroke();
-      pen.restore();
-    });
+    drawBlendingCurves(pen, values, { X, Y }, th);
   }
 
   disposer.add(
@@ -177,7 +149,13 @@ export function createBasisPlot(store: Store<ConstraintsState>): BasisPlot {
       if (s.slots !== prev.slots) draw();
     }),
   );
-  disposer.add(onSettingsChange(() => draw()));
+  disposer.add(
+    onSettingsChange(() => {
+      // The legend's TeX carries the colours of the scheme: build it again.
+      shownInverse = undefined;
+      draw();
+    }),
+  );
   draw();
 
   return {

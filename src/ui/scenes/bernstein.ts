@@ -8,6 +8,7 @@ import { bernstein, bernsteinPolynomial, formatDecimal } from '../../math';
 import { polynomialTex, bernsteinTex } from '../../tex/polynomialTex';
 import { rationalTex } from '../../tex/number';
 import { colorTex } from '../../tex/matrixTex';
+import { GEOMETRY_DASH_NAMES } from '../../render/palette';
 import { createBernsteinPlot } from '../bernstein/plot';
 import type { BernsteinState } from '../bernstein/state';
 import {
@@ -23,13 +24,12 @@ import {
 } from '../bernstein/state';
 import { Disposer, h } from '../dom';
 import { LiveTex, renderTex } from '../katexView';
+import { lineSwatch } from '../lineSwatch';
 import type { Scene } from '../scene';
 import { addControl, createSceneFrame } from '../sceneFrame';
 import { onSettingsChange, settings } from '../settings';
 import { createStore } from '../store';
 import { texParagraph } from '../texText';
-
-const DASH_NAMES = ['solid', 'dashed', 'dotted', 'dash-dot'] as const;
 
 export const bernsteinScene: Scene = {
   id: 'bernstein',
@@ -201,11 +201,7 @@ export const bernsteinScene: Scene = {
     function buildRows(n: number): void {
       const dark = settings().dark;
       tableRows = Array.from({ length: n + 1 }, (_, i) => {
-        const swatch = h('span', {
-          class: `swatch swatch-${DASH_NAMES[i % 4]}`,
-          'aria-hidden': 'true',
-        });
-        swatch.style.setProperty('--swatch-color', functionColor(n, i, dark));
+        const swatch = lineSwatch(i, functionColor(n, i, dark));
         const name = h('span', { class: 'pick-name' });
         renderTex(name, `B_{${i},${n}}`);
         const pick = h(
@@ -219,7 +215,7 @@ export const bernsteinScene: Scene = {
           swatch,
           name,
           // Named by what it shows (the MathML of B_{i,n}) and the line style, not colour alone.
-          h('span', { class: 'visually-hidden', text: `, ${DASH_NAMES[i % 4]} line` }),
+          h('span', { class: 'visually-hidden', text: `, ${GEOMETRY_DASH_NAMES[i % 4]} line` }),
         );
         const value = h('td', { class: 'num', 'data-value': String(i) });
         const max = maximumValue(n, i);
