@@ -193,7 +193,7 @@ export function createJointTable(): JointTable {
   });
   const table = h(
     'table',
-    { class: 'joint-table' },
+    { class: 'readout-table joint-table' },
     h(
       'thead',
       {},

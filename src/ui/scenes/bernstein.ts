@@ -143,7 +143,7 @@ export const bernsteinScene: Scene = {
     const valueHead = h('th', { scope: 'col' });
     const table = h(
       'table',
-      { class: 'bern-table' },
+      { class: 'readout-table bern-table' },
       h(
         'thead',
         {},

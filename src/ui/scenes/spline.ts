@@ -229,7 +229,7 @@ export const splineScene: Scene = {
         { class: 'all-ducks-scroll' },
         h(
           'table',
-          { class: 'ducks-table' },
+          { class: 'readout-table ducks-table' },
           h(
             'thead',
             {},

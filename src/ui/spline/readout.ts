@@ -91,7 +91,7 @@ export function createReadout(picker: HTMLElement): Readout {
   );
   const table = h(
     'table',
-    { class: 'sides-table' },
+    { class: 'readout-table sides-table' },
     h(
       'thead',
       {},
