@@ -3,18 +3,33 @@
 // every score under 100 the audits that cost it. Scores are medians of LIGHTHOUSE_RUNS runs.
 //   LIGHTHOUSE_RUNS=n   runs of each form factor (default 3)
 //   LIGHTHOUSE_PORT=n   port of its own vite preview (default 4351, beside the bench's 4350)
-import { launch } from 'chrome-launcher';
-import lighthouse, { desktopConfig } from 'lighthouse';
-import { rmSync } from 'node:fs';
+import { spawnSync } from 'node:child_process';
+import { existsSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { dirname, join, resolve } from 'node:path';
-import { fileURLToPath } from 'node:url';
+import { fileURLToPath, pathToFileURL } from 'node:url';
 import { chromiumArgs } from '../bench/browser.mjs';
 import { buildApp, startPreview } from '../bench/server.mjs';
 import { median } from '../bench/stats.mjs';
 import { findBrowser, NO_BROWSER_MESSAGE } from './find-browser.mjs';
 
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '..');
+
+// Lighthouse is its own small package (bench/lighthouse, with its lockfile), installed on the
+// first run: the main install, which CI and every clone make, does without its 136 packages.
+const lighthouseDir = join(root, 'bench', 'lighthouse');
+const lighthouseModules = join(lighthouseDir, 'node_modules');
+if (!existsSync(join(lighthouseModules, 'lighthouse', 'package.json'))) {
+  process.stderr.write('[lighthouse] installing Lighthouse into bench/lighthouse (first run)\n');
+  const install = spawnSync('npm', ['ci', '--no-audit', '--no-fund'], {
+    cwd: lighthouseDir,
+    stdio: 'inherit',
+  });
+  if (install.status !== 0) process.exit(install.status ?? 1);
+}
+const fromLighthouseDir = (path) => import(pathToFileURL(join(lighthouseModules, path)).href);
+const { default: lighthouse, desktopConfig } = await fromLighthouseDir('lighthouse/core/index.js');
+const { launch } = await fromLighthouseDir('chrome-launcher/dist/index.js');
 const work = join(tmpdir(), `curves-lab-lighthouse-${process.pid}`);
 const outDir = join(work, 'dist');
 const RUNS = Math.max(1, Number(process.env.LIGHTHOUSE_RUNS ?? 3));
