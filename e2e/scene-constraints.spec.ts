@@ -5,7 +5,15 @@
  * with the mouse and with the keyboard alone, and the curve's handles move G as they should.
  */
 import type { Locator, Page } from '@playwright/test';
-import { expect, openApp, readMatrix, readNumbers, sharedPageTest as test } from './fixtures';
+import { DARK_GEOMETRY_COLORS, GEOMETRY_COLORS } from '../src/render/palette';
+import {
+  expect,
+  test as freshTest,
+  openApp,
+  readMatrix,
+  readNumbers,
+  sharedPageTest as test,
+} from './fixtures';
 
 type Cells = string[][];
 
@@ -487,3 +495,18 @@ test('a URL with a typed t and geometry restores exactly; Reset returns to the H
   await expect(page.getByLabel('G3 x', { exact: true })).toHaveValue('6');
   await expect.poll(() => new URL(page.url()).searchParams.get('c')).toBe('v0,v1,d0,d1');
 });
+
+// A fresh context: this test switches the colour scheme, which the shared page must not keep.
+freshTest(
+  'the basis legend takes the colours of the scheme, as its curves do',
+  async ({ page }) => {
+    const b1 = page.locator('.cs-plot .legend-formula annotation').first();
+    await openApp(page, 'scene=constraints');
+    await expect(b1).toContainText(`\\textcolor{${GEOMETRY_COLORS[0]}}{B_{1}}`);
+    await page.emulateMedia({ colorScheme: 'dark' });
+    await expect(page.locator('html')).toHaveClass(/dark/);
+    await expect(b1).toContainText(`\\textcolor{${DARK_GEOMETRY_COLORS[0]}}{B_{1}}`);
+    await page.emulateMedia({ colorScheme: 'light' });
+    await expect(b1).toContainText(`\\textcolor{${GEOMETRY_COLORS[0]}}{B_{1}}`);
+  },
+);
