@@ -118,8 +118,8 @@ test('lab: scrub t with Home/End/arrows, then switch basis from the keyboard', a
   await expect.poll(() => readNumbers(page, 'T')).toEqual([[0, 0, 0, 1]]);
   await expect.poll(() => readNumbers(page, 'Q')).toEqual([[0, 0]]);
   for (let i = 0; i < 5; i++) await page.keyboard.press('ArrowRight');
-  await expect(page.locator('.t-value').first()).toHaveText('0.005');
-  await expect.poll(async () => (await readNumbers(page, 'T'))[0]![2]).toBe(0.005);
+  await expect(page.locator('.t-value').first()).toHaveText('0.05');
+  await expect.poll(async () => (await readNumbers(page, 'T'))[0]![2]).toBe(0.05);
 
   // Back to the basis menu; the arrow keys change a closed select at once.
   await tabTo(page, '#lab-basis', true);

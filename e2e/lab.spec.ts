@@ -479,13 +479,13 @@ sharedPageTest(
       '= 0.125',
     ]);
 
-    // Keyboard on the slider: one step of 0.001.
+    // Keyboard on the slider: one step of 0.01.
     await t.focus();
     await page.keyboard.press('ArrowRight');
-    await expect(plotCursor(page)).toHaveAttribute('aria-valuenow', '0.501');
-    // 0.501² = 0.251001, 0.501³ = 0.125751501.
-    expect(await readMatrix(page, 'T')).toEqual([['0.126', '0.251', '0.501', '1']]);
-    await expectConsistent(page, M_B, 0.501);
+    await expect(plotCursor(page)).toHaveAttribute('aria-valuenow', '0.51');
+    // 0.51² = 0.2601, 0.51³ = 0.132651.
+    expect(await readMatrix(page, 'T')).toEqual([['0.133', '0.26', '0.51', '1']]);
+    await expectConsistent(page, M_B, 0.51);
 
     // Dragging on the plot: to the far left is t = 0 (Q = P1), to the far right t = 1 (Q = P4).
     const stage = page.locator('.blending-plot .plot-stage').first();
@@ -493,7 +493,7 @@ sharedPageTest(
     const y = box.y + box.height / 2;
     await page.mouse.move(box.x + box.width * 0.4, y);
     await page.mouse.down();
-    await expect(plotCursor(page)).not.toHaveAttribute('aria-valuenow', '0.501');
+    await expect(plotCursor(page)).not.toHaveAttribute('aria-valuenow', '0.51');
     const mid = Number(await plotCursor(page).getAttribute('aria-valuenow'));
     expect(mid).toBeGreaterThan(0);
     expect(mid).toBeLessThan(1);

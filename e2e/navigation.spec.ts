@@ -37,7 +37,8 @@ test('a presentation clicker (Page Down / Page Up) steps even while a control ha
   page,
 }) => {
   await openApp(page, 'scene=hermite');
-  await page.getByRole('slider', { name: 't', exact: true }).focus();
+  // A control point (a slider would take Page Down as its large step: t-keys.spec.ts).
+  await page.locator('[data-handle="R1"]').focus();
   await page.keyboard.press('PageDown');
   await expect(page.locator('.scene-host')).toHaveAttribute('data-scene', 'blending');
   await page.keyboard.press('PageUp');

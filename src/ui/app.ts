@@ -36,6 +36,19 @@ function keyBelongsToControl(target: EventTarget | null): boolean {
   return false;
 }
 
+/**
+ * Controls that use Page Up / Page Down themselves: text and number fields, menus, and the
+ * sliders (their large step). Anywhere else — the page, a button, a check box, a control
+ * point — they are a presentation clicker's, and step through the lecture.
+ */
+const PAGE_KEY_CONTROLS =
+  'input:not([type="checkbox"], [type="radio"], [type="button"], [type="submit"], [type="reset"]), textarea, select, [role="slider"], dialog';
+
+function pageKeysBelongToControl(target: EventTarget | null): boolean {
+  if (!(target instanceof HTMLElement)) return false;
+  return target.isContentEditable || target.closest(PAGE_KEY_CONTROLS) !== null;
+}
+
 export function createApp(root: HTMLElement): App {
   const disposer = new Disposer();
   applyToDocument();
@@ -274,11 +287,8 @@ export function createApp(root: HTMLElement): App {
   disposer.listen(document, 'keydown', (e) => {
     const ev = e as KeyboardEvent;
     if (ev.ctrlKey || ev.metaKey || ev.altKey || ev.defaultPrevented) return;
-    // Presentation clickers send PageUp/PageDown: honour them everywhere but in text fields.
-    const inText =
-      ev.target instanceof HTMLElement &&
-      ev.target.closest('input[type="text"], textarea, select, dialog');
-    if ((ev.key === 'PageDown' || ev.key === 'PageUp') && !inText) {
+    // Presentation clickers send PageUp/PageDown: honour them but on a control that uses them.
+    if ((ev.key === 'PageDown' || ev.key === 'PageUp') && !pageKeysBelongToControl(ev.target)) {
       ev.preventDefault();
       step(ev.key === 'PageDown' ? 1 : -1);
       return;

@@ -1,10 +1,11 @@
 /**
  * Scrubbing t on a plot: a drag on the plot's stage puts t under the pointer,
- * and the arrow keys (Shift ×10, Alt ÷10), Home and End move it from the
- * plot's focusable cursor. Shared by the blending plot (t in [0, 1]) and the
+ * and the keys of every t control (sliderKeys.ts: arrows, Page Up / Page Down, Home, End)
+ * move it from the plot's focusable cursor. Shared by the blending plot (t in [0, 1]) and the
  * continuity scene's derivative plots (t in [0, n] along a chain).
  */
 import type { Disposer } from './dom';
+import { moveValue, sliderMove } from './sliderKeys';
 
 export interface PlotScrubOptions {
   /** The plot's stage, which takes the pointer. */
@@ -50,12 +51,9 @@ export function scrubT(disposer: Disposer, options: PlotScrubOptions): void {
   disposer.listen(stage, 'pointercancel', stop);
   disposer.listen(stage, 'lostpointercapture', stop);
   disposer.listen(cursor, 'keydown', (e) => {
-    const ev = e as KeyboardEvent;
-    const step = ev.shiftKey ? 0.1 : ev.altKey ? 0.001 : 0.01;
-    const delta = { ArrowLeft: -step, ArrowDown: -step, ArrowRight: step, ArrowUp: step }[ev.key];
-    const to = ev.key === 'Home' ? 0 : ev.key === 'End' ? options.tMax() : undefined;
-    if (delta === undefined && to === undefined) return;
-    ev.preventDefault();
-    options.setT((t) => to ?? fit(t + (delta ?? 0)));
+    const move = sliderMove(e as KeyboardEvent);
+    if (!move) return;
+    e.preventDefault();
+    options.setT((t) => moveValue(move, t, 0, options.tMax()));
   });
 }

@@ -1,6 +1,7 @@
 /** The t control: a slider 0..1, its value, and play/pause to sweep t along the curve. */
 import { formatDecimal } from '../math';
 import { Disposer, h } from './dom';
+import { bindSliderKeys } from './sliderKeys';
 import type { Store } from './store';
 
 export interface TControl {
@@ -38,6 +39,7 @@ export function createTControl<S extends PlayableT>(store: Store<S>): TControl {
     const t = Number(slider.value);
     if (Number.isFinite(t)) store.set((s) => ({ ...s, t, playing: false }));
   });
+  bindSliderKeys(slider, disposer);
   disposer.listen(play, 'click', () =>
     store.set((s) => ({ ...s, playing: !s.playing, t: !s.playing && s.t >= 1 ? 0 : s.t })),
   );

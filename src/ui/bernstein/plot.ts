@@ -11,6 +11,7 @@ import { createSurface } from '../../render/surface';
 import { haloText } from '../../render/shapes';
 import { Disposer, h } from '../dom';
 import { onSettingsChange, settings, theme } from '../settings';
+import { moveValue, sliderMove } from '../sliderKeys';
 import type { Store } from '../store';
 import type { BernsteinState } from './state';
 import { functionColor, functionDash, maximumAt, subscriptLabel } from './state';
@@ -423,16 +424,10 @@ export function createBernsteinPlot(store: Store<BernsteinState>): BernsteinPlot
     if (store.get().hover !== undefined) store.set((s) => ({ ...s, hover: undefined }));
   });
   disposer.listen(cursor, 'keydown', (e) => {
-    const ev = e as KeyboardEvent;
-    const step = ev.shiftKey ? 0.1 : ev.altKey ? 0.001 : 0.01;
-    const delta = { ArrowLeft: -step, ArrowDown: -step, ArrowRight: step, ArrowUp: step }[ev.key];
-    const to = ev.key === 'Home' ? 0 : ev.key === 'End' ? 1 : undefined;
-    if (delta === undefined && to === undefined) return;
-    ev.preventDefault();
-    store.set((s) => ({
-      ...s,
-      t: to ?? Math.min(1, Math.max(0, Math.round((s.t + (delta ?? 0)) * 1000) / 1000)),
-    }));
+    const move = sliderMove(e as KeyboardEvent);
+    if (!move) return;
+    e.preventDefault();
+    store.set((s) => ({ ...s, t: moveValue(move, s.t, 0, 1) }));
   });
   disposer.add(onSettingsChange(() => render()));
 

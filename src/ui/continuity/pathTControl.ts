@@ -5,6 +5,7 @@
  */
 import { formatDecimal } from '../../math';
 import { Disposer, h } from '../dom';
+import { bindSliderKeys } from '../sliderKeys';
 import type { Store } from '../store';
 import type { ChainCurves } from './chainCurves';
 import type { ChainState } from './chainState';
@@ -51,6 +52,7 @@ export function createPathTControl(store: Store<ChainState>, curves: ChainCurves
     const t = Number(slider.value);
     if (Number.isFinite(t)) store.set((s) => ({ ...s, t, playing: false }));
   });
+  bindSliderKeys(slider, disposer);
   disposer.listen(play, 'click', () =>
     store.set((s) => ({
       ...s,

@@ -28,6 +28,7 @@ import { lineSwatch } from '../lineSwatch';
 import type { Scene } from '../scene';
 import { addControl, createSceneFrame } from '../sceneFrame';
 import { onSettingsChange, settings } from '../settings';
+import { bindSliderKeys } from '../sliderKeys';
 import { createStore } from '../store';
 import { texParagraph } from '../texText';
 
@@ -286,6 +287,7 @@ export const bernsteinScene: Scene = {
       const t = Number(tSlider.value);
       if (Number.isFinite(t)) store.set((s) => ({ ...s, t }));
     });
+    bindSliderKeys(tSlider, disposer);
     disposer.listen(stackInput, 'change', () =>
       store.set((s) => ({ ...s, stacked: stackInput.checked })),
     );

@@ -34,6 +34,7 @@ import {
 import type { Scene } from '../scene';
 import { addControl, createSceneFrame } from '../sceneFrame';
 import { onSettingsChange, settings, theme } from '../settings';
+import { bindSliderKeys } from '../sliderKeys';
 import { createStore } from '../store';
 import { texParagraph } from '../texText';
 import { keyboardScrollable } from '../scrollable';
@@ -514,7 +515,8 @@ export const representationsScene: Scene = {
       type: 'range',
       min: 0,
       max: TAU,
-      step: 0.01,
+      // The grid of every t control's keys (sliderKeys.ts): Alt+arrow steps 0.001.
+      step: 0.001,
       class: 't-slider',
     });
     const uOut = h('output', { for: 'repr-u', class: 't-value', 'data-param': 'u' });
@@ -642,6 +644,7 @@ export const representationsScene: Scene = {
       const u = Number(uSlider.value);
       if (Number.isFinite(u)) store.set((s) => ({ ...s, u, playing: false }));
     });
+    bindSliderKeys(uSlider, disposer);
     disposer.listen(play, 'click', () =>
       store.set((s) => ({ ...s, playing: !s.playing, u: !s.playing && s.u >= TAU ? 0 : s.u })),
     );
