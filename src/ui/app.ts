@@ -18,12 +18,16 @@ import {
   settings,
   settingsProblem,
 } from './settings';
+import { createTabMemory } from './tabMemory';
 import { quote, repeatedKeyMessages } from './urlState';
 
 const URL_THROTTLE_MS = 250;
 
 export interface App {
-  /** Opens a scene by id (or the contents with undefined), as a new history entry. */
+  /**
+   * Opens a scene by id (or the contents with undefined), as a new history entry, in the
+   * state this tab last left it in.
+   */
   go(id: string | undefined): void;
   destroy(): void;
 }
@@ -139,10 +143,13 @@ export function createApp(root: HTMLElement): App {
   let opening = 0;
   let pendingParams: Record<string, string> | undefined;
   let urlTimer = 0;
+  // Each scene's last state in this tab: going back to a scene finds it as it was left.
+  const memory = createTabMemory(() => window.sessionStorage);
 
   function writeUrl(): void {
     urlTimer = 0;
     if (!current?.scene || !pendingParams) return;
+    memory.rememberScene(current.scene.id, pendingParams);
     const query = new URLSearchParams({ scene: current.scene.id, ...pendingParams });
     const nextUrl = `${location.pathname}?${query.toString()}${location.hash}`;
     if (nextUrl !== `${location.pathname}${location.search}${location.hash}`) {
@@ -152,7 +159,11 @@ export function createApp(root: HTMLElement): App {
   disposer.add(() => window.clearTimeout(urlTimer));
 
   function open(params: URLSearchParams): void {
-    // A write still pending belongs to the scene being left: by now the URL is the new one.
+    // A write still pending belongs to the scene being left: by now the URL is the new one,
+    // but the scene's memory still takes it.
+    if (urlTimer && current?.scene && pendingParams) {
+      memory.rememberScene(current.scene.id, pendingParams);
+    }
     window.clearTimeout(urlTimer);
     urlTimer = 0;
     current?.instance.destroy();
@@ -167,7 +178,10 @@ export function createApp(root: HTMLElement): App {
     if (!entry && requested !== null) {
       notify([`There is no scene ${quote(requested)}; here are the contents instead.`]);
     }
-    notify(repeatedKeyMessages(params));
+    const repeated = repeatedKeyMessages(params);
+    notify(repeated);
+    // Whether the scene found anything in its URL to refuse while it mounted.
+    let refused = repeated.length > 0;
     shown = entry;
     const index = entry ? SCENE_CATALOG.indexOf(entry) : -1;
     sceneSelect.value = entry?.id ?? '';
@@ -180,7 +194,9 @@ export function createApp(root: HTMLElement): App {
     const context: SceneContext = {
       params,
       notify: (messages) => {
-        if (opening === ticket) notify(messages);
+        if (opening !== ticket) return;
+        if (messages.length) refused = true;
+        notify(messages);
       },
       setParams(p) {
         if (opening !== ticket) return;
@@ -195,6 +211,13 @@ export function createApp(root: HTMLElement): App {
       host.dataset.scene = scene?.id ?? 'contents';
       const instance = scene ? scene.mount(host, context) : createContents(host, go);
       current = { scene, instance };
+      // What the URL shows is the scene's state until it records another; a URL it refused in
+      // part is not kept (coming back opens the scene as new rather than repeating the notice).
+      if (scene && !pendingParams) {
+        const own = new URLSearchParams(params);
+        own.delete('scene');
+        memory.rememberScene(scene.id, refused ? undefined : Object.fromEntries(own));
+      }
       embedButton.disabled = !scene;
       pngButton.disabled = svgButton.disabled = !instance.figure;
       texButton.disabled = !host.querySelector('[data-matrix]');
@@ -226,15 +249,37 @@ export function createApp(root: HTMLElement): App {
   let notifiedSettings = false;
 
   function go(id: string | undefined): void {
-    const url = id ? `${location.pathname}?scene=${encodeURIComponent(id)}` : location.pathname;
     // Settle the scene being left in its own history entry first, then push the new one.
     if (urlTimer) {
       window.clearTimeout(urlTimer);
       writeUrl();
     }
-    history.pushState(null, '', url);
-    open(new URLSearchParams(id ? { scene: id } : {}));
+    const entry = id === undefined ? undefined : sceneEntry(id);
+    const recalled = entry ? memory.recallScene(entry.id, entry.title) : {};
+    const params = new URLSearchParams(id ? { scene: id, ...recalled.params } : {});
+    history.pushState(
+      null,
+      '',
+      id ? `${location.pathname}?${params.toString()}` : location.pathname,
+    );
+    open(params);
+    if (recalled.problem) notify([recalled.problem]);
     window.scrollTo(0, 0);
+  }
+
+  /** A plain link to a scene (`?scene=id`, the summary's and the answers'), as an app step. */
+  function sceneLinkOf(e: MouseEvent): string | undefined {
+    if (e.defaultPrevented || e.button !== 0 || e.ctrlKey || e.metaKey || e.shiftKey || e.altKey)
+      return undefined;
+    const link = e.target instanceof Element ? e.target.closest('a[href]') : null;
+    if (!(link instanceof HTMLAnchorElement) || (link.target && link.target !== '_self'))
+      return undefined;
+    const url = new URL(link.href);
+    if (url.origin !== location.origin || url.pathname !== location.pathname) return undefined;
+    const keys = [...url.searchParams.keys()];
+    const id = url.searchParams.get('scene');
+    // A link with a state of its own (practice's, an author's) opens as it says.
+    return keys.length === 1 && id !== null && sceneEntry(id) ? id : undefined;
   }
 
   /** Steps through the lecture: contents → scenes in order → lab. */
@@ -284,6 +329,12 @@ export function createApp(root: HTMLElement): App {
   disposer.listen(next, 'click', () => step(1));
   disposer.listen(sceneSelect, 'change', () => go(sceneSelect.value || undefined));
   disposer.listen(window, 'popstate', () => open(new URLSearchParams(location.search)));
+  disposer.listen(document, 'click', (e) => {
+    const id = sceneLinkOf(e);
+    if (id === undefined) return;
+    e.preventDefault();
+    go(id);
+  });
   disposer.listen(document, 'keydown', (e) => {
     const ev = e as KeyboardEvent;
     if (ev.ctrlKey || ev.metaKey || ev.altKey || ev.defaultPrevented) return;
