@@ -3,13 +3,15 @@ import { h } from './dom';
 
 const SHORTCUTS: readonly (readonly [string, string])[] = [
   ['→  or  Page Down', 'next scene (presentation clickers send Page Down)'],
-  ['←  or  Page Up', 'previous scene (not while a slider or a field has the focus)'],
+  ['←  or  Page Up', 'previous scene'],
   ['F', 'full screen on and off'],
   ['P', 'projector mode: large type, thick strokes'],
   ['Tab', 'move between controls and control points, in order'],
   ['Arrow keys on a point', 'move it (Shift: larger steps, Alt: finer steps)'],
-  ['Arrow keys on a t slider', 't by 0.01 (Shift: 0.1, Alt: 0.001)'],
-  ['Page Up / Page Down on a t slider', 't by 0.1; Home and End: the ends'],
+  [
+    'On a t slider',
+    'arrows: t by 0.01 (Shift: 0.1, Alt: 0.001); Page Up / Page Down: by 0.1 (not a scene); Home / End: the ends',
+  ],
   ['Esc', 'release the point (during a drag: put it back)'],
   ['?', 'this help'],
 ];
