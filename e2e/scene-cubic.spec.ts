@@ -180,3 +180,63 @@ test('malformed C or t fall back politely; Reset restores the default cubic', as
   await expect(page.getByRole('slider', { name: 't', exact: true })).toHaveValue('0.5');
   await expect(page.getByLabel('a x', { exact: true })).toHaveValue('2');
 });
+
+test('check yourself: Check is the primary action, and a typed answer survives a reload', async ({
+  page,
+}) => {
+  await openApp(page, 'scene=cubic');
+  const check = page.getByRole('button', { name: 'Check', exact: true });
+  const reveal = page.getByRole('button', { name: 'Show the answer' });
+  // Checking is the filled button; the answer is there, plain, for after.
+  await expect(check).toHaveClass(/\bprimary\b/);
+  await expect(reveal).not.toHaveClass(/\bprimary\b/);
+  const fill = (l: Locator) => l.evaluate((el) => getComputedStyle(el).backgroundColor);
+  const accent = await page.evaluate(() => {
+    const probe = document.createElement('span');
+    probe.style.color = 'var(--accent)';
+    document.body.append(probe);
+    const c = getComputedStyle(probe).color;
+    probe.remove();
+    return c;
+  });
+  expect(await fill(check)).toBe(accent);
+  expect(await fill(reveal)).not.toBe(accent);
+
+  const guess = page.getByLabel('Your answer', { exact: true });
+  await guess.fill('8');
+  await page.reload();
+  await page.waitForSelector('html[data-ready="true"]');
+  await expect(guess).toHaveValue('8');
+  // Still the student's to check, and checked as typed.
+  await check.click();
+  await expect(page.locator('.cubic-feedback')).toContainText('x and y together');
+  // Stepping away and back keeps it too; emptied, it is forgotten.
+  await page.locator('.scene-select').selectOption('hermite');
+  await page.locator('.scene-select').selectOption('cubic');
+  await expect(guess).toHaveValue('8');
+  await guess.fill('');
+  await page.reload();
+  await page.waitForSelector('html[data-ready="true"]');
+  await expect(guess).toHaveValue('');
+});
+
+test('a typed answer is kept per tab: a new tab starts with an empty field', async ({ page }) => {
+  await openApp(page, 'scene=cubic');
+  await page.getByLabel('Your answer', { exact: true }).fill('4');
+  const other = await page.context().newPage();
+  await openApp(other, 'scene=cubic');
+  await expect(other.getByLabel('Your answer', { exact: true })).toHaveValue('');
+  await other.close();
+  await page.reload();
+  await page.waitForSelector('html[data-ready="true"]');
+  await expect(page.getByLabel('Your answer', { exact: true })).toHaveValue('4');
+  // The embed keeps nothing: its field starts empty in this tab, and typing there stores nothing.
+  await page.goto('./embed.html?scene=cubic');
+  await page.waitForSelector('html[data-ready="true"]');
+  const embedded = page.getByLabel('Your answer', { exact: true });
+  await expect(embedded).toHaveValue('');
+  await embedded.fill('12');
+  expect(
+    await page.evaluate(() => sessionStorage.getItem('curves-lab:answer:cubic-constraints')),
+  ).toBe('4');
+});

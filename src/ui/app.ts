@@ -7,7 +7,7 @@ import { Disposer, h } from './dom';
 import { createHelpDialog } from './helpDialog';
 import { loadKatexFonts } from './katexFonts';
 import { sceneMounted, sceneOpening } from './readiness';
-import type { Scene, SceneContext, SceneInstance } from './scene';
+import type { AnswerMemory, Scene, SceneContext, SceneInstance } from './scene';
 import { SCENE_CATALOG, sceneEntry } from './sceneCatalog';
 import type { SceneEntry } from './sceneCatalog';
 import { createContents } from './contents';
@@ -145,6 +145,10 @@ export function createApp(root: HTMLElement): App {
   let urlTimer = 0;
   // Each scene's last state in this tab: going back to a scene finds it as it was left.
   const memory = createTabMemory(() => window.sessionStorage);
+  const answers: AnswerMemory = {
+    recall: (key) => memory.recallAnswer(key),
+    remember: (key, text) => memory.rememberAnswer(key, text),
+  };
 
   function writeUrl(): void {
     urlTimer = 0;
@@ -203,6 +207,7 @@ export function createApp(root: HTMLElement): App {
         pendingParams = { ...p };
         if (!urlTimer) urlTimer = window.setTimeout(writeUrl, URL_THROTTLE_MS);
       },
+      answers,
     };
     const mount = (scene: Scene | undefined): void => {
       // A chunk that arrives after the user moved on must not mount over the newer scene.

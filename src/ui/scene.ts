@@ -8,6 +8,14 @@ export interface SceneContext {
   notify(messages: readonly string[]): void;
   /** Records the scene's state in the URL (throttled by the app). */
   setParams(params: Readonly<Record<string, string>>): void;
+  /** Keeps what a student types into a check-yourself prompt (the app: per tab); absent in the embed. */
+  readonly answers?: AnswerMemory;
+}
+
+export interface AnswerMemory {
+  /** The answer typed under `key`, or ''. */
+  recall(key: string): string;
+  remember(key: string, text: string): void;
 }
 
 export interface SceneInstance {

@@ -11,6 +11,7 @@ import { bmatrix, colorTex } from '../../tex/matrixTex';
 import { Disposer, h } from '../dom';
 import { LiveTex, renderTex } from '../katexView';
 import { createNumberGrid } from '../numberGrid';
+import type { AnswerMemory } from '../scene';
 import type { Store } from '../store';
 import { appendTexText, texParagraph } from '../texText';
 import type { CubicState } from './state';
@@ -171,8 +172,14 @@ export function guessFeedback(text: string): string {
   return `More than needed: x(t) has only four unknowns, so a fifth condition would repeat or contradict the others.`;
 }
 
-/** "How many constraints determine a cubic?" — guess, check, and reveal the answer. */
-export function createConstraintPrompt(): Panel {
+/** Where the typed guess is kept (AnswerMemory: per tab in the app). */
+const GUESS_KEY = 'cubic-constraints';
+
+/**
+ * "How many constraints determine a cubic?" — guess, check, and reveal the answer. Checking is
+ * the primary action (a filled button); the answer is there, plainer, for after.
+ */
+export function createConstraintPrompt(answers?: AnswerMemory): Panel {
   const disposer = new Disposer();
   const guess = h('input', {
     id: 'cubic-guess',
@@ -181,11 +188,11 @@ export function createConstraintPrompt(): Panel {
     autocomplete: 'off',
     class: 'cubic-guess',
   });
-  const check = h('button', { type: 'button', class: 'chip', text: 'Check' });
+  const check = h('button', { type: 'button', class: 'chip primary', text: 'Check' });
   const feedback = h('p', { class: 'cubic-feedback', role: 'status', 'aria-live': 'polite' });
   const reveal = h('button', {
     type: 'button',
-    class: 'chip primary',
+    class: 'chip',
     'aria-expanded': 'false',
     'aria-controls': 'cubic-answer',
     text: 'Show the answer',
@@ -226,6 +233,9 @@ export function createConstraintPrompt(): Panel {
   const checkGuess = (): void => {
     feedback.textContent = guessFeedback(guess.value);
   };
+  // A reload (or a step away and back) finds the guess as typed; Check is still the student's.
+  guess.value = answers?.recall(GUESS_KEY) ?? '';
+  disposer.listen(guess, 'input', () => answers?.remember(GUESS_KEY, guess.value));
   disposer.listen(check, 'click', checkGuess);
   disposer.listen(guess, 'keydown', (e) => {
     if ((e as KeyboardEvent).key === 'Enter') checkGuess();

@@ -56,7 +56,7 @@ export const cubicScene: Scene = {
     const figure = createCubicFigure(store);
     const matrices = createCubicMatrices(store);
     const table = createCoefficientTable(store);
-    const prompt = createConstraintPrompt();
+    const prompt = createConstraintPrompt(context.answers);
     frame.body.append(
       h(
         'div',
