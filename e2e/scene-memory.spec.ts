@@ -53,6 +53,8 @@ sharedPageTest(
     await page.keyboard.press('PageUp');
     const t = await page.locator('.t-control input.t-slider').inputValue();
     expect(Number(t)).toBeGreaterThan(0);
+    // Recorded (a frame later, as every change): a step within that frame would not see it.
+    await expect.poll(() => new URL(page.url()).searchParams.get('t')).toBe(t);
 
     const expectKept = async (how: string): Promise<void> => {
       await at(page, 'hermite');
