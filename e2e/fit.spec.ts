@@ -58,6 +58,13 @@ test.describe('sizes come from the layout', () => {
       await openApp(page, `scene=${id}`);
       await frames(page);
       const first = await canvasHeights(page);
+      // Every canvas fills a stage out of the flow: its own backing size never props it open.
+      const inFlow = await page.evaluate(() =>
+        [...document.querySelectorAll('.scene-host canvas:not(.preview)')]
+          .filter((c) => getComputedStyle(c).position !== 'absolute')
+          .map((c) => c.className),
+      );
+      expect(inFlow).toEqual([]);
       await page.setViewportSize({ width: 1280, height: 1100 });
       await frames(page);
       const tall = await canvasHeights(page);
@@ -112,4 +119,185 @@ test.describe('sizes come from the layout', () => {
       first,
     );
   });
+});
+
+interface HandleSpot {
+  readonly name: string;
+  /** The handle's centre, relative to its canvas's top-left (CSS px). */
+  readonly x: number;
+  readonly y: number;
+  /** Its canvas's size. */
+  readonly width: number;
+  readonly height: number;
+}
+
+/** Every handle of every visible plane (app and figures), where it is on its canvas. */
+function handleSpots(page: Page): Promise<HandleSpot[]> {
+  return page.evaluate(() => {
+    const roots: ParentNode[] = [document];
+    for (const el of document.querySelectorAll('curves-figure')) {
+      if (el.shadowRoot) roots.push(el.shadowRoot);
+    }
+    return roots.flatMap((root) =>
+      [...root.querySelectorAll<HTMLElement>('.plane')]
+        .filter((plane) => plane.getClientRects().length > 0)
+        .flatMap((plane) => {
+          const canvas = plane.querySelector('canvas')!.getBoundingClientRect();
+          return [...plane.querySelectorAll<HTMLElement>('.handle')].map((b) => {
+            const r = b.getBoundingClientRect();
+            return {
+              name: b.dataset.handle ?? '?',
+              x: Math.round(r.left + r.width / 2 - canvas.left),
+              y: Math.round(r.top + r.height / 2 - canvas.top),
+              width: Math.round(canvas.width),
+              height: Math.round(canvas.height),
+            };
+          });
+        }),
+    );
+  });
+}
+
+/** The handles that are not at least `margin` px inside their canvas, as readable lines. */
+function outside(spots: readonly HandleSpot[], margin = 8): string[] {
+  return spots
+    .filter(
+      (s) => s.x < margin || s.y < margin || s.x > s.width - margin || s.y > s.height - margin,
+    )
+    .map((s) => `${s.name} at (${s.x}, ${s.y}) on ${s.width}×${s.height}`);
+}
+
+/** Presses every visible "Fit view" button (app and figures). */
+async function fitAll(page: Page): Promise<void> {
+  await page.evaluate(() => {
+    const roots: ParentNode[] = [document];
+    for (const el of document.querySelectorAll('curves-figure')) {
+      if (el.shadowRoot) roots.push(el.shadowRoot);
+    }
+    for (const root of roots) {
+      for (const b of root.querySelectorAll<HTMLButtonElement>('.plane .fit-button')) {
+        if (b.getClientRects().length > 0) b.click();
+      }
+    }
+  });
+  await frames(page);
+}
+
+/** The scenes with planes (handles on a world canvas). */
+const PLANE_SCENES = SCENE_ORDER.filter((s) => s !== 'summary' && s !== 'bernstein');
+
+test.describe('projector mode refits the view', () => {
+  test.use({ viewport: { width: 1920, height: 1080 } });
+  for (const id of PLANE_SCENES) {
+    test(`${id}: P at 1920×1080 keeps every handle on its canvas, framed as "Fit view" would`, async ({
+      page,
+    }) => {
+      await openApp(page, `scene=${id}`);
+      await frames(page);
+      expect(outside(await handleSpots(page)), 'before P').toEqual([]);
+      for (const mode of ['on', 'off']) {
+        await page.keyboard.press('p');
+        await expect(page.locator('html')).toHaveClass(
+          mode === 'on' ? /projector/ : /^(?!.*projector)/,
+        );
+        await frames(page);
+        const toggled = await handleSpots(page);
+        expect(toggled.length).toBeGreaterThan(0);
+        expect(outside(toggled), `projector ${mode}`).toEqual([]);
+        await fitAll(page);
+        expect(toggled, `projector ${mode}: as fitted`).toEqual(await handleSpots(page));
+      }
+    });
+  }
+
+  test('an embedded figure refits when its projector attribute is set', async ({ page }) => {
+    await openCoursePage(
+      page,
+      '<curves-figure scene="hermite" g="0,0;4,0;3,6;3,-6" t="0.3"></curves-figure>',
+    );
+    await frames(page);
+    await page.locator('curves-figure').evaluate((el) => el.setAttribute('projector', ''));
+    await frames(page);
+    const toggled = await handleSpots(page);
+    expect(outside(toggled)).toEqual([]);
+    await page.locator('curves-figure').evaluate((el) => {
+      const fresh = el.cloneNode() as HTMLElement;
+      el.replaceWith(fresh);
+    });
+    await page.evaluate(
+      () => (document.querySelector('curves-figure') as unknown as { ready: Promise<void> }).ready,
+    );
+    await frames(page);
+    expect(toggled).toEqual(await handleSpots(page));
+  });
+});
+
+test.describe('a basis switch frames the new handles', () => {
+  for (const viewport of [
+    { width: 1280, height: 800 },
+    { width: 390, height: 844 },
+  ]) {
+    test(`the lab at ${viewport.width}×${viewport.height}: every basis shows all four handles`, async ({
+      page,
+    }) => {
+      await page.setViewportSize(viewport);
+      await openApp(page, 'scene=lab');
+      const select = page.getByLabel('Basis');
+      const seen: Record<string, string[]> = {};
+      for (const id of ['catmull-rom', 'bspline', 'hermite', 'bezier', 'bspline', 'catmull-rom']) {
+        await select.selectOption(id);
+        await frames(page);
+        const spots = await handleSpots(page);
+        expect(spots.map((s) => s.name)).toHaveLength(4);
+        const off = outside(spots);
+        if (off.length) seen[id] = off;
+      }
+      expect(seen).toEqual({});
+    });
+  }
+
+  test('an embedded lab frames the handles of the basis its attribute asks for', async ({
+    page,
+  }) => {
+    await openCoursePage(page, '<curves-figure scene="lab"></curves-figure>');
+    const figure = page.locator('curves-figure');
+    for (const id of ['catmull-rom', 'bspline', 'hermite', 'bezier']) {
+      await figure.evaluate((el, basis) => el.setAttribute('basis', basis), id);
+      await frames(page);
+      expect(outside(await handleSpots(page)), id).toEqual([]);
+    }
+  });
+});
+
+test('a view the student zoomed keeps its scale through projector mode and a new window size', async ({
+  page,
+}) => {
+  await openApp(page, 'scene=lab&basis=bezier&g=0,0;1,3;4,3;5,0&t=0.25');
+  const span = async (): Promise<number> => {
+    const [a, b] = [
+      (await page.locator('[data-handle="P1"]').boundingBox())!,
+      (await page.locator('[data-handle="P4"]').boundingBox())!,
+    ];
+    return b.x - a.x;
+  };
+  const fittedSpan = await span();
+  const canvas = (await page.locator('.curve-view .plane-canvas').boundingBox())!;
+  await page.mouse.move(canvas.x + canvas.width / 2, canvas.y + canvas.height / 2);
+  await page.mouse.wheel(0, 200);
+  await frames(page);
+  const zoomed = await span();
+  expect(Math.abs(zoomed - fittedSpan)).toBeGreaterThan(20);
+  await page.keyboard.press('p');
+  await frames(page);
+  await page.setViewportSize({ width: 1100, height: 760 });
+  await frames(page);
+  expect(Math.abs((await span()) - zoomed)).toBeLessThan(1);
+  // "Fit view" frames it again, and from then on it follows the window.
+  await page.locator('.curve-view .fit-button').click();
+  await frames(page);
+  const refitted = await span();
+  await page.setViewportSize({ width: 1280, height: 800 });
+  await frames(page);
+  expect(Math.abs((await span()) - refitted)).toBeGreaterThan(1);
+  expect(outside(await handleSpots(page))).toEqual([]);
 });

@@ -194,7 +194,10 @@ export function createCurveView(
     store.subscribe((s, prev) => {
       if (options.legend || s.basis !== prev.basis || s.showVelocity !== prev.showVelocity)
         updateLegend(s);
-      plane.render();
+      // A new basis keeps the shape but brings other handles (Catmull-Rom's and the B-spline's
+      // lie far outside the curve): frame them all.
+      if (s.basis !== prev.basis) plane.keepInView();
+      else plane.render();
     }),
   );
 

@@ -76,11 +76,19 @@ export interface Plane {
   /** Draws in the next frame (camera or settings changed). */
   requestRender(): void;
   fit(): void;
+  /**
+   * The figure changed which points it shows (a new basis, new constraints): refits the view
+   * if one of them is off the canvas; otherwise just draws, the picture staying where it was.
+   */
+  keepInView(): void;
   camera(): Camera | undefined;
   /** Draws the whole picture onto another pen (exports). */
   drawTo(pen: Pen, width: number, height: number): void;
   destroy(): void;
 }
+
+/** How far inside the canvas's edges a handle must be to count as in view (CSS px). */
+const IN_VIEW_MARGIN = 8;
 
 /** Above this many handles only the hovered or dragged one is labelled. */
 export const LABEL_LIMIT = 40;
@@ -146,32 +154,61 @@ export function createPlane(options: PlaneOptions): Plane {
   /** The plane's place on the page changed since the drag read it (resize, scroll, new ratio). */
   let layoutStale = false;
 
-  /** The view is still the fitted one (the student has not panned or zoomed since). */
+  /**
+   * The view is still a fitted one: the student has not panned or zoomed since. Such a view
+   * refits when the window, the type size or the stroke scale changes (projector mode), so the
+   * whole figure stays framed. The page's own reflow (a legend a line longer after a basis
+   * switch) keeps the picture where it is, unless it would cut a handle off. A view the
+   * student panned or zoomed keeps their scale and corner.
+   */
   let fitted = false;
-  /** The window was resized since the last size change of the canvas. */
-  let windowResized = false;
+  /** The type size and stroke scale of the last fit. */
+  let fittedType = '';
+  const typeOf = (th: Theme): string => `${th.fontSize} ${th.strokeScale}`;
+  /** What the canvas's last size was laid out for: the window's size and the type. */
+  let sizedFor = '';
+  const outerKey = (): string =>
+    `${window.innerWidth}x${window.innerHeight} ${typeOf(figureTheme.current())}`;
+  /** A point is in hand: the view stays put under the pointer until it is let go. */
+  const holding = (): boolean => active !== -1;
 
   const surface = createSurface(canvas, () => {
     layoutStale = true;
-    // A new window size refits a fitted view, so a narrower window does not crop the figure;
-    // a few pixels of layout (a basis switch, a longer legend) leave the camera be.
-    const refit = fitted && windowResized;
-    windowResized = false;
+    const outer = outerKey();
+    const outerChanged = outer !== sizedFor;
+    sizedFor = outer;
     // fit() paints; painting again here drew every new figure twice.
-    if (refit || !cam) fit();
-    else {
-      cam = resizeCamera(cam, surface.width, surface.height);
-      render();
+    if (!cam) {
+      fit();
+      return;
     }
+    cam = resizeCamera(cam, surface.width, surface.height);
+    if (fitted && !holding() && (outerChanged || !handlesInView(IN_VIEW_MARGIN))) fit();
+    else render();
   });
   disposer.add(() => surface.destroy());
 
   function fit(): void {
     if (surface.width < 2) return;
+    fitCam();
+    render();
+  }
+  /** The camera that shows the whole figure, without painting. */
+  function fitCam(): void {
     const pad = Math.max(36, Math.min(surface.width, surface.height) * 0.08);
     cam = fitCamera(boundsOf(options.fitPoints()), surface.width, surface.height, pad);
     fitted = true;
-    render();
+    fittedType = typeOf(figureTheme.current());
+  }
+
+  /** Whether every handle is on the canvas, at least `margin` px inside its edges. */
+  function handlesInView(margin: number): boolean {
+    if (!cam) return true;
+    const c = cam;
+    return options.handles().every((hd) => {
+      const [x, y] = worldToScreen(c, hd.position[0], hd.position[1]);
+      return x >= margin && y >= margin && x <= c.width - margin && y <= c.height - margin;
+    });
   }
 
   // What each button was last given, so a render writes only what changed; a button whose
@@ -423,7 +460,28 @@ export function createPlane(options: PlaneOptions): Plane {
     if (!frame) frame = requestAnimationFrame(() => ((frame = 0), render()));
   };
   disposer.add(() => cancelAnimationFrame(frame));
-  disposer.add(figureTheme.onChange(requestRender));
+  // Larger type or thicker strokes (projector mode) need more room: a fitted view refits in the
+  // frame, and again when the canvas reports the size the new type gave it (in that frame, if
+  // any). A frame later the size is the new type's, whether or not it changed.
+  let refitFrame = 0;
+  disposer.add(
+    figureTheme.onChange(() => {
+      if (!fitted || holding() || typeOf(figureTheme.current()) === fittedType) {
+        requestRender();
+        return;
+      }
+      cancelAnimationFrame(refitFrame);
+      refitFrame = requestAnimationFrame(() => {
+        if (fitted && !holding()) fit();
+        else render();
+        refitFrame = requestAnimationFrame(() => {
+          refitFrame = 0;
+          sizedFor = outerKey();
+        });
+      });
+    }),
+  );
+  disposer.add(() => cancelAnimationFrame(refitFrame));
 
   let announceTimer = 0;
   function announce(index: number): void {
@@ -568,8 +626,7 @@ export function createPlane(options: PlaneOptions): Plane {
   const restale = (): void => {
     if (endDrag) layoutStale = true;
   };
-  // Resize events run before the frame's ResizeObserver callbacks: the surface hears of it first.
-  disposer.listen(window, 'resize', () => ((windowResized = true), restale()));
+  disposer.listen(window, 'resize', restale);
   disposer.listen(window, 'scroll', restale, { capture: true, passive: true });
 
   // Background: drag to pan, wheel or pinch to zoom, double-click to fit.
@@ -643,6 +700,10 @@ export function createPlane(options: PlaneOptions): Plane {
     render,
     requestRender,
     fit,
+    keepInView() {
+      if (!handlesInView(IN_VIEW_MARGIN)) fit();
+      else render();
+    },
     camera: () => cam,
     drawTo,
     destroy() {

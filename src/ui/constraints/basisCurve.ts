@@ -197,24 +197,12 @@ export function createBasisCurve(store: Store<ConstraintsState>): BasisCurve {
   disposer.listen(plane.element, 'pointerup', release);
   disposer.listen(plane.element, 'pointercancel', release);
 
-  /** New constraints move the handles while the shape stays: reframe only if one left the view. */
-  function keepInView(s: ConstraintsState): void {
-    const cam = plane.camera();
-    const margin = 12;
-    const outside = figureHandles(s).some((hd) => {
-      if (!cam) return false;
-      const [x, y] = worldToScreen(cam, hd.position[0], hd.position[1]);
-      return x < margin || y < margin || x > cam.width - margin || y > cam.height - margin;
-    });
-    if (outside) plane.fit();
-    else plane.render();
-  }
-
   disposer.add(
     store.subscribe((s, prev) => {
       if (s.slots !== prev.slots) {
         updateLegend(s);
-        keepInView(s);
+        // New constraints move the handles while the shape stays: keep them in the picture.
+        plane.keepInView();
       } else plane.render();
     }),
   );
