@@ -4,7 +4,7 @@
  * handle dragged off the canvas all leave every handle on its canvas.
  */
 import type { Page } from '@playwright/test';
-import { expect, openApp, settled, test } from './fixtures';
+import { expect, openApp, readNumbers, settled, test } from './fixtures';
 import { SCENE_ORDER } from './sceneOrder';
 
 /** Frames for the ResizeObservers and the stores to report and redraw after a change. */
@@ -266,6 +266,107 @@ test.describe('a basis switch frames the new handles', () => {
       await frames(page);
       expect(outside(await handleSpots(page)), id).toEqual([]);
     }
+  });
+});
+
+test.describe('a dragged handle stays within reach', () => {
+  /** The lab's arch: P1 (0, 0) and P4 (5, 0) on one line, P3 at (4, 3). */
+  const ARCH = 'scene=lab&basis=bezier&g=0,0;1,3;4,3;5,0&t=0.25';
+
+  async function centreOf(page: Page, name: string): Promise<{ x: number; y: number }> {
+    const box = (await page.locator(`[data-handle="${name}"]`).boundingBox())!;
+    return { x: box.x + box.width / 2, y: box.y + box.height / 2 };
+  }
+
+  /** P3's row of the G matrix on the page. */
+  async function p3(page: Page): Promise<number[]> {
+    return (await readNumbers(page, 'G'))[2]!;
+  }
+
+  test('P3 dragged far above the page and past the right edge stops on the visible canvas', async ({
+    page,
+  }) => {
+    await openApp(page, ARCH);
+    const [a, b] = [await centreOf(page, 'P1'), await centreOf(page, 'P4')];
+    const scale = (b.x - a.x) / 5;
+    const origin = a;
+    const canvas = (await page.locator('.curve-view .plane-canvas').first().boundingBox())!;
+    const start = await centreOf(page, 'P3');
+    await page.mouse.move(start.x, start.y);
+    await page.mouse.down();
+    // 166 px above the page's top and far past the canvas's right edge.
+    await page.mouse.move(canvas.x + canvas.width + 400, -166, { steps: 10 });
+    await page.mouse.up();
+    await settled(page);
+
+    const end = await centreOf(page, 'P3');
+    const top = Math.max(canvas.y, 0);
+    const right = canvas.x + canvas.width;
+    // On the canvas, 12 px inside its edges, and stopped at the top or right edge it was
+    // pushed against (beside or under the "Fit view" chip in that corner, not beneath it).
+    expect(end.y, 'below the canvas top').toBeGreaterThanOrEqual(top + 10);
+    expect(end.x, 'left of the canvas edge').toBeLessThanOrEqual(right - 10);
+    expect(Math.min(end.y - top, right - end.x), 'at an edge').toBeLessThanOrEqual(14);
+    const hit = await page.evaluate(
+      ([x, y]) => (document.elementFromPoint(x!, y!) as HTMLElement | null)?.dataset.handle,
+      [end.x, end.y],
+    );
+    expect(hit, 'what is under the pointer at its centre').toBe('P3');
+    // G says where it ended: the world point under the handle.
+    const [gx, gy] = await p3(page);
+    expect(Math.abs(gx! - (end.x - origin.x) / scale)).toBeLessThan(2 / scale);
+    expect(Math.abs(gy! - (origin.y - end.y) / scale)).toBeLessThan(2 / scale);
+
+    // Reachable: picked up where it is, it follows the pointer back into the picture.
+    await page.mouse.move(end.x, end.y);
+    await page.mouse.down();
+    await page.mouse.move(start.x, start.y, { steps: 6 });
+    await page.mouse.up();
+    await settled(page);
+    const [bx, by] = await p3(page);
+    expect(Math.abs(bx! - 4)).toBeLessThan(2 / scale);
+    expect(Math.abs(by! - 3)).toBeLessThan(2 / scale);
+  });
+
+  test('with the canvas scrolled half off the window, P1 stops at the window top', async ({
+    page,
+  }) => {
+    await page.setViewportSize({ width: 1280, height: 600 });
+    await openApp(page, ARCH);
+    const before = (await page.locator('.curve-view .plane-canvas').first().boundingBox())!;
+    // The canvas's top above the window (as far as the page scrolls, up to 150 px); P1, at the
+    // bottom of the picture, on screen.
+    await page.evaluate((dy) => window.scrollBy(0, dy), Math.round(before.y + 150));
+    await settled(page);
+    const canvas = (await page.locator('.curve-view .plane-canvas').first().boundingBox())!;
+    expect(canvas.y).toBeLessThan(-30);
+    const start = await centreOf(page, 'P1');
+    expect(start.y).toBeGreaterThan(20);
+    await page.mouse.move(start.x, start.y);
+    await page.mouse.down();
+    await page.mouse.move(start.x, -300, { steps: 8 });
+    await page.mouse.up();
+    await settled(page);
+    const end = await centreOf(page, 'P1');
+    expect(end.y).toBeGreaterThanOrEqual(10);
+    expect(end.y).toBeLessThanOrEqual(14);
+    expect(Math.abs(end.x - start.x)).toBeLessThan(2);
+    // Still inside the canvas, below its hidden top, and G says it went up.
+    const [gx, gy] = (await readNumbers(page, 'G'))[0]!;
+    expect(Math.abs(gx!)).toBeLessThan(0.05);
+    expect(gy).toBeGreaterThan(0);
+  });
+
+  test('a handle walked off the canvas with the arrow keys is followed', async ({ page }) => {
+    await openApp(page, ARCH);
+    const p3Button = page.locator('[data-handle="P3"]');
+    await p3Button.focus();
+    for (let i = 0; i < 30; i++) await page.keyboard.press('Shift+ArrowUp');
+    await settled(page);
+    expect(outside(await handleSpots(page)).filter((s) => s.startsWith('P3 '))).toEqual([]);
+    const [gx, gy] = await p3(page);
+    expect(gx).toBe(4);
+    expect(gy).toBeGreaterThan(10);
   });
 });
 

@@ -196,7 +196,9 @@ test('dragging P2 sets R1 = 3(P2 − P1) in G_h; R4, P1, P4 stay; de Casteljau s
   const scale = (b.x - a.x) / 5;
   const p2 = handle(page, 'P2');
   const start = await centre(p2);
-  const [dx, dy] = [-40, -50]; // left and up on screen: −x, +y in the world
+  // Left and up on screen: −x, +y in the world. (P2 is 36 px under the canvas's top: 50 px up
+  // would take it past the edge, where a dragged handle now stops.)
+  const [dx, dy] = [-40, -20];
   await page.mouse.move(start.x, start.y);
   await page.mouse.down();
   await page.mouse.move(start.x + dx, start.y + dy, { steps: 8 });

@@ -103,6 +103,53 @@ export const DESCRIBE_PAUSE_MS = 500;
 
 let planeCounter = 0;
 
+/** A box in a plane's CSS px: left, top, right, bottom. */
+type Reach = [number, number, number, number];
+
+/** How far inside the visible canvas a dragged (or key-moved) handle's centre stays (CSS px). */
+const DRAG_MARGIN = 12;
+
+/**
+ * Where a dragged handle may go, in the plane's px: the canvas, cut to the part inside the
+ * window (a figure scrolled half off the page keeps its points on the half one can see),
+ * `DRAG_MARGIN` inside. A canvas hardly on screen at all keeps the whole canvas.
+ */
+function reachOf(rect: DOMRect): Reach {
+  const doc = document.documentElement;
+  const box: Reach = [
+    Math.max(0, -rect.left),
+    Math.max(0, -rect.top),
+    Math.min(rect.width, doc.clientWidth - rect.left),
+    Math.min(rect.height, doc.clientHeight - rect.top),
+  ];
+  const m = DRAG_MARGIN;
+  const usable = (b: Reach): boolean => b[2] - b[0] > 2 * m && b[3] - b[1] > 2 * m;
+  const [x0, y0, x1, y1] = usable(box) ? box : [0, 0, rect.width, rect.height];
+  return [x0 + m, y0 + m, Math.max(x0 + m, x1 - m), Math.max(y0 + m, y1 - m)];
+}
+
+/**
+ * A handle's name, up and to the right of it; to its left, or below it, where that would run
+ * off the canvas (a point held at the edge keeps its name in view). The width is a rough estimate: the
+ * pen may be an SVG one, which measures nothing.
+ */
+function drawLabel(pen: Pen, th: Theme, hd: PlaneHandle, at: Vec2, width: number): void {
+  const k = th.strokeScale;
+  const size = th.fontSize + 2;
+  const w = hd.label.length * size * 0.62;
+  const right = at[0] + 10 * k + w <= width - 2;
+  const above = at[1] - 6 * k - size >= 0;
+  haloText(
+    pen,
+    hd.label,
+    right ? at[0] + 10 * k : at[0] - 10 * k - w,
+    above ? at[1] - 6 * k : at[1] + 6 * k + size,
+    hd.color,
+    th.background,
+    `700 ${size}px ${th.fontFamily}`,
+  );
+}
+
 /** Position precision while dragging: a hundredth of the grid step, so numbers stay short. */
 function roundTo(value: number, quantum: number): number {
   const r = Math.round(value / quantum) * quantum;
@@ -199,6 +246,21 @@ export function createPlane(options: PlaneOptions): Plane {
     cam = fitCamera(boundsOf(options.fitPoints()), surface.width, surface.height, pad);
     fitted = true;
     fittedType = typeOf(figureTheme.current());
+  }
+
+  /** A handle moved by the keys, to be kept in view at the next paint (-1: none). */
+  let following = -1;
+  /** The view follows handle `i` out of it: a fitted view refits, another one pans. */
+  function follow(i: number): void {
+    const hd = options.handles()[i];
+    if (!hd || !cam) return;
+    const [x, y] = worldToScreen(cam, hd.position[0], hd.position[1]);
+    const m = DRAG_MARGIN;
+    const dx = x < m ? m - x : x > cam.width - m ? cam.width - m - x : 0;
+    const dy = y < m ? m - y : y > cam.height - m ? cam.height - m - y : 0;
+    if ((dx === 0 && dy === 0) || !Number.isFinite(dx) || !Number.isFinite(dy)) return;
+    if (fitted) fitCam();
+    else cam = panBy(cam, dx, dy);
   }
 
   /** Whether every handle is on the canvas, at least `margin` px inside its edges. */
@@ -362,15 +424,7 @@ export function createPlane(options: PlaneOptions): Plane {
         emphasis: i === active ? 'active' : i === hovered ? 'hover' : 'none',
       });
       if (!labelAll && i !== active && i !== hovered) return;
-      haloText(
-        pen,
-        hd.label,
-        at[0] + 10 * k,
-        at[1] - 6 * k,
-        hd.color,
-        th.background,
-        `700 ${th.fontSize + 2}px ${th.fontFamily}`,
-      );
+      drawLabel(pen, th, hd, at, width);
     });
   }
 
@@ -429,20 +483,16 @@ export function createPlane(options: PlaneOptions): Plane {
         shape: hd.shape ?? 'point',
         emphasis: i === active ? 'active' : 'hover',
       });
-      haloText(
-        pen,
-        hd.label,
-        at[0] + 10 * k,
-        at[1] - 6 * k,
-        hd.color,
-        th.background,
-        `700 ${th.fontSize + 2}px ${th.fontFamily}`,
-      );
+      drawLabel(pen, th, hd, at, width);
     }
   }
 
   function render(): void {
     if (!cam) return;
+    if (following !== -1) {
+      follow(following);
+      following = -1;
+    }
     const pen = surface.begin();
     pen.clearRect(0, 0, surface.width, surface.height);
     const handles = options.handles();
@@ -519,11 +569,32 @@ export function createPlane(options: PlaneOptions): Plane {
 
   function attach(button: HTMLButtonElement): void {
     let pointerId = -1;
+    /** From the pointer to the handle's centre, in CSS px (where it was grabbed). */
     let grab: Vec2 = [0, 0];
     let undo: (() => void) | void;
     let left = 0;
     let top = 0;
+    /** Where the handle may go, in the plane's px: the part of the canvas on screen. */
+    let reach: Reach = [0, 0, 0, 0];
+    /**
+     * The "Fit view" chip, half a handle larger on every side (and a label's height more below
+     * it): no place to leave a point.
+     */
+    let chip: Reach | undefined;
     const index = (): number => buttons.indexOf(button);
+    const readLayout = (): void => {
+      const rect = element.getBoundingClientRect();
+      left = rect.left;
+      top = rect.top;
+      reach = reachOf(rect);
+      const fit = fitButton.getBoundingClientRect();
+      const m = button.offsetWidth / 2;
+      chip =
+        fit.width > 0
+          ? [fit.left - left - m, fit.top - top - m, fit.right - left + m, fit.bottom - top + 2 * m]
+          : undefined;
+      layoutStale = false;
+    };
 
     const end = (): void => {
       if (pointerId === -1) return;
@@ -545,14 +616,14 @@ export function createPlane(options: PlaneOptions): Plane {
       pointerId = e.pointerId;
       button.setPointerCapture(e.pointerId);
       // Layout is read once per drag, never on a move (again only if the page moved under it).
-      const rect = element.getBoundingClientRect();
-      left = rect.left;
-      top = rect.top;
-      layoutStale = false;
+      readLayout();
       endDrag = end;
       const hd = options.handles()[index()];
-      const at = screenToWorld(cam, e.clientX - left, e.clientY - top);
-      grab = hd ? [hd.position[0] - at[0], hd.position[1] - at[1]] : [0, 0];
+      const at = hd ? worldToScreen(cam, hd.position[0], hd.position[1]) : undefined;
+      const x = e.clientX - left;
+      const y = e.clientY - top;
+      grab =
+        at && Number.isFinite(at[0]) && Number.isFinite(at[1]) ? [at[0] - x, at[1] - y] : [0, 0];
       undo = options.beginDrag?.(index());
       active = index();
       button.classList.add('dragging');
@@ -560,15 +631,20 @@ export function createPlane(options: PlaneOptions): Plane {
     });
     button.addEventListener('pointermove', (e) => {
       if (e.pointerId !== pointerId || !cam) return;
-      if (layoutStale) {
-        const rect = element.getBoundingClientRect();
-        left = rect.left;
-        top = rect.top;
-        layoutStale = false;
+      if (layoutStale) readLayout();
+      // The handle stays on the visible canvas, however far the pointer goes: a point let go
+      // past the edge (or above the page's top) would be out of reach until "Fit view".
+      const [x0, y0, x1, y1] = reach;
+      let x = Math.min(x1, Math.max(x0, e.clientX - left + grab[0]));
+      let y = Math.min(y1, Math.max(y0, e.clientY - top + grab[1]));
+      // Pushed into the corner, it stops beside the chip or under it, where it can be picked up.
+      if (chip && x > chip[0] && x < chip[2] && y > chip[1] && y < chip[3]) {
+        if (x - chip[0] < chip[3] - y) x = chip[0];
+        else y = chip[3];
       }
-      const at = screenToWorld(cam, e.clientX - left, e.clientY - top);
+      const at = screenToWorld(cam, x, y);
       const q = gridSpacing(cam.scale, figureTheme.current()) / 100;
-      options.moveHandle(index(), [roundTo(at[0] + grab[0], q), roundTo(at[1] + grab[1], q)]);
+      options.moveHandle(index(), [roundTo(at[0], q), roundTo(at[1], q)]);
     });
     button.addEventListener('pointerup', (e) => e.pointerId === pointerId && end());
     button.addEventListener('pointercancel', (e) => e.pointerId === pointerId && end());
@@ -606,6 +682,9 @@ export function createPlane(options: PlaneOptions): Plane {
         d[0] ? roundTo(x + d[0] * step, q) : x,
         d[1] ? roundTo(y + d[1] * step, q) : y,
       ]);
+      // A point walked off the canvas with the keys is followed, never lost (at the paint
+      // the move brings).
+      following = index();
       announce(index());
     });
     button.addEventListener('focus', () => ((hovered = index()), requestRender()));
