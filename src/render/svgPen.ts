@@ -68,6 +68,9 @@ export class SvgPen implements Pen {
   private current: [number, number] | undefined;
   private subpathStart: [number, number] | undefined;
   private readonly elements: string[] = [];
+  private readonly defs: string[] = [];
+  private parts = 0;
+  private idPrefix = '';
 
   constructor(
     readonly width: number,
@@ -207,13 +210,38 @@ export class SvgPen implements Pen {
     this.dash = segments.length % 2 ? [...segments, ...segments] : [...segments];
   }
 
+  /**
+   * Starts a part of a composed picture: what is drawn until `endPart` is in the box at
+   * (x, y), in the box's own coordinates, clipped to it as its canvas clips it on screen.
+   */
+  beginPart(x: number, y: number, width: number, height: number, name: string): void {
+    // Unique beyond this document too: two exports inlined in one page keep their own clips.
+    this.idPrefix ||= `cl${Math.random().toString(36).slice(2, 8)}-`;
+    const id = `${this.idPrefix}part-${++this.parts}`;
+    this.defs.push(
+      `<clipPath id="${id}"><rect width="${num(width)}" height="${num(height)}"/></clipPath>`,
+    );
+    this.elements.push(
+      `<g class="figure-part" data-part="${escapeXml(name)}" transform="translate(${num(x)} ${num(y)})" clip-path="url(#${id})">`,
+    );
+    this.save();
+    this.beginPath();
+  }
+
+  endPart(): void {
+    this.restore();
+    this.beginPath();
+    this.elements.push('</g>');
+  }
+
   /** The finished document. */
   toString(): string {
     const w = num(this.width);
     const h = num(this.height);
+    const defs = this.defs.length ? `<defs>${this.defs.join('')}</defs>` : '';
     return (
       `<svg xmlns="http://www.w3.org/2000/svg" width="${w}" height="${h}" viewBox="0 0 ${w} ${h}">` +
-      `<title>${escapeXml(this.title)}</title>${this.elements.join('')}</svg>`
+      `<title>${escapeXml(this.title)}</title>${defs}${this.elements.join('')}</svg>`
     );
   }
 

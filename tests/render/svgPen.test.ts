@@ -117,6 +117,34 @@ describe('SvgPen: canvas drawing recorded as SVG', () => {
     );
   });
 
+  it('draws a part of a composed picture in its own box, clipped, its state its own', () => {
+    const pen = new SvgPen(300, 100);
+    pen.strokeStyle = '#111111';
+    pen.beginPart(200, 10, 80, 60, 'plot');
+    pen.strokeStyle = '#ff0000';
+    pen.globalAlpha = 0.5;
+    pen.beginPath();
+    pen.moveTo(0, 0);
+    pen.lineTo(80, 60);
+    pen.stroke();
+    pen.endPart();
+    pen.beginPath();
+    pen.moveTo(0, 0);
+    pen.lineTo(1, 1);
+    pen.stroke();
+    const svg = pen.toString();
+    const id = /<clipPath id="([^"]+)"><rect width="80" height="60"\/><\/clipPath>/.exec(svg)?.[1];
+    expect(id).toMatch(/part-1$/);
+    expect(svg).toContain(
+      `<g class="figure-part" data-part="plot" transform="translate(200 10)" clip-path="url(#${id})"><path d="M0 0L80 60" fill="none" stroke="#ff0000" stroke-width="1" opacity="0.5"/></g>`,
+    );
+    // After the part, the pen is as it was before it.
+    expect(svg).toContain(
+      '<path d="M0 0L1 1" fill="none" stroke="#111111" stroke-width="1"/></svg>',
+    );
+    expect(new SvgPen(10, 10).toString()).not.toContain('<defs>');
+  });
+
   it('escapes XML', () => {
     expect(escapeXml('a<b & "c">')).toBe('a&lt;b &amp; &quot;c&quot;&gt;');
   });
