@@ -193,6 +193,35 @@ test.describe('axe: WCAG 2.1 A/AA, zero violations', () => {
   });
 });
 
+test.describe('axe: the export menus, open', () => {
+  test('the TeX choice on a desktop, and the disabled actions of the summary', async ({ page }) => {
+    const found: string[] = [];
+    await openApp(page, 'scene=hermite');
+    await page.locator('.tex-toggle').click();
+    await expect(page.locator('[data-export="tex-plain"]')).toBeVisible();
+    await check(page, 'hermite, TeX choice open', found);
+    await openApp(page, 'scene=summary');
+    await expect(page.locator('[data-export="png"]')).toHaveAttribute('aria-disabled', 'true');
+    await check(page, 'summary, actions disabled', found);
+    expect(found, found.join('\n')).toEqual([]);
+  });
+
+  test.describe('on a phone', () => {
+    test.use({ viewport: { width: 390, height: 844 }, isMobile: true, hasTouch: true });
+    test('the Export menu open, light and dark', async ({ page }) => {
+      const found: string[] = [];
+      await openApp(page, 'scene=bezier');
+      await page.locator('.export-toggle').tap();
+      await expect(page.locator('[data-export="tex-plain"]')).toBeVisible();
+      await check(page, 'phone, bezier, menu open', found);
+      await page.emulateMedia({ colorScheme: 'dark' });
+      await settled(page);
+      await check(page, 'phone, bezier, menu open, dark', found);
+      expect(found, found.join('\n')).toEqual([]);
+    });
+  });
+});
+
 test.describe('screen readers', () => {
   const LAB = 'scene=lab&basis=bezier&g=0,0;1,3;4,3;5,0&t=0.25';
   const description = (page: Page) => page.locator('.curve-view .plane-description');

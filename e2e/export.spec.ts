@@ -1,7 +1,7 @@
 /**
  * Exports of a figure: a PNG at twice the picture's size, an SVG that parses
- * and holds the curve, its handles and labels, and TeX that KaTeX typesets —
- * the exact bmatrix sources of the live matrices.
+ * and holds the curve, its handles and labels, and the live matrices as a LaTeX
+ * snippet (e2e/export-scenes.spec.ts compiles the app's with pdflatex).
  */
 import katex from 'katex';
 import type { Page } from '@playwright/test';
@@ -90,37 +90,45 @@ test('SVG: parses, and holds the curve path, the handles and their labels', asyn
   expect(later).toContain('>Q(0.25)</text>');
 });
 
-test('TeX: the exact bmatrix sources, and KaTeX typesets every line', async ({ page }) => {
+test('TeX: a LaTeX snippet of the live matrices, named as the lecture names them', async ({
+  page,
+}) => {
   await openFigure(page);
   const tex = await page.evaluate(() => document.querySelector('curves-figure')!.toTeX());
-  const lines = tex.split('\n').filter((l) => l.trim() && !l.startsWith('%'));
-  expect(lines.map((l) => l.slice(0, l.indexOf(' =')))).toEqual([
-    '\\mathbf{T}(t)',
-    '\\mathbf{M}',
-    '\\mathbf{G}',
+  const plain = await page.evaluate(() =>
+    document.querySelector('curves-figure')!.toTeX({ colors: 'plain' }),
+  );
+  const lines = (text: string) =>
+    text.split('\n').filter((l) => l.startsWith('  ') && l.includes(' &= '));
+  expect(lines(tex).map((l) => l.slice(0, l.indexOf(' &=')).trim())).toEqual([
+    '\\mathbf{T}(0.5)',
+    '\\mathbf{M}_h',
+    '\\mathbf{G}_h',
     '\\mathbf{C}',
-    '\\mathbf{Q}(t)',
+    '\\mathbf{Q}(0.5)',
   ]);
-  for (const line of lines) {
-    expect(() =>
-      katex.renderToString(line, { throwOnError: true, displayMode: true }),
-    ).not.toThrow();
-  }
-  expect(() => katex.renderToString(tex, { throwOnError: true })).not.toThrow();
-  // Exactly what the page typeset: the G line's matrix is the figure's G annotation.
+  // xcolor's spelling of the colours (KaTeX's `\textcolor{#…}` does not compile in LaTeX).
+  expect(tex).toContain('\\textcolor[HTML]{0072B2}{');
+  expect(tex).not.toContain('\\textcolor{#');
+  expect(plain).not.toContain('\\textcolor');
+  // The plain snippet is valid TeX as KaTeX reads it too.
+  const body = /\\begin\{align\*\}[\s\S]*\\end\{align\*\}/.exec(plain)![0];
+  expect(() => katex.renderToString(body, { throwOnError: true, displayMode: true })).not.toThrow();
+  // The numbers the page typeset: G and Q(t) as in the figure, M exact, as the lecture writes M_h.
+  const value = (line: string) => parseBmatrix(line).map((r) => r.map(texNumber));
+  const [, m, g, , q] = lines(plain);
   const shown = await page
     .locator('[data-matrix="G"] annotation[encoding="application/x-tex"]')
     .textContent();
-  expect(lines[2]).toBe(`\\mathbf{G} = ${shown?.trim()}`);
-  expect(parseBmatrix(lines[2]!).map((r) => r.map(texNumber))).toEqual([
+  expect(value(g!)).toEqual(value(shown!));
+  expect(value(g!)).toEqual([
     [0, 0],
     [4, 0],
     [3, 6],
     [3, -6],
   ]);
-  expect(parseBmatrix(lines[4]!).map((r) => r.map(texNumber))).toEqual([[2, 1.5]]);
-  // M is exact, as the lecture writes M_h.
-  expect(parseBmatrix(lines[1]!).map((r) => r.map(texNumber))).toEqual([
+  expect(value(q!)).toEqual([[2, 1.5]]);
+  expect(value(m!)).toEqual([
     [2, -2, 1, 1],
     [-3, 3, -2, -1],
     [0, 0, 1, 0],

@@ -17,7 +17,7 @@ import type { CurveView } from '../ui/curveView';
 import { h } from '../ui/dom';
 import type { OwnTheme } from '../ui/figureTheme';
 import { createOwnTheme } from '../ui/figureTheme';
-import { figurePng, figureSvg, matricesTexDocument } from '../ui/export';
+import { figurePng, figureSvg, sceneTex } from '../ui/export';
 import { SCENES, sceneById } from '../ui/scenes';
 import { onSettingsChange, settings } from '../ui/settings';
 import { curveParams, quote } from '../ui/urlState';
@@ -224,10 +224,14 @@ export class CurvesFigureElement extends HTMLElement {
     return figureSvg(view, `Curves Lab — ${this.#detail.scene}`);
   }
 
-  /** The live matrices as TeX: one `name = \begin{bmatrix}…\end{bmatrix}` line each. */
-  toTeX(): string {
+  /**
+   * The live matrices as a LaTeX snippet: an `align*` with one `name &= \begin{bmatrix}…`
+   * line each, for a document with `amsmath` (and `xcolor`, unless `{ colors: 'plain' }`).
+   */
+  toTeX(options: { colors?: 'color' | 'plain' } = {}): string {
     if (this.#mounted?.kind === 'curve') this.#mounted.figure.store.flush();
-    return matricesTexDocument(this.#shadow, `Curves Lab — ${this.#detail.scene}`);
+    const colors = options.colors === 'plain' ? 'plain' : 'color';
+    return sceneTex(this.#shadow, colors, [`Curves Lab — ${this.#detail.scene}`]) ?? '';
   }
 
   #curveView(): CurveView | undefined {

@@ -4,6 +4,7 @@
  * lecture hall, and the URL kept in step with the scene's state.
  */
 import { Disposer, h } from './dom';
+import { createExportMenu } from './exportMenu';
 import { createHelpDialog } from './helpDialog';
 import { loadKatexFonts } from './katexFonts';
 import { sceneMounted, sceneOpening } from './readiness';
@@ -70,27 +71,21 @@ export function createApp(root: HTMLElement): App {
     'aria-label': 'Keyboard help',
     text: '?',
   });
-  const chip = (text: string, label: string): HTMLButtonElement =>
-    h('button', { type: 'button', class: 'chip export-chip', 'aria-label': label, text });
-  const embedButton = chip('Embed', 'Embed this figure in a course page');
-  const pngButton = chip('PNG', 'Download the figure as a PNG image');
-  const svgButton = chip('SVG', 'Download the figure as an SVG drawing');
-  const texButton = chip('TeX', 'Copy the matrices as TeX');
+  const exportMenu = createExportMenu({
+    notify: (messages) => notify(messages),
+    onEmbed(target) {
+      const spec = { scene: target.id, params: currentParams(), title: target.title };
+      // The dialog and the exporters are their own chunks: few visits ever use them.
+      void import('./exportEmbedDialog').then((m) => m.openEmbedDialog(spec));
+    },
+  });
+  disposer.add(() => exportMenu.destroy());
   const header = h(
     'header',
     { class: 'app-header' },
     h('a', { class: 'brand', href: './', text: 'Curves Lab' }),
     h('nav', { class: 'lecture-nav', 'aria-label': 'Lecture' }, prev, sceneSelect, next),
-    h(
-      'div',
-      { class: 'header-actions' },
-      embedButton,
-      pngButton,
-      svgButton,
-      texButton,
-      projector,
-      helpButton,
-    ),
+    h('div', { class: 'header-actions' }, exportMenu.element, projector, helpButton),
   );
   const notices = h('div', { class: 'notices', role: 'status', 'aria-live': 'polite' });
   const host = h('div', { class: 'scene-host' });
@@ -163,7 +158,7 @@ export function createApp(root: HTMLElement): App {
     document.title = entry
       ? `${entry.title} · Curves Lab`
       : 'Curves Lab — parametric cubic curves, live';
-    embedButton.disabled = pngButton.disabled = svgButton.disabled = texButton.disabled = true;
+    exportMenu.show('loading');
     const context: SceneContext = {
       params,
       notify: (messages) => {
@@ -182,9 +177,11 @@ export function createApp(root: HTMLElement): App {
       host.dataset.scene = scene?.id ?? 'contents';
       const instance = scene ? scene.mount(host, context) : createContents(host, go);
       current = { scene, instance };
-      embedButton.disabled = !scene;
-      pngButton.disabled = svgButton.disabled = !instance.figure;
-      texButton.disabled = !host.querySelector('[data-matrix]');
+      exportMenu.show(
+        scene
+          ? { id: scene.id, title: scene.title, root: host, url: () => sceneUrl(scene.id) }
+          : 'contents',
+      );
       if (settingsProblem && !notifiedSettings) {
         notifiedSettings = true;
         notify([settingsProblem]);
@@ -204,6 +201,7 @@ export function createApp(root: HTMLElement): App {
       if (opening !== ticket) return;
       host.removeAttribute('aria-busy');
       host.dataset.scene = entry.id;
+      exportMenu.show('failed');
       notify([
         `The ${entry.title} scene could not be loaded (is the network down?). Reload the page to try again.`,
       ]);
@@ -238,35 +236,16 @@ export function createApp(root: HTMLElement): App {
     ...Object.fromEntries(new URLSearchParams(location.search)),
     ...pendingParams,
   });
-  disposer.listen(embedButton, 'click', () => {
-    const s = current?.scene;
-    if (!s) return;
-    const spec = { scene: s.id, params: currentParams(), title: s.title };
-    // The dialog and the exporters are their own chunks: few visits ever use them.
-    void import('./exportEmbedDialog').then((m) => m.openEmbedDialog(spec));
-  });
-  disposer.listen(pngButton, 'click', () => {
-    const f = current?.instance.figure;
-    const id = current?.scene?.id;
-    if (f) void import('./export').then((m) => m.downloadFigurePng(f, id));
-  });
-  disposer.listen(svgButton, 'click', () => {
-    const f = current?.instance.figure;
-    const id = current?.scene?.id;
-    if (f) void import('./export').then((m) => m.downloadFigureSvg(f, id));
-  });
-  disposer.listen(texButton, 'click', () => {
-    const id = current?.scene?.id;
-    void import('./export')
-      .then((m) => m.copyMatricesTex(host, id))
-      .then((how) =>
-        notify([
-          how === 'copied'
-            ? 'The matrices are on the clipboard as TeX.'
-            : 'The matrices were saved as a .tex file.',
-        ]),
-      );
-  });
+  /** The scene's address with its state now (the URL itself is written a little later). */
+  const sceneUrl = (id: string): string => {
+    const query = new URLSearchParams({ scene: id });
+    for (const [key, value] of Object.entries(currentParams()))
+      if (key !== 'scene') query.set(key, value);
+    // "," and ";" need no escape in a query: g stays as readable as the app's own URL.
+    const q = query.toString().replace(/%2C/gi, ',').replace(/%3B/gi, ';');
+    // (Not location.origin: a page opened from a file has none.)
+    return `${location.href.replace(/[?#].*$/, '')}?${q}`;
+  };
   disposer.listen(prev, 'click', () => step(-1));
   disposer.listen(next, 'click', () => step(1));
   disposer.listen(sceneSelect, 'change', () => go(sceneSelect.value || undefined));

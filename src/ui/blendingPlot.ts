@@ -13,6 +13,7 @@ import { colorTex } from '../tex/matrixTex';
 import { bernsteinTex, polynomialTex } from '../tex/polynomialTex';
 import type { CurveFigureState } from './curveState';
 import { Disposer, h } from './dom';
+import { registerFigurePart } from './exportSources';
 import { scrubT } from './plotScrub';
 import { renderTex } from './katexView';
 import { lineSwatch } from './lineSwatch';
@@ -66,6 +67,11 @@ export function createBlendingPlot(
   rebuildLegend(shownBasis);
   const surface = createSurface(canvas, () => draw());
   disposer.add(() => surface.destroy());
+  registerFigurePart(canvas, {
+    size: () => ({ width: surface.width, height: surface.height }),
+    draw: (pen) => drawPlot(pen, basisOf(store.get()), store.get().t),
+    caption: () => title.textContent ?? '',
+  });
 
   function rebuildLegend(id: BasisId): void {
     const b = basis(id);

@@ -3,12 +3,16 @@
  * Q(t) = T·C. Each factor sits in its own `[data-matrix]` element (PRODUCT.md).
  * Rows of G and columns of M wear their geometry row's colour.
  */
-import { basis, evaluate, geometryMatrix } from '../math';
+import { basis, evaluate, formatDecimal, geometryMatrix } from '../math';
+import { GEOMETRY_COLORS } from '../render/palette';
 import { decimalCells, exactCells, powersCells } from '../tex/curveTex';
+import type { TexEquation } from '../tex/latex';
+import { bold } from '../tex/latex';
 import { bmatrix, colorTex } from '../tex/matrixTex';
 import type { CurveFigureState } from './curveState';
 import { derive } from './curveState';
 import { Disposer, h } from './dom';
+import { registerTexSource } from './exportSources';
 import { LiveMatrix, LiveTex, renderTex } from './katexView';
 import type { FigureTheme } from './figureTheme';
 import { APP_THEME } from './figureTheme';
@@ -36,6 +40,32 @@ function texSpan(tex: string, cls = 'op'): HTMLElement {
   const el = h('span', { class: cls });
   renderTex(el, tex);
   return el;
+}
+
+/**
+ * The panel's matrices for the TeX export, from the state: T(t), M, G, C = M·G and
+ * Q(t) = T·C, in the print colours (a page is white, whatever the screen's scheme).
+ */
+export function panelEquations(s: CurveFigureState): TexEquation[] {
+  const b = basis(s.basis);
+  const { c } = derive(s);
+  const t = formatDecimal(s.t);
+  const [m, g] = [bold('M', b.symbol), bold('G', b.symbol)];
+  const colors = GEOMETRY_COLORS;
+  return [
+    { symbol: `${bold('T')}(${t})`, tex: bmatrix(powersCells(s.t)) },
+    { symbol: m, tex: bmatrix(exactCells(b.exact), { columnColors: colors }) },
+    {
+      symbol: g,
+      tex: bmatrix(decimalCells(geometryMatrix(s.geometry)), { rowColors: colors }),
+    },
+    { symbol: bold('C'), relation: `${m}${g}`, tex: bmatrix(decimalCells(c)) },
+    {
+      symbol: `${bold('Q')}(${t})`,
+      relation: `${bold('T')}(${t})\\,${bold('C')}`,
+      tex: bmatrix(decimalCells([evaluate(c, s.t)])),
+    },
+  ];
 }
 
 export function createMatrixPanel(
@@ -77,6 +107,7 @@ export function createMatrixPanel(
     h('h3', { class: 'visually-hidden', text: 'The matrices, live' }),
     row,
   );
+  registerTexSource(element, () => panelEquations(store.get()));
 
   let shownBasis = '';
   function relabel(s: CurveFigureState): void {

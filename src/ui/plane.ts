@@ -25,6 +25,7 @@ import type { HandleShape } from '../render/shapes';
 import { drawHandle, drawHandles, haloText } from '../render/shapes';
 import { createSurface } from '../render/surface';
 import { Disposer, h } from './dom';
+import { registerFigurePart } from './exportSources';
 import type { FigureTheme } from './figureTheme';
 import { APP_THEME } from './figureTheme';
 
@@ -62,6 +63,8 @@ export interface PlaneOptions {
   readonly grid?: boolean;
   /** The theme to draw with (default: the app's settings). */
   readonly theme?: FigureTheme;
+  /** A title for the picture in an export, where the page titles it apart from its neighbours. */
+  readonly caption?: string;
 }
 
 export interface Plane {
@@ -223,6 +226,12 @@ export function createPlane(options: PlaneOptions): Plane {
   function drawTo(pen: Pen, width: number, height: number): void {
     paint(pen, width, height, options.handles());
   }
+  const caption = options.caption;
+  registerFigurePart(canvas, {
+    size: () => ({ width: surface.width, height: surface.height }),
+    draw: (pen) => drawTo(pen, surface.width, surface.height),
+    caption: caption === undefined ? undefined : () => caption,
+  });
 
   // The grid changes with the camera, the size and the theme only: while a point is dragged
   // it is copied from a bitmap drawn once, instead of stroking and labelling every line again.

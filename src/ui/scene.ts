@@ -1,5 +1,7 @@
-/** What a scene is to the app: an id for the URL, a title, and a mount function. */
-import type { ExportableFigure } from './export';
+/**
+ * What a scene is to the app: an id for the URL, a title, and a mount function. What it
+ * exports (its canvases, its matrices) its parts register themselves (exportSources.ts).
+ */
 
 export interface SceneContext {
   /** The URL's parameters when the scene opened. */
@@ -11,8 +13,6 @@ export interface SceneContext {
 }
 
 export interface SceneInstance {
-  /** The scene's main picture, for PNG and SVG export (absent where there is none). */
-  readonly figure?: ExportableFigure;
   destroy(): void;
 }
 

@@ -10,6 +10,7 @@ import type { Pen } from '../../render/pen';
 import { createSurface } from '../../render/surface';
 import { haloText } from '../../render/shapes';
 import { Disposer, h } from '../dom';
+import { registerFigurePart } from '../exportSources';
 import { onSettingsChange, settings, theme } from '../settings';
 import type { Store } from '../store';
 import type { BernsteinState } from './state';
@@ -52,6 +53,11 @@ export function createBernsteinPlot(store: Store<BernsteinState>): BernsteinPlot
   const element = h('div', { class: 'plot-stage bern-stage' }, canvas, cursor);
   const surface = createSurface(canvas, () => render());
   disposer.add(() => surface.destroy());
+  // Drawn at the canvas's own size: the layout below reads it from the surface.
+  registerFigurePart(canvas, {
+    size: () => ({ width: surface.width, height: surface.height }),
+    draw: (pen) => draw(pen, theme(), store.get()),
+  });
 
   function layout(th: Theme): { x0: number; x1: number; y0: number; y1: number } {
     return {

@@ -6,8 +6,10 @@
 import { hermiteBasis, hermiteFromBezier, multiplyExact } from '../../math';
 import { GEOMETRY_COLORS } from '../../render/palette';
 import { exactCells } from '../../tex/curveTex';
+import { bold } from '../../tex/latex';
 import { bmatrix } from '../../tex/matrixTex';
 import { h } from '../dom';
+import { registerTexSource } from '../exportSources';
 import { renderTex } from '../katexView';
 import { appendTexText } from '../texText';
 import { HERMITE_ROW_COLORS } from './conversionPanel';
@@ -28,14 +30,19 @@ export function createBasisDerivation(): HTMLElement {
   );
 
   // A column of a factor wears the colour of the geometry row it multiplies.
+  const tex = {
+    mh: bmatrix(exactCells(mh), { columnColors: HERMITE_ROW_COLORS }),
+    mhb: bmatrix(exactCells(mhb), { columnColors: GEOMETRY_COLORS }),
+    mb: bmatrix(exactCells(mb), { columnColors: GEOMETRY_COLORS }),
+  };
   const fMh = factor('Mh', '\\mathbf{M}_h');
-  fMh.live.set(bmatrix(exactCells(mh), { columnColors: HERMITE_ROW_COLORS }));
+  fMh.live.set(tex.mh);
   const fMhb = factor('Mhb', '\\mathbf{M}_{hb}');
-  fMhb.live.set(bmatrix(exactCells(mhb), { columnColors: GEOMETRY_COLORS }));
+  fMhb.live.set(tex.mhb);
   const fMb = factor('M', '\\mathbf{M}_b');
-  fMb.live.set(bmatrix(exactCells(mb), { columnColors: GEOMETRY_COLORS }));
+  fMb.live.set(tex.mb);
 
-  return h(
+  const element = h(
     'section',
     { class: 'part basis-derivation', 'aria-label': 'The Bezier basis matrix, derived' },
     appendTexText(
@@ -61,4 +68,11 @@ export function createBasisDerivation(): HTMLElement {
       h('span', { class: 'matrix-group' }, op('='), fMb.box),
     ),
   );
+  // Exact and fixed: the same three matrices whatever the points.
+  registerTexSource(element, () => [
+    { symbol: bold('M', 'h'), tex: tex.mh },
+    { symbol: bold('M', 'hb'), tex: tex.mhb },
+    { symbol: bold('M', 'b'), relation: `${bold('M', 'h')}${bold('M', 'hb')}`, tex: tex.mb },
+  ]);
+  return element;
 }

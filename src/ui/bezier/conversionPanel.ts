@@ -14,9 +14,12 @@ import {
 } from '../../math';
 import { GEOMETRY_COLORS } from '../../render/palette';
 import { decimalCells, exactCells } from '../../tex/curveTex';
+import type { TexEquation } from '../../tex/latex';
+import { bold } from '../../tex/latex';
 import { bmatrix, colorTex } from '../../tex/matrixTex';
 import type { CurveFigureState } from '../curveState';
 import { Disposer, h } from '../dom';
+import { registerTexSource } from '../exportSources';
 import { LiveTex } from '../katexView';
 import { appendTexText } from '../texText';
 import type { Store } from '../store';
@@ -42,6 +45,24 @@ const M_HB_NUMBERS = toNumbers(M_HB);
 /** G_h = M_hb · G_b, computed as the product the panel shows. */
 export function hermiteGeometryOf(gb: GeometryVector): GeometryVector {
   return geometryFromMatrix(multiply(M_HB_NUMBERS, geometryMatrix(gb)));
+}
+
+/** G_h = M_hb · G_b for the TeX export, from the state, coloured as the panel is. */
+export function conversionEquations(s: CurveFigureState): TexEquation[] {
+  const [gh, mhb, gb] = [bold('G', 'h'), bold('M', 'hb'), bold('G', 'b')];
+  const g = hermiteGeometryOf(s.geometry);
+  return [
+    {
+      symbol: gh,
+      relation: `${mhb}${gb}`,
+      tex: bmatrix(decimalCells(geometryMatrix(g)), { rowColors: HERMITE_ROW_COLORS }),
+    },
+    { symbol: mhb, tex: bmatrix(exactCells(M_HB), { columnColors: GEOMETRY_COLORS }) },
+    {
+      symbol: gb,
+      tex: bmatrix(decimalCells(geometryMatrix(s.geometry)), { rowColors: GEOMETRY_COLORS }),
+    },
+  ];
 }
 
 const vecTex = (p: Vec2): string => `(${formatDecimal(p[0])},\\, ${formatDecimal(p[1])})`;
@@ -82,6 +103,7 @@ export function createConversionPanel(store: Store<CurveFigureState>): Conversio
     tangentLines[1]!.el,
     product,
   );
+  registerTexSource(element, () => conversionEquations(store.get()));
 
   function update(s: CurveFigureState): void {
     const [p1, p2, p3, p4] = s.geometry;

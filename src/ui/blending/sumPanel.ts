@@ -7,9 +7,11 @@
 import { basis, formatDecimal } from '../../math';
 import type { Vec2 } from '../../math';
 import { GEOMETRY_COLORS } from '../../render/palette';
+import { bold } from '../../tex/latex';
 import { bmatrix, colorTex } from '../../tex/matrixTex';
 import type { CurveFigureState } from '../curveState';
 import { Disposer, h } from '../dom';
+import { registerTexSource } from '../exportSources';
 import { LiveTex } from '../katexView';
 import type { Store } from '../store';
 import { sumOf } from './tipToTail';
@@ -23,7 +25,11 @@ const symbol = (label: string): string => `\\mathbf{${label[0]}}_{${label.slice(
 const vec = (p: Vec2): string => `(${formatDecimal(p[0])},\\,${formatDecimal(p[1])})`;
 
 /** The weighted sum's TeX: signs pulled out of the weights, each term in its row's colour. */
-export function weightedSumTex(s: CurveFigureState): { terms: string; vectors: string } {
+export function weightedSumTex(s: CurveFigureState): {
+  sum: string;
+  terms: string;
+  vectors: string;
+} {
   const b = basis(s.basis);
   const { weights, terms } = sumOf(s);
   const parts = weights.map((w, j) => {
@@ -35,6 +41,7 @@ export function weightedSumTex(s: CurveFigureState): { terms: string; vectors: s
   });
   const vectors = terms.map((v, j) => colorTex(vec(v), GEOMETRY_COLORS[j])).join(' + ');
   return {
+    sum: parts.join(' '),
     terms: `\\mathbf{Q}(${formatDecimal(s.t)}) = ${parts.join(' ')} =`,
     vectors: `= ${vectors}`,
   };
@@ -77,11 +84,21 @@ export function createSumPanel(store: Store<CurveFigureState>): SumPanel {
     property,
   );
 
+  const qTex = (s: CurveFigureState): string => {
+    const end = sumOf(s).partial[4];
+    return bmatrix([[formatDecimal(end[0]), formatDecimal(end[1])]]);
+  };
+  // Q(t) as this family's weighted sum: the Hermite and the Bezier sums are two lines of one Q.
+  registerTexSource(element, () => {
+    const s = store.get();
+    const symbol = `${bold('Q')}(${formatDecimal(s.t)})`;
+    return [{ symbol, relation: weightedSumTex(s).sum, tex: qTex(s) }];
+  });
+
   function update(s: CurveFigureState): void {
     const tex = weightedSumTex(s);
-    const end = sumOf(s).partial[4];
     live.terms.set(tex.terms);
-    live.q.set(bmatrix([[formatDecimal(end[0]), formatDecimal(end[1])]]));
+    live.q.set(qTex(s));
     live.vectors.set(tex.vectors);
     live.property.set(propertyTex(s));
   }

@@ -8,10 +8,12 @@ import { drawPlotFrame } from '../../render/plotFrame';
 import type { RationalMatrix } from '../../math';
 import { blendingPolynomials, formatDecimal, sampleBlending, toNumbers } from '../../math';
 import { GEOMETRY_DASH_NAMES } from '../../render/palette';
+import type { Pen } from '../../render/pen';
 import { createSurface } from '../../render/surface';
 import { colorTex } from '../../tex/matrixTex';
 import { polynomialTex } from '../../tex/polynomialTex';
 import { Disposer, h } from '../dom';
+import { registerFigurePart } from '../exportSources';
 import { renderTex } from '../katexView';
 import { lineSwatch } from '../lineSwatch';
 import { onSettingsChange, theme } from '../settings';
@@ -26,6 +28,7 @@ export interface BasisPlot {
 }
 
 const SAMPLES = 121;
+const TITLE = 'Your blending functions B(t) = T(t)·M';
 
 export function createBasisPlot(store: Store<ConstraintsState>): BasisPlot {
   const disposer = new Disposer();
@@ -39,7 +42,7 @@ export function createBasisPlot(store: Store<ConstraintsState>): BasisPlot {
   const element = h(
     'section',
     { class: 'part blending-plot cs-plot' },
-    h('h2', { class: 'part-title', text: 'Your blending functions B(t) = T(t)·M' }),
+    h('h2', { class: 'part-title', text: TITLE }),
     stage,
     legend,
     empty,
@@ -47,6 +50,17 @@ export function createBasisPlot(store: Store<ConstraintsState>): BasisPlot {
 
   const surface = createSurface(canvas, () => draw());
   disposer.add(() => surface.destroy());
+  registerFigurePart(canvas, {
+    size: () => ({ width: surface.width, height: surface.height }),
+    draw(pen) {
+      const s = store.get();
+      const d = derive(s);
+      // A singular choice has no plot (its stage is hidden, so no export asks for it).
+      if (d.result.kind === 'inverse')
+        paint(pen, surface.width, surface.height, s, d.result.inverse);
+    },
+    caption: () => TITLE,
+  });
 
   let shownInverse: RationalMatrix | undefined;
   let shownSlots: ConstraintsState['slots'] | undefined;
@@ -87,20 +101,31 @@ export function createBasisPlot(store: Store<ConstraintsState>): BasisPlot {
       rebuildLegend(s, inverse);
     }
     if (!inverse || surface.width < 2) return;
+    const pen = surface.begin();
+    pen.clearRect(0, 0, surface.width, surface.height);
+    paint(pen, surface.width, surface.height, s, inverse);
+  }
+
+  /** The plot of the basis functions M = `inverse` of the constraints in `s`. */
+  function paint(
+    pen: Pen,
+    width: number,
+    height: number,
+    s: ConstraintsState,
+    inverse: RationalMatrix,
+  ): void {
     const m = toNumbers(inverse);
     const th = theme();
     const k = th.strokeScale;
-    const pen = surface.begin();
-    pen.clearRect(0, 0, surface.width, surface.height);
     pen.fillStyle = th.background;
-    pen.fillRect(0, 0, surface.width, surface.height);
+    pen.fillRect(0, 0, width, height);
 
     const { values, min, max } = sampleBlending(m, SAMPLES);
     const lo = min - 0.05;
     const hi = max + 0.05;
     const x0 = th.fontSize * 3.2;
-    const x1 = surface.width - 14;
-    const y0 = surface.height - th.fontSize * 2.2;
+    const x1 = width - 14;
+    const y0 = height - th.fontSize * 2.2;
     const y1 = th.fontSize * 1.6;
     const X = (u: number): number => x0 + u * (x1 - x0);
     const Y = (v: number): number => y0 - ((v - lo) / (hi - lo)) * (y0 - y1);

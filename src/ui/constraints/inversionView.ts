@@ -8,9 +8,11 @@ import type { RationalMatrix, RowDependency } from '../../math';
 import { Rational, hermiteBasis, identityExact, multiplyExact } from '../../math';
 import { GEOMETRY_COLORS } from '../../render/palette';
 import { exactCells } from '../../tex/curveTex';
+import { bold } from '../../tex/latex';
 import { bmatrix } from '../../tex/matrixTex';
 import { rationalTex } from '../../tex/number';
 import { Disposer, h } from '../dom';
+import { registerTexSource } from '../exportSources';
 import { LiveTex, renderTex } from '../katexView';
 import type { Store } from '../store';
 import { appendTexText, texParagraph } from '../texText';
@@ -201,6 +203,16 @@ export function createInversionView(store: Store<ConstraintsState>): InversionVi
       ...e.hints.map((text) => h('p', { class: 'cs-hint', text })),
     );
   }
+
+  // A, and M = A⁻¹ when there is one: what the two boxes show, from the state.
+  registerTexSource(element, () => {
+    const s = store.get();
+    const d = derive(s);
+    const aEquation = { symbol: bold('A'), tex: matrixTex(slotsMatrix(s.slots), 'row') };
+    if (d.result.kind !== 'inverse') return [aEquation];
+    const inverse = matrixTex(d.result.inverse, 'column');
+    return [aEquation, { symbol: bold('M'), relation: `${bold('A')}^{-1}`, tex: inverse }];
+  });
 
   function update(s: ConstraintsState, prev?: ConstraintsState): void {
     if (prev && s.slots === prev.slots) return;

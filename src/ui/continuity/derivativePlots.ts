@@ -11,6 +11,7 @@ import type { Pen } from '../../render/pen';
 import { haloText } from '../../render/shapes';
 import { createSurface } from '../../render/surface';
 import { Disposer, h } from '../dom';
+import { registerFigurePart } from '../exportSources';
 import { scrubT } from '../plotScrub';
 import { onSettingsChange, theme } from '../settings';
 import type { Store } from '../store';
@@ -86,6 +87,10 @@ export function createDerivativePlots(
 
   const surface = createSurface(canvas, () => draw());
   disposer.add(() => surface.destroy());
+  registerFigurePart(canvas, {
+    size: () => ({ width: surface.width, height: surface.height }),
+    draw: (pen) => paint(pen),
+  });
 
   function layout(th: Theme): {
     left: number;
@@ -105,14 +110,19 @@ export function createDerivativePlots(
   }
 
   function draw(): void {
-    if (surface.width < 2) return;
+    if (surface.width < 2 || curves.count === 0) return;
+    const pen = surface.begin();
+    pen.clearRect(0, 0, surface.width, surface.height);
+    paint(pen);
+  }
+
+  /** The three panels at the canvas's size, onto the screen or an export's pen. */
+  function paint(pen: Pen): void {
     const s = store.get();
     const n = curves.count;
     if (n === 0) return;
     const th = theme();
     const k = th.strokeScale;
-    const pen = surface.begin();
-    pen.clearRect(0, 0, surface.width, surface.height);
     pen.fillStyle = th.background;
     pen.fillRect(0, 0, surface.width, surface.height);
     const { left, right, top, panelHeight, gap, axisY } = layout(th);

@@ -7,8 +7,11 @@ import type { Matrix } from '../../math';
 import { evaluate, formatDecimal, powers, velocity } from '../../math';
 import { GEOMETRY_COLORS } from '../../render/palette';
 import { decimalCells } from '../../tex/curveTex';
+import type { TexEquation } from '../../tex/latex';
+import { bold } from '../../tex/latex';
 import { bmatrix, colorTex } from '../../tex/matrixTex';
 import { Disposer, h } from '../dom';
+import { registerTexSource } from '../exportSources';
 import { LiveTex, renderTex } from '../katexView';
 import { createNumberGrid } from '../numberGrid';
 import type { Store } from '../store';
@@ -51,6 +54,30 @@ function factor(name: string, caption: string): { box: HTMLElement; live: LiveTe
 }
 
 const ROW_COLORS = GEOMETRY_COLORS;
+
+/** The five live matrices, from the state: what the panel typesets and the TeX export holds. */
+export function cubicEquations(s: CubicState): Record<'T' | 'dT' | 'C' | 'Q' | 'dQ', TexEquation> {
+  const t = s.t;
+  const at = `(${formatDecimal(t)})`;
+  return {
+    T: { symbol: `${bold('T')}${at}`, tex: bmatrix([powers(t).map(formatDecimal)]) },
+    C: { symbol: bold('C'), tex: bmatrix(decimalCells(s.c), { rowColors: ROW_COLORS }) },
+    Q: {
+      symbol: `${bold('Q')}${at}`,
+      relation: `${bold('T')}${at}\\,${bold('C')}`,
+      tex: bmatrix(decimalCells([evaluate(s.c, t)])),
+    },
+    dT: {
+      symbol: `${bold('T')}'${at}`,
+      tex: bmatrix([[3 * t * t, 2 * t, 1, 0].map(formatDecimal)]),
+    },
+    dQ: {
+      symbol: `${bold('Q')}'${at}`,
+      relation: `${bold('T')}'${at}\\,${bold('C')}`,
+      tex: bmatrix(decimalCells([velocity(s.c, t)])),
+    },
+  };
+}
 
 /** Q(t) = T·C and Q'(t) = T'·C, every factor live, plus x(t) and y(t) written out. */
 export function createCubicMatrices(store: Store<CubicState>): Panel {
@@ -104,13 +131,18 @@ export function createCubicMatrices(store: Store<CubicState>): Panel {
   const xTex = new LiveTex(xPoly);
   const yTex = new LiveTex(yPoly);
 
+  registerTexSource(element, () => {
+    const eq = cubicEquations(store.get());
+    return [eq.T, eq.C, eq.Q, eq.dT, eq.dQ];
+  });
+
   function update(s: CubicState): void {
-    const t = s.t;
-    T.live.set(bmatrix([powers(t).map(formatDecimal)]));
-    dT.live.set(bmatrix([[3 * t * t, 2 * t, 1, 0].map(formatDecimal)]));
-    C.live.set(bmatrix(decimalCells(s.c), { rowColors: ROW_COLORS }));
-    Q.live.set(bmatrix(decimalCells([evaluate(s.c, t)])));
-    dQ.live.set(bmatrix(decimalCells([velocity(s.c, t)])));
+    const eq = cubicEquations(s);
+    T.live.set(eq.T.tex);
+    dT.live.set(eq.dT.tex);
+    C.live.set(eq.C.tex);
+    Q.live.set(eq.Q.tex);
+    dQ.live.set(eq.dQ.tex);
     xTex.set(`x(t) = ${decimalPolynomialTex(s.c, 0)}`);
     yTex.set(`y(t) = ${decimalPolynomialTex(s.c, 1)}`);
   }

@@ -83,7 +83,6 @@ export const hermiteScene: Scene = {
     disposer.add(store.subscribe(sync));
 
     return {
-      figure: bench.curve,
       destroy() {
         disposer.dispose();
         frame.element.remove();

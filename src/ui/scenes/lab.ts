@@ -106,7 +106,6 @@ export const labScene: Scene = {
     });
 
     return {
-      figure: bench.curve,
       destroy() {
         disposer.dispose();
         toolbar.remove();

@@ -374,6 +374,7 @@ export const representationsScene: Scene = {
     const yList = h('span', { class: 'y-list' });
     const explicitVerdict = h('p', { class: 'repr-verdict' });
     const explicitPlane = createPlane({
+      caption: 'Explicit: y = f(x)',
       label:
         'Explicit view: the halves y = +√(4 − x²) and y = −√(4 − x²) and the vertical line x = c. Focus the line’s handle and use the left and right arrow keys.',
       handles: () => explicitHandles(store.get()),
@@ -443,6 +444,7 @@ export const representationsScene: Scene = {
     const probeAt = h('span', { 'data-implicit': 'at' });
     const probeSide = h('span', { 'data-implicit': 'side' });
     const implicitPlane = createPlane({
+      caption: 'Implicit: f(x, y) = 0',
       label:
         'Implicit view: the sign of f(x, y) on a grid of cells and the curve f = 0. Focus the probe P and use the arrow keys.',
       handles: () => implicitHandles(store.get()),
@@ -523,6 +525,7 @@ export const representationsScene: Scene = {
     const qx = h('strong', { 'data-param': 'x' });
     const qy = h('strong', { 'data-param': 'y' });
     const parametricPlane = createPlane({
+      caption: 'Parametric: (f(u), g(u))',
       label:
         'Parametric view: the point (f(u), g(u)) and the part of the circle traced so far. Drag the point round the circle, or use the u slider.',
       handles: () => parametricHandles(store.get()),
