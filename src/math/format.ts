@@ -14,6 +14,35 @@ export function formatDecimal(x: number): string {
   return /^-0$/.test(text) ? '0' : text;
 }
 
+/**
+ * Like formatDecimal, but a number that is not zero never reads as 0: where 3 decimals would
+ * round it away, as many decimals as show its first two significant digits ("0.0004",
+ * "-0.0000012"). For sentences that compare a printed number with 0, so the sign they state
+ * is one the reader can see. Plain decimals, never an exponent; "0" only for zero itself.
+ */
+export function formatShowingSign(x: number): string {
+  const short = formatDecimal(x);
+  if (short !== '0' || x === 0 || !Number.isFinite(x)) return short;
+  // The first significant digit sits at 10^e; two of them need -e + 1 decimals (at most 20).
+  const e = Math.floor(Math.log10(Math.abs(x)));
+  const decimals = Math.min(20, Math.max(4, 1 - e));
+  return x.toFixed(decimals).replace(/0+$/, '');
+}
+
+/**
+ * The fewest decimals, at most `max`, that tell x from its neighbours at that precision:
+ * formatDecimal's rule with a higher ceiling, for a value a sentence compares (a probe at
+ * 2.0001 is not "(2, 0)").
+ */
+export function formatPrecise(x: number, max = 6): string {
+  if (!Number.isFinite(x)) return '—';
+  const text = x
+    .toFixed(max)
+    .replace(/(\.\d*?)0+$/, '$1')
+    .replace(/\.$/, '');
+  return /^-0$/.test(text) ? '0' : text;
+}
+
 /** "3/2", "-1", "0". */
 export function formatRational(r: Rational): string {
   return r.toString();

@@ -7,8 +7,9 @@
  */
 
 import type { BasisId } from './basisMatrix';
-import { enforceContinuity, enforcedRows } from './continuity';
-import type { ContinuityLevel, Segment } from './continuity';
+import type { ContinuityLevel } from './continuity';
+import { enforceContinuity, enforcedRows } from './continuityEnforcement';
+import type { Segment } from './jointFrame';
 import type { GeometryVector } from './geometryVector';
 import type { Vec2 } from './vector';
 
@@ -49,7 +50,10 @@ export function reverseSegment(segment: Segment): Segment {
  * with b's reverse ending where a's reverse begins.
  */
 export function enforceContinuityBackward(level: ContinuityLevel, a: Segment, b: Segment): Segment {
-  return reverseSegment(enforceContinuity(level, reverseSegment(b), reverseSegment(a)));
+  const reversed = reverseSegment(a);
+  const enforced = enforceContinuity(level, reverseSegment(b), reversed);
+  // Unmoved, it is a itself, as enforceContinuity hands back an unmoved segment.
+  return enforced === reversed ? a : reverseSegment(enforced);
 }
 
 /** The rows of a (0-based, basis order) that enforceContinuityBackward moves for `level`. */
@@ -57,21 +61,11 @@ export function enforcedEndRows(level: ContinuityLevel, basisId: BasisId): reado
   return enforcedRows(level, basisId).map((r) => reversedRow(basisId, r));
 }
 
-/** Moves smaller than this (× the coordinate's size) are float noise: the segment is unchanged. */
-export const UNCHANGED_TOLERANCE = 1e-12;
-
-function sameGeometry(a: GeometryVector, b: GeometryVector): boolean {
-  for (let r = 0; r < 4; r++) {
-    const p = a[r as 0];
-    const q = b[r as 0];
-    for (let c = 0; c < 2; c++) {
-      const x = p[c as 0];
-      const y = q[c as 0];
-      if (Math.abs(x - y) > UNCHANGED_TOLERANCE * (1 + Math.abs(x) + Math.abs(y))) return false;
-    }
-  }
-  return true;
-}
+/**
+ * Enforcement hands back the very segment it was given when the joint holds already, and a
+ * moved one only when something had to move: identity says whether a neighbour changed.
+ */
+const sameGeometry = (a: GeometryVector, b: GeometryVector): boolean => a === b;
 
 export interface ChainOptions {
   /**

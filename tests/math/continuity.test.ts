@@ -3,7 +3,8 @@ import fc from 'fast-check';
 import {
   BASIS_IDS,
   CONTINUITY_LEVELS,
-  DEGENERATE_SPEED,
+  DIRECTIONLESS_SPEED,
+  JOINT_TOLERANCE,
   MAX_G2_ACCELERATION_GROWTH,
   basis,
   coefficients,
@@ -12,7 +13,9 @@ import {
   enforcedRows,
   geometryMatrix,
   impliedLevels,
+  jointFrame,
   jointValues,
+  scaledSide,
   length,
   velocity,
 } from '../../src/math';
@@ -58,7 +61,7 @@ describe('continuityAt: what holds where Q_a(1) meets Q_b(0)', () => {
       ]),
     );
     expect(report.holds).toEqual({ C0: false, G1: false, C1: false, G2: false, C2: false });
-    expect(report.positionGap).toBe(1);
+    expect(report.positionGap).toBeCloseTo(1, 14);
   });
 
   it('C0: points coincide, velocities do not', () => {
@@ -86,7 +89,8 @@ describe('continuityAt: what holds where Q_a(1) meets Q_b(0)', () => {
       ]),
     );
     expect(report.holds).toMatchObject({ C0: true, G1: true, C1: false });
-    expect(report.angle).toBe(0);
+    // Taken in the joint's frame (centred and divided by its size): 0 up to that rounding.
+    expect(report.angle).toBeLessThan(1e-15);
     expect(report.velocityGap).toBeCloseTo(3 * Math.SQRT2, 12);
   });
 
@@ -185,42 +189,37 @@ describe('continuityAt: what holds where Q_a(1) meets Q_b(0)', () => {
     expect(Number.isNaN(fromRest.angle)).toBe(false);
   });
 
-  it('reports the joint values with the sizes its tolerances scale by', () => {
+  it('reports the joint values, and the size its tolerances are relative to', () => {
     const end = jointValues(first, 1);
     expect(end.position).toEqual([3, 0]);
     expect(end.velocity).toEqual([3, -3]);
     expect(end.acceleration).toEqual([0, -6]);
-    // Q'(1) = 3·P4 - 3·P3, so its size is 1 + 3·|P3| + 3·|P4| with |P| the largest coordinate.
-    expect(end.sizes).toEqual([4, 16, 1 + 6 * 1 + 12 * 2 + 6 * 3]);
+    // The control points (0,0) (1,1) (2,1) (3,0) twice: centroid (1.5, 0.5), farthest
+    // distance |(1.5, 0.5)| = √2.5 from it.
+    const frame = jointFrame(first, first);
+    expect(frame.centre).toEqual([1.5, 0.5]);
+    expect(frame.size).toBeCloseTo(Math.sqrt(2.5), 15);
+    expect(continuityAt(first, first).size).toBeCloseTo(Math.sqrt(2.5), 15);
   });
 
-  it('scales its tolerances with the geometry', () => {
-    const far: Segment = bezier([
-      [1e6, 0],
-      [1e6 + 1, 0],
-      [1e6 + 2, 0],
-      [1e6 + 3, 0],
-    ]);
-    const next = bezier([
-      [1e6 + 3 + 1e-6, 0],
-      [1e6 + 4, 0],
-      [1e6 + 5, 0],
-      [1e6 + 6, 0],
-    ]);
-    expect(continuityAt(far, next).holds.C0).toBe(true); // 1e-6 in a million is float noise
-    const tiny = bezier([
-      [0, 0],
-      [1e-3, 0],
-      [2e-3, 0],
-      [3e-3, 0],
-    ]);
-    const apart = bezier([
-      [3e-3 + 1e-6, 0],
-      [4e-3, 0],
-      [5e-3, 0],
-      [6e-3, 0],
-    ]);
-    expect(continuityAt(tiny, apart).holds.C0).toBe(false); // but not in a thousandth
+  it('judges a gap against the segments’ own size, wherever they sit', () => {
+    const line = (x0: number, y0: number, k: number, gap = 0): Segment =>
+      bezier([
+        [x0 + gap, y0],
+        [x0 + k + gap, y0],
+        [x0 + 2 * k + gap, y0],
+        [x0 + 3 * k + gap, y0],
+      ]);
+    // A gap of 1e-6 between two segments of size 3 is a gap, at the origin and a million away
+    // (the old rule called it float noise there: its tolerance grew with the coordinates).
+    for (const x0 of [0, 1e6, -1e6]) {
+      expect(continuityAt(line(x0, 0, 1), line(x0 + 3, 0, 1, 1e-6)).holds.C0).toBe(false);
+      expect(continuityAt(line(x0, x0, 1), line(x0 + 3, x0, 1)).holds.C2).toBe(true);
+    }
+    // And the same gap is none for segments a thousand times larger, a gap for smaller ones.
+    expect(continuityAt(line(0, 0, 1e3), line(3e3, 0, 1e3, 1e-6)).holds.C0).toBe(true);
+    expect(continuityAt(line(0, 0, 1e-3), line(3e-3, 0, 1e-3, 1e-6)).holds.C0).toBe(false);
+    expect(JOINT_TOLERANCE).toBe(1e-8);
   });
 });
 
@@ -301,7 +300,7 @@ describe('enforceContinuity: move the fewest rows of b so the level holds', () =
     ]); // b starts at rest: borrow a's speed
     const second = enforceContinuity('G1', first, stillB);
     expect(speedAt(second, 0)).toBeCloseTo(speedAt(first, 1), 12);
-    expect(DEGENERATE_SPEED).toBeGreaterThan(0);
+    expect(DIRECTIONLESS_SPEED).toBeGreaterThan(1);
   });
 
   it('for G2 keeps b its speed and matches the curvature with the normal acceleration', () => {
@@ -362,15 +361,17 @@ describe('enforceContinuity: move the fewest rows of b so the level holds', () =
               if (!moved.has(i)) expect(row).toEqual(gb[i]);
             });
             if (level === 'G1') {
-              const [end, start] = [jointValues(a, 1), jointValues(b, 0)];
-              const before = length(start.velocity);
-              const keeps =
-                before > DEGENERATE_SPEED * start.sizes[1] &&
-                length(end.velocity) > DEGENERATE_SPEED * end.sizes[1];
-              const after = jointValues(enforced, 0);
+              // b keeps its own speed unless a side is too slow to have a direction.
+              const frame = jointFrame(a, b);
+              const [end, start] = [scaledSide(a, 1, frame), scaledSide(b, 0, frame)];
+              const floor = (side: typeof end) =>
+                DIRECTIONLESS_SPEED * JOINT_TOLERANCE * side.gain[1];
+              const before = length(start.values[1]);
+              const keeps = before > floor(start) && length(end.values[1]) > floor(end);
               if (keeps) {
-                expect(Math.abs(length(after.velocity) - before)).toBeLessThan(
-                  1e-9 * after.sizes[1],
+                const after = scaledSide(enforced, 0, frame);
+                expect(Math.abs(length(after.values[1]) - before)).toBeLessThan(
+                  JOINT_TOLERANCE * after.gain[1],
                 );
               }
             }

@@ -5,6 +5,7 @@
  * a jump shows as a gap between them, bridged by a dotted line. Drag on the plots (or use the
  * arrow keys) to move t.
  */
+import type { JointReport } from '../../math';
 import { formatDecimal } from '../../math';
 import type { Theme } from '../../render/palette';
 import type { Pen } from '../../render/pen';
@@ -18,6 +19,7 @@ import type { ChainCurves } from './chainCurves';
 import { JOINT_COLOR, segmentColor } from './chainFigure';
 import type { ChainState } from './chainState';
 import { locate } from './chainState';
+import { jointReports } from './jointReports';
 
 export interface DerivativePlots {
   readonly element: HTMLElement;
@@ -48,9 +50,6 @@ function niceStep(span: number, count: number): number {
 const SOLID: number[] = [];
 const value = new Float64Array(2);
 const other = new Float64Array(2);
-
-/** Values closer than this (× their size) are one value: float noise is not a jump. */
-const SAME = 1e-9;
 
 export function createDerivativePlots(
   store: Store<ChainState>,
@@ -216,63 +215,15 @@ export function createDerivativePlots(
       pen.restore();
 
       // Both sides of each joint: a disc for where the left segment ends, a ring for where the
-      // right one starts; a dotted bridge when they differ (the jump).
+      // right one starts; a dotted bridge where the math core sees a jump (continuityAt, the
+      // same verdict as the badges), drawn when the two are more than a pixel apart.
+      const reports = jointReports(s.basis, s.segments);
       let jumps = 0;
       let firstJump = 0;
-      if (n <= 64) {
-        pen.save();
-        for (let j = 1; j < n; j++) {
-          curves.at(j - 1, 1, order, value);
-          curves.at(j, 0, order, other);
-          const x = X(j);
-          let jumped = false;
-          for (let c = 0; c < 2; c++) {
-            const l = value[c]!;
-            const r = other[c]!;
-            const differ = Math.abs(l - r) > SAME * (1 + Math.abs(l) + Math.abs(r));
-            if (differ) jumped = true;
-            const yl = Y(l);
-            const yr = Y(r);
-            if (differ && Math.abs(yl - yr) > 1) {
-              pen.strokeStyle = th.curve;
-              pen.lineWidth = 1.5 * k;
-              pen.setLineDash([2, 3]);
-              pen.beginPath();
-              pen.moveTo(x, yl);
-              pen.lineTo(x, yr);
-              pen.stroke();
-              pen.setLineDash([]);
-            }
-            pen.lineWidth = 2 * k;
-            pen.fillStyle = th.background;
-            pen.strokeStyle = segmentColor(j, th);
-            pen.beginPath();
-            pen.arc(x, yr, 4.5 * k, 0, Math.PI * 2);
-            pen.fill();
-            pen.stroke();
-            pen.fillStyle = segmentColor(j - 1, th);
-            pen.beginPath();
-            pen.arc(x, yl, 3 * k, 0, Math.PI * 2);
-            pen.fill();
-          }
-          if (jumped && jumps++ === 0) firstJump = j;
-        }
-        pen.restore();
-      } else {
-        for (let j = 1; j < n; j++) {
-          curves.at(j - 1, 1, order, value);
-          curves.at(j, 0, order, other);
-          for (let c = 0; c < 2; c++) {
-            const l = value[c]!;
-            const r = other[c]!;
-            if (Math.abs(l - r) > SAME * (1 + Math.abs(l) + Math.abs(r))) {
-              if (jumps++ === 0) firstJump = j;
-              break;
-            }
-          }
-        }
+      for (let j = 1; j < n; j++) {
+        if (reports[j - 1]?.coincide[order] === false && jumps++ === 0) firstJump = j;
       }
-
+      if (n <= 64) drawJointMarks(pen, th, curves, reports, order, X, Y);
       // Title, and whether this derivative is continuous: text and mark, not colour alone.
       const titleFont = `600 ${th.fontSize}px ${th.fontFamily}`;
       // Narrow plots (phones) keep the short names, so the verdict on the right stays clear.
@@ -393,6 +344,52 @@ export function createDerivativePlots(
       element.remove();
     },
   };
+}
+
+/** At each joint: the left segment's end (a disc), the right one's start (a ring), a jump's bridge. */
+function drawJointMarks(
+  pen: Pen,
+  th: Theme,
+  curves: ChainCurves,
+  reports: readonly JointReport[],
+  order: 0 | 1 | 2,
+  X: (t: number) => number,
+  Y: (v: number) => number,
+): void {
+  const k = th.strokeScale;
+  pen.save();
+  for (let j = 1; j <= reports.length; j++) {
+    curves.at(j - 1, 1, order, value);
+    curves.at(j, 0, order, other);
+    const x = X(j);
+    const jumped = reports[j - 1]?.coincide[order] === false;
+    for (let c = 0; c < 2; c++) {
+      const yl = Y(value[c]!);
+      const yr = Y(other[c]!);
+      if (jumped && Math.abs(yl - yr) > 1) {
+        pen.strokeStyle = th.curve;
+        pen.lineWidth = 1.5 * k;
+        pen.setLineDash([2, 3]);
+        pen.beginPath();
+        pen.moveTo(x, yl);
+        pen.lineTo(x, yr);
+        pen.stroke();
+        pen.setLineDash([]);
+      }
+      pen.lineWidth = 2 * k;
+      pen.fillStyle = th.background;
+      pen.strokeStyle = segmentColor(j, th);
+      pen.beginPath();
+      pen.arc(x, yr, 4.5 * k, 0, Math.PI * 2);
+      pen.fill();
+      pen.stroke();
+      pen.fillStyle = segmentColor(j - 1, th);
+      pen.beginPath();
+      pen.arc(x, yl, 3 * k, 0, Math.PI * 2);
+      pen.fill();
+    }
+  }
+  pen.restore();
 }
 
 /** A panel's box, its horizontal grid at `step`, the zero line and the value labels. */

@@ -4,13 +4,7 @@
  * table of both sides' Q, Q', Q'' at the joint with their gaps.
  */
 import type { ContinuityLevel, JointReport, JointValues } from '../../math';
-import {
-  CONTINUITY_LEVELS,
-  DEGENERATE_SPEED,
-  enforcedRows,
-  formatDecimal,
-  length,
-} from '../../math';
+import { CONTINUITY_LEVELS, enforcedRows, formatDecimal, formatShowingSign } from '../../math';
 import { enforcedEndRows } from '../../math/segmentChain';
 import { h } from '../dom';
 import { fmtPoint } from '../plane';
@@ -146,22 +140,40 @@ export function createBadges(): Badges {
 }
 
 /**
- * A plain-words note when a side of joint j arrives or leaves with (almost) no velocity: a
- * tangent of length zero has no direction, so G1 and G2 cannot compare directions there;
- * they hold only because the other side is made to stop too, and the path may turn a corner.
- * Empty when both sides move.
+ * A plain-words note when a side of joint j arrives or leaves with no velocity (none above its
+ * tolerance, as continuityAt judges it): a tangent of length zero has no direction, so G1 and
+ * G2 cannot compare directions there; they hold only because the other side is made to stop
+ * too, and the path may turn a corner. Empty when both sides move.
  */
-export function zeroTangentNote(j: number, end: JointValues, start: JointValues): string {
-  const still = (v: JointValues): boolean => length(v.velocity) <= DEGENERATE_SPEED * v.sizes[1];
-  const [endStill, startStill] = [still(end), still(start)];
-  if (!endStill && !startStill) return '';
+export function zeroTangentNote(j: number, report: JointReport): string {
+  const [endMoving, startMoving] = report.moving;
+  if (endMoving && startMoving) return '';
   const which =
-    endStill && startStill
+    !endMoving && !startMoving
       ? `Both segments ${j + 1} and ${j + 2} have zero velocity at joint ${j + 1}`
-      : endStill
+      : !endMoving
         ? `Segment ${j + 1} arrives at joint ${j + 1} with zero velocity`
         : `Segment ${j + 2} leaves joint ${j + 1} with zero velocity`;
   return `${which}, so the tangent there has no direction and G1 and G2 have no directions to compare: they hold only by stopping both sides at the joint, and the path can turn a sharp corner there.`;
+}
+
+/**
+ * A gap as the table prints it: 0 when the test says the two values coincide, and otherwise
+ * with as many digits as it takes not to read as 0 — so a ✗ never stands beside a gap of "0".
+ */
+export function gapText(gap: number, coincide: boolean): string {
+  return coincide ? '0' : formatShowingSign(gap);
+}
+
+/**
+ * " (12.5° apart)" beside the velocity gap, when the directions differ visibly, or at all where
+ * the directions are why G1 fails (then with the digits it takes to show the angle).
+ */
+function apartText(report: JointReport): string {
+  const degrees = (report.angle * 180) / Math.PI;
+  const directionFails = report.holds.C0 && !report.holds.G1 && report.moving.every(Boolean);
+  const text = directionFails ? formatShowingSign(degrees) : formatDecimal(degrees);
+  return text === '0' ? '' : ` (${text}° apart)`;
 }
 
 export interface JointTable {
@@ -172,9 +184,9 @@ export interface JointTable {
 }
 
 const ROWS = [
-  { key: 'position', name: 'point', symbol: 'Q', gap: 'positionGap' },
-  { key: 'velocity', name: 'velocity', symbol: "Q'", gap: 'velocityGap' },
-  { key: 'acceleration', name: 'acceleration', symbol: "Q''", gap: 'accelerationGap' },
+  { key: 'position', name: 'point', symbol: 'Q', gap: 'positionGap', order: 0 },
+  { key: 'velocity', name: 'velocity', symbol: "Q'", gap: 'velocityGap', order: 1 },
+  { key: 'acceleration', name: 'acceleration', symbol: "Q''", gap: 'accelerationGap', order: 2 },
 ] as const;
 
 /** Both sides of the joint, Q_j(1) against Q_{j+1}(0), with the size of each gap. */
@@ -220,14 +232,10 @@ export function createJointTable(): JointTable {
       for (const c of cells) {
         set(c.end, fmtPoint(end[c.row.key]));
         set(c.start, fmtPoint(start[c.row.key]));
-        const gap = formatDecimal(report[c.row.gap]);
-        const degrees = formatDecimal((report.angle * 180) / Math.PI);
-        set(
-          c.gap,
-          c.row.key === 'velocity' && degrees !== '0' ? `${gap} (${degrees}° apart)` : gap,
-        );
+        const gap = gapText(report[c.row.gap], report.coincide[c.row.order]);
+        set(c.gap, c.row.key === 'velocity' ? gap + apartText(report) : gap);
       }
-      set(note, zeroTangentNote(j, end, start));
+      set(note, zeroTangentNote(j, report));
       note.hidden = note.textContent === '';
     },
   };

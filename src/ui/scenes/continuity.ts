@@ -6,6 +6,7 @@
  */
 import './continuity.css';
 import { basis, continuityAt, jointValues } from '../../math';
+import { jointReports } from '../continuity/jointReports';
 import type { JointReport } from '../../math';
 import { ChainCurves } from '../continuity/chainCurves';
 import { createChainFigure } from '../continuity/chainFigure';
@@ -247,7 +248,7 @@ export const continuityScene: Scene = {
       const j = Math.max(0, Math.min(n - 2, s.joint));
       const a = segmentOf(s.basis, s.segments[j]!);
       const b = segmentOf(s.basis, s.segments[j + 1]!);
-      report = continuityAt(a, b);
+      report = jointReports(s.basis, s.segments)[j] ?? continuityAt(a, b);
       reportJoint = j;
       figure.render();
       plots.draw();
