@@ -1,5 +1,6 @@
 /** Switching a curve's basis without changing its shape: G_to = M_to^-1 · M_from · G_from. */
 
+import { Rational } from './rational';
 import type { RationalMatrix } from './rational';
 import { invertExact, multiplyExact, toNumbers } from './rationalMatrix';
 import { basis } from './basisMatrix';
@@ -25,8 +26,32 @@ export function conversionMatrix(from: BasisId, to: BasisId): RationalMatrix {
   return found;
 }
 
-/** G_to = M_to^-1 · M_from · G_from: the same curve described in the other basis's terms. */
+/**
+ * G_to = M_to^-1 · M_from · G_from: the same curve described in the other basis's terms.
+ * Worked out exactly (each coordinate is a dyadic fraction, the conversion a rational matrix)
+ * and rounded once at the end, so integers that convert to integers stay integers and a round
+ * trip through any bases comes back as close as one rounding allows.
+ */
 export function convertGeometry(from: BasisId, to: BasisId, g: GeometryVector): GeometryVector {
+  const m = conversionMatrix(from, to);
+  const columns = geometryMatrix(g)[0]?.length ?? 2;
+  const exact = g.map((row) =>
+    Array.from({ length: columns }, (_, c) => Rational.fromNumber(row[c as 0] ?? 0)),
+  );
+  const out = m.map((weights) =>
+    Array.from(
+      { length: columns },
+      (_, c) =>
+        weights
+          .reduce((sum, w, j) => sum.add(w.mul(exact[j]?.[c] ?? Rational.ZERO)), Rational.ZERO)
+          .toNumber() || 0,
+    ),
+  );
+  return geometryFromMatrix(out);
+}
+
+/** The same conversion in floats, for hot paths that need no exactness (continuity's frame). */
+export function convertGeometryFast(from: BasisId, to: BasisId, g: GeometryVector): GeometryVector {
   const key = `${from}>${to}`;
   let m = numberMemo.get(key);
   if (m === undefined) {

@@ -13,7 +13,7 @@ import {
   blendingSecondDerivativeValues,
   blendingValues,
 } from './blendingFunctions';
-import { convertGeometry } from './changeOfBasis';
+import { convertGeometryFast } from './changeOfBasis';
 import type { GeometryVector } from './geometryVector';
 import { Rational } from './rational';
 import { invertExact, multiplyExact, toNumbers } from './rationalMatrix';
@@ -75,8 +75,8 @@ export function translationPattern(id: BasisId): readonly number[] {
 /** The frame of the joint where a ends and b begins. */
 export function jointFrame(a: Segment, b: Segment): JointFrame {
   const points = [
-    ...convertGeometry(a.basis, 'bezier', a.geometry),
-    ...convertGeometry(b.basis, 'bezier', b.geometry),
+    ...convertGeometryFast(a.basis, 'bezier', a.geometry),
+    ...convertGeometryFast(b.basis, 'bezier', b.geometry),
   ];
   let [cx, cy] = [0, 0];
   for (const p of points) {

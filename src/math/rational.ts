@@ -51,6 +51,18 @@ export class Rational {
     return new Rational(n / g, d / g);
   }
 
+  /** The exact value of a finite double (a dyadic fraction m/2^k); RangeError for NaN or ±∞. */
+  static fromNumber(x: number): Rational {
+    if (!Number.isFinite(x)) throw new RangeError(`not a finite number: ${x}`);
+    let k = 0n;
+    // Doubling is exact, so after at most 1074 steps x is an integer.
+    while (!Number.isInteger(x)) {
+      x *= 2;
+      k += 1n;
+    }
+    return Rational.of(BigInt(x), 1n << k);
+  }
+
   /** "3", "-3/2", " 1 / 3 ", "0.25" (→ 1/4); undefined for anything else or a zero denominator. */
   static parse(text: string): Rational | undefined {
     // A typographic minus (U+2212) is what a student copying from the slides may paste.

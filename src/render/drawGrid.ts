@@ -1,17 +1,35 @@
 /** A light grid with labelled axes, in world units, y up. */
 import type { Camera } from './camera';
 import { gridStep, screenToWorld, worldToScreen } from './camera';
-import { formatDecimal } from '../math/format';
 import type { Pen } from './pen';
 import type { Theme } from './palette';
 
-/** Grid label text: short, and never "-0". */
-function tickLabel(value: number, step: number): string {
+/** The decimals a tick label needs so that ticks `step` apart read differently (0.0002 → 4). */
+export function tickDecimals(step: number): number {
+  // Steps are 1, 2 or 5 × 10^k: k < 0 needs -k decimals.
+  return Math.max(0, Math.min(20, -Math.floor(Math.log10(step) + 1e-9)));
+}
+
+/**
+ * Grid label text: a plain decimal (never an exponent, as every number the app prints), with
+ * the precision the step needs, so neighbouring ticks never share a label; never "-0".
+ */
+export function tickLabel(value: number, step: number): string {
   // Snap to the step so 0.30000000000000004 reads 0.3.
   const snapped = Math.round(value / step) * step;
-  return Math.abs(step) < 1e-3 || Math.abs(snapped) >= 1e5
-    ? snapped.toExponential(1)
-    : formatDecimal(snapped);
+  const text = snapped.toFixed(tickDecimals(step));
+  return /^-0(\.0*)?$/.test(text) ? text.slice(1) : text;
+}
+
+/**
+ * Label every n-th tick (n = 1, 2, 5, 10, …) so labels `width` px wide never touch: long
+ * labels (999990.0005) far out or deep in keep to every second or fifth line.
+ */
+export function labelEvery(spacingPx: number, widthPx: number): number {
+  for (let n = 1; ; n *= 10) {
+    for (const m of [1, 2, 5]) if (spacingPx * n * m >= widthPx + 8) return n * m;
+    if (n > 1e6) return n;
+  }
 }
 
 /** The drawn grid's step in world units; keyboard steps and drag precision derive from it. */
@@ -77,8 +95,14 @@ export function drawGrid(pen: Pen, cam: Camera, theme: Theme): void {
   const labelY = Math.min(Math.max(axisY + pad, pad), cam.height - theme.fontSize - pad);
   pen.textAlign = 'center';
   pen.textBaseline = 'top';
+  // The widest label decides how many lines one label may span (a digit is ~0.6 em).
+  const widest = Math.max(
+    tickLabel(firstX * step, step).length,
+    tickLabel(lastX * step, step).length,
+  );
+  const every = labelEvery(step * cam.scale, widest * theme.fontSize * 0.6);
   for (let i = firstX; i <= lastX; i++) {
-    if (i === 0) continue;
+    if (i === 0 || i % every !== 0) continue;
     const [sx] = worldToScreen(cam, i * step, 0);
     if (sx < 12 || sx > cam.width - 28) continue; // leave room for the axis name
     pen.fillText(tickLabel(i * step, step), sx, labelY);

@@ -111,9 +111,21 @@ function parseGeometry(
   return { ok: true, value: points as unknown as GeometryVector };
 }
 
-/** Full precision the URL keeps: enough to restore a dragged point exactly as shown. */
+/**
+ * A number as the URL keeps it: the shortest decimal that reads back within 4 units in the
+ * last place of the number itself. So a link restores the state to a few parts in 10^16 —
+ * every digit the page shows and every verdict taken from it (a joint 1.5e-8 from continuous
+ * stays so; continuity's tolerance is 10^-8 of the chain's size) — while float noise from
+ * arithmetic (6.499999999999999 for 6.5) is not written out. -0 is written 0.
+ */
 export function urlText(x: number): string {
-  return String(Math.round(x * 1e6) / 1e6 || 0);
+  if (x === 0 || !Number.isFinite(x)) return '0';
+  const slack = 4 * Math.abs(x) * Number.EPSILON;
+  for (let digits = 1; digits < 17; digits++) {
+    const near = Number(x.toPrecision(digits));
+    if (Math.abs(near - x) <= slack) return String(near);
+  }
+  return String(x);
 }
 
 /** The URL form of a curve's state. */

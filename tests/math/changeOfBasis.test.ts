@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
+import type { BasisId, GeometryVector } from '../../src/math';
 import {
   BASIS_IDS,
   basis,
@@ -85,5 +86,23 @@ describe('change of basis: G_to = M_to^-1 · M_from · G_from', () => {
       [0, 1],
     ] as const;
     expect(convertGeometry('bezier', 'bezier', g)[0]).not.toBe(g[0]);
+  });
+});
+
+describe('convertGeometry is exact, rounded once', () => {
+  it('keeps integers integers through every basis and back', () => {
+    const arch = [
+      [0, 0],
+      [1, 3],
+      [4, 3],
+      [5, 0],
+    ] as const;
+    let g: GeometryVector = arch;
+    let from: BasisId = 'bezier';
+    for (const to of ['hermite', 'catmull-rom', 'bspline', 'hermite', 'bezier'] as const) {
+      g = convertGeometry(from, to, g);
+      from = to;
+    }
+    expect(g).toEqual(arch);
   });
 });

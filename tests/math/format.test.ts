@@ -1,6 +1,13 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { Rational, formatDecimal, formatPolynomial, formatRational } from '../../src/math';
+import {
+  Rational,
+  formatDecimal,
+  formatPolynomial,
+  formatPrecise,
+  formatRational,
+  formatShowingSign,
+} from '../../src/math';
 import { RUNS } from './support';
 
 describe('formatDecimal: geometry-derived numbers', () => {
@@ -61,5 +68,24 @@ describe('formatPolynomial: blending functions as plain text', () => {
     expect(formatPolynomial(p(0, 0))).toBe('0');
     expect(formatPolynomial([])).toBe('0');
     expect(formatPolynomial(p(1, -1), 'u')).toBe('u - 1');
+  });
+});
+
+describe('formatShowingSign and formatPrecise: sentences that agree with their numbers', () => {
+  it('never prints a number that is not zero as 0, and never an exponent', () => {
+    expect(formatShowingSign(4 - 2.0001 ** 2)).toBe('-0.0004');
+    expect(formatShowingSign(2.0001 ** 2 - 4)).toBe('0.0004');
+    expect(formatShowingSign(1.5e-8)).toBe('0.000000015');
+    expect(formatShowingSign(0)).toBe('0');
+    expect(formatShowingSign(-0)).toBe('0');
+    expect(formatShowingSign(2.5)).toBe('2.5');
+    expect(formatShowingSign(1e-12)).not.toMatch(/e/);
+  });
+
+  it('prints what a sentence compares with up to six decimals', () => {
+    expect(formatPrecise(2.0001)).toBe('2.0001');
+    expect(formatPrecise(1.9999)).toBe('1.9999');
+    expect(formatPrecise(-0.0000001)).toBe('0');
+    expect(formatPrecise(3)).toBe('3');
   });
 });

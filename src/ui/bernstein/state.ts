@@ -5,7 +5,7 @@
 import { Rational, bernstein, binomial } from '../../math';
 import { GEOMETRY_COLORS, GEOMETRY_DASHES } from '../../render/palette';
 import type { Parsed } from '../urlState';
-import { quote, readUrlNumber } from '../urlState';
+import { quote, readUrlNumber, urlText } from '../urlState';
 
 export const MIN_DEGREE = 1;
 export const MAX_DEGREE = 16;
@@ -26,10 +26,8 @@ export function defaultBernsteinState(): BernsteinState {
   return { n: 4, t: 0.3, focus: 1, hover: undefined, stacked: false };
 }
 
-const urlNumber = (x: number): string => String(Math.round(x * 1e6) / 1e6 || 0);
-
 export function bernsteinParams(s: BernsteinState): Record<string, string> {
-  const out: Record<string, string> = { n: String(s.n), t: urlNumber(s.t), i: String(s.focus) };
+  const out: Record<string, string> = { n: String(s.n), t: urlText(s.t), i: String(s.focus) };
   if (s.stacked) out.stack = '1';
   return out;
 }

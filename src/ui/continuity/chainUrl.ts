@@ -7,7 +7,7 @@
 import type { GeometryVector, Vec2 } from '../../math';
 import { CONTINUITY_LEVELS } from '../../math';
 import { MAX_MAGNITUDE } from '../numberInput';
-import { quote, readUrlNumber } from '../urlState';
+import { quote, readUrlNumber, urlText } from '../urlState';
 import type { ChainBasis, ChainState, LevelChoice } from './chainState';
 import {
   CHAIN_BASES,
@@ -21,8 +21,8 @@ import {
   withinBounds,
 } from './chainState';
 
-/** Room for MAX_SEGMENTS segments of long numbers, and no more. */
-const MAX_G_LENGTH = MAX_SEGMENTS * 4 * 2 * 16;
+/** Room for MAX_SEGMENTS segments of numbers at full precision (urlText: up to ~22 characters), and no more. */
+const MAX_G_LENGTH = MAX_SEGMENTS * 4 * 2 * 24;
 
 type Result<T> = { ok: true; value: T } | { ok: false; why: string };
 
@@ -147,15 +147,8 @@ export function parseChainParams(params: URLSearchParams): {
   return { state: { ...defaults, t: Math.min(t, defaults.segments.length) }, messages };
 }
 
-/** Six decimals: enough to restore a dragged point exactly as shown. */
-function urlNumber(x: number): string {
-  return String(Math.round(x * 1e6) / 1e6 || 0);
-}
-
 export function segmentsParam(segments: readonly GeometryVector[]): string {
-  return segments
-    .map((g) => g.map((p) => `${urlNumber(p[0])},${urlNumber(p[1])}`).join(';'))
-    .join('|');
+  return segments.map((g) => g.map((p) => `${urlText(p[0])},${urlText(p[1])}`).join(';')).join('|');
 }
 
 /** The URL form of the state (without `scene`, which the app adds). */
@@ -164,6 +157,6 @@ export function chainParams(state: ChainState): Record<string, string> {
     level: state.level,
     basis: state.basis,
     g: segmentsParam(state.segments),
-    t: urlNumber(state.t),
+    t: urlText(state.t),
   };
 }

@@ -9,6 +9,7 @@ import type { JointReport } from '../../math';
 import { formatDecimal } from '../../math';
 import type { Theme } from '../../render/palette';
 import type { Pen } from '../../render/pen';
+import { tickLabel } from '../../render/drawGrid';
 import { haloText } from '../../render/shapes';
 import { createSurface } from '../../render/surface';
 import { Disposer, h } from '../dom';
@@ -121,6 +122,7 @@ export function createDerivativePlots(
     const font = `${th.fontSize}px ${th.fontFamily}`;
     const dashed = [7 * k, 4 * k];
 
+    const verdicts: string[] = [];
     PANELS.forEach((panel, p) => {
       const y0 = top + p * (panelHeight + gap);
       const y1 = y0 + panelHeight;
@@ -242,6 +244,7 @@ export function createDerivativePlots(
           : jumps === 1
             ? `✗ jumps at t = ${firstJump}`
             : `✗ jumps at ${jumps} joints`;
+      verdicts.push(`${panel.short}: ${verdict}`);
       pen.save();
       pen.font = titleFont;
       pen.textAlign = 'right';
@@ -270,6 +273,11 @@ export function createDerivativePlots(
       }
       pen.restore();
     });
+
+    // What each panel says, for tests and for authors checking a state (the canvas is hidden
+    // from screen readers, whose words come from the badges and the table).
+    const said = verdicts.join('; ');
+    if (stage.dataset.verdicts !== said) stage.dataset.verdicts = said;
 
     // The shared t axis and the cursor through every panel.
     pen.save();
@@ -436,7 +444,7 @@ function drawFrame(
     const y = Y(v);
     // A label at the very edge would run into the next panel's.
     if (y < y0 + th.fontSize * 0.6 || y > y1 - th.fontSize * 0.6) continue;
-    pen.fillText(formatDecimal(Math.abs(v) < step * 1e-6 ? 0 : v), x0 - 6, y);
+    pen.fillText(tickLabel(v, labelStep), x0 - 6, y);
   }
   pen.restore();
 }

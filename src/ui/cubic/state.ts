@@ -6,7 +6,7 @@
  */
 import type { Matrix, Vec2 } from '../../math';
 import { MAX_MAGNITUDE } from '../numberInput';
-import { quote, readUrlNumber } from '../urlState';
+import { quote, readUrlNumber, urlText } from '../urlState';
 
 export interface CubicState {
   /** Rows a, b, c, d; columns x, y. */
@@ -108,13 +108,11 @@ export function parseCoefficients(raw: string): ParsedC {
   return { ok: true, value: out };
 }
 
-const urlNumber = (x: number): string => String(Math.round(x * 1e6) / 1e6 || 0);
-
 /** The URL form of the state. */
 export function cubicParams(s: CubicState): Record<string, string> {
   return {
-    C: s.c.map((r) => r.map(urlNumber).join(',')).join(';'),
-    t: urlNumber(s.t),
+    C: s.c.map((r) => r.map(urlText).join(',')).join(';'),
+    t: urlText(s.t),
   };
 }
 

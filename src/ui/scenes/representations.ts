@@ -6,7 +6,7 @@
  */
 import './representations.css';
 import type { Vec2 } from '../../math';
-import { formatDecimal } from '../../math';
+import { formatDecimal, formatPrecise, formatShowingSign } from '../../math';
 import type { Camera } from '../../render/camera';
 import { gridStep, screenToWorld, worldToScreen } from '../../render/camera';
 import type { Theme } from '../../render/palette';
@@ -76,6 +76,12 @@ const LINE_HANDLE_Y = -2.35;
 
 const fmt = formatDecimal;
 const fmtPair = (p: Vec2): string => `(${fmt(p[0])}, ${fmt(p[1])})`;
+// What a sentence compares is printed as exactly as it is held (the URL's and a drag's six
+// decimals), and a value compared with 0 with the digits that show its sign: never "x = 2
+// meets the circle at 0 points" for x = 2.0001, nor "f = 0 > 0".
+const exact = (x: number): string => formatPrecise(x);
+const exactPair = (p: Vec2): string => `(${exact(p[0])}, ${exact(p[1])})`;
+const signed = formatShowingSign;
 const round3 = (x: number): number => Math.round(x * 1000) / 1000 || 0;
 
 function strokePolyline(pen: Pen, cam: Camera, pts: readonly Vec2[]): void {
@@ -235,7 +241,7 @@ function drawImplicit(pen: Pen, cam: Camera, th: Theme, s: RepresentationsState)
   const v = implicitValue(s.probe[0], s.probe[1]);
   haloText(
     pen,
-    `f = ${fmt(v)}`,
+    `f = ${signed(v)}`,
     at[0] + 10 * k,
     at[1] + 20 * k,
     v < 0 ? colors().insideInk : v > 0 ? colors().outsideInk : th.curve,
@@ -401,7 +407,7 @@ export const representationsScene: Scene = {
             position: [s.c, LINE_HANDLE_Y],
             color: colors().line,
             shape: 'tangent',
-            description: `Vertical line x = ${fmt(s.c)}`,
+            description: `Vertical line x = ${exact(s.c)}`,
           },
         ];
       }
@@ -410,8 +416,8 @@ export const representationsScene: Scene = {
     function explicitSentence(s: RepresentationsState): string {
       const ys = explicitValues(s.c);
       return ys.length === 0
-        ? `x = ${fmt(s.c)} misses the circle: no value of y.`
-        : `x = ${fmt(s.c)} meets the circle at ${ys.length === 1 ? '1 point' : '2 points'}: y = ${ys.map(fmt).join(' and y = ')}.`;
+        ? `x = ${exact(s.c)} misses the circle: no value of y.`
+        : `x = ${exact(s.c)} meets the circle at ${ys.length === 1 ? '1 point' : '2 points'}: y = ${ys.map(fmt).join(' and y = ')}.`;
     }
 
     const cValue = h('span', { 'data-explicit': 'c' });
@@ -459,11 +465,11 @@ export const representationsScene: Scene = {
         const [x, y] = store.get().probe;
         const f = implicitValue(x, y);
         const side = f < 0 ? 'inside the circle' : f > 0 ? 'outside the circle' : 'on the curve';
-        return `The circle as the level set f(x, y) = x² + y² − 4 = 0, with f < 0 inside and f > 0 outside. The probe P at ${fmtPair([x, y])}: f = ${fmt(f)}, ${side}.`;
+        return `The circle as the level set f(x, y) = x² + y² − 4 = 0, with f < 0 inside and f > 0 outside. The probe P at ${exactPair([x, y])}: f = ${signed(f)}, ${side}.`;
       },
       announce: () => {
         const s = store.get();
-        return `P at ${fmtPair(s.probe)}: f = ${fmt(implicitValue(s.probe[0], s.probe[1]))}`;
+        return `P at ${exactPair(s.probe)}: f = ${signed(implicitValue(s.probe[0], s.probe[1]))}`;
       },
     });
     let implicitFor: RepresentationsState | undefined;
@@ -476,7 +482,7 @@ export const representationsScene: Scene = {
             label: 'P',
             position: s.probe,
             color: theme().curve,
-            description: `Probe P at ${fmtPair(s.probe)}`,
+            description: `Probe P at ${exactPair(s.probe)}`,
           },
         ];
       }
@@ -630,10 +636,10 @@ export const representationsScene: Scene = {
         commit: (c) => store.set((s) => ({ ...s, c })),
         message: cMessage,
         restore: () => {
-          cInput.value = fmt(store.get().c);
+          cInput.value = exact(store.get().c);
         },
         max: C_LIMIT,
-        format: fmt,
+        format: exact,
         on: 'change',
       },
       disposer,
@@ -667,16 +673,16 @@ export const representationsScene: Scene = {
         explicitPlane.render();
         const ys = explicitValues(s.c);
         if (!cInput.matches(':focus')) {
-          cInput.value = fmt(s.c);
+          cInput.value = exact(s.c);
           cInput.removeAttribute('aria-invalid');
           cMessage.textContent = '';
         }
         countOut.textContent = String(ys.length);
-        cValue.textContent = fmt(s.c);
+        cValue.textContent = exact(s.c);
         countUnit.textContent = ys.length === 1 ? ' point' : ' points';
         yList.replaceChildren(
           ...(ys.length === 0
-            ? [h('span', { text: `no real y: 4 − x² = ${fmt(4 - s.c * s.c)} is negative` })]
+            ? [h('span', { text: `no real y: 4 − x² = ${signed(4 - s.c * s.c)} is negative` })]
             : ys.flatMap((y, i) => [
                 ...(i > 0 ? [' and '] : []),
                 h(
@@ -697,8 +703,8 @@ export const representationsScene: Scene = {
       if (!previous || previous.probe !== s.probe) {
         implicitPlane.render();
         const v = implicitValue(s.probe[0], s.probe[1]);
-        probeAt.textContent = fmtPair(s.probe);
-        probeValue.textContent = fmt(v);
+        probeAt.textContent = exactPair(s.probe);
+        probeValue.textContent = signed(v);
         probeSide.textContent =
           v < 0 ? ' < 0: P is inside' : v > 0 ? ' > 0: P is outside' : ': P is on the curve';
       }

@@ -7,7 +7,7 @@ import type { Matrix, Vec2 } from '../../math';
 import { evaluate } from '../../math';
 import { MAX_MAGNITUDE } from '../numberInput';
 import type { Parsed } from '../urlState';
-import { quote, readUrlNumber } from '../urlState';
+import { quote, readUrlNumber, urlText } from '../urlState';
 
 export interface SplineState {
   readonly ducks: readonly Vec2[];
@@ -39,14 +39,9 @@ export const MAX_URL_DUCKS = 1000;
 
 export const duckLabel = (index: number): string => `D${index + 1}`;
 
-/** Full precision the URL keeps: enough to restore a dragged duck exactly as shown. */
-function urlNumber(x: number): string {
-  return String(Math.round(x * 1e6) / 1e6 || 0);
-}
-
 export function splineParams(s: SplineState): Record<string, string> {
   const out: Record<string, string> = {
-    p: s.ducks.map((d) => `${urlNumber(d[0])},${urlNumber(d[1])}`).join(';'),
+    p: s.ducks.map((d) => `${urlText(d[0])},${urlText(d[1])}`).join(';'),
     duck: String(s.selected + 1),
   };
   if (s.comb) out.comb = '1';
@@ -54,7 +49,7 @@ export function splineParams(s: SplineState): Record<string, string> {
 }
 
 function parseDucks(raw: string): { ok: true; value: Vec2[] } | { ok: false; why: string } {
-  if (raw.length > MAX_URL_DUCKS * 40) return { ok: false, why: 'it is far too long.' };
+  if (raw.length > MAX_URL_DUCKS * 48) return { ok: false, why: 'it is far too long.' };
   const rows = raw.split(';');
   if (rows.length < MIN_URL_DUCKS || rows.length > MAX_URL_DUCKS) {
     return {
