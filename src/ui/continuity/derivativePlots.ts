@@ -5,9 +5,11 @@
  * a jump shows as a gap between them, bridged by a dotted line. Drag on the plots (or use the
  * arrow keys) to move t.
  */
+import type { JointReport } from '../../math';
 import { formatDecimal } from '../../math';
 import type { Theme } from '../../render/palette';
 import type { Pen } from '../../render/pen';
+import { tickLabel } from '../../render/drawGrid';
 import { haloText } from '../../render/shapes';
 import { createSurface } from '../../render/surface';
 import { Disposer, h } from '../dom';
@@ -19,6 +21,7 @@ import type { ChainCurves } from './chainCurves';
 import { JOINT_COLOR, segmentColor } from './chainFigure';
 import type { ChainState } from './chainState';
 import { locate } from './chainState';
+import { jointReports } from './jointReports';
 
 export interface DerivativePlots {
   readonly element: HTMLElement;
@@ -49,9 +52,6 @@ function niceStep(span: number, count: number): number {
 const SOLID: number[] = [];
 const value = new Float64Array(2);
 const other = new Float64Array(2);
-
-/** Values closer than this (× their size) are one value: float noise is not a jump. */
-const SAME = 1e-9;
 
 export function createDerivativePlots(
   store: Store<ChainState>,
@@ -132,6 +132,7 @@ export function createDerivativePlots(
     const font = `${th.fontSize}px ${th.fontFamily}`;
     const dashed = [7 * k, 4 * k];
 
+    const verdicts: string[] = [];
     PANELS.forEach((panel, p) => {
       const y0 = top + p * (panelHeight + gap);
       const y1 = y0 + panelHeight;
@@ -226,63 +227,15 @@ export function createDerivativePlots(
       pen.restore();
 
       // Both sides of each joint: a disc for where the left segment ends, a ring for where the
-      // right one starts; a dotted bridge when they differ (the jump).
+      // right one starts; a dotted bridge where the math core sees a jump (continuityAt, the
+      // same verdict as the badges), drawn when the two are more than a pixel apart.
+      const reports = jointReports(s.basis, s.segments);
       let jumps = 0;
       let firstJump = 0;
-      if (n <= 64) {
-        pen.save();
-        for (let j = 1; j < n; j++) {
-          curves.at(j - 1, 1, order, value);
-          curves.at(j, 0, order, other);
-          const x = X(j);
-          let jumped = false;
-          for (let c = 0; c < 2; c++) {
-            const l = value[c]!;
-            const r = other[c]!;
-            const differ = Math.abs(l - r) > SAME * (1 + Math.abs(l) + Math.abs(r));
-            if (differ) jumped = true;
-            const yl = Y(l);
-            const yr = Y(r);
-            if (differ && Math.abs(yl - yr) > 1) {
-              pen.strokeStyle = th.curve;
-              pen.lineWidth = 1.5 * k;
-              pen.setLineDash([2, 3]);
-              pen.beginPath();
-              pen.moveTo(x, yl);
-              pen.lineTo(x, yr);
-              pen.stroke();
-              pen.setLineDash([]);
-            }
-            pen.lineWidth = 2 * k;
-            pen.fillStyle = th.background;
-            pen.strokeStyle = segmentColor(j, th);
-            pen.beginPath();
-            pen.arc(x, yr, 4.5 * k, 0, Math.PI * 2);
-            pen.fill();
-            pen.stroke();
-            pen.fillStyle = segmentColor(j - 1, th);
-            pen.beginPath();
-            pen.arc(x, yl, 3 * k, 0, Math.PI * 2);
-            pen.fill();
-          }
-          if (jumped && jumps++ === 0) firstJump = j;
-        }
-        pen.restore();
-      } else {
-        for (let j = 1; j < n; j++) {
-          curves.at(j - 1, 1, order, value);
-          curves.at(j, 0, order, other);
-          for (let c = 0; c < 2; c++) {
-            const l = value[c]!;
-            const r = other[c]!;
-            if (Math.abs(l - r) > SAME * (1 + Math.abs(l) + Math.abs(r))) {
-              if (jumps++ === 0) firstJump = j;
-              break;
-            }
-          }
-        }
+      for (let j = 1; j < n; j++) {
+        if (reports[j - 1]?.coincide[order] === false && jumps++ === 0) firstJump = j;
       }
-
+      if (n <= 64) drawJointMarks(pen, th, curves, reports, order, X, Y);
       // Title, and whether this derivative is continuous: text and mark, not colour alone.
       const titleFont = `600 ${th.fontSize}px ${th.fontFamily}`;
       // Narrow plots (phones) keep the short names, so the verdict on the right stays clear.
@@ -301,6 +254,7 @@ export function createDerivativePlots(
           : jumps === 1
             ? `✗ jumps at t = ${firstJump}`
             : `✗ jumps at ${jumps} joints`;
+      verdicts.push(`${panel.short}: ${verdict}`);
       pen.save();
       pen.font = titleFont;
       pen.textAlign = 'right';
@@ -329,6 +283,11 @@ export function createDerivativePlots(
       }
       pen.restore();
     });
+
+    // What each panel says, for tests and for authors checking a state (the canvas is hidden
+    // from screen readers, whose words come from the badges and the table).
+    const said = verdicts.join('; ');
+    if (stage.dataset.verdicts !== said) stage.dataset.verdicts = said;
 
     // The shared t axis and the cursor through every panel.
     pen.save();
@@ -405,6 +364,52 @@ export function createDerivativePlots(
   };
 }
 
+/** At each joint: the left segment's end (a disc), the right one's start (a ring), a jump's bridge. */
+function drawJointMarks(
+  pen: Pen,
+  th: Theme,
+  curves: ChainCurves,
+  reports: readonly JointReport[],
+  order: 0 | 1 | 2,
+  X: (t: number) => number,
+  Y: (v: number) => number,
+): void {
+  const k = th.strokeScale;
+  pen.save();
+  for (let j = 1; j <= reports.length; j++) {
+    curves.at(j - 1, 1, order, value);
+    curves.at(j, 0, order, other);
+    const x = X(j);
+    const jumped = reports[j - 1]?.coincide[order] === false;
+    for (let c = 0; c < 2; c++) {
+      const yl = Y(value[c]!);
+      const yr = Y(other[c]!);
+      if (jumped && Math.abs(yl - yr) > 1) {
+        pen.strokeStyle = th.curve;
+        pen.lineWidth = 1.5 * k;
+        pen.setLineDash([2, 3]);
+        pen.beginPath();
+        pen.moveTo(x, yl);
+        pen.lineTo(x, yr);
+        pen.stroke();
+        pen.setLineDash([]);
+      }
+      pen.lineWidth = 2 * k;
+      pen.fillStyle = th.background;
+      pen.strokeStyle = segmentColor(j, th);
+      pen.beginPath();
+      pen.arc(x, yr, 4.5 * k, 0, Math.PI * 2);
+      pen.fill();
+      pen.stroke();
+      pen.fillStyle = segmentColor(j - 1, th);
+      pen.beginPath();
+      pen.arc(x, yl, 3 * k, 0, Math.PI * 2);
+      pen.fill();
+    }
+  }
+  pen.restore();
+}
+
 /** A panel's box, its horizontal grid at `step`, the zero line and the value labels. */
 function drawFrame(
   pen: Pen,
@@ -449,7 +454,7 @@ function drawFrame(
     const y = Y(v);
     // A label at the very edge would run into the next panel's.
     if (y < y0 + th.fontSize * 0.6 || y > y1 - th.fontSize * 0.6) continue;
-    pen.fillText(formatDecimal(Math.abs(v) < step * 1e-6 ? 0 : v), x0 - 6, y);
+    pen.fillText(tickLabel(v, labelStep), x0 - 6, y);
   }
   pen.restore();
 }
