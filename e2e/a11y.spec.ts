@@ -317,7 +317,11 @@ test.describe('screen readers', () => {
     await page.locator('[data-handle="P1"]').focus();
     for (let i = 0; i < 5; i++) await page.keyboard.press('ArrowRight');
     await expect.poll(async () => (await readNumbers(page, 'G'))[0]![0]).toBeGreaterThan(0);
-    await expect(description(page)).toHaveText(await expectedText(page));
+    // The five presses may still be landing when G first moves (a frame each): compare the
+    // words with the numbers of the same moment until both have settled.
+    await expect
+      .poll(async () => (await description(page).textContent()) === (await expectedText(page)))
+      .toBe(true);
     const { keys, writes } = await page.evaluate(() => {
       const w = window as unknown as { keys: number[]; writes: number[] };
       return { keys: w.keys, writes: w.writes };
