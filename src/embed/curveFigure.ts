@@ -9,7 +9,7 @@ import type { BasisId } from '../math';
 import { BASIS_IDS, basis } from '../math';
 import { createBlendingPlot } from '../ui/blendingPlot';
 import type { CurveFigureState } from '../ui/curveState';
-import { DEFAULT_T, defaultCurveState, withBasis } from '../ui/curveState';
+import { CURVE_HISTORY, DEFAULT_T, defaultCurveState, withBasis } from '../ui/curveState';
 import type { CurveView } from '../ui/curveView';
 import { createCurveView } from '../ui/curveView';
 import { Disposer, h } from '../ui/dom';
@@ -21,6 +21,8 @@ import { initialCurveState, stateCheckbox } from '../ui/scenes/lab';
 import type { Store } from '../ui/store';
 import { createStore } from '../ui/store';
 import { createTControl } from '../ui/tControl';
+import { createHistoryControls, storeHistory, watchGestures } from '../ui/undo';
+import { undoShortcut } from '../ui/undoKeys';
 import { parseCurveParams, quote } from '../ui/urlState';
 import type { PartName } from '../ui/exportSnippets';
 import { CURVE_FIGURE_SCENES } from '../ui/exportSnippets';
@@ -142,8 +144,19 @@ export function createCurveFigure(
   notify(initial.messages);
   const store = createStore(initial.state);
   disposer.add(() => store.destroy());
+  // Undo as in the app's scene: moves, typed values, a basis switch and Reset are steps.
+  const history = storeHistory(store, CURVE_HISTORY);
+  disposer.add(() => history.destroy());
 
   const element = h('div', { class: 'cf-figure', 'data-figure': scene });
+  disposer.add(watchGestures(element, history));
+  // Ctrl+Z from inside this figure undoes in it (a page may embed several).
+  disposer.listen(element, 'keydown', (e) => {
+    const action = undoShortcut(e as KeyboardEvent);
+    if (!action) return;
+    e.preventDefault();
+    history[action]();
+  });
   let view: CurveView | undefined;
 
   if (parts.has('controls')) element.append(controls());
@@ -233,13 +246,15 @@ export function createCurveFigure(
       disposer.add(store.subscribe(sync));
       bar.append(hull.label);
     }
-    const reset = h('button', { type: 'button', class: 'chip', text: 'Reset' });
-    // Back to what the page asked for (its attributes or URL), not to the app's defaults.
-    disposer.listen(reset, 'click', () => {
-      store.set(curveSceneState(scene, params).state);
-      requestAnimationFrame(() => view?.fit());
+    // Reset goes back to what the page asked for (its attributes or URL), not to the app's defaults.
+    const buttons = createHistoryControls(history, {
+      onReset: () => {
+        store.set(curveSceneState(scene, params).state);
+        requestAnimationFrame(() => view?.fit());
+      },
     });
-    bar.append(reset);
+    disposer.add(() => buttons.destroy());
+    bar.append(buttons.element);
     return bar;
   }
 

@@ -6,6 +6,7 @@
  */
 import { h } from '../ui/dom';
 import type { Scene, SceneInstance } from '../ui/scene';
+import { undoShortcut } from '../ui/undoKeys';
 
 export interface SceneFigure {
   readonly element: HTMLElement;
@@ -24,6 +25,13 @@ export function createSceneFigure(
     params,
     notify,
     setParams: (p) => onParams({ ...p }),
+  });
+  // Ctrl+Z from inside this figure undoes in it (a page may embed several).
+  element.addEventListener('keydown', (e) => {
+    const action = undoShortcut(e);
+    if (!action || !instance.history) return;
+    e.preventDefault();
+    instance.history[action]();
   });
   return {
     element,

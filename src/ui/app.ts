@@ -18,6 +18,7 @@ import {
   settings,
   settingsProblem,
 } from './settings';
+import { undoShortcut } from './undoKeys';
 import { quote, repeatedKeyMessages } from './urlState';
 
 const URL_THROTTLE_MS = 250;
@@ -273,6 +274,12 @@ export function createApp(root: HTMLElement): App {
   disposer.listen(window, 'popstate', () => open(new URLSearchParams(location.search)));
   disposer.listen(document, 'keydown', (e) => {
     const ev = e as KeyboardEvent;
+    const undo = undoShortcut(ev);
+    if (undo && current?.instance.history) {
+      ev.preventDefault();
+      current.instance.history[undo]();
+      return;
+    }
     if (ev.ctrlKey || ev.metaKey || ev.altKey || ev.defaultPrevented) return;
     // Presentation clickers send PageUp/PageDown: honour them everywhere but in text fields.
     const inText =

@@ -14,6 +14,7 @@ import {
   scale,
   sub,
 } from '../math';
+import type { StoreHistoryOptions } from './undo';
 
 export interface CurveFigureState {
   readonly basis: BasisId;
@@ -55,6 +56,16 @@ export function withBasis(state: CurveFigureState, id: BasisId): CurveFigureStat
   if (id === state.basis) return state;
   return { ...state, basis: id, geometry: convertGeometry(state.basis, id, state.geometry) };
 }
+
+/** What undo tracks of a curve: its basis and G (t, play and the toggles are how one looks). */
+export const CURVE_HISTORY: StoreHistoryOptions<
+  CurveFigureState,
+  Pick<CurveFigureState, 'basis' | 'geometry'>
+> = {
+  pick: (s) => ({ basis: s.basis, geometry: s.geometry }),
+  put: (s, v) => ({ ...s, basis: v.basis, geometry: v.geometry }),
+  describe: (a, b) => (a.basis !== b.basis ? `switch to ${basis(b.basis).name}` : 'change'),
+};
 
 /** Replaces one row of G. */
 export function withRow(state: CurveFigureState, row: number, value: Vec2): CurveFigureState {

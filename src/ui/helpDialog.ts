@@ -9,6 +9,8 @@ const SHORTCUTS: readonly (readonly [string, string])[] = [
   ['Tab', 'move between controls and control points, in order'],
   ['Arrow keys on a point', 'move it (Shift: larger steps, Alt: finer steps)'],
   ['Esc', 'release the point (during a drag: put it back)'],
+  ['Ctrl+Z  (Mac: ⌘Z)', 'undo the last move, typed value or reset (not in a text field)'],
+  ['Ctrl+Shift+Z  or  Ctrl+Y', 'redo (Mac: ⇧⌘Z)'],
   ['?', 'this help'],
 ];
 

@@ -27,6 +27,7 @@ import { createSurface } from '../render/surface';
 import { Disposer, h } from './dom';
 import type { FigureTheme } from './figureTheme';
 import { APP_THEME } from './figureTheme';
+import { emitGesture } from './undo';
 
 export interface PlaneHandle {
   /** Short name drawn beside it and read aloud ("P1", "R4", "duck 3"). */
@@ -478,6 +479,8 @@ export function createPlane(options: PlaneOptions): Plane {
       requestRender();
       announce(index());
       released = true;
+      // The whole drag is one step of the scene's undo history.
+      emitGesture(button, 'end', button.dataset.handle ?? '');
     };
 
     button.addEventListener('pointerdown', (e) => {
@@ -496,6 +499,7 @@ export function createPlane(options: PlaneOptions): Plane {
       const at = screenToWorld(cam, e.clientX - left, e.clientY - top);
       grab = hd ? [hd.position[0] - at[0], hd.position[1] - at[1]] : [0, 0];
       undo = options.beginDrag?.(index());
+      emitGesture(button, 'begin', hd?.label ?? '');
       active = index();
       button.classList.add('dragging');
       requestRender();
@@ -520,9 +524,9 @@ export function createPlane(options: PlaneOptions): Plane {
     button.addEventListener('keydown', (e) => {
       if (e.key === 'Escape') {
         if (pointerId !== -1) {
-          const back = undo;
+          // Put back first: the drag then ends having changed nothing, and makes no step.
+          undo?.();
           end();
-          back?.();
         }
         button.blur();
         return;
@@ -544,6 +548,8 @@ export function createPlane(options: PlaneOptions): Plane {
       const q = step / 10;
       // Only the axis of the key is rounded: a Shift step must not snap the other one.
       const [x, y] = hd.position;
+      // Before the move: a run of presses on one handle is one step of the undo history.
+      emitGesture(button, 'step', hd.label);
       options.moveHandle(index(), [
         d[0] ? roundTo(x + d[0] * step, q) : x,
         d[1] ? roundTo(y + d[1] * step, q) : y,

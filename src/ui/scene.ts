@@ -1,5 +1,6 @@
 /** What a scene is to the app: an id for the URL, a title, and a mount function. */
 import type { ExportableFigure } from './export';
+import type { UndoHistory } from './undoHistory';
 
 export interface SceneContext {
   /** The URL's parameters when the scene opened. */
@@ -13,6 +14,8 @@ export interface SceneContext {
 export interface SceneInstance {
   /** The scene's main picture, for PNG and SVG export (absent where there is none). */
   readonly figure?: ExportableFigure;
+  /** The scene's undo history, for Ctrl+Z (absent where there is nothing to undo). */
+  readonly history?: UndoHistory;
   destroy(): void;
 }
 

@@ -5,6 +5,8 @@
  */
 import { h } from './dom';
 import { appendTexText, texParagraph } from './texText';
+import { createHistoryControls, watchGestures } from './undo';
+import type { UndoHistory } from './undoHistory';
 
 export interface SlideNote {
   /** What the slide writes, and what is right; prose with `$…$` math. */
@@ -18,6 +20,8 @@ export interface SceneFrameOptions {
   readonly notes?: readonly SlideNote[];
   /** A reset button's action; omitted when the scene has nothing to reset. */
   readonly onReset?: () => void;
+  /** The scene's undo history: Undo and Redo join Reset, and Reset becomes one step. */
+  readonly history?: UndoHistory;
 }
 
 export interface SceneFrame {
@@ -34,7 +38,12 @@ export function createSceneFrame(options: SceneFrameOptions): SceneFrame {
     role: 'toolbar',
     'aria-label': `${options.title} controls`,
   });
-  if (options.onReset) {
+  if (options.history) {
+    const { onReset } = options;
+    toolbar.append(
+      createHistoryControls(options.history, onReset ? { onReset } : undefined).element,
+    );
+  } else if (options.onReset) {
     const reset = h('button', { type: 'button', class: 'chip reset', text: 'Reset' });
     reset.addEventListener('click', options.onReset);
     toolbar.append(reset);
@@ -60,11 +69,12 @@ export function createSceneFrame(options: SceneFrameOptions): SceneFrame {
   );
   const body = h('div', { class: 'scene-body' }, toolbar);
   const element = h('article', { class: 'scene' }, head, body);
+  if (options.history) watchGestures(element, options.history);
   return { element, body, toolbar };
 }
 
-/** Adds a control before the Reset button, keeping Reset last. */
+/** Adds a control before Undo, Redo and Reset, keeping them last. */
 export function addControl(frame: SceneFrame, ...controls: HTMLElement[]): void {
-  const reset = frame.toolbar.querySelector('.reset');
-  for (const c of controls) frame.toolbar.insertBefore(c, reset);
+  const end = frame.toolbar.querySelector(':scope > .toolbar-end, :scope > .reset');
+  for (const c of controls) frame.toolbar.insertBefore(c, end);
 }

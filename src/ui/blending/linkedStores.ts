@@ -4,7 +4,7 @@
  * sets the other in the same call — G converted with convertGeometry, t and
  * play copied — so both render in the same animation frame.
  */
-import type { BasisId } from '../../math';
+import type { BasisId, GeometryVector } from '../../math';
 import { convertGeometry } from '../../math';
 import type { CurveFigureState } from '../curveState';
 import type { Store } from '../store';
@@ -16,6 +16,8 @@ export interface LinkedStores {
   lastEdited(): BasisId;
   /** Sets every figure to `state` converted to its own basis (Reset). */
   setAll(state: CurveFigureState): void;
+  /** Puts back each figure's own G and the figure last edited (undo): nothing is converted. */
+  restore(geometries: readonly GeometryVector[], edited: BasisId): void;
   destroy(): void;
 }
 
@@ -65,6 +67,13 @@ export function linkStores(initial: readonly CurveFigureState[], edited: BasisId
         });
       });
       last = state.basis;
+    },
+    restore(geometries, edited) {
+      inner.forEach((store, i) => {
+        const geometry = geometries[i];
+        if (geometry) store.set((s) => ({ ...s, geometry }));
+      });
+      last = edited;
     },
     destroy() {
       inner.forEach((s) => s.destroy());

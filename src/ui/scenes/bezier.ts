@@ -6,7 +6,7 @@
 import './bezier.css';
 import { basis, deCasteljau } from '../../math';
 import type { CurveFigureState } from '../curveState';
-import { defaultCurveState, withBasis } from '../curveState';
+import { CURVE_HISTORY, defaultCurveState, withBasis } from '../curveState';
 import { Disposer, h } from '../dom';
 import { createGeometryTable } from '../geometryTable';
 import { createMatrixPanel } from '../matrixPanel';
@@ -14,6 +14,7 @@ import type { Scene } from '../scene';
 import { addControl, createSceneFrame } from '../sceneFrame';
 import { createStore } from '../store';
 import { createTControl } from '../tControl';
+import { storeHistory } from '../undo';
 import { curveParams } from '../urlState';
 import { createBasisDerivation } from '../bezier/basisDerivation';
 import {
@@ -54,10 +55,13 @@ export const bezierScene: Scene = {
       showVelocity: extra.velocity,
     });
     disposer.add(() => store.destroy());
+    const history = storeHistory(store, CURVE_HISTORY);
+    disposer.add(() => history.destroy());
     let options = extra.options;
 
     const frame = createSceneFrame({
       title: this.title,
+      history,
       intro: [
         'Four control points set a Bezier curve: it starts at $P_1$, ends at $P_4$, and the inner points $P_2$, $P_3$ set the end tangents indirectly, $R_1 = 3(P_2 - P_1)$ and $R_4 = 3(P_4 - P_3)$. Drag a point and watch the arrows and the numbers.',
       ],
@@ -209,6 +213,7 @@ export const bezierScene: Scene = {
     });
 
     return {
+      history,
       destroy() {
         view.destroy();
         conversion.destroy();

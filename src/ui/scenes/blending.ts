@@ -14,6 +14,7 @@ import type { Scene } from '../scene';
 import { addControl, createSceneFrame } from '../sceneFrame';
 import { createTControl } from '../tControl';
 import { appendTexText } from '../texText';
+import { createUndoHistory } from '../undoHistory';
 import { curveParams, parseCurveParams } from '../urlState';
 import { createFigureView } from '../bezier/figureView';
 import { linkStores } from '../blending/linkedStores';
@@ -60,9 +61,20 @@ export const blendingScene: Scene = {
     disposer.add(() => linked.destroy());
     const hermite = linked.stores[0]!;
     const bezier = linked.stores[1]!;
+    // Undo tracks both figures' G as they were (converting back and forth would add noise).
+    const history = createUndoHistory({
+      read: () => ({
+        geometries: linked.stores.map((s) => s.get().geometry),
+        edited: linked.lastEdited(),
+      }),
+      write: (v) => linked.restore(v.geometries, v.edited),
+    });
+    disposer.add(() => history.destroy());
+    for (const store of linked.stores) disposer.add(store.subscribe(() => history.settle()));
 
     const frame = createSceneFrame({
       title: this.title,
+      history,
       intro: [
         'Each blending function weighs one row of the geometry vector: $Q(t) = B(t)\\,G = B_1 G_1 + B_2 G_2 + B_3 G_3 + B_4 G_4$. The arrows add the weighted rows tip to tail, from the origin $O$ to the point on the curve — for one curve, in Hermite terms on the left and Bezier terms on the right. Move $t$ or drag a point: both sums reach the same $Q(t)$, with different weights.',
         'The Bernstein weights are never negative and sum to 1 — a convex combination, hence the convex hull property. The Hermite weights of $P_1$ and $P_4$ sum to 1, but the tangents are weighted freely: $R_4$’s weight $t^3 - t^2$ is negative all along the segment.',
@@ -113,6 +125,7 @@ export const blendingScene: Scene = {
     disposer.add(bezier.subscribe(writeUrl));
 
     return {
+      history,
       destroy() {
         views.forEach((v) => v.destroy());
         sums.forEach((s) => s.destroy());

@@ -13,6 +13,7 @@ import { Disposer, h } from '../dom';
 import type { Scene } from '../scene';
 import { addControl, createSceneFrame } from '../sceneFrame';
 import { createStore } from '../store';
+import { storeHistory } from '../undo';
 import { curveParams } from '../urlState';
 import { createBasisCurve } from '../constraints/basisCurve';
 import { createBasisPlot } from '../constraints/basisPlot';
@@ -36,9 +37,18 @@ export const constraintsScene: Scene = {
     context.notify(messages);
     const store = createStore(state);
     disposer.add(() => store.destroy());
+    // Undo tracks the constraints and G (with the curve they last made); the Gauss-Jordan
+    // step shown is how one reads them, and starts again at 0 for other constraints.
+    const history = storeHistory(store, {
+      pick: (s) => ({ slots: s.slots, geometry: s.geometry, curve: s.curve }),
+      put: (s, v) => ({ ...s, ...v, step: sameSlots(s.slots, v.slots) ? s.step : 0 }),
+      describe: (a, b) => (sameSlots(a.slots, b.slots) ? 'change' : 'change the constraints'),
+    });
+    disposer.add(() => history.destroy());
 
     const frame = createSceneFrame({
       title: this.title,
+      history,
       intro: [
         "Each constraint is a row — $\\mathbf{T}(t)$, $\\mathbf{T}'(t)$ or $\\mathbf{T}''(t)$ at its $t$ — times $\\mathbf{M}\\mathbf{G}$. Stack four: $\\mathbf{A}\\mathbf{M}\\mathbf{G} = \\mathbf{G}$, so $\\mathbf{M} = \\mathbf{A}^{-1}$, computed here in exact fractions.",
         'Change one and the curve keeps its shape while $\\mathbf{G}$ takes on the new meaning; four that repeat each other determine no cubic.',
@@ -105,6 +115,7 @@ export const constraintsScene: Scene = {
     disposer.add(store.subscribe(sync));
 
     return {
+      history,
       destroy() {
         picker.destroy();
         inversion.destroy();

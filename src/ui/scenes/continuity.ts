@@ -36,6 +36,7 @@ import { Disposer, h } from '../dom';
 import type { Scene } from '../scene';
 import { addControl, createSceneFrame } from '../sceneFrame';
 import { createStore } from '../store';
+import { storeHistory } from '../undo';
 import { MAX_MAGNITUDE } from '../numberInput';
 import { appendTexText, texParagraph } from '../texText';
 
@@ -51,6 +52,18 @@ const LEVEL_TEXT: Readonly<Record<LevelChoice, string>> = {
   C2: 'C2',
 };
 
+/** A step of the history that no gesture named: the level, the basis or the segment count. */
+function describeChainStep(
+  a: Pick<ChainState, 'basis' | 'level' | 'segments'>,
+  b: Pick<ChainState, 'basis' | 'level' | 'segments'>,
+): string {
+  if (a.level !== b.level) return b.level === 'none' ? 'hold nothing' : `hold ${b.level}`;
+  if (a.basis !== b.basis) return `switch to ${basis(b.basis).name}`;
+  if (b.segments.length > a.segments.length) return 'add a segment';
+  if (b.segments.length < a.segments.length) return 'remove a segment';
+  return 'change';
+}
+
 export const continuityScene: Scene = {
   id: 'continuity',
   title: 'Continuity across segments',
@@ -61,11 +74,25 @@ export const continuityScene: Scene = {
     context.notify(parsed.messages);
     const store = createStore<ChainState>(parsed.state);
     disposer.add(() => store.destroy());
+    // Undo tracks the segments, their basis and the level held; t and the joint in view
+    // are how one looks at them (kept, within the path the step puts back).
+    const history = storeHistory(store, {
+      pick: (s) => ({ basis: s.basis, level: s.level, segments: s.segments }),
+      put: (s, v) => ({
+        ...s,
+        ...v,
+        t: Math.min(s.t, v.segments.length),
+        joint: Math.min(s.joint, v.segments.length - 2),
+      }),
+      describe: describeChainStep,
+    });
+    disposer.add(() => history.destroy());
     const curves = new ChainCurves();
     curves.update(parsed.state.basis, parsed.state.segments);
 
     const frame = createSceneFrame({
       title: 'Continuity across segments',
+      history,
       intro: [
         'A long curve is made of cubic segments, and how smoothly they meet is a choice. $C^0$: the points coincide. $G^1$: the velocities also share a direction. $C^1$: the points and the velocities coincide.',
         'Pick a level and drag any point: the level holds as you move, and the plots show every jump left at the joint. Play rides the path at constant $dt$ — feel the speed change.',
@@ -289,6 +316,7 @@ export const continuityScene: Scene = {
     disposer.add(store.subscribe((s) => sync(s)));
 
     return {
+      history,
       destroy() {
         disposer.dispose();
         frame.element.remove();

@@ -20,6 +20,7 @@ import type { Scene } from '../scene';
 import { createTControl } from '../tControl';
 import { addControl, createSceneFrame } from '../sceneFrame';
 import { createStore } from '../store';
+import { storeHistory } from '../undo';
 
 export const cubicScene: Scene = {
   id: 'cubic',
@@ -32,9 +33,16 @@ export const cubicScene: Scene = {
     context.notify(messages);
     const store = createStore(state);
     disposer.add(() => store.destroy());
+    // Undo tracks C; t, play and the sum's drawing are how one looks at it.
+    const history = storeHistory(store, {
+      pick: (s) => s.c,
+      put: (s, c) => ({ ...s, c }),
+    });
+    disposer.add(() => history.destroy());
 
     const frame = createSceneFrame({
       title: this.title,
+      history,
       intro: [
         'Each coordinate is a cubic, $x(t) = a_x t^3 + b_x t^2 + c_x t + d_x$; with the coefficients as the rows of $\\mathbf{C}$, the curve is $\\mathbf{Q}(t) = \\mathbf{T}\\,\\mathbf{C}$.',
         "Its velocity is $\\mathbf{Q}'(t) = [3t^2\\;2t\\;1\\;0]\\,\\mathbf{C}$: at $t = 0$ that is the row $c$, just as $Q(0)$ is $d$. Drag a row's tip or type a number.",
@@ -77,6 +85,7 @@ export const cubicScene: Scene = {
     disposer.listen(sum, 'change', () => store.set((s) => ({ ...s, showSum: sum.checked })));
 
     return {
+      history,
       destroy() {
         figure.destroy();
         matrices.destroy();

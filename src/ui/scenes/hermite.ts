@@ -5,13 +5,14 @@
  */
 import type { GeometryVector } from '../../math';
 import type { CurveFigureState } from '../curveState';
-import { defaultCurveState } from '../curveState';
+import { CURVE_HISTORY, defaultCurveState } from '../curveState';
 import { createCurveWorkbench } from '../curveWorkbench';
 import { Disposer, h } from '../dom';
 import type { Scene } from '../scene';
 import { addControl, createSceneFrame } from '../sceneFrame';
 import { createStore } from '../store';
 import { createTControl } from '../tControl';
+import { storeHistory } from '../undo';
 import { curveParams } from '../urlState';
 import { initialCurveState, stateCheckbox } from './lab';
 
@@ -42,9 +43,12 @@ export const hermiteScene: Scene = {
     context.notify(messages);
     const store = createStore(state);
     disposer.add(() => store.destroy());
+    const history = storeHistory(store, CURVE_HISTORY);
+    disposer.add(() => history.destroy());
 
     const frame = createSceneFrame({
       title: 'Hermite curves',
+      history,
       intro: [
         'A Hermite segment is fixed by its endpoints $P_1, P_4$ and the tangent vectors $R_1, R_4$ there: $\\mathbf{Q}(t) = \\mathbf{T}\\cdot\\mathbf{M}_h\\cdot\\mathbf{G}_h$.',
         'Drag a tangent handle and watch one row of $\\mathbf{G}_h$ change — and with it all of $\\mathbf{C} = \\mathbf{M}_h\\mathbf{G}_h$. The weight of $R_1$ and $R_4$ is small and can go negative: tangents pull, they are not visited.',
@@ -84,6 +88,7 @@ export const hermiteScene: Scene = {
 
     return {
       figure: bench.curve,
+      history,
       destroy() {
         disposer.dispose();
         frame.element.remove();

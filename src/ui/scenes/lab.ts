@@ -6,11 +6,12 @@ import { BASIS_IDS, basis } from '../../math';
 import type { BasisId } from '../../math';
 import { createCurveWorkbench } from '../curveWorkbench';
 import type { CurveFigureState } from '../curveState';
-import { defaultCurveState, withBasis } from '../curveState';
+import { CURVE_HISTORY, defaultCurveState, withBasis } from '../curveState';
 import { Disposer, h } from '../dom';
 import type { Scene } from '../scene';
 import { createStore } from '../store';
 import { createTControl } from '../tControl';
+import { createHistoryControls, storeHistory, watchGestures } from '../undo';
 import { curveParams, parseCurveParams } from '../urlState';
 
 /** The state a URL asks for, with defaults (for `fallbackBasis`) for whatever it lacks or garbles. */
@@ -53,6 +54,8 @@ export const labScene: Scene = {
     context.notify(messages);
     const store = createStore(state);
     disposer.add(() => store.destroy());
+    const history = storeHistory(store, CURVE_HISTORY);
+    disposer.add(() => history.destroy());
 
     const basisSelect = h(
       'select',
@@ -63,7 +66,12 @@ export const labScene: Scene = {
     const velocity = stateCheckbox(store, disposer, 'Velocity', 'showVelocity');
     const hull = stateCheckbox(store, disposer, 'Convex hull', 'showHull');
     const compare = h('input', { type: 'checkbox' });
-    const reset = h('button', { type: 'button', class: 'chip', text: 'Reset' });
+    const historyControls = createHistoryControls(history, {
+      onReset: () => {
+        store.set((s) => defaultCurveState(s.basis));
+        requestAnimationFrame(() => bench.curve.fit());
+      },
+    });
     const tControl = createTControl(store);
     disposer.add(() => tControl.destroy());
     const toolbar = h(
@@ -79,11 +87,12 @@ export const labScene: Scene = {
       velocity.label,
       hull.label,
       h('label', { class: 'check' }, compare, ' Compare families'),
-      reset,
+      historyControls.element,
     );
     const bench = createCurveWorkbench(store);
     disposer.add(() => bench.destroy());
     host.append(toolbar, bench.element);
+    disposer.add(watchGestures(bench.element, history));
 
     const sync = (s: CurveFigureState): void => {
       if (basisSelect.value !== s.basis) basisSelect.value = s.basis;
@@ -100,13 +109,10 @@ export const labScene: Scene = {
       if (BASIS_IDS.includes(id as BasisId)) store.set((s) => withBasis(s, id as BasisId));
     });
     disposer.listen(compare, 'change', () => bench.setCompare(compare.checked));
-    disposer.listen(reset, 'click', () => {
-      store.set((s) => defaultCurveState(s.basis));
-      requestAnimationFrame(() => bench.curve.fit());
-    });
 
     return {
       figure: bench.curve,
+      history,
       destroy() {
         disposer.dispose();
         toolbar.remove();

@@ -35,6 +35,7 @@ import type { Scene } from '../scene';
 import { addControl, createSceneFrame } from '../sceneFrame';
 import { onSettingsChange, settings, theme } from '../settings';
 import { createStore } from '../store';
+import { storeHistory } from '../undo';
 import { texParagraph } from '../texText';
 import { keyboardScrollable } from '../scrollable';
 
@@ -345,9 +346,16 @@ export const representationsScene: Scene = {
     context.notify(parsed.messages);
     const store = createStore<RepresentationsState>(parsed.value);
     disposer.add(() => store.destroy());
+    // Undo tracks the line x = c and the probe; u, like t, is where one looks along the curve.
+    const history = storeHistory(store, {
+      pick: (s) => ({ c: s.c, probe: s.probe }),
+      put: (s, v) => ({ ...s, ...v }),
+    });
+    disposer.add(() => history.destroy());
 
     const frame = createSceneFrame({
       title: this.title,
+      history,
       intro: [
         'The slide asks: what if the curve isn’t a function? Here one circle of radius 2 is written the slide’s three ways.',
         'Explicitly, one $x$ may need two values of $y$, so $y = f(x)$ breaks into two halves; implicitly, $f(x, y) = 0$ holds the whole curve but hands you no points; parametrically, each $u$ gives one point, and $u$ sweeps the whole curve.',
@@ -358,6 +366,7 @@ export const representationsScene: Scene = {
     // Explicit: the vertical-line test.
     const cInput = h('input', {
       id: 'repr-c',
+      'data-history-name': 'c',
       type: 'text',
       inputmode: 'decimal',
       class: 'repr-number',
@@ -738,6 +747,7 @@ export const representationsScene: Scene = {
     sync(store.get());
 
     return {
+      history,
       destroy() {
         disposer.dispose();
         explicitPlane.destroy();

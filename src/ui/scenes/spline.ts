@@ -16,6 +16,7 @@ import type { Scene } from '../scene';
 import { addControl, createSceneFrame } from '../sceneFrame';
 import { onSettingsChange, settings } from '../settings';
 import { createStore } from '../store';
+import { storeHistory } from '../undo';
 import { texParagraph } from '../texText';
 import type { SplineState } from '../spline/ducks';
 import {
@@ -64,6 +65,14 @@ export const splineScene: Scene = {
     context.notify(parsed.messages);
     const store = createStore<SplineState>(parsed.value);
     disposer.add(() => store.destroy());
+    // Undo tracks the ducks; the duck the readout describes and the comb are how one looks.
+    const history = storeHistory(store, {
+      pick: (s) => s.ducks,
+      put: (s, ducks) => ({ ...s, ducks, selected: Math.min(s.selected, ducks.length - 1) }),
+      describe: (a, b) =>
+        b.length > a.length ? 'add a duck' : b.length < a.length ? 'remove a duck' : 'change',
+    });
+    disposer.add(() => history.destroy());
 
     // Derived once per change of the ducks: the pieces Q_1 … Q_{n-1} (power-basis C each).
     let piecesOf: readonly Vec2[] | undefined;
@@ -78,6 +87,7 @@ export const splineScene: Scene = {
 
     const frame = createSceneFrame({
       title: this.title,
+      history,
       intro: [
         'Before computers, a loftsman bent a thin strip of wood through lead weights called “ducks”, and it took a smooth shape, usually with second-order continuity.',
         "Here the strip is the natural cubic spline: one cubic between neighbouring ducks, equal position, velocity $Q'$ and acceleration $Q''$ where two pieces meet (C2), and $Q'' = 0$ at the free ends.",
@@ -428,6 +438,7 @@ export const splineScene: Scene = {
     legend.style.setProperty('--comb-color', COMB_COLOR);
 
     return {
+      history,
       destroy() {
         disposer.dispose();
         plane.destroy();
