@@ -20,6 +20,7 @@ import {
   settingsProblem,
 } from './settings';
 import { createTabMemory } from './tabMemory';
+import { undoShortcut } from './undoKeys';
 import { quote, repeatedKeyMessages } from './urlState';
 
 const URL_THROTTLE_MS = 250;
@@ -321,6 +322,12 @@ export function createApp(root: HTMLElement): App {
   });
   disposer.listen(document, 'keydown', (e) => {
     const ev = e as KeyboardEvent;
+    const undo = undoShortcut(ev);
+    if (undo && current?.instance.history) {
+      ev.preventDefault();
+      current.instance.history[undo]();
+      return;
+    }
     if (ev.ctrlKey || ev.metaKey || ev.altKey || ev.defaultPrevented) return;
     // Presentation clickers send PageUp/PageDown: honour them but on a control that uses them.
     if ((ev.key === 'PageDown' || ev.key === 'PageUp') && !pageKeysBelongToControl(ev.target)) {

@@ -13,6 +13,8 @@ const SHORTCUTS: readonly (readonly [string, string])[] = [
     'arrows: t by 0.01 (Shift: 0.1, Alt: 0.001); Page Up / Page Down: by 0.1 (not a scene); Home / End: the ends',
   ],
   ['Esc', 'release the point (during a drag: put it back)'],
+  ['Ctrl+Z  (Mac: ⌘Z)', 'undo the last move, typed value or reset (not in a text field)'],
+  ['Ctrl+Shift+Z  or  Ctrl+Y', 'redo (Mac: ⇧⌘Z)'],
   ['?', 'this help'],
 ];
 

@@ -2,6 +2,7 @@
  * What a scene is to the app: an id for the URL, a title, and a mount function. What it
  * exports (its canvases, its matrices) its parts register themselves (exportSources.ts).
  */
+import type { UndoHistory } from './undoHistory';
 
 export interface SceneContext {
   /** The URL's parameters when the scene opened. */
@@ -21,6 +22,8 @@ export interface AnswerMemory {
 }
 
 export interface SceneInstance {
+  /** The scene's undo history, for Ctrl+Z (absent where there is nothing to undo). */
+  readonly history?: UndoHistory;
   destroy(): void;
 }
 
