@@ -1,11 +1,18 @@
 import js from '@eslint/js';
 import tseslint from 'typescript-eslint';
 import globals from 'globals';
+import { layers } from './eslint-layers.js';
 
 export default tseslint.config(
   { ignores: ['dist', 'coverage', 'node_modules', 'playwright-report', 'test-results', 'shots'] },
   js.configs.recommended,
   ...tseslint.configs.recommended,
+  {
+    // The tree's import rules (eslint-layers.js; ARCHITECTURE.md).
+    files: ['src/**/*.ts'],
+    plugins: { 'curves-lab': { rules: { layers } } },
+    rules: { 'curves-lab/layers': 'error' },
+  },
   {
     languageOptions: { globals: { ...globals.browser, ...globals.node } },
     rules: {
@@ -14,8 +21,8 @@ export default tseslint.config(
     },
   },
   {
-    // No markup from strings: text reaches the page only as textContent (ui/dom.ts `h`) and
-    // TeX only through KaTeX with trust: false (ui/katexView.ts); no eval of any kind (CSP).
+    // No markup from strings: text reaches the page only as textContent (ui/kit/dom.ts `h`) and
+    // TeX only through KaTeX with trust: false (ui/kit/katexView.ts); no eval of any kind (CSP).
     files: ['src/**/*.ts'],
     rules: {
       'no-restricted-properties': [
@@ -28,22 +35,26 @@ export default tseslint.config(
           'srcdoc',
         ].map((property) => ({
           property,
-          message: 'Build DOM with h() and textContent (ui/dom.ts).',
+          message: 'Build DOM with h() and textContent (ui/kit/dom.ts).',
         })),
-        { object: 'document', property: 'write', message: 'Build DOM with h() (ui/dom.ts).' },
-        { object: 'document', property: 'writeln', message: 'Build DOM with h() (ui/dom.ts).' },
+        { object: 'document', property: 'write', message: 'Build DOM with h() (ui/kit/dom.ts).' },
+        { object: 'document', property: 'writeln', message: 'Build DOM with h() (ui/kit/dom.ts).' },
       ],
       'no-eval': 'error',
       'no-implied-eval': 'error',
       'no-new-func': 'error',
       'no-restricted-imports': [
         'error',
-        { paths: [{ name: 'katex', message: 'Typeset through ui/katexView.ts (trust: false).' }] },
+        {
+          paths: [
+            { name: 'katex', message: 'Typeset through ui/kit/katexView.ts (trust: false).' },
+          ],
+        },
       ],
     },
   },
   {
-    files: ['src/ui/katexView.ts'],
+    files: ['src/ui/kit/katexView.ts'],
     rules: { 'no-restricted-imports': 'off' },
   },
   {

@@ -1,5 +1,5 @@
 // The browser half of `npm run bench`: headless Chromium on the built app, measured in the page.
-// The app exposes its frame probe with `?bench=1` (src/ui/benchHooks.ts); an init script records
+// The app exposes its frame probe with `?bench=1` (src/ui/shell/benchHooks.ts); an init script records
 // input events, store flushes, frames and long tasks with performance.now().
 import { chromium } from '@playwright/test';
 import { chromiumArgs } from '../scripts/chromium-args.mjs';

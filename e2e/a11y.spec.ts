@@ -71,14 +71,14 @@ async function settled(page: Page): Promise<void> {
   );
 }
 
-/** The app's readiness signal (src/ui/readiness.ts): scene `id` mounted, drawn, fonts in. */
+/** The app's readiness signal (src/ui/kit/readiness.ts): scene `id` mounted, drawn, fonts in. */
 async function sceneReady(page: Page, id: string): Promise<void> {
   await expect(page.locator('.scene-host')).toHaveAttribute('data-scene', id);
   await page.waitForSelector('html[data-ready="true"]', { timeout: 20_000 });
   await settled(page);
 }
 
-/** The scene ids, in order, as the app's scene menu lists them (src/ui/scenes/index.ts). */
+/** The scene ids, in order, as the app's scene menu lists them (src/ui/scenes/all.ts). */
 async function sceneIds(page: Page): Promise<string[]> {
   const ids = await page
     .locator('.scene-select option')

@@ -34,7 +34,7 @@ const ARCH_G: Mat = [
   [5, 0],
 ];
 
-/** The lab's default curve (src/ui/curveState.ts: DEFAULT_BEZIER, DEFAULT_T). */
+/** The lab's default curve (src/ui/parts/curveState.ts: DEFAULT_BEZIER, DEFAULT_T). */
 const DEFAULT_G: Mat = [
   [0, 0],
   [1, 3],

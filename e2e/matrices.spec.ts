@@ -1,6 +1,6 @@
 /**
  * The matrix panel updates decimals in place instead of typesetting again
- * (src/ui/katexView.ts, LiveMatrix). These tests hold it to the standard of a
+ * (src/ui/kit/katexView.ts, LiveMatrix). These tests hold it to the standard of a
  * fresh KaTeX typeset: same text, same MathML, same pixels.
  */
 import { expect, openApp, readMatrix, sharedPageTest as test } from './fixtures';

@@ -121,7 +121,7 @@ async function canvasShows(
   );
 }
 
-/** The sky blue of de Casteljau's first level (src/ui/bezier/bezierMarks.ts). */
+/** The sky blue of de Casteljau's first level (src/ui/scenes/bezier/bezierMarks.ts). */
 const LEVEL_1 = '#56B4E9';
 
 test('the URL state shows G_h = M_hb · G_b, M_b = M_h · M_hb and de Casteljau at t', async ({

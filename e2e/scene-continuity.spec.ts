@@ -15,7 +15,7 @@ test.describe.configure({ timeout: 60_000 });
 /** Two Bezier segments joined C1 at P4 = P5 = (5, 2): P6 = 2·P4 − P3 = (6, 0). */
 const C1_CHAIN = 'g=0,0;1,3;4,4;5,2|5,2;6,0;9,0;11,1';
 const C1_URL = `scene=continuity&level=C1&basis=bezier&${C1_CHAIN}&t=0.5`;
-/** The scene's default chain (src/ui/continuity/chainState.ts: DEFAULT_SEGMENTS), C0 only. */
+/** The scene's default chain (src/ui/scenes/continuity/chainState.ts: DEFAULT_SEGMENTS), C0 only. */
 const DEFAULT: Chain = [
   [
     [0, 0],

@@ -1,6 +1,6 @@
 /**
- * Each scene is its own chunk (src/ui/sceneCatalog.ts): a page loads only the scene it shows,
- * `html[data-ready]` waits for that scene (src/ui/readiness.ts), and a chunk that arrives late
+ * Each scene is its own chunk (src/ui/scenes/catalog.ts): a page loads only the scene it shows,
+ * `html[data-ready]` waits for that scene (src/ui/kit/readiness.ts), and a chunk that arrives late
  * never mounts over the scene the user moved on to.
  */
 import type { Page, Route } from '@playwright/test';

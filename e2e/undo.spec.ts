@@ -1,5 +1,5 @@
 /**
- * Undo and redo (src/ui/undo.ts): one step per drag, typed value and Reset; Ctrl+Z and
+ * Undo and redo (src/ui/kit/undo.ts): one step per drag, typed value and Reset; Ctrl+Z and
  * Ctrl+Shift+Z, and the toolbar's buttons named by the step they take; every view (the
  * matrices, the table, the URL) follows; a polite status says what was undone.
  */

@@ -10,7 +10,7 @@ import fc from 'fast-check';
 import { expect, openApp, test } from './fixtures';
 import type { FuzzGroup, FuzzVariant } from './urlFuzzCases';
 import { UNKNOWN_SCENES, queries, sampleGroups } from './urlFuzzCases';
-import { quote } from '../src/ui/urlState';
+import { quote } from '../src/ui/kit/urlState';
 
 // URL_FUZZ_GROUPS: fewer groups while debugging; CI runs the full 50 (500 variants).
 const GROUPS = Number(process.env.URL_FUZZ_GROUPS ?? 50);

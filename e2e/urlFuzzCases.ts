@@ -9,15 +9,15 @@
  */
 import fc from 'fast-check';
 import { BASIS_IDS } from '../src/math';
-import { parseBernsteinParams } from '../src/ui/bernstein/state';
-import { parseBezierOptions } from '../src/ui/bezier/options';
-import { derive } from '../src/ui/constraints/state';
-import { parseConstraintsParams } from '../src/ui/constraints/urlParams';
-import { parseChainParams } from '../src/ui/continuity/chainUrl';
-import { parseCubicParams } from '../src/ui/cubic/state';
-import { parseRepresentationsParams } from '../src/ui/representations/circle';
-import { parseSplineParams } from '../src/ui/spline/ducks';
-import { parseCurveParams } from '../src/ui/urlState';
+import { parseBernsteinParams } from '../src/ui/scenes/bernstein/state';
+import { parseBezierOptions } from '../src/ui/scenes/bezier/options';
+import { derive } from '../src/ui/scenes/constraints/state';
+import { parseConstraintsParams } from '../src/ui/scenes/constraints/urlParams';
+import { parseChainParams } from '../src/ui/scenes/continuity/chainUrl';
+import { parseCubicParams } from '../src/ui/scenes/cubic/state';
+import { parseRepresentationsParams } from '../src/ui/scenes/representations/circle';
+import { parseSplineParams } from '../src/ui/scenes/spline/ducks';
+import { parseCurveParams } from '../src/ui/kit/urlState';
 
 /** A key and its value as it stands in the query string (already percent-encoded). */
 export type Pair = readonly [key: string, encoded: string];

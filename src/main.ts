@@ -1,15 +1,15 @@
-/** Entry point of the app. Readiness (`html[data-ready]`) is src/ui/readiness.ts's. */
+/** Entry point of the app. Readiness (`html[data-ready]`) is src/ui/kit/readiness.ts's. */
 import 'katex/dist/katex.min.css';
 import './styles.css';
-import { createApp } from './ui/app';
-import { whenSceneReady } from './ui/readiness';
+import { createApp } from './ui/shell/app';
+import { whenSceneReady } from './ui/kit/readiness';
 
 const root = document.getElementById('app');
 if (root) {
   // `npm run bench` needs its hooks on window before the first scene mounts; nobody else
   // pays for them (they pull in KaTeX, which the contents page does without).
   const benching = new URLSearchParams(location.search).get('bench') === '1';
-  if (benching) void import('./ui/benchHooks').then(() => createApp(root));
+  if (benching) void import('./ui/shell/benchHooks').then(() => createApp(root));
   else createApp(root);
   // The offline copy's precache (every scene, every font) must not compete with the first
   // scene for the network and the CPU: register the worker once that scene is ready.

@@ -3,11 +3,11 @@
  * snippets to copy and live figures made by those very snippets.
  */
 import appCss from '../styles.css?raw';
-import dialogCss from '../ui/exportEmbedDialog.css?raw';
+import dialogCss from '../ui/shell/exportEmbedDialog.css?raw';
 import docsCss from './docs.css?raw';
-import { h } from '../ui/dom';
-import { snippetBlock } from '../ui/exportEmbedDialog';
-import type { EmbedSpec } from '../ui/exportSnippets';
+import { h } from '../ui/kit/dom';
+import { snippetBlock } from '../ui/shell/exportEmbedDialog';
+import type { EmbedSpec } from '../ui/shell/exportSnippets';
 import {
   HEIGHT_MESSAGE,
   HOST_RESIZE_SCRIPT,
@@ -16,9 +16,9 @@ import {
   embedUrls,
   iframeSnippet,
   iframeUrl,
-} from '../ui/exportSnippets';
-import { SCENES } from '../ui/scenes';
-import { applyToDocument } from '../ui/settings';
+} from '../ui/shell/exportSnippets';
+import { SCENES } from '../ui/scenes/all';
+import { applyToDocument } from '../ui/kit/settings';
 
 const HERMITE: EmbedSpec = {
   scene: 'hermite',

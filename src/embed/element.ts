@@ -12,15 +12,15 @@
  * removing the element releases every listener, observer and frame it held.
  */
 import type { GeometryVector } from '../math';
-import type { CurveFigureState } from '../ui/curveState';
-import type { CurveView } from '../ui/curveView';
-import { h } from '../ui/dom';
-import type { OwnTheme } from '../ui/figureTheme';
-import { createOwnTheme } from '../ui/figureTheme';
-import { figurePng, figureSvg, sceneTex } from '../ui/export';
-import { SCENES, sceneById } from '../ui/scenes';
-import { onSettingsChange, settings } from '../ui/settings';
-import { curveParams, quote } from '../ui/urlState';
+import type { CurveFigureState } from '../ui/parts/curveState';
+import type { CurveView } from '../ui/parts/curveView';
+import { h } from '../ui/kit/dom';
+import type { OwnTheme } from '../ui/kit/figureTheme';
+import { createOwnTheme } from '../ui/kit/figureTheme';
+import { figurePng, figureSvg, sceneTex } from '../ui/shell/export';
+import { SCENES, sceneById } from '../ui/scenes/all';
+import { onSettingsChange, settings } from '../ui/kit/settings';
+import { curveParams, quote } from '../ui/kit/urlState';
 import type { CurveFigure } from './curveFigure';
 import { createCurveFigure, isCurveScene } from './curveFigure';
 import {

@@ -8,7 +8,7 @@
  * fonts fetched from there would need CORS headers a course's server may not
  * send. Nothing here touches storage.
  */
-import { HEIGHT_MESSAGE } from '../ui/exportSnippets';
+import { HEIGHT_MESSAGE } from '../ui/shell/exportSnippets';
 import { defineCurvesFigure } from './element';
 import { showDocs } from './docsPage';
 

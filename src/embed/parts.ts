@@ -1,7 +1,7 @@
 /** The parts a `<curves-figure>` can show, and the `parts` attribute that picks them. */
-import type { PartName } from '../ui/exportSnippets';
-import { DEFAULT_PARTS, PART_NAMES } from '../ui/exportSnippets';
-import { quote } from '../ui/urlState';
+import type { PartName } from '../ui/shell/exportSnippets';
+import { DEFAULT_PARTS, PART_NAMES } from '../ui/shell/exportSnippets';
+import { quote } from '../ui/kit/urlState';
 
 export { DEFAULT_PARTS, PART_NAMES };
 export type { PartName };

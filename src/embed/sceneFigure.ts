@@ -4,9 +4,9 @@
  * URL (its `params` come from the element's attributes, and what the scene
  * records with setParams comes back out as attributes and `change` events).
  */
-import { h } from '../ui/dom';
-import type { Scene, SceneInstance } from '../ui/scene';
-import { undoShortcut } from '../ui/undoKeys';
+import { h } from '../ui/kit/dom';
+import type { Scene, SceneInstance } from '../ui/kit/scene';
+import { undoShortcut } from '../ui/kit/undoKeys';
 
 export interface SceneFigure {
   readonly element: HTMLElement;

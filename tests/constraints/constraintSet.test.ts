@@ -11,9 +11,9 @@ import {
   slot,
   slotsMatrix,
   slotsParam,
-} from '../../src/ui/constraints/constraintSet';
-import type { Slots } from '../../src/ui/constraints/constraintSet';
-import { operationText } from '../../src/ui/constraints/gaussJordan';
+} from '../../src/ui/scenes/constraints/constraintSet';
+import type { Slots } from '../../src/ui/scenes/constraints/constraintSet';
+import { operationText } from '../../src/ui/scenes/constraints/gaussJordan';
 
 const preset = (id: string): Slots => {
   const p = PRESETS.find((x) => x.id === id);

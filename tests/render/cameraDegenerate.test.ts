@@ -7,7 +7,7 @@ import { describe, expect, it } from 'vitest';
 import type { Vec2 } from '../../src/math';
 import { naturalSpline } from '../../src/math';
 import { boundsOf, fitCamera, worldToScreen } from '../../src/render/camera';
-import { MAX_MAGNITUDE } from '../../src/ui/numberInput';
+import { MAX_MAGNITUDE } from '../../src/ui/kit/numberInput';
 
 const W = 640;
 const H = 400;

@@ -5,7 +5,7 @@ import {
   embedQuery,
   embedUrls,
   iframeSnippet,
-} from '../../src/ui/exportSnippets';
+} from '../../src/ui/shell/exportSnippets';
 
 const SPEC = {
   scene: 'hermite',

@@ -8,7 +8,7 @@ import { readdirSync, readFileSync, statSync } from 'node:fs';
 import { join, relative } from 'node:path';
 import katex from 'katex';
 import { describe, expect, it } from 'vitest';
-import { KATEX_OPTIONS } from '../../src/ui/katexView';
+import { KATEX_OPTIONS } from '../../src/ui/kit/katexView';
 
 function sourceFiles(dir: string): string[] {
   return readdirSync(dir).flatMap((name) => {
@@ -31,11 +31,11 @@ describe('KaTeX', () => {
     expect(KATEX_OPTIONS.output).toBe('htmlAndMathml');
   });
 
-  it('is imported by ui/katexView.ts only', () => {
+  it('is imported by ui/kit/katexView.ts only', () => {
     const importers = files
       .filter((f) => /from\s+['"]katex['"]|import\(\s*['"]katex['"]\s*\)/.test(f.text))
       .map((f) => f.path);
-    expect(importers).toEqual([join('ui', 'katexView.ts')]);
+    expect(importers).toEqual([join('ui', 'kit', 'katexView.ts')]);
   });
 
   it('turns TeX that asks for links, HTML or scripts into inert output', () => {

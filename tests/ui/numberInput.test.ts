@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { MAX_MAGNITUDE, fieldVerdict, parseNumber } from '../../src/ui/numberInput';
+import { MAX_MAGNITUDE, fieldVerdict, parseNumber } from '../../src/ui/kit/numberInput';
 
 describe('parseNumber', () => {
   it('reads decimals, commas, fractions and the Unicode minus', () => {

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { layoutPicture, ROW_GAP } from '../../src/ui/pictureLayout';
+import { layoutPicture, ROW_GAP } from '../../src/ui/shell/pictureLayout';
 
 describe('layoutPicture: a scene’s canvases in one picture', () => {
   it('is nothing for no canvas, and a canvas alone at its own size', () => {

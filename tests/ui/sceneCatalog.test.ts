@@ -1,7 +1,7 @@
 /** The app's lazy scene catalog against the scenes themselves (the embed's up-front list). */
 import { describe, expect, it } from 'vitest';
-import { SCENE_CATALOG, sceneEntry } from '../../src/ui/sceneCatalog';
-import { SCENES } from '../../src/ui/scenes';
+import { SCENE_CATALOG, sceneEntry } from '../../src/ui/scenes/catalog';
+import { SCENES } from '../../src/ui/scenes/all';
 
 describe('the scene catalog', () => {
   it('lists the scenes in the lecture order, with their own titles and summaries', () => {

@@ -11,7 +11,7 @@ import {
   parseBernsteinParams,
   subscriptLabel,
   sumAt,
-} from '../../src/ui/bernstein/state';
+} from '../../src/ui/scenes/bernstein/state';
 import {
   explicitValues,
   implicitValue,
@@ -19,7 +19,7 @@ import {
   parametricPoint,
   parseRepresentationsParams,
   representationsParams,
-} from '../../src/ui/representations/circle';
+} from '../../src/ui/scenes/representations/circle';
 import {
   DEFAULT_DUCKS,
   defaultSplineState,
@@ -27,8 +27,8 @@ import {
   parseSplineParams,
   removeDuck,
   splineParams,
-} from '../../src/ui/spline/ducks';
-import { duckSides } from '../../src/ui/spline/readout';
+} from '../../src/ui/scenes/spline/ducks';
+import { duckSides } from '../../src/ui/scenes/spline/readout';
 
 const q = (s: string): URLSearchParams => new URLSearchParams(s);
 

@@ -1,6 +1,6 @@
 /** The keys of every t control: exact steps on the 0.001 grid, clamped to the slider's ends. */
 import { describe, expect, it } from 'vitest';
-import { moveValue, sliderMove } from '../../src/ui/sliderKeys';
+import { moveValue, sliderMove } from '../../src/ui/kit/sliderKeys';
 
 const press = (key: string, mods: { shift?: boolean; alt?: boolean; ctrl?: boolean } = {}) => ({
   key,

@@ -7,7 +7,7 @@ import {
   SETTINGS_KEY,
   readStoredSettings,
   type SettingsStorage,
-} from '../../src/ui/storedSettings';
+} from '../../src/ui/kit/storedSettings';
 
 /** A storage holding one value, recording what was removed. */
 function fake(value: string | null): SettingsStorage & { removed: string[] } {

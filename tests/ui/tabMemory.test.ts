@@ -5,7 +5,7 @@ import {
   MAX_REMEMBERED_LENGTH,
   createTabMemory,
   type MemoryStorage,
-} from '../../src/ui/tabMemory';
+} from '../../src/ui/shell/tabMemory';
 
 function fake(): MemoryStorage & { data: Map<string, string> } {
   const data = new Map<string, string>();

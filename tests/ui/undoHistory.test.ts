@@ -1,11 +1,11 @@
 import { afterEach, describe, expect, it, vi } from 'vitest';
-import type { HistoryEvent, UndoHistory } from '../../src/ui/undoHistory';
+import type { HistoryEvent, UndoHistory } from '../../src/ui/kit/undoHistory';
 import {
   BURST_PAUSE_MS,
   HISTORY_LIMIT,
   createUndoHistory,
   sameValue,
-} from '../../src/ui/undoHistory';
+} from '../../src/ui/kit/undoHistory';
 
 /** A state of one tracked point and an untracked t, as a scene's store holds it. */
 interface State {

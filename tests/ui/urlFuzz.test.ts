@@ -13,8 +13,8 @@ import {
   refuses,
   SCENE_KEYS,
 } from '../../e2e/urlFuzzCases';
-import { MAX_MAGNITUDE } from '../../src/ui/numberInput';
-import { quote, readUrlNumber, repeatedKeyMessages } from '../../src/ui/urlState';
+import { MAX_MAGNITUDE } from '../../src/ui/kit/numberInput';
+import { quote, readUrlNumber, repeatedKeyMessages } from '../../src/ui/kit/urlState';
 
 /** Every number inside a parsed state (Rationals and bigints aside), with its key. */
 function numbersIn(value: unknown, key = '', out: [string, number][] = []): [string, number][] {

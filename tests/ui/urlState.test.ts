@@ -1,6 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { curveParams, parseCurveParams, quote } from '../../src/ui/urlState';
+import { curveParams, parseCurveParams, quote } from '../../src/ui/kit/urlState';
 
 const parse = (q: string) => parseCurveParams(new URLSearchParams(q));
 

@@ -1,7 +1,7 @@
 /** urlText: the URL's numbers read back as the state's, without float noise spelled out. */
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { readUrlNumber, urlText } from '../../src/ui/urlState';
+import { readUrlNumber, urlText } from '../../src/ui/kit/urlState';
 
 describe('urlText', () => {
   it('writes short numbers short and drops float noise', () => {

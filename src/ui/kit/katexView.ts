@@ -1,0 +1,183 @@
+/**
+ * The one place that calls KaTeX. Output keeps its MathML (screen readers and
+ * tests read it); `trust` stays false, so TeX can never make links or HTML.
+ */
+import katex from 'katex';
+import type { MatrixTexOptions } from '../../tex/matrixTex';
+import { bmatrix } from '../../tex/matrixTex';
+
+export const KATEX_OPTIONS = {
+  output: 'htmlAndMathml',
+  throwOnError: false,
+  trust: false,
+  strict: 'ignore',
+} as const;
+
+/** Typesets `tex` into `element`, replacing what was there. */
+export function renderTex(element: HTMLElement, tex: string, displayMode = false): void {
+  katex.render(tex, element, { ...KATEX_OPTIONS, displayMode });
+}
+
+/** Counts typesets, so the bench and tests can see how much work an update did. */
+export const texStats = { renders: 0, cellUpdates: 0 };
+
+/**
+ * The bench's naive baseline (`npm run bench`): every live matrix typeset
+ * again on every update, as a simple implementation would. Never on in the app.
+ */
+export const texMode = { naive: false };
+
+/**
+ * A piece of live TeX that is typeset again only when its TeX changed: a drag
+ * that leaves T and M alone costs nothing for them.
+ */
+export class LiveTex {
+  private tex = '';
+  constructor(readonly element: HTMLElement) {}
+
+  set(tex: string): void {
+    if (tex === this.tex && !texMode.naive) return;
+    this.tex = tex;
+    texStats.renders++;
+    renderTex(this.element, tex);
+  }
+
+  /** Forgets the cached TeX, so the next `set` typesets. */
+  invalidate(): void {
+    this.tex = '';
+  }
+
+  get source(): string {
+    return this.tex;
+  }
+}
+
+/** A decimal as formatDecimal writes it; only these cells are updated in place. */
+const PLAIN_NUMBER = /^-?\d+(\.\d+)?$/;
+
+interface CellNodes {
+  /** The span KaTeX wraps a cell's content in (HTML side). */
+  readonly html: HTMLElement;
+  /** The element holding the cell's <mo>/<mn> (MathML side). */
+  readonly math: Element;
+}
+
+/**
+ * A live matrix of decimals (G, C = M·G, Q(t), T). The first time, and whenever
+ * its shape or colours change, KaTeX typesets it; after that a changed number is
+ * written into its cell in place — in the HTML and in the MathML copy, with the
+ * TeX annotation kept true — which costs a few DOM writes instead of a typeset.
+ * The cells KaTeX makes for a decimal are simple and stable: one `mord` span for
+ * the digits, preceded by one for the minus sign (U+2212); MathML `<mo>−</mo><mn>…</mn>`.
+ */
+export class LiveMatrix {
+  private cells: string[][] = [];
+  private layoutKey = '';
+  private nodes: CellNodes[][] | undefined;
+  private annotation: Element | null = null;
+
+  constructor(readonly element: HTMLElement) {}
+
+  set(cells: readonly (readonly string[])[], options: MatrixTexOptions = {}): void {
+    const key = `${cells.length}x${cells[0]?.length ?? 0}|${options.rowColors?.join() ?? ''}|${options.columnColors?.join() ?? ''}`;
+    const tex = bmatrix(cells, options);
+    if (
+      !texMode.naive &&
+      key === this.layoutKey &&
+      this.nodes &&
+      cells.every((row) => row.every((c) => PLAIN_NUMBER.test(c)))
+    ) {
+      let changed = false;
+      cells.forEach((row, i) =>
+        row.forEach((cell, j) => {
+          if (cell === this.cells[i]?.[j]) return;
+          changed = true;
+          this.writeCell(i, j, cell, options.rowColors?.[i] ?? options.columnColors?.[j]);
+        }),
+      );
+      if (changed) {
+        if (this.annotation) this.annotation.textContent = tex;
+        this.cells = cells.map((row) => [...row]);
+      }
+      return;
+    }
+    texStats.renders++;
+    renderTex(this.element, tex);
+    this.cells = cells.map((row) => [...row]);
+    this.layoutKey = key;
+    this.nodes = this.index(cells.length, cells[0]?.length ?? 0);
+    this.annotation = this.element.querySelector('annotation');
+  }
+
+  get source(): string {
+    return this.annotation?.textContent ?? '';
+  }
+
+  /** Finds each cell's nodes in KaTeX's output; undefined (so: always typeset) if the shape is not the one expected. */
+  private index(rows: number, cols: number): CellNodes[][] | undefined {
+    const columns = this.element.querySelectorAll<HTMLElement>(
+      '.katex-html .mtable > .col-align-c',
+    );
+    const mathRows = this.element.querySelectorAll('.katex-mathml mtr');
+    if (columns.length !== cols || mathRows.length !== rows) return undefined;
+    const out: CellNodes[][] = [];
+    for (let i = 0; i < rows; i++) out.push([]);
+    for (let j = 0; j < cols; j++) {
+      const boxes = columns[j]!.querySelectorAll<HTMLElement>(
+        ':scope > .vlist-t > .vlist-r > .vlist > span > .mord',
+      );
+      if (boxes.length !== rows) return undefined;
+      for (let i = 0; i < rows; i++) {
+        const mtd = mathRows[i]!.children[j];
+        let math: Element | null | undefined = mtd?.firstElementChild;
+        // A coloured cell nests one more <mstyle mathcolor>.
+        if (math?.firstElementChild?.getAttribute('mathcolor')) math = math.firstElementChild;
+        if (!math) return undefined;
+        out[i]!.push({ html: boxes[i]!, math });
+      }
+    }
+    return out;
+  }
+
+  private writeCell(i: number, j: number, cell: string, color: string | undefined): void {
+    const nodes = this.nodes?.[i]?.[j];
+    if (!nodes) return;
+    texStats.cellUpdates++;
+    const negative = cell.startsWith('-');
+    const digits = negative ? cell.slice(1) : cell;
+    // The sign is as before (the common case while dragging): only the digits' text changes.
+    const parts = negative ? 2 : 1;
+    if (nodes.html.childElementCount === parts && nodes.math.childElementCount === parts) {
+      setText(nodes.html.lastElementChild!, digits);
+      setText(nodes.math.lastElementChild!, digits);
+      return;
+    }
+    const doc = this.element.ownerDocument;
+    const span = (text: string): HTMLElement => {
+      const s = doc.createElement('span');
+      s.className = 'mord';
+      if (color) s.style.color = color;
+      s.textContent = text;
+      return s;
+    };
+    nodes.html.replaceChildren(...(negative ? [span('\u2212'), span(digits)] : [span(digits)]));
+    const ns = 'http://www.w3.org/1998/Math/MathML';
+    const mn = doc.createElementNS(ns, 'mn');
+    mn.textContent = digits;
+    if (negative) {
+      const mo = doc.createElementNS(ns, 'mo');
+      mo.textContent = '\u2212';
+      nodes.math.replaceChildren(mo, mn);
+    } else {
+      nodes.math.replaceChildren(mn);
+    }
+  }
+}
+
+/** Rewrites an element's one text node in place (no node is created or dropped). */
+function setText(el: Element, text: string): void {
+  const only = el.firstChild;
+  if (only && only === el.lastChild && only.nodeType === Node.TEXT_NODE) {
+    if ((only as Text).data !== text) (only as Text).data = text;
+  } else el.textContent = text;
+}

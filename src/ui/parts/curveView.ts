@@ -1,0 +1,218 @@
+/**
+ * The curve view: one cubic Q(t) on the world plane, with the handles of its
+ * basis — Hermite endpoints and tangent tips, or four control points — the
+ * moving point Q(t) and, on request, its velocity and the convex hull.
+ */
+import type { Vec2 } from '../../math';
+import { basis, evaluate, formatDecimal, velocity } from '../../math';
+import { convexHull } from '../../math/convexHull';
+import type { Camera } from '../../render/camera';
+import { worldToScreen } from '../../render/camera';
+import type { Theme } from '../../render/palette';
+import type { Pen } from '../../render/pen';
+import { drawArrow, drawMovingPoint, pathThrough, strokeSamples } from '../../render/shapes';
+import type { CurveFigureState } from './curveState';
+import { derive, handlesOf, moveHandle } from './curveState';
+import { Disposer, h } from '../kit/dom';
+import { createPlane, fmtPoint } from './plane';
+import type { FigureTheme } from '../kit/figureTheme';
+import { APP_THEME } from '../kit/figureTheme';
+import type { Store } from '../kit/store';
+
+/** A scene's own marks, drawn with the view's camera and theme. */
+export type CurveLayer = (pen: Pen, cam: Camera, th: Theme, s: CurveFigureState) => void;
+
+export interface CurveViewOptions {
+  /** Accessible name of the figure. */
+  readonly label: string;
+  /** The theme to draw with (default: the app's settings). */
+  readonly theme?: FigureTheme;
+  /** Drawn after the grid, before the curve figure (de Casteljau's levels, tangent arrows). */
+  readonly underlay?: CurveLayer;
+  /** Drawn after the curve figure, before the handles (labels, a tip-to-tail sum). */
+  readonly overlay?: CurveLayer;
+  /** World points, beyond the curve and its handles, that fitting must keep in view. */
+  readonly fitPoints?: (s: CurveFigureState) => readonly Vec2[];
+  /** The legend under the picture; default: the basis's own; `null` for none. */
+  readonly legend?: ((s: CurveFigureState) => string) | null;
+}
+
+export interface CurveView {
+  readonly element: HTMLElement;
+  /** Draws now, for options a scene keeps outside the store. */
+  render(): void;
+  /** Frames the whole curve and its handles. */
+  fit(): void;
+  /** Draws the current picture onto any pen (the canvas, or an export). */
+  drawTo(pen: Pen, width: number, height: number): void;
+  destroy(): void;
+}
+
+/** What the legend under the picture says for each basis. */
+const LEGENDS: Record<CurveFigureState['basis'], string> = {
+  hermite:
+    'Discs: the endpoints P1 and P4. Arrows: the tangents R1 and R4, drawn at a third of their length — the diamond handles P1 + R1/3 and P4 − R4/3 are exactly the Bezier control points P2 and P3.',
+  bezier:
+    'Discs: the control points P1…P4, joined by the control polygon. The curve starts at P1, ends at P4 and stays inside the convex hull of the four points.',
+  'catmull-rom':
+    'Discs: the control points P1…P4. The segment runs from P2 to P3; its end tangents are (P3 − P1)/2 and (P4 − P2)/2.',
+  bspline:
+    'Discs: the control points P1…P4. The uniform B-spline segment touches none of them but stays inside their convex hull.',
+};
+
+/** Draws one curve figure: polygon or tangent arrows, the curve, Q(t) and its velocity. */
+export function drawCurveFigure(pen: Pen, cam: Camera, th: Theme, s: CurveFigureState): void {
+  const k = th.strokeScale;
+  const scr = (p: Vec2): Vec2 => worldToScreen(cam, p[0], p[1]);
+  const { c, samples } = derive(s);
+
+  if (s.basis === 'hermite') {
+    // Tangents as arrows a third of their length (see handlesOf): R1 leaves P1, R4 arrives at P4.
+    for (const hd of handlesOf(s.basis, s.geometry)) {
+      if (hd.role !== 'tangent' || !hd.anchor) continue;
+      const color = th.geometry[hd.row] ?? th.curve;
+      if (hd.row === 2) drawArrow(pen, scr(hd.anchor), scr(hd.position), color, 2 * k);
+      else drawArrow(pen, scr(hd.position), scr(hd.anchor), color, 2 * k);
+    }
+  } else {
+    if (s.showHull) {
+      pen.save();
+      pen.fillStyle = th.hull;
+      pathThrough(pen, convexHull(s.geometry).map(scr), true);
+      pen.fill();
+      pen.restore();
+    }
+    pen.save();
+    pen.strokeStyle = th.polygon;
+    pen.lineWidth = 1.25 * k;
+    pen.setLineDash([6, 5]);
+    pathThrough(pen, s.geometry.map(scr));
+    pen.stroke();
+    pen.restore();
+  }
+
+  pen.save();
+  pen.strokeStyle = th.curve;
+  pen.lineWidth = 3 * k;
+  pen.lineJoin = 'round';
+  pen.lineCap = 'round';
+  strokeSamples(pen, cam, samples);
+  pen.restore();
+
+  const q = evaluate(c, s.t) as unknown as Vec2;
+  if (s.showVelocity) {
+    const v = velocity(c, s.t);
+    drawArrow(
+      pen,
+      scr(q),
+      scr([q[0] + (v[0] ?? 0) / 3, q[1] + (v[1] ?? 0) / 3]),
+      th.velocity,
+      2.25 * k,
+      [7, 4],
+    );
+  }
+  drawMovingPoint(pen, scr(q), `Q(${formatDecimal(s.t)})`, th, k, 6, -8);
+}
+
+/** The figure in words: the basis, each row of G, and Q(t) — what the picture shows. */
+export function describeCurve(s: CurveFigureState): string {
+  const b = basis(s.basis);
+  const rows = s.geometry.map((g, i) => `${b.labels[i as 0]} = ${fmtPoint(g)}`).join(', ');
+  const q = evaluate(derive(s).c, s.t) as unknown as Vec2;
+  return `${b.name} curve with ${rows}. Q(${formatDecimal(s.t)}) = ${fmtPoint(q)}.`;
+}
+
+export function createCurveView(
+  store: Store<CurveFigureState>,
+  labelOrOptions: string | CurveViewOptions = 'Curve',
+): CurveView {
+  const options: CurveViewOptions =
+    typeof labelOrOptions === 'string' ? { label: labelOrOptions } : labelOrOptions;
+  const figureTheme = options.theme ?? APP_THEME;
+  const disposer = new Disposer();
+  const legend = h('p', { class: 'curve-legend' });
+
+  const plane = createPlane({
+    label: options.label,
+    theme: figureTheme,
+    handles() {
+      const s = store.get();
+      return handlesOf(s.basis, s.geometry).map((hd) => ({
+        label: hd.label,
+        position: hd.position,
+        color: figureTheme.current().geometry[hd.row] ?? '#333',
+        shape: hd.role === 'tangent' ? 'tangent' : 'point',
+        description:
+          hd.role === 'tangent'
+            ? `Tangent ${hd.label} = ${fmtPoint(s.geometry[hd.row as 0])}, handle`
+            : `${hd.label} at ${fmtPoint(hd.position)}`,
+      }));
+    },
+    moveHandle(index, to) {
+      store.set((s) => ({ ...s, geometry: moveHandle(s.basis, s.geometry, index, to) }));
+    },
+    beginDrag() {
+      const before = store.get().geometry;
+      return () => store.set((s) => ({ ...s, geometry: before }));
+    },
+    draw(pen, cam, th) {
+      const s = store.get();
+      options.underlay?.(pen, cam, th, s);
+      drawCurveFigure(pen, cam, th, s);
+      options.overlay?.(pen, cam, th, s);
+    },
+    fitPoints() {
+      const s = store.get();
+      const { samples } = derive(s);
+      const pts: Vec2[] = handlesOf(s.basis, s.geometry).map((hd) => hd.position);
+      for (let i = 0; i < samples.length; i += 8) pts.push([samples[i]!, samples[i + 1]!]);
+      if (options.fitPoints) pts.push(...options.fitPoints(s));
+      return pts;
+    },
+    announce(index) {
+      const s = store.get();
+      return `${basis(s.basis).labels[index as 0]} moved to ${fmtPoint(s.geometry[index as 0])}`;
+    },
+    describe: () => describeCurve(store.get()),
+  });
+  const element = h('figure', { class: 'part curve-view' }, plane.element, legend, plane.live);
+
+  function updateLegend(s: CurveFigureState): void {
+    if (options.legend !== undefined) {
+      legend.textContent = options.legend?.(s) ?? '';
+      legend.hidden = options.legend === null;
+      return;
+    }
+    legend.textContent =
+      LEGENDS[s.basis] +
+      (s.showVelocity
+        ? ' Dashed purple arrow: the velocity Q′(t), drawn at a third of its length.'
+        : '');
+  }
+  updateLegend(store.get());
+  disposer.add(
+    store.subscribe((s, prev) => {
+      if (options.legend || s.basis !== prev.basis || s.showVelocity !== prev.showVelocity)
+        updateLegend(s);
+      // A new basis keeps the shape but brings other handles (Catmull-Rom's and the B-spline's
+      // lie far outside the curve): frame them all.
+      if (s.basis !== prev.basis) plane.keepInView();
+      else plane.render();
+    }),
+  );
+
+  return {
+    element,
+    render: () => {
+      updateLegend(store.get());
+      plane.render();
+    },
+    fit: () => plane.fit(),
+    drawTo: (pen, w, hgt) => plane.drawTo(pen, w, hgt),
+    destroy() {
+      disposer.dispose();
+      plane.destroy();
+      element.remove();
+    },
+  };
+}

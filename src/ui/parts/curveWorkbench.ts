@@ -1,0 +1,67 @@
+/**
+ * The single-curve workbench: curve view, blending plot(s), geometry table and
+ * the live matrices, laid out so all are visible at once on a laptop. The lab
+ * and the Hermite scene compose it with their own controls.
+ */
+import type { BasisId } from '../../math';
+import { basis } from '../../math';
+import { createBlendingPlot, type BlendingPlot } from './blendingPlot';
+import type { CurveFigureState } from './curveState';
+import { createCurveView, type CurveView } from './curveView';
+import { h } from '../kit/dom';
+import { createGeometryTable } from './geometryTable';
+import { createMatrixPanel } from './matrixPanel';
+import type { Store } from '../kit/store';
+
+export interface CurveWorkbench {
+  readonly element: HTMLElement;
+  readonly curve: CurveView;
+  /** Shows or hides a second blending plot of the other family (Hermite vs Bernstein). */
+  setCompare(on: boolean): void;
+  destroy(): void;
+}
+
+/** The other family to compare with: Hermite against Bernstein, and vice versa. */
+export const compareBasis = (id: BasisId): BasisId => (id === 'hermite' ? 'bezier' : 'hermite');
+
+export function createCurveWorkbench(store: Store<CurveFigureState>): CurveWorkbench {
+  const curve = createCurveView(
+    store,
+    `${basis(store.get().basis).name} curve: drag the handles, or focus one and use the arrow keys`,
+  );
+  const plot = createBlendingPlot(store);
+  const plots = h('div', { class: 'plots' }, plot.element);
+  let comparePlot: BlendingPlot | undefined;
+  const matrices = createMatrixPanel(store);
+  const table = createGeometryTable(store);
+  const element = h(
+    'div',
+    { class: 'lab-grid' },
+    h('div', { class: 'area-curve' }, curve.element),
+    h('div', { class: 'area-side' }, plots),
+    h('div', { class: 'area-table' }, table.element),
+    h('div', { class: 'area-matrices' }, matrices.element),
+  );
+  return {
+    element,
+    curve,
+    setCompare(on) {
+      if (on && !comparePlot) {
+        comparePlot = createBlendingPlot(store, (s) => compareBasis(s.basis));
+        plots.append(comparePlot.element);
+      } else if (!on && comparePlot) {
+        comparePlot.destroy();
+        comparePlot = undefined;
+      }
+      plots.classList.toggle('comparing', on);
+    },
+    destroy() {
+      comparePlot?.destroy();
+      curve.destroy();
+      plot.destroy();
+      matrices.destroy();
+      table.destroy();
+      element.remove();
+    },
+  };
+}

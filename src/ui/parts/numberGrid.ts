@@ -1,0 +1,142 @@
+/**
+ * A table of four rows by x and y number fields — the geometry vector G, the coefficient
+ * matrix C, the constraints' G — two-way with dragging: the state's numbers are written in
+ * (never into the field being typed in), and each field refuses, clamps and explains through
+ * bindNumberField, so every such table behaves alike.
+ */
+import { formatDecimal } from '../../math';
+import { Disposer, h } from '../kit/dom';
+import { bindNumberField, messageId } from './numberField';
+
+export interface NumberGridOptions {
+  /** The table's class besides `geometry-table`, and the caption's text. */
+  readonly className: string;
+  readonly caption: string;
+  readonly rows: number;
+  /** The row header's content (after its colour swatch), and the row's colour. */
+  rowHeader(row: number): (Node | string)[];
+  rowColor(row: number): string;
+  /** "P1 x", "a y", "G3 x": the field's accessible name and its name in messages. */
+  label(row: number, col: 0 | 1): string;
+  /** The number in use, and a new one typed. */
+  read(row: number, col: 0 | 1): number;
+  write(row: number, col: 0 | 1, value: number): void;
+}
+
+export interface NumberGrid {
+  readonly element: HTMLElement;
+  readonly caption: HTMLElement;
+  /** Writes the state's numbers in; `force` also overwrites the field being typed in. */
+  show(force?: boolean): void;
+  /** Row headers and field names again (the basis changed). */
+  relabel(): void;
+  setDisabled(disabled: boolean): void;
+  destroy(): void;
+}
+
+export function createNumberGrid(options: NumberGridOptions): NumberGrid {
+  const disposer = new Disposer();
+  const message = h('p', {
+    id: messageId('grid-message'),
+    class: 'field-message',
+    role: 'status',
+    'aria-live': 'polite',
+  });
+  const headers: HTMLTableCellElement[] = [];
+  const inputs = Array.from({ length: options.rows }, (_, row) =>
+    ([0, 1] as const).map((col) => {
+      const input = h('input', {
+        type: 'text',
+        inputmode: 'decimal',
+        autocomplete: 'off',
+        spellcheck: 'false',
+        'data-row': row,
+        'data-col': col,
+      });
+      bindNumberField(
+        input,
+        {
+          label: () => options.label(row, col),
+          current: () => options.read(row, col),
+          commit: (value) => options.write(row, col, value),
+          message,
+          restore: () => show(true, input),
+          format: formatDecimal,
+        },
+        disposer,
+      );
+      return input;
+    }),
+  );
+  const body = h(
+    'tbody',
+    {},
+    ...inputs.map((cells, row) => {
+      const th = h('th', { scope: 'row' });
+      th.style.setProperty('--row-color', options.rowColor(row));
+      headers.push(th);
+      return h('tr', {}, th, h('td', {}, cells[0]!), h('td', {}, cells[1]!));
+    }),
+  );
+  const caption = h('caption', { class: 'part-title', text: options.caption });
+  const table = h(
+    'table',
+    { class: `geometry-table ${options.className}` },
+    caption,
+    h(
+      'thead',
+      {},
+      h(
+        'tr',
+        {},
+        h('th', { scope: 'col', text: 'Row' }),
+        h('th', { scope: 'col', text: 'x' }),
+        h('th', { scope: 'col', text: 'y' }),
+      ),
+    ),
+    body,
+  );
+  const element = h('section', { class: 'part geometry' }, table, message);
+
+  function relabel(): void {
+    headers.forEach((th, row) =>
+      th.replaceChildren(
+        h('span', { class: 'row-swatch', 'aria-hidden': 'true' }),
+        ...options.rowHeader(row),
+      ),
+    );
+    inputs.forEach((cells, row) =>
+      cells.forEach((input, col) =>
+        input.setAttribute('aria-label', options.label(row, col as 0 | 1)),
+      ),
+    );
+  }
+
+  /** Writes the numbers in use; `only` limits it to one field (its blur or Escape). */
+  function show(force = false, only?: HTMLInputElement): void {
+    inputs.forEach((cells, row) =>
+      cells.forEach((input, col) => {
+        if (only && input !== only) return;
+        if (!force && input.matches(':focus')) return;
+        const text = formatDecimal(options.read(row, col as 0 | 1));
+        if (input.value !== text) input.value = text;
+      }),
+    );
+  }
+
+  relabel();
+  show();
+  return {
+    element,
+    caption,
+    show,
+    relabel,
+    setDisabled(disabled) {
+      inputs.forEach((cells) => cells.forEach((input) => (input.disabled = disabled)));
+    },
+    destroy() {
+      disposer.dispose();
+      element.remove();
+    },
+  };
+}

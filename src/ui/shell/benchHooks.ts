@@ -1,0 +1,36 @@
+/**
+ * Hooks for `npm run bench` (scripts/bench.mjs). A built bundle cannot be
+ * imported from the page, so with `?bench=1` in the URL this module puts the
+ * store's frame probe, the typeset counters and the naive switch on `window`.
+ * Without that parameter it does nothing at all: students never pay for it.
+ */
+import { texMode, texStats } from '../kit/katexView';
+import { frameProbe, type FrameProbe } from '../kit/store';
+
+export interface CurvesLabBench {
+  /** Called at the end of every store flush (see store.ts). */
+  readonly frameProbe: FrameProbe;
+  /** How many times KaTeX typeset live TeX, and how many matrix cells were written in place. */
+  readonly texStats: { readonly renders: number; readonly cellUpdates: number };
+  /** The naive baseline: every live matrix typeset again by KaTeX on every update. */
+  naive(on: boolean): void;
+}
+
+declare global {
+  interface Window {
+    __curvesLabBench?: CurvesLabBench;
+  }
+}
+
+if (
+  typeof window !== 'undefined' &&
+  new URLSearchParams(window.location.search).get('bench') === '1'
+) {
+  window.__curvesLabBench = {
+    frameProbe,
+    texStats,
+    naive(on) {
+      texMode.naive = on;
+    },
+  };
+}
