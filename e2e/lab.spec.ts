@@ -245,11 +245,12 @@ sharedPageTest(
     const after = await centre(handle(page, 'P1'));
     expect(after.x - before.x).toBeCloseTo(2 * scale, 0);
     expect(after.y).toBeCloseTo(before.y, 0);
-    await expect(page.locator('.field-message')).toHaveText('');
+    // The field's own message (each row of the table has one, right under it).
+    const message = page.locator(`[id="${await p1x.getAttribute('aria-describedby')}"]`);
+    await expect(message).toHaveText('');
 
     // Garbage: refused beside the field, G unchanged.
     await p1x.fill('abc');
-    const message = page.locator('.field-message');
     await expect(message).toContainText('not a number');
     await expect(message).toContainText('Keeping 2');
     await expect(p1x).toHaveAttribute('aria-invalid', 'true');

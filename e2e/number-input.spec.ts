@@ -25,6 +25,35 @@ async function describedBy(page: Page, field: Locator): Promise<Locator> {
 }
 
 /**
+ * Where the message stands: in the table's own row right under the field's row — below the
+ * field, above the next row of fields, at the table's left — not at the foot of the table.
+ */
+async function sitsUnderField(field: Locator): Promise<void> {
+  const where = await field.evaluate(
+    (input, id) => {
+      const m = document.getElementById(id)!.getBoundingClientRect();
+      const row = input.closest('tr')!;
+      const next = [...row.parentElement!.children]
+        .slice([...row.parentElement!.children].indexOf(row) + 1)
+        .find((tr) => tr.querySelector('input'));
+      const table = row.closest('table')!.getBoundingClientRect();
+      return {
+        gap: m.top - row.getBoundingClientRect().bottom,
+        beforeNext: next ? next.getBoundingClientRect().top - m.bottom : 0,
+        indent: m.left - table.left,
+        visible: m.height > 0 && m.width > 0,
+      };
+    },
+    (await field.getAttribute('aria-describedby'))!,
+  );
+  expect(where.visible, 'the message is shown').toBe(true);
+  expect(where.gap, 'px from the field’s row down to its message').toBeGreaterThanOrEqual(0);
+  expect(where.gap, 'px from the field’s row down to its message').toBeLessThan(8);
+  expect(where.beforeNext, 'the message comes before the next row').toBeGreaterThanOrEqual(0);
+  expect(where.indent, 'px from the table’s left edge').toBeLessThan(12);
+}
+
+/**
  * Types each refused text into `field` (committing with Tab where the field reads on change)
  * and checks the message, the mark and that `state()` did not move; then a huge value.
  */
@@ -45,6 +74,7 @@ async function refusesAndClamps(
     await expect(field).toHaveAttribute('aria-invalid', 'true');
     expect(await state(), `${label} after ${text}`).toEqual(before);
   }
+  await sitsUnderField(field);
   // Leaving the field shows the value in use again; the reason stays readable beside it.
   await field.blur();
   await expect(field).toHaveValue(kept);
@@ -90,6 +120,35 @@ test('the lab’s geometry table: refused, kept, clamped — and G follows only 
   await expect(await describedBy(page, r1)).toHaveText(
     /^R1 y: A fraction cannot have 0 below the line\. Keeping -?\d/,
   );
+});
+
+test('typing “abc” into P1 x: the reason right under P1’s row, one message at a time', async ({
+  page,
+}) => {
+  await openApp(page, 'scene=hermite');
+  const p1 = page.getByLabel('P1 x', { exact: true });
+  const p1Message = await describedBy(page, p1);
+  const c = await readMatrix(page, 'C');
+  await p1.fill('abc');
+  await expect(p1Message).toHaveText('P1 x: “abc” is not a number. Keeping 0.');
+  await expect(p1).toHaveAttribute('aria-invalid', 'true');
+  await expect(p1Message).toHaveAttribute('role', 'status');
+  await sitsUnderField(p1);
+  expect(await readMatrix(page, 'C')).toEqual(c);
+  // Another field's verdict is the newer one: P1's words go, R1's stand under R1.
+  const r1 = page.getByLabel('R1 y', { exact: true });
+  const r1Message = await describedBy(page, r1);
+  expect(await r1.getAttribute('aria-describedby')).not.toBe(
+    await p1.getAttribute('aria-describedby'),
+  );
+  await r1.fill('2,5x');
+  await expect(r1Message).toHaveText('R1 y: “2.5x” is not a number. Keeping 6.');
+  await expect(p1Message).toBeHidden();
+  await sitsUnderField(r1);
+  await r1.blur();
+  await expect(r1).toHaveValue('6');
+  await expect(r1Message).toBeVisible();
+  expect(await readMatrix(page, 'C')).toEqual(c);
 });
 
 test('the cubic scene’s coefficient table: the same rule, and C keeps its numbers', async ({

@@ -63,7 +63,9 @@ test('typing a coefficient changes Q by exactly that change times its power of t
   await expect.poll(() => new URL(page.url()).searchParams.get('C')).toBe('3,2;-3,0;2,0.25;0,-1');
   // Garbage is refused beside the table, and C keeps its value.
   await page.getByLabel('b y', { exact: true }).fill('abc');
-  await expect(page.locator('.cubic-table .field-message')).toContainText('not a number');
+  await expect(page.locator('.cubic-table .field-message:not(:empty)')).toContainText(
+    'b y: “abc” is not a number',
+  );
   await expect(page.getByLabel('b y', { exact: true })).toHaveAttribute('aria-invalid', 'true');
   expect((await readMatrix(page, 'C'))[1]).toEqual(['-3', '0']);
 });

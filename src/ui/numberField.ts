@@ -2,9 +2,11 @@
  * One text field holding a number, with the app's one refusal behaviour (fieldVerdict):
  * a refused entry marks the field aria-invalid, says why in the message beside it (linked by
  * aria-describedby) and keeps the last good value; a clamped one says so; leaving the field
- * or pressing Escape shows the value in use again.
+ * or pressing Escape shows the value in use again. In a table, the message sits in a row of
+ * its own right under the field's row (RowMessages), never under the whole table.
  */
 import type { Disposer } from './dom';
+import { h } from './dom';
 import { fieldVerdict } from './numberInput';
 
 export interface NumberFieldOptions {
@@ -22,6 +24,8 @@ export interface NumberFieldOptions {
   readonly format?: (x: number) => string;
   /** `input` checks every keystroke (tables two-way with dragging); `change` on commit. */
   readonly on?: 'input' | 'change';
+  /** The table's other messages: a new verdict here clears them, so one message shows. */
+  readonly peers?: RowMessages;
 }
 
 let messageIds = 0;
@@ -29,6 +33,38 @@ let messageIds = 0;
 /** A fresh id for a message element, for aria-describedby. */
 export function messageId(prefix = 'field-message'): string {
   return `${prefix}-${++messageIds}`;
+}
+
+/**
+ * The messages of a table of number fields: one in a row of its own under each row of fields
+ * (hidden while empty, styles.css), so the words stand beside the field they are about even
+ * in a long table; only the latest verdict shows.
+ */
+export class RowMessages {
+  private readonly messages = new Set<HTMLElement>();
+
+  /** A polite message in a row spanning `columns` cells, to follow a row of fields. */
+  row(columns: number): { readonly row: HTMLTableRowElement; readonly message: HTMLElement } {
+    const message = h('p', {
+      id: messageId('row-message'),
+      class: 'field-message',
+      role: 'status',
+      'aria-live': 'polite',
+    });
+    this.messages.add(message);
+    const row = h('tr', { class: 'field-message-row' }, h('td', { colspan: columns }, message));
+    return { row, message };
+  }
+
+  /** Empties every message but `keep` (a verdict in another row is the newer one). */
+  quietExcept(keep?: HTMLElement): void {
+    for (const m of this.messages) if (m !== keep && m.textContent) m.textContent = '';
+  }
+
+  /** Forgets every message (the table's rows are built again). */
+  clear(): void {
+    this.messages.clear();
+  }
 }
 
 export function bindNumberField(
@@ -47,6 +83,7 @@ export function bindNumberField(
       options.max,
       options.format,
     );
+    options.peers?.quietExcept(message);
     message.textContent = verdict.message;
     if (verdict.invalid) input.setAttribute('aria-invalid', 'true');
     else input.removeAttribute('aria-invalid');

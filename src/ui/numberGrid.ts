@@ -6,7 +6,7 @@
  */
 import { formatDecimal } from '../math';
 import { Disposer, h } from './dom';
-import { bindNumberField, messageId } from './numberField';
+import { bindNumberField, RowMessages } from './numberField';
 
 export interface NumberGridOptions {
   /** The table's class besides `geometry-table`, and the caption's text. */
@@ -36,15 +36,13 @@ export interface NumberGrid {
 
 export function createNumberGrid(options: NumberGridOptions): NumberGrid {
   const disposer = new Disposer();
-  const message = h('p', {
-    id: messageId('grid-message'),
-    class: 'field-message',
-    role: 'status',
-    'aria-live': 'polite',
-  });
+  // Each row's refusal is said right under that row, where the eye is.
+  const peers = new RowMessages();
+  const messageRows = Array.from({ length: options.rows }, () => peers.row(3));
   const headers: HTMLTableCellElement[] = [];
   const inputs = Array.from({ length: options.rows }, (_, row) =>
     ([0, 1] as const).map((col) => {
+      const { message } = messageRows[row]!;
       const input = h('input', {
         type: 'text',
         inputmode: 'decimal',
@@ -60,6 +58,7 @@ export function createNumberGrid(options: NumberGridOptions): NumberGrid {
           current: () => options.read(row, col),
           commit: (value) => options.write(row, col, value),
           message,
+          peers,
           restore: () => show(true, input),
           format: formatDecimal,
         },
@@ -71,11 +70,14 @@ export function createNumberGrid(options: NumberGridOptions): NumberGrid {
   const body = h(
     'tbody',
     {},
-    ...inputs.map((cells, row) => {
+    ...inputs.flatMap((cells, row) => {
       const th = h('th', { scope: 'row' });
       th.style.setProperty('--row-color', options.rowColor(row));
       headers.push(th);
-      return h('tr', {}, th, h('td', {}, cells[0]!), h('td', {}, cells[1]!));
+      return [
+        h('tr', {}, th, h('td', {}, cells[0]!), h('td', {}, cells[1]!)),
+        messageRows[row]!.row,
+      ];
     }),
   );
   const caption = h('caption', { class: 'part-title', text: options.caption });
@@ -96,7 +98,7 @@ export function createNumberGrid(options: NumberGridOptions): NumberGrid {
     ),
     body,
   );
-  const element = h('section', { class: 'part geometry' }, table, message);
+  const element = h('section', { class: 'part geometry' }, table);
 
   function relabel(): void {
     headers.forEach((th, row) =>

@@ -9,7 +9,7 @@ import { evaluate, naturalSpline, velocity } from '../../math';
 import { boundsOf, worldToScreen } from '../../render/camera';
 import { drawArrow } from '../../render/shapes';
 import { Disposer, h } from '../dom';
-import { bindNumberField } from '../numberField';
+import { bindNumberField, RowMessages } from '../numberField';
 import { createPlane, fmtPoint } from '../plane';
 import type { PlaneHandle } from '../plane';
 import type { Scene } from '../scene';
@@ -246,9 +246,9 @@ export const splineScene: Scene = {
           duckRows,
         ),
       ),
-      h('p', { class: 'field-message', role: 'status', 'aria-live': 'polite' }),
     );
-    const fieldMessage = details.querySelector('.field-message') as HTMLElement;
+    // A refusal is said under the duck's own row (a long table hides its foot).
+    let peers = new RowMessages();
 
     const side = h('div', { class: 'spline-side' }, readout.element, definition, details);
     frame.body.append(h('div', { class: 'spline-grid' }, figure, side));
@@ -259,6 +259,8 @@ export const splineScene: Scene = {
       readonly y: HTMLInputElement;
       readonly arrives: HTMLElement;
       readonly leaves: HTMLElement;
+      /** The row under it, for what its fields say. */
+      readonly said: HTMLTableRowElement;
     }
     let rows: DuckRow[] = [];
     // The fields' listeners, released when the rows are built again for another count.
@@ -279,8 +281,10 @@ export const splineScene: Scene = {
       if (rows.length === n) return;
       rowDisposer.dispose();
       rowDisposer = new Disposer();
+      peers = new RowMessages();
       rows = Array.from({ length: n }, (_, i) => {
         const name = duckLabel(i);
+        const said = peers.row(5);
         const input = (axis: 'x' | 'y'): HTMLInputElement => {
           const col = axis === 'x' ? 0 : 1;
           const field = h('input', {
@@ -296,7 +300,8 @@ export const splineScene: Scene = {
               label: () => `${name} ${axis}`,
               current: () => store.get().ducks[i]?.[col] ?? 0,
               commit: (value) => moveDuck(i, col, value),
-              message: fieldMessage,
+              message: said.message,
+              peers,
               restore: () => (field.value = String(store.get().ducks[i]?.[col] ?? 0)),
               on: 'change',
             },
@@ -309,10 +314,11 @@ export const splineScene: Scene = {
           y: input('y'),
           arrives: h('td', { class: 'num', 'data-strip': `${name}-arrives` }),
           leaves: h('td', { class: 'num', 'data-strip': `${name}-leaves` }),
+          said: said.row,
         };
       });
       duckRows.replaceChildren(
-        ...rows.map((r, i) =>
+        ...rows.flatMap((r, i) => [
           h(
             'tr',
             { 'data-duck-row': duckLabel(i) },
@@ -322,7 +328,8 @@ export const splineScene: Scene = {
             r.arrives,
             r.leaves,
           ),
-        ),
+          r.said,
+        ]),
       );
     }
 
