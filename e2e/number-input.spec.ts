@@ -134,6 +134,9 @@ test('typing “abc” into P1 x: the reason right under P1’s row, one message
   await expect(p1).toHaveAttribute('aria-invalid', 'true');
   await expect(p1Message).toHaveAttribute('role', 'status');
   await sitsUnderField(p1);
+  // The row is at the foot of the 800 px screen: the page makes room for the words.
+  const box = (await p1Message.boundingBox())!;
+  expect(box.y + box.height, 'the message’s foot, px').toBeLessThanOrEqual(800);
   expect(await readMatrix(page, 'C')).toEqual(c);
   // Another field's verdict is the newer one: P1's words go, R1's stand under R1.
   const r1 = page.getByLabel('R1 y', { exact: true });

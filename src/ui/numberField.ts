@@ -84,7 +84,12 @@ export function bindNumberField(
       options.format,
     );
     options.peers?.quietExcept(message);
+    const appears = verdict.message !== '' && message.textContent === '';
     message.textContent = verdict.message;
+    // A field at the screen's foot would show its border and hide the reason under it.
+    if (appears && message.getBoundingClientRect().bottom > window.innerHeight) {
+      message.scrollIntoView({ block: 'nearest' });
+    }
     if (verdict.invalid) input.setAttribute('aria-invalid', 'true');
     else input.removeAttribute('aria-invalid');
     if (verdict.value !== undefined && verdict.value !== options.current()) {
