@@ -35,12 +35,11 @@ const IMPORTANT: Readonly<Record<SceneId, readonly string[]>> = {
     '.continuity-badges',
     '.toolbar',
   ],
-  // The derivation of M_b, the matrices and de Casteljau's numbers fold to their title
-  // lines on a short screen: the fold panels themselves must be in view, open or folded.
+  // G_h = M_hb G_b beside the figure, and where the derivation of M_b begins (it is open).
   bezier: [
     '.bezier-curve .plane-canvas',
     '.conversion-panel [data-matrix]',
-    '.bezier-grid .fold-panel',
+    '.bezier-derivation .fold-title',
     '.toolbar',
   ],
   bernstein: ['.bern-plot .plot-canvas', '.toolbar'],
@@ -51,6 +50,10 @@ const IMPORTANT: Readonly<Record<SceneId, readonly string[]>> = {
     '.matrix-panel [data-matrix]',
     '.toolbar',
   ],
+};
+/** What a 1920×1080 screen has room for besides, in either setting. */
+const IMPORTANT_WHEN_TALL: Readonly<Partial<Record<SceneId, readonly string[]>>> = {
+  bezier: ['.bezier-derivation [data-matrix]', '.bezier-matrices [data-matrix]'],
 };
 const ORDER = SCENE_ORDER;
 
@@ -105,17 +108,19 @@ for (const projector of [false, true]) {
           await page.waitForSelector('html[data-ready="true"]');
         }
         expect(await page.evaluate(() => window.scrollY), `${id} opens at the top`).toBe(0);
-        const found = await measure(page, IMPORTANT[id]);
+        const tall = size.height >= 1000 ? (IMPORTANT_WHEN_TALL[id] ?? []) : [];
+        const found = await measure(page, [...IMPORTANT[id], ...tall]);
         for (const f of found) {
           expect(f.count, `${id}: ${f.selector} is on the page`).toBeGreaterThan(0);
           expect(f.outside, `${id}: ${f.selector} lies inside the viewport`).toEqual([]);
         }
         if (id === 'bezier') {
-          // The folded panels start open where there is room for them: a tall screen, normal type.
+          // M_b derived and the live Q = T M_b G_b are what the scene is about: open on every
+          // screen. De Casteljau's numbers (the canvas draws them) open where there is room.
           const open = await page
             .locator('.bezier-grid .fold-panel')
             .evaluateAll((els) => els.map((e) => (e as HTMLDetailsElement).open));
-          expect(open).toEqual(Array(3).fill(size.height >= 1000 && !projector));
+          expect(open).toEqual([true, true, size.height >= 1000 && !projector]);
         }
       }
     });

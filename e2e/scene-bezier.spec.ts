@@ -387,3 +387,39 @@ test.describe('URL robustness', () => {
     expect(await readMatrix(page, 'T', PANEL)).toEqual([['0.125', '0.25', '0.5', '1']]);
   });
 });
+
+test('at 1280×800 the scene opens on its point: M_b derived and the live product shown, G compact', async ({
+  page,
+}) => {
+  await openApp(page, ARCH);
+  // Both panels start open, their matrices laid out and the figure beside G_h = M_hb G_b.
+  for (const panel of ['.bezier-derivation details', '.bezier-matrices details']) {
+    expect(await page.locator(panel).evaluate((d) => (d as HTMLDetailsElement).open)).toBe(true);
+  }
+  expect(await readMatrix(page, 'M', DERIVATION)).toEqual(M_B);
+  expect(await readMatrix(page, 'Q', PANEL)).toEqual([['2.5', '2.25']]);
+  for (const shown of [`${DERIVATION} [data-matrix="M"]`, `${PANEL} [data-matrix="Q"]`]) {
+    const box = (await page.locator(shown).boundingBox())!;
+    expect(box.width * box.height, `${shown} has an area`).toBeGreaterThan(100);
+  }
+  // M_b = M_h M_hb = M_b on one line: the three factors' tops level.
+  const tops = await page
+    .locator(`${DERIVATION} .factor`)
+    .evaluateAll((els) => els.map((e) => Math.round(e.getBoundingClientRect().top)));
+  expect(new Set(tops).size, `factor tops ${tops.join(', ')}`).toBe(1);
+
+  // The geometry table: each row's x field right after its name, its y field right after x.
+  const rows = await page.locator('.bezier-table tbody tr:has(input)').evaluateAll((trs) =>
+    trs.map((tr) => {
+      const [th, x, y] = [tr.querySelector('th')!, ...tr.querySelectorAll('input')].map((e) =>
+        e.getBoundingClientRect(),
+      );
+      return { toX: x!.left - th!.right, toY: y!.left - x!.right, x: x!.left, y: y!.left };
+    }),
+  );
+  expect(rows).toHaveLength(4);
+  for (const r of rows) {
+    expect(r.toX, `row name → x field, px (x at ${r.x})`).toBeLessThan(24);
+    expect(r.toY, `x field → y field, px (y at ${r.y})`).toBeLessThan(24);
+  }
+});

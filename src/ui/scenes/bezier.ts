@@ -130,14 +130,14 @@ export const bezierScene: Scene = {
     const matrices = createMatrixPanel(store);
     const table = createGeometryTable(store);
     const derivation = createBasisDerivation();
-    // A tall screen shows every panel open; a short one (or large projector type) folds the
-    // secondary ones to their titles, so the figure and G_h = M_hb G_b stay above the fold.
+    // What the scene is about starts open everywhere: G_h = M_hb G_b, M_b derived, and the
+    // live product. De Casteljau's numbers (drawn on the canvas too) fold on a short screen.
     const roomy = roomForEverything();
 
     frame.body.append(
       h(
         'div',
-        { class: roomy ? 'bezier-grid' : 'bezier-grid folded' },
+        { class: 'bezier-grid' },
         h('div', { class: 'bezier-curve' }, view.element),
         h('div', { class: 'bezier-conversion' }, conversion.element),
         h(
@@ -146,7 +146,7 @@ export const bezierScene: Scene = {
           foldPanel(derivation, {
             title:
               'The Bezier basis matrix, derived: $\\mathbf{M}_b = \\mathbf{M}_h\\,\\mathbf{M}_{hb}$',
-            open: roomy,
+            open: true,
           }),
         ),
         h(
@@ -155,7 +155,7 @@ export const bezierScene: Scene = {
           foldPanel(matrices.element, {
             title:
               'The matrices, live: $\\mathbf{Q}(t) = \\mathbf{T}\\,\\mathbf{M}_b\\,\\mathbf{G}_b$',
-            open: roomy,
+            open: true,
           }),
         ),
         h(
