@@ -32,7 +32,8 @@ export function foldPanel(panel: HTMLElement, options: FoldOptions): HTMLDetails
   const summary = h('summary', { class: 'part-title fold-title' });
   if (options.title !== undefined) {
     own?.remove();
-    appendTexText(summary, options.title);
+    // One flex item for the words and their formulas, so they flow (and wrap) as one line.
+    summary.append(appendTexText(h('span', { class: 'fold-label' }), options.title));
   } else if (own) {
     // The live title (say "… at t = 0.3") keeps updating inside the summary.
     own.classList.remove('part-title');

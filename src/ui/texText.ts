@@ -5,16 +5,27 @@
 import { h } from './dom';
 import { renderTex } from './katexView';
 
-/** Appends `text` to `el`, typesetting each `$…$` span. */
+/** Punctuation that belongs to the formula before it: a line never starts with it. */
+const TRAILING_PUNCTUATION = /^[,.;:!?)\]’”]+/;
+
+/**
+ * Appends `text` to `el`, typesetting each `$…$` span. A formula is kept whole on one line
+ * (`.inline-math` does not wrap, styles.css), together with the punctuation right after it:
+ * "R4 = 3(P4 −" at a line's end and "P3)" at the next one's start read as two formulas.
+ */
 export function appendTexText(el: HTMLElement, text: string): HTMLElement {
+  let math: HTMLElement | undefined;
   text.split(/(\$[^$]+\$)/).forEach((part) => {
     if (part.length > 2 && part.startsWith('$') && part.endsWith('$')) {
-      const span = h('span', { class: 'inline-math' });
-      renderTex(span, part.slice(1, -1));
-      el.append(span);
-    } else if (part) {
-      el.append(part);
+      math = h('span', { class: 'inline-math' });
+      renderTex(math, part.slice(1, -1));
+      el.append(math);
+      return;
     }
+    const glued = math ? (TRAILING_PUNCTUATION.exec(part)?.[0] ?? '') : '';
+    if (glued) math!.append(glued);
+    if (part.length > glued.length) el.append(part.slice(glued.length));
+    math = undefined;
   });
   return el;
 }
