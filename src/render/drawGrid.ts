@@ -2,6 +2,7 @@
 import type { Camera } from './camera';
 import { gridStep, screenToWorld, worldToScreen } from './camera';
 import { formatDecimal } from '../math/format';
+import type { Box } from './labelPlacement';
 import type { Pen } from './pen';
 import type { Theme } from './palette';
 
@@ -18,6 +19,35 @@ function tickLabel(value: number, step: number): string {
 export function gridSpacing(scale: number, theme: Theme): number {
   // Labels grow with the type size (projector mode), so the lines spread out with them.
   return gridStep(scale, 56 + theme.fontSize * 2);
+}
+
+/** The grid's gap from the canvas edge and the axes to their labels, CSS px. */
+const PAD = 4;
+
+/** Where the axis is drawn: at the world's 0, or pinned to the view's edge when it is off. */
+function axesAt(cam: Camera): { readonly axisX: number; readonly axisY: number } {
+  const [originX, originY] = worldToScreen(cam, 0, 0);
+  return {
+    axisX: Math.min(Math.max(originX, 0), cam.width),
+    axisY: Math.min(Math.max(originY, 0), cam.height),
+  };
+}
+
+/**
+ * The boxes of the axis names "x" (at the right end of the x axis) and "y" (at the top of the
+ * y axis), as drawGrid places them: other labels keep off them (labelPlacement).
+ */
+export function axisNameBoxes(cam: Camera, theme: Theme): readonly [x: Box, y: Box] {
+  const { axisX, axisY } = axesAt(cam);
+  const size = theme.fontSize + 1;
+  // An italic x or y is narrower than its size; a box that wide leaves room for the halo.
+  const w = size;
+  const xBottom = axisY - PAD < theme.fontSize ? axisY + theme.fontSize + 2 * PAD : axisY - PAD;
+  const yLeft = axisX + PAD * 2 > cam.width - 20 ? axisX - 14 : axisX + PAD * 2;
+  return [
+    { x: cam.width - PAD - w, y: xBottom - size, w, h: size },
+    { x: yLeft, y: PAD, w, h: size },
+  ];
 }
 
 export function drawGrid(pen: Pen, cam: Camera, theme: Theme): void {
@@ -56,9 +86,8 @@ export function drawGrid(pen: Pen, cam: Camera, theme: Theme): void {
 
   // Axes, and labels pinned to the view's edge when an axis is off-screen.
   const [originX, originY] = worldToScreen(cam, 0, 0);
-  const pad = 4;
-  const axisX = Math.min(Math.max(originX, 0), cam.width);
-  const axisY = Math.min(Math.max(originY, 0), cam.height);
+  const pad = PAD;
+  const { axisX, axisY } = axesAt(cam);
   pen.strokeStyle = theme.axis;
   pen.lineWidth = 1.25 * theme.strokeScale;
   pen.beginPath();
@@ -99,16 +128,13 @@ export function drawGrid(pen: Pen, cam: Camera, theme: Theme): void {
     pen.fillText('0', originX + pad, originY + pad);
   }
   // Axis names at the positive ends.
+  const [xName, yName] = axisNameBoxes(cam, theme);
   pen.font = `italic ${theme.fontSize + 1}px ${theme.fontFamily}`;
   pen.textAlign = 'right';
   pen.textBaseline = 'bottom';
-  pen.fillText(
-    'x',
-    cam.width - pad,
-    axisY - pad < theme.fontSize ? axisY + theme.fontSize + 2 * pad : axisY - pad,
-  );
+  pen.fillText('x', xName.x + xName.w, xName.y + xName.h);
   pen.textAlign = 'left';
   pen.textBaseline = 'top';
-  pen.fillText('y', axisX + pad * 2 > cam.width - 20 ? axisX - 14 : axisX + pad * 2, pad);
+  pen.fillText('y', yName.x, yName.y);
   pen.restore();
 }

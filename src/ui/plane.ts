@@ -18,13 +18,15 @@ import {
   worldToScreen,
   zoomAt,
 } from '../render/camera';
-import { drawGrid, gridSpacing } from '../render/drawGrid';
+import { axisNameBoxes, drawGrid, gridSpacing } from '../render/drawGrid';
+import type { Box } from '../render/labelPlacement';
 import type { Theme } from '../render/palette';
 import type { Pen } from '../render/pen';
 import type { HandleShape } from '../render/shapes';
-import { drawHandle, drawHandles, haloText } from '../render/shapes';
+import { drawHandle, drawHandles } from '../render/shapes';
 import { createSurface } from '../render/surface';
 import { Disposer, h } from './dom';
+import { drawHandleLabel } from './handleLabel';
 import type { FigureTheme } from './figureTheme';
 import { APP_THEME } from './figureTheme';
 
@@ -311,8 +313,10 @@ export function createPlane(options: PlaneOptions): Plane {
     const k = th.strokeScale;
     // Past a few dozen points, names would only clutter: label the one in hand.
     const labelAll = handles.length <= LABEL_LIMIT;
+    // Names keep off the axis names (and inside the canvas): handleLabel.
+    const avoid = options.grid !== false ? axisNameBoxes(c, th) : [];
     if (!labelAll) {
-      paintMany(pen, c, th, handles, width, height);
+      paintMany(pen, c, th, handles, width, height, avoid);
       return;
     }
     handles.forEach((hd, i) => {
@@ -325,15 +329,7 @@ export function createPlane(options: PlaneOptions): Plane {
         emphasis: i === active ? 'active' : i === hovered ? 'hover' : 'none',
       });
       if (!labelAll && i !== active && i !== hovered) return;
-      haloText(
-        pen,
-        hd.label,
-        at[0] + 10 * k,
-        at[1] - 6 * k,
-        hd.color,
-        th.background,
-        `700 ${th.fontSize + 2}px ${th.fontFamily}`,
-      );
+      drawHandleLabel(pen, c, th, { text: hd.label, color: hd.color }, at, avoid);
     });
   }
 
@@ -351,6 +347,7 @@ export function createPlane(options: PlaneOptions): Plane {
     handles: readonly PlaneHandle[],
     width: number,
     height: number,
+    avoid: readonly Box[],
   ): void {
     const k = th.strokeScale;
     const radius = (hd: PlaneHandle): number => (hd.shape === 'tangent' ? 6 : 7) * Math.sqrt(k);
@@ -392,15 +389,7 @@ export function createPlane(options: PlaneOptions): Plane {
         shape: hd.shape ?? 'point',
         emphasis: i === active ? 'active' : 'hover',
       });
-      haloText(
-        pen,
-        hd.label,
-        at[0] + 10 * k,
-        at[1] - 6 * k,
-        hd.color,
-        th.background,
-        `700 ${th.fontSize + 2}px ${th.fontFamily}`,
-      );
+      drawHandleLabel(pen, c, th, { text: hd.label, color: hd.color }, at, avoid);
     }
   }
 

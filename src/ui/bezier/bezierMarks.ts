@@ -11,6 +11,7 @@ import { GEOMETRY_COLORS } from '../../render/palette';
 import type { Pen } from '../../render/pen';
 import { drawArrow, haloText } from '../../render/shapes';
 import { fmtPoint } from '../plane';
+import { textWidth } from '../textWidth';
 
 /** Full length shows R itself; a third of it is exactly the polygon's leg P1→P2 (or P3→P4). */
 export type TangentLength = 'full' | 'third';
@@ -172,14 +173,4 @@ export function drawDeCasteljau(
     }
     pen.restore();
   }
-}
-
-let measurer: CanvasRenderingContext2D | null | undefined;
-
-/** A label's width in CSS px (the Pen has no measureText; a spare context does). */
-function textWidth(text: string, font: string): number {
-  measurer ??= document.createElement('canvas').getContext('2d');
-  if (!measurer) return text.length * 7;
-  measurer.font = font;
-  return measurer.measureText(text).width;
 }
