@@ -13,7 +13,11 @@ interface PageBox {
   readonly h: number;
 }
 
-/** How many pixels of `canvas` inside the page box are within 60 of the colour `hex`. */
+/**
+ * How many pixels of `canvas` inside the page box are within 60 of the colour `hex` — or,
+ * for `hex` 'any colour', are none of the light theme's words (label grey or ink, blended
+ * into the white card under them): a line's colour, even faded under the card.
+ */
 async function pixelsLike(page: Page, canvas: string, box: PageBox, hex: string): Promise<number> {
   return page.evaluate(
     ({ canvas, box, hex }) => {
@@ -25,10 +29,32 @@ async function pixelsLike(page: Page, canvas: string, box: PageBox, hex: string)
       const w = Math.min(c.width - x0, Math.round(box.w * k));
       const h = Math.min(c.height - y0, Math.round(box.h * k));
       const data = c.getContext('2d')!.getImageData(x0, y0, w, h).data;
-      const want = [1, 3, 5].map((i) => parseInt(hex.slice(i, i + 2), 16));
+      const rgb = (h: string): number[] => [1, 3, 5].map((i) => parseInt(h.slice(i, i + 2), 16));
+      const want = rgb(hex);
+      // From the white card to each text colour (render/palette.ts LIGHT_THEME label, curve).
+      const inks = ['#5b6472', '#1c2330'].map(rgb);
+      const offInk = (p: number[]): number =>
+        Math.min(
+          ...inks.map((ink) => {
+            const dir = ink.map((v) => v - 255);
+            const along = Math.max(
+              0,
+              Math.min(
+                1,
+                dir.reduce((a, v, j) => a + v * (p[j]! - 255), 0) /
+                  dir.reduce((a, v) => a + v * v, 0),
+              ),
+            );
+            return Math.hypot(...p.map((v, j) => v - 255 - along * dir[j]!));
+          }),
+        );
       let n = 0;
       for (let i = 0; i < data.length; i += 4) {
-        const d = Math.hypot(data[i]! - want[0]!, data[i + 1]! - want[1]!, data[i + 2]! - want[2]!);
+        const p = [data[i]!, data[i + 1]!, data[i + 2]!];
+        const d =
+          hex === 'any colour'
+            ? 72 - offInk(p) * 4
+            : Math.hypot(p[0]! - want[0]!, p[1]! - want[1]!, p[2]! - want[2]!);
         if (d < 60) n++;
       }
       return n;
@@ -56,4 +82,34 @@ test('on a phone, P4 at the right edge is named clear of the x axis name', async
   // …and P4's name is drawn beside it all the same (more orange than its disc alone).
   const around = { x: p4.x - 60, y: p4.y - 34, w: 120, h: 26 };
   expect(await pixelsLike(page, canvas, around, '#B84F00')).toBeGreaterThan(20);
+});
+
+/** The continuity plots' verdict boxes, in page px, as the plots report them. */
+async function verdictBoxes(page: Page, canvas: string): Promise<PageBox[]> {
+  const frame = (await page.locator(canvas).boundingBox())!;
+  const placed = (await page.locator(canvas).getAttribute('data-verdicts')) ?? '';
+  return placed
+    .split(';')
+    .filter(Boolean)
+    .map((b) => b.split(',').map(Number))
+    .map(([x, y, w, h]) => ({ x: frame.x + x! + 1, y: frame.y + y! + 1, w: w! - 2, h: h! - 2 }));
+}
+
+test('the continuity plots say “✓ continuous” and “✗ jumps” where no curve runs', async ({
+  page,
+}) => {
+  await openApp(page, 'scene=continuity');
+  const canvas = '.derivative-plots canvas';
+  for (const level of ['C0', 'C1', 'None']) {
+    await page.getByRole('radio', { name: level, exact: true }).check();
+    await expect
+      .poll(() => new URL(page.url()).searchParams.get('level')?.toLowerCase())
+      .toBe(level.toLowerCase());
+    await expect.poll(async () => (await verdictBoxes(page, canvas)).length).toBe(3);
+    const boxes = await verdictBoxes(page, canvas);
+    // The words are grey or black; any colour in their box is a line running through them.
+    for (const [i, box] of boxes.entries()) {
+      expect(await pixelsLike(page, canvas, box, 'any colour'), `${level}, panel ${i + 1}`).toBe(0);
+    }
+  }
 });

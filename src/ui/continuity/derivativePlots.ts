@@ -6,6 +6,7 @@
  * arrow keys) to move t.
  */
 import { formatDecimal } from '../../math';
+import type { Box } from '../../render/labelPlacement';
 import type { Theme } from '../../render/palette';
 import type { Pen } from '../../render/pen';
 import { haloText } from '../../render/shapes';
@@ -14,10 +15,12 @@ import { Disposer, h } from '../dom';
 import { scrubT } from '../plotScrub';
 import { onSettingsChange, theme } from '../settings';
 import type { Store } from '../store';
+import { textWidth } from '../textWidth';
 import type { ChainCurves } from './chainCurves';
 import { JOINT_COLOR, segmentColor } from './chainFigure';
 import type { ChainState } from './chainState';
 import { locate } from './chainState';
+import { placeVerdict } from './verdictPlace';
 
 export interface DerivativePlots {
   readonly element: HTMLElement;
@@ -121,6 +124,8 @@ export function createDerivativePlots(
     const samples = plotSamples(n, plotWidth);
     const font = `${th.fontSize}px ${th.fontFamily}`;
     const dashed = [7 * k, 4 * k];
+    // Where each panel's verdict went (CSS px, "x,y,w,h;…"): for tests, as the curves move.
+    const verdicts: string[] = [];
 
     PANELS.forEach((panel, p) => {
       const y0 = top + p * (panelHeight + gap);
@@ -276,32 +281,33 @@ export function createDerivativePlots(
       // Title, and whether this derivative is continuous: text and mark, not colour alone.
       const titleFont = `600 ${th.fontSize}px ${th.fontFamily}`;
       // Narrow plots (phones) keep the short names, so the verdict on the right stays clear.
-      haloText(
-        pen,
-        plotWidth < 30 * th.fontSize ? panel.short : panel.title,
-        left + 6,
-        y0 + th.fontSize + 5,
-        th.label,
-        th.background,
-        titleFont,
-      );
+      const title = plotWidth < 30 * th.fontSize ? panel.short : panel.title;
+      haloText(pen, title, left + 6, y0 + th.fontSize + 5, th.label, th.background, titleFont);
       const verdict =
         jumps === 0
           ? '✓ continuous'
           : jumps === 1
             ? `✗ jumps at t = ${firstJump}`
             : `✗ jumps at ${jumps} joints`;
+      // Where the curves are not, so no line runs through the words.
+      const spot = placeVerdict(
+        textWidth(verdict, titleFont) + 6,
+        th.fontSize + 6,
+        { x0: left, x1: surface.width - right, y0, y1 },
+        left + 6 + textWidth(title, titleFont),
+        (box) => curvePixelsIn(box, { n, left, plotWidth, order, Y }),
+      );
       pen.save();
       pen.font = titleFont;
-      pen.textAlign = 'right';
+      pen.textAlign = 'left';
       pen.textBaseline = 'top';
       pen.fillStyle = th.background;
       pen.globalAlpha = 0.85;
-      const w = verdict.length * th.fontSize * 0.6;
-      pen.fillRect(surface.width - right - w - 8, y0 + 2, w + 6, th.fontSize + 6);
+      pen.fillRect(spot.x, spot.y, spot.w, spot.h);
+      verdicts.push([spot.x, spot.y, spot.w, spot.h].map((v) => Math.round(v)).join(','));
       pen.globalAlpha = 1;
       pen.fillStyle = jumps === 0 ? th.label : th.curve;
-      pen.fillText(verdict, surface.width - right - 5, y0 + 5);
+      pen.fillText(verdict, spot.x + 3, spot.y + 3);
       pen.restore();
 
       // The cursor's values in this panel.
@@ -319,6 +325,9 @@ export function createDerivativePlots(
       }
       pen.restore();
     });
+
+    const placed = verdicts.join(';');
+    if (canvas.dataset.verdicts !== placed) canvas.dataset.verdicts = placed;
 
     // The shared t axis and the cursor through every panel.
     pen.save();
@@ -346,6 +355,56 @@ export function createDerivativePlots(
     pen.textBaseline = 'top';
     pen.fillText('t', left - th.fontSize * 1.6, axisY + 3);
     pen.restore();
+  }
+
+  /**
+   * How many pixel columns of `box` a line of the panel passes through, 3 px of room around
+   * it: x, y, the speed in the velocity panel, a joint's dashed line and its jump.
+   */
+  function curvePixelsIn(
+    box: Box,
+    plot: {
+      n: number;
+      left: number;
+      plotWidth: number;
+      order: 0 | 1 | 2;
+      Y: (v: number) => number;
+    },
+  ): number {
+    const { n, left, plotWidth, order, Y } = plot;
+    const room = 3;
+    const lo = box.y - room;
+    const hi = box.y + box.h + room;
+    let count = 0;
+    for (let px = Math.floor(box.x - room); px <= box.x + box.w + room; px++) {
+      const t = ((px - left) / plotWidth) * n;
+      if (t < 0 || t > n) continue;
+      const seg = Math.min(n - 1, Math.floor(t));
+      curves.at(seg, t - seg, order, value);
+      // Beside a joint the left segment's end counts too, and the bridge between the two.
+      const joint = Math.round(t);
+      const jointX = left + (joint / n) * plotWidth;
+      // The joint's dashed line (drawn while there are few enough of them) runs top to bottom.
+      if (n <= 200 && joint > 0 && joint < n && Math.abs(px - jointX) < 2) {
+        count++;
+        continue;
+      }
+      const nearJoint = joint > 0 && joint < n && Math.abs(px - jointX) < 6;
+      if (nearJoint) curves.at(joint - 1, 1, order, other);
+      else other.set(value);
+      const ys: number[] = [];
+      for (let c = 0; c < 2; c++) ys.push(Y(value[c]!), Y(other[c]!));
+      if (order === 1) ys.push(Y(Math.hypot(value[0]!, value[1]!)));
+      const hit = ys.some((y) => y >= lo && y <= hi);
+      const bridged =
+        nearJoint &&
+        [0, 1].some((c) => {
+          const [a, b] = [Y(value[c]!), Y(other[c]!)].sort((p, q) => p - q);
+          return a! <= hi && b! >= lo;
+        });
+      if (hit || bridged) count++;
+    }
+    return count;
   }
 
   function show(s: ChainState): void {
