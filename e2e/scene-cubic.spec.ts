@@ -182,3 +182,25 @@ test('malformed C or t fall back politely; Reset restores the default cubic', as
   await expect(page.getByRole('slider', { name: 't', exact: true })).toHaveValue('0.5');
   await expect(page.getByLabel('a x', { exact: true })).toHaveValue('2');
 });
+
+test('at 1280×800 the default chain fills its picture, and Q(0.5), +a and b stand apart', async ({
+  page,
+}) => {
+  await openApp(page, 'scene=cubic');
+  const canvas = (await page.locator('.cubic-curve .plane-canvas').boundingBox())!;
+  // d = (2, 4) and d + c = (8, 4): the scale in px per world unit, and the world → page map.
+  const d = await centre(handle(page, 'd'));
+  const dc = await centre(handle(page, '+c'));
+  const scale = (dc.x - d.x) / 6;
+  const at = (x: number, y: number) => ({ x: d.x + (x - 2) * scale, y: d.y - (y - 4) * scale });
+  // The chain spans y from −5 (the tip of b) to 4 (d): nine units, most of the canvas height.
+  expect((9 * scale) / canvas.height, 'the chain’s share of the height').toBeGreaterThan(0.6);
+  expect(scale, 'px per unit').toBeGreaterThan(34);
+  const q = at(4.5, 2.5);
+  const a = await centre(handle(page, '+a'));
+  const bMiddle = at(6.5, -0.5);
+  const apart = (p: { x: number; y: number }, r: { x: number; y: number }): number =>
+    Math.hypot(p.x - r.x, p.y - r.y);
+  expect(apart(q, a), 'Q(0.5) to the tip of a, px').toBeGreaterThan(90);
+  expect(apart(bMiddle, a), 'the name b to the tip of a, px').toBeGreaterThan(55);
+});

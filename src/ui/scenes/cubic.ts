@@ -62,8 +62,9 @@ export const cubicScene: Scene = {
         'div',
         { class: 'cubic-grid' },
         h('div', { class: 'cubic-area-curve' }, figure.element),
-        h('div', { class: 'cubic-area-side' }, table.element, prompt.element),
+        h('div', { class: 'cubic-area-side' }, table.element),
         h('div', { class: 'cubic-area-matrices' }, matrices.element),
+        h('div', { class: 'cubic-area-prompt' }, prompt.element),
       ),
     );
     host.append(frame.element);
