@@ -199,3 +199,38 @@ test('a garbled URL gets polite messages and defaults for those parts only', asy
   await expect(count(page)).toHaveText('2');
   await expect(ys(page)).toHaveText(['1.732', '-1.732']);
 });
+
+test('the implicit panel tints no cell past the circle: the cells it crosses stay white', async ({
+  page,
+}) => {
+  // The probe at (0, 0), then at (2, 0), gives the implicit view's origin and scale.
+  await openApp(page, 'scene=representations&probe=2,0');
+  const onCircle = await centre(handle(page, 'P'));
+  await openApp(page, 'scene=representations&probe=0,0');
+  const origin = await centre(handle(page, 'P'));
+  const scale = (onCircle.x - origin.x) / 2;
+  expect(scale).toBeGreaterThan(20);
+  const tinted = await page.locator('.repr-panel[data-view="implicit"] canvas').evaluate(
+    (c, { origin, scale }) => {
+      const canvas = c as HTMLCanvasElement;
+      const box = canvas.getBoundingClientRect();
+      const k = canvas.width / box.width;
+      const data = canvas.getContext('2d')!.getImageData(0, 0, canvas.width, canvas.height).data;
+      const found: string[] = [];
+      // A ring just outside the circle (past its stroke): no pixel there may wear the inside's
+      // blue tint (b well above r, lighter than the ink).
+      for (let r = 2.06; r <= 2.4; r += 0.02) {
+        for (let deg = 0; deg < 360; deg += 2) {
+          const x = origin.x - box.left + r * Math.cos((deg * Math.PI) / 180) * scale;
+          const y = origin.y - box.top - r * Math.sin((deg * Math.PI) / 180) * scale;
+          const i = (Math.round(y * k) * canvas.width + Math.round(x * k)) * 4;
+          const [red, blue] = [data[i]!, data[i + 2]!];
+          if (blue - red > 18 && red > 150) found.push(`r ${r.toFixed(2)} at ${deg}°`);
+        }
+      }
+      return found;
+    },
+    { origin, scale },
+  );
+  expect(tinted.slice(0, 5), `${tinted.length} blue pixels outside`).toEqual([]);
+});

@@ -157,6 +157,13 @@ function drawExplicit(pen: Pen, cam: Camera, th: Theme, s: RepresentationsState)
   );
 }
 
+const CORNERS = [
+  [0, 0],
+  [1, 0],
+  [1, 1],
+  [0, 1],
+] as const;
+
 function drawImplicit(pen: Pen, cam: Camera, th: Theme, s: RepresentationsState): void {
   const k = th.strokeScale;
   // Cells a nice step wide (about 25 px, larger when projected), lined up with the grid.
@@ -168,14 +175,21 @@ function drawImplicit(pen: Pen, cam: Camera, th: Theme, s: RepresentationsState)
   const j0 = Math.floor(bottom / cell);
   const j1 = Math.ceil(top / cell);
   const px = cell * cam.scale;
+  // A cell's sign from its four corners: −1 all inside, +1 all outside, 0 where f changes
+  // sign — the curve passes through that cell, which stays untinted (no tint past the circle).
+  const sign = (i: number, j: number): number => {
+    let inside = 0;
+    for (const [di, dj] of CORNERS)
+      if (implicitValue((i + di) * cell, (j + dj) * cell) < 0) inside++;
+    return inside === 4 ? -1 : inside === 0 ? 1 : 0;
+  };
   pen.save();
   for (let pass = 0; pass < 2; pass++) {
     pen.fillStyle = pass === 0 ? colors().insideFill : colors().outsideFill;
     pen.beginPath();
     for (let i = i0; i < i1; i++) {
       for (let j = j0; j < j1; j++) {
-        const v = implicitValue((i + 0.5) * cell, (j + 0.5) * cell);
-        if ((pass === 0) !== v < 0) continue;
+        if (sign(i, j) !== (pass === 0 ? -1 : 1)) continue;
         const [x, y] = worldToScreen(cam, i * cell, (j + 1) * cell);
         pen.rect(x + 0.5, y + 0.5, px - 1, px - 1);
       }
@@ -188,7 +202,7 @@ function drawImplicit(pen: Pen, cam: Camera, th: Theme, s: RepresentationsState)
   pen.textBaseline = 'middle';
   for (let i = i0; i < i1; i++) {
     for (let j = j0; j < j1; j++) {
-      if (((i + j) & 1) !== 0) continue;
+      if (((i + j) & 1) !== 0 || sign(i, j) === 0) continue;
       const v = implicitValue((i + 0.5) * cell, (j + 0.5) * cell);
       const [x, y] = worldToScreen(cam, (i + 0.5) * cell, (j + 0.5) * cell);
       pen.fillStyle = v < 0 ? colors().insideInk : colors().outsideInk;
@@ -494,12 +508,26 @@ export const representationsScene: Scene = {
         h(
           'p',
           { class: 'repr-key' },
-          h('span', { class: 'key-cell key-inside', text: '−' }),
-          ' f < 0 inside ',
-          h('span', { class: 'key-cell key-outside', text: '+' }),
-          ' f > 0 outside ',
-          h('span', { class: 'key-line' }),
-          ' f = 0, the curve',
+          // Each mark with its words, so a line never parts them.
+          h(
+            'span',
+            { class: 'key-item' },
+            h('span', { class: 'key-cell key-inside', text: '−' }),
+            ' f < 0 inside',
+          ),
+          h(
+            'span',
+            { class: 'key-item' },
+            h('span', { class: 'key-cell key-outside', text: '+' }),
+            ' f > 0 outside',
+          ),
+          h('span', { class: 'key-item' }, h('span', { class: 'key-line' }), ' f = 0, the curve'),
+          h(
+            'span',
+            { class: 'key-item' },
+            h('span', { class: 'key-cell key-crossed' }),
+            ' f changes sign: the curve crosses the cell',
+          ),
         ),
         texParagraph(
           'Hard to work with: no formula hands you a point of the curve; it has to be searched for where $f$ changes sign, cell by cell, as drawn here.',
