@@ -676,3 +676,34 @@ sharedPageTest(
     await expect.poll(() => new URL(page.url()).searchParams.get('t')).toBe('0.3');
   },
 );
+
+sharedPageTest(
+  'the lab has a heading and a one-line introduction, as every scene',
+  async ({ page }) => {
+    await openApp(page, 'scene=lab');
+    await expect(page.getByRole('heading', { level: 1 })).toHaveText('Lab');
+    const intro = page.locator('.scene-host .scene-intro p');
+    await expect(intro).toHaveCount(1);
+    await expect(intro).toContainText('in any basis');
+    // One line at 1280 px: every piece of the sentence sits on the same line box.
+    const lines = await intro.evaluate((p) => {
+      // The middles of the prose's words and of each formula, as lines: within 8 px is one.
+      const middles: number[] = [...p.querySelectorAll('.inline-math')].map((m) => {
+        const r = m.getBoundingClientRect();
+        return (r.top + r.bottom) / 2;
+      });
+      for (const node of p.childNodes) {
+        if (node.nodeType !== Node.TEXT_NODE) continue;
+        const range = document.createRange();
+        range.selectNodeContents(node);
+        for (const r of range.getClientRects()) middles.push((r.top + r.bottom) / 2);
+      }
+      middles.sort((a, b) => a - b);
+      return middles.filter((m, i) => i === 0 || m - middles[i - 1]! > 8).length;
+    });
+    expect(lines, 'lines of the introduction').toBe(1);
+    // The toolbar follows the head; the figure and the matrices are as before.
+    await expect(page.getByRole('toolbar', { name: 'Lab controls' })).toBeVisible();
+    await expect(page.locator('.curve-view .plane-canvas')).toBeVisible();
+  },
+);

@@ -9,6 +9,7 @@ import type { CurveFigureState } from '../curveState';
 import { defaultCurveState, withBasis } from '../curveState';
 import { Disposer, h } from '../dom';
 import type { Scene } from '../scene';
+import { addControl, createSceneFrame } from '../sceneFrame';
 import { createStore } from '../store';
 import { createTControl } from '../tControl';
 import { curveParams, parseCurveParams } from '../urlState';
@@ -63,12 +64,21 @@ export const labScene: Scene = {
     const velocity = stateCheckbox(store, disposer, 'Velocity', 'showVelocity');
     const hull = stateCheckbox(store, disposer, 'Convex hull', 'showHull');
     const compare = h('input', { type: 'checkbox' });
-    const reset = h('button', { type: 'button', class: 'chip', text: 'Reset' });
     const tControl = createTControl(store);
     disposer.add(() => tControl.destroy());
-    const toolbar = h(
-      'div',
-      { class: 'toolbar', role: 'toolbar', 'aria-label': 'Lab controls' },
+    // A heading and one line, as every scene has; Reset keeps the basis, as before.
+    const frame = createSceneFrame({
+      title: this.title,
+      intro: [
+        'Free play with one curve $\\mathbf{Q}(t) = \\mathbf{T}\\,\\mathbf{M}\\,\\mathbf{G}$ in any basis: switch it and the shape stays, while $\\mathbf{G}$ and $\\mathbf{M}$ change.',
+      ],
+      onReset: () => {
+        store.set((s) => defaultCurveState(s.basis));
+        requestAnimationFrame(() => bench.curve.fit());
+      },
+    });
+    addControl(
+      frame,
       h(
         'div',
         { class: 'control' },
@@ -79,11 +89,11 @@ export const labScene: Scene = {
       velocity.label,
       hull.label,
       h('label', { class: 'check' }, compare, ' Compare families'),
-      reset,
     );
     const bench = createCurveWorkbench(store);
     disposer.add(() => bench.destroy());
-    host.append(toolbar, bench.element);
+    frame.body.append(bench.element);
+    host.append(frame.element);
 
     const sync = (s: CurveFigureState): void => {
       if (basisSelect.value !== s.basis) basisSelect.value = s.basis;
@@ -100,16 +110,12 @@ export const labScene: Scene = {
       if (BASIS_IDS.includes(id as BasisId)) store.set((s) => withBasis(s, id as BasisId));
     });
     disposer.listen(compare, 'change', () => bench.setCompare(compare.checked));
-    disposer.listen(reset, 'click', () => {
-      store.set((s) => defaultCurveState(s.basis));
-      requestAnimationFrame(() => bench.curve.fit());
-    });
 
     return {
       figure: bench.curve,
       destroy() {
         disposer.dispose();
-        toolbar.remove();
+        frame.element.remove();
       },
     };
   },
