@@ -149,3 +149,34 @@ test('the hosted app works offline after a first visit (service worker)', async 
   ]);
   expect(await katexMainLoaded(page)).toBe(true);
 });
+
+test('the single file’s Embed dialog keeps its Close button in view on a 700 px screen', async ({
+  page,
+}) => {
+  await page.setViewportSize({ width: 1280, height: 700 });
+  const file = pathToFileURL(join(DIST, 'curves-lab.html')).href;
+  await page.goto(`${file}?scene=hermite`);
+  await page.waitForSelector('html[data-ready="true"]');
+  await page.getByRole('button', { name: 'Embed' }).click();
+  const dialog = page.getByRole('dialog', { name: 'Embed this figure' });
+  await expect(dialog).toBeVisible();
+  // Run from a file, the dialog also says where its addresses point: taller than the screen.
+  await expect(dialog).toContainText('runs from a file');
+  const close = dialog.getByRole('button', { name: 'Close' });
+  const where = await close.evaluate((button) => {
+    const r = button.getBoundingClientRect();
+    const d = button.closest('dialog')!;
+    const hit = document.elementFromPoint(r.left + r.width / 2, r.top + r.height / 2);
+    return {
+      bottom: r.bottom,
+      inDialog: r.bottom <= d.getBoundingClientRect().bottom,
+      onTop: hit === button || button.contains(hit),
+      scrolls: d.scrollHeight > d.clientHeight,
+    };
+  });
+  expect(where.scrolls, 'the dialog is taller than the screen').toBe(true);
+  expect(where.bottom, 'Close’s foot, px').toBeLessThanOrEqual(700);
+  expect(where.inDialog && where.onTop, 'Close is shown, not covered').toBe(true);
+  await close.click();
+  await expect(dialog).toHaveCount(0);
+});
