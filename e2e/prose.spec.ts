@@ -55,3 +55,29 @@ for (const size of SIZES) {
     }
   });
 }
+
+test('on a phone no words are under 12 px: the constraints captions, the badges', async ({
+  page,
+}) => {
+  await page.setViewportSize({ width: 390, height: 844 });
+  for (const scene of ['constraints', 'continuity', 'lab']) {
+    await openApp(page, `scene=${scene}`);
+    const small = await page.evaluate(() => {
+      const found: string[] = [];
+      const walker = document.createTreeWalker(
+        document.querySelector('.scene-host')!,
+        NodeFilter.SHOW_TEXT,
+      );
+      for (let n = walker.nextNode(); n; n = walker.nextNode()) {
+        const el = n.parentElement!;
+        // KaTeX sizes its own sub- and superscripts, as TeX does.
+        if (!n.textContent!.trim() || el.closest('.katex') || el.getClientRects().length === 0)
+          continue;
+        const size = parseFloat(getComputedStyle(el).fontSize);
+        if (size < 12) found.push(`${size}px “${n.textContent!.trim().slice(0, 30)}”`);
+      }
+      return found;
+    });
+    expect(small, `${scene}: text under 12 px`).toEqual([]);
+  }
+});
