@@ -183,6 +183,18 @@ test('the constraints scene’s G rows and t fields refuse and keep the last goo
     await expect(t).toHaveAttribute('aria-invalid', 'true');
     expect(await readMatrix(page, 'M')).toEqual(m);
   }
+  // As every number field: leaving it shows the t in use, the reason stays beside it…
+  await t.blur();
+  await expect(t).toHaveValue('1/4');
+  await expect(t).not.toHaveAttribute('aria-invalid');
+  await expect(message).toContainText('Keeping t = 1/4.');
+  // …and Escape puts the t in use back and clears the reason.
+  await t.fill('x');
+  await expect(message).toContainText('is not a number');
+  await t.press('Escape');
+  await expect(t).toHaveValue('1/4');
+  await expect(message).toHaveText('');
+  expect(await readMatrix(page, 'M')).toEqual(m);
 });
 
 test('the spline’s duck table: refused on change, the duck stays; clamped far out', async ({

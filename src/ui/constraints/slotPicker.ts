@@ -205,7 +205,14 @@ export function createSlotPicker(store: Store<ConstraintsState>): SlotPicker {
       row.message.textContent = '';
       if (!t.equals(current.constraint.t)) setSlot(i, makeSlot(current.constraint.derivative, t));
     });
+    // As every number field (numberField): leaving it shows the t in use and the reason stays
+    // readable beside it; Escape also clears the reason.
     disposer.listen(row.tInput, 'blur', () => {
+      row.tInput.removeAttribute('aria-invalid');
+      show(store.get(), true);
+    });
+    disposer.listen(row.tInput, 'keydown', (e) => {
+      if ((e as KeyboardEvent).key !== 'Escape') return;
       row.tInput.removeAttribute('aria-invalid');
       row.message.textContent = '';
       show(store.get(), true);
