@@ -6,7 +6,6 @@
  * arrow keys) to move t.
  */
 import { formatDecimal } from '../../math';
-import type { Box } from '../../render/labelPlacement';
 import type { Theme } from '../../render/palette';
 import type { Pen } from '../../render/pen';
 import { haloText } from '../../render/shapes';
@@ -20,7 +19,7 @@ import type { ChainCurves } from './chainCurves';
 import { JOINT_COLOR, segmentColor } from './chainFigure';
 import type { ChainState } from './chainState';
 import { locate } from './chainState';
-import { placeVerdict } from './verdictPlace';
+import { curvePixelsIn, placeVerdict } from './verdictPlace';
 
 export interface DerivativePlots {
   readonly element: HTMLElement;
@@ -295,7 +294,7 @@ export function createDerivativePlots(
         th.fontSize + 6,
         { x0: left, x1: surface.width - right, y0, y1 },
         left + 6 + textWidth(title, titleFont),
-        (box) => curvePixelsIn(box, { n, left, plotWidth, order, Y }),
+        (box) => curvePixelsIn(curves, box, { n, left, plotWidth, order, Y }),
       );
       pen.save();
       pen.font = titleFont;
@@ -355,56 +354,6 @@ export function createDerivativePlots(
     pen.textBaseline = 'top';
     pen.fillText('t', left - th.fontSize * 1.6, axisY + 3);
     pen.restore();
-  }
-
-  /**
-   * How many pixel columns of `box` a line of the panel passes through, 3 px of room around
-   * it: x, y, the speed in the velocity panel, a joint's dashed line and its jump.
-   */
-  function curvePixelsIn(
-    box: Box,
-    plot: {
-      n: number;
-      left: number;
-      plotWidth: number;
-      order: 0 | 1 | 2;
-      Y: (v: number) => number;
-    },
-  ): number {
-    const { n, left, plotWidth, order, Y } = plot;
-    const room = 3;
-    const lo = box.y - room;
-    const hi = box.y + box.h + room;
-    let count = 0;
-    for (let px = Math.floor(box.x - room); px <= box.x + box.w + room; px++) {
-      const t = ((px - left) / plotWidth) * n;
-      if (t < 0 || t > n) continue;
-      const seg = Math.min(n - 1, Math.floor(t));
-      curves.at(seg, t - seg, order, value);
-      // Beside a joint the left segment's end counts too, and the bridge between the two.
-      const joint = Math.round(t);
-      const jointX = left + (joint / n) * plotWidth;
-      // The joint's dashed line (drawn while there are few enough of them) runs top to bottom.
-      if (n <= 200 && joint > 0 && joint < n && Math.abs(px - jointX) < 2) {
-        count++;
-        continue;
-      }
-      const nearJoint = joint > 0 && joint < n && Math.abs(px - jointX) < 6;
-      if (nearJoint) curves.at(joint - 1, 1, order, other);
-      else other.set(value);
-      const ys: number[] = [];
-      for (let c = 0; c < 2; c++) ys.push(Y(value[c]!), Y(other[c]!));
-      if (order === 1) ys.push(Y(Math.hypot(value[0]!, value[1]!)));
-      const hit = ys.some((y) => y >= lo && y <= hi);
-      const bridged =
-        nearJoint &&
-        [0, 1].some((c) => {
-          const [a, b] = [Y(value[c]!), Y(other[c]!)].sort((p, q) => p - q);
-          return a! <= hi && b! >= lo;
-        });
-      if (hit || bridged) count++;
-    }
-    return count;
   }
 
   function show(s: ChainState): void {
