@@ -18,17 +18,19 @@ import {
   worldToScreen,
   zoomAt,
 } from '../../render/camera';
-import { drawGrid, gridSpacing } from '../../render/drawGrid';
+import { axisNameBoxes, drawGrid, gridSpacing } from '../../render/drawGrid';
+import type { Box } from '../../render/labelPlacement';
 import type { Theme } from '../../render/palette';
 import type { Pen } from '../../render/pen';
 import type { HandleShape } from '../../render/shapes';
-import { drawHandle, drawHandles, haloText } from '../../render/shapes';
+import { drawHandle, drawHandles } from '../../render/shapes';
 import { createSurface } from '../../render/surface';
 import { Disposer, h } from '../kit/dom';
 import { registerFigurePart } from '../kit/exportSources';
+import { emitGesture } from '../kit/undo';
+import { drawHandleLabel } from './handleLabel';
 import type { FigureTheme } from '../kit/figureTheme';
 import { APP_THEME } from '../kit/figureTheme';
-import { emitGesture } from '../kit/undo';
 
 export interface PlaneHandle {
   /** Short name drawn beside it and read aloud ("P1", "R4", "duck 3"). */
@@ -130,28 +132,6 @@ function reachOf(rect: DOMRect): Reach {
   const usable = (b: Reach): boolean => b[2] - b[0] > 2 * m && b[3] - b[1] > 2 * m;
   const [x0, y0, x1, y1] = usable(box) ? box : [0, 0, rect.width, rect.height];
   return [x0 + m, y0 + m, Math.max(x0 + m, x1 - m), Math.max(y0 + m, y1 - m)];
-}
-
-/**
- * A handle's name, up and to the right of it; to its left, or below it, where that would run
- * off the canvas (a point held at the edge keeps its name in view). The width is a rough estimate: the
- * pen may be an SVG one, which measures nothing.
- */
-function drawLabel(pen: Pen, th: Theme, hd: PlaneHandle, at: Vec2, width: number): void {
-  const k = th.strokeScale;
-  const size = th.fontSize + 2;
-  const w = hd.label.length * size * 0.62;
-  const right = at[0] + 10 * k + w <= width - 2;
-  const above = at[1] - 6 * k - size >= 0;
-  haloText(
-    pen,
-    hd.label,
-    right ? at[0] + 10 * k : at[0] - 10 * k - w,
-    above ? at[1] - 6 * k : at[1] + 6 * k + size,
-    hd.color,
-    th.background,
-    `700 ${size}px ${th.fontFamily}`,
-  );
 }
 
 /** Position precision while dragging: a hundredth of the grid step, so numbers stay short. */
@@ -420,8 +400,10 @@ export function createPlane(options: PlaneOptions): Plane {
     const k = th.strokeScale;
     // Past a few dozen points, names would only clutter: label the one in hand.
     const labelAll = handles.length <= LABEL_LIMIT;
+    // Names keep off the axis names (and inside the canvas): handleLabel.
+    const avoid = options.grid !== false ? axisNameBoxes(c, th) : [];
     if (!labelAll) {
-      paintMany(pen, c, th, handles, width, height);
+      paintMany(pen, c, th, handles, width, height, avoid);
       return;
     }
     handles.forEach((hd, i) => {
@@ -434,7 +416,7 @@ export function createPlane(options: PlaneOptions): Plane {
         emphasis: i === active ? 'active' : i === hovered ? 'hover' : 'none',
       });
       if (!labelAll && i !== active && i !== hovered) return;
-      drawLabel(pen, th, hd, at, width);
+      drawHandleLabel(pen, c, th, { text: hd.label, color: hd.color }, at, avoid);
     });
   }
 
@@ -452,6 +434,7 @@ export function createPlane(options: PlaneOptions): Plane {
     handles: readonly PlaneHandle[],
     width: number,
     height: number,
+    avoid: readonly Box[],
   ): void {
     const k = th.strokeScale;
     const radius = (hd: PlaneHandle): number => (hd.shape === 'tangent' ? 6 : 7) * Math.sqrt(k);
@@ -493,7 +476,7 @@ export function createPlane(options: PlaneOptions): Plane {
         shape: hd.shape ?? 'point',
         emphasis: i === active ? 'active' : 'hover',
       });
-      drawLabel(pen, th, hd, at, width);
+      drawHandleLabel(pen, c, th, { text: hd.label, color: hd.color }, at, avoid);
     }
   }
 

@@ -7,9 +7,9 @@
  */
 import type { JointReport } from '../../../math';
 import { formatDecimal } from '../../../math';
+import { tickLabel } from '../../../render/drawGrid';
 import type { Theme } from '../../../render/palette';
 import type { Pen } from '../../../render/pen';
-import { tickLabel } from '../../../render/drawGrid';
 import { haloText } from '../../../render/shapes';
 import { createSurface } from '../../../render/surface';
 import { Disposer, h } from '../../kit/dom';
@@ -17,11 +17,13 @@ import { registerFigurePart } from '../../kit/exportSources';
 import { scrubT } from '../../parts/plotScrub';
 import { onSettingsChange, theme } from '../../kit/settings';
 import type { Store } from '../../kit/store';
+import { textWidth } from '../../kit/textWidth';
 import type { ChainCurves } from './chainCurves';
 import { JOINT_COLOR, segmentColor } from './chainFigure';
 import type { ChainState } from './chainState';
 import { locate } from './chainState';
 import { jointReports } from './jointReports';
+import { curvePixelsIn, placeVerdict } from './verdictPlace';
 
 export interface DerivativePlots {
   readonly element: HTMLElement;
@@ -131,8 +133,10 @@ export function createDerivativePlots(
     const samples = plotSamples(n, plotWidth);
     const font = `${th.fontSize}px ${th.fontFamily}`;
     const dashed = [7 * k, 4 * k];
-
+    // Where each panel's verdict went (CSS px, "x,y,w,h;…"): for tests, as the curves move.
     const verdicts: string[] = [];
+
+    const boxes: string[] = [];
     PANELS.forEach((panel, p) => {
       const y0 = top + p * (panelHeight + gap);
       const y1 = y0 + panelHeight;
@@ -239,15 +243,8 @@ export function createDerivativePlots(
       // Title, and whether this derivative is continuous: text and mark, not colour alone.
       const titleFont = `600 ${th.fontSize}px ${th.fontFamily}`;
       // Narrow plots (phones) keep the short names, so the verdict on the right stays clear.
-      haloText(
-        pen,
-        plotWidth < 30 * th.fontSize ? panel.short : panel.title,
-        left + 6,
-        y0 + th.fontSize + 5,
-        th.label,
-        th.background,
-        titleFont,
-      );
+      const title = plotWidth < 30 * th.fontSize ? panel.short : panel.title;
+      haloText(pen, title, left + 6, y0 + th.fontSize + 5, th.label, th.background, titleFont);
       const verdict =
         jumps === 0
           ? '✓ continuous'
@@ -255,17 +252,25 @@ export function createDerivativePlots(
             ? `✗ jumps at t = ${firstJump}`
             : `✗ jumps at ${jumps} joints`;
       verdicts.push(`${panel.short}: ${verdict}`);
+      // Where the curves are not, so no line runs through the words.
+      const spot = placeVerdict(
+        textWidth(verdict, titleFont) + 6,
+        th.fontSize + 6,
+        { x0: left, x1: surface.width - right, y0, y1 },
+        left + 6 + textWidth(title, titleFont),
+        (box) => curvePixelsIn(curves, box, { n, left, plotWidth, order, Y }),
+      );
       pen.save();
       pen.font = titleFont;
-      pen.textAlign = 'right';
+      pen.textAlign = 'left';
       pen.textBaseline = 'top';
       pen.fillStyle = th.background;
       pen.globalAlpha = 0.85;
-      const w = verdict.length * th.fontSize * 0.6;
-      pen.fillRect(surface.width - right - w - 8, y0 + 2, w + 6, th.fontSize + 6);
+      pen.fillRect(spot.x, spot.y, spot.w, spot.h);
+      boxes.push([spot.x, spot.y, spot.w, spot.h].map((v) => Math.round(v)).join(','));
       pen.globalAlpha = 1;
       pen.fillStyle = jumps === 0 ? th.label : th.curve;
-      pen.fillText(verdict, surface.width - right - 5, y0 + 5);
+      pen.fillText(verdict, spot.x + 3, spot.y + 3);
       pen.restore();
 
       // The cursor's values in this panel.
@@ -288,6 +293,9 @@ export function createDerivativePlots(
     // from screen readers, whose words come from the badges and the table).
     const said = verdicts.join('; ');
     if (stage.dataset.verdicts !== said) stage.dataset.verdicts = said;
+    // And where each verdict was placed (canvas px: x,y,w,h), for the test that no line crosses it.
+    const placed = boxes.join(';');
+    if (canvas.dataset.verdictBoxes !== placed) canvas.dataset.verdictBoxes = placed;
 
     // The shared t axis and the cursor through every panel.
     pen.save();

@@ -9,9 +9,10 @@ import type { CurveFigureState } from '../../parts/curveState';
 import { CURVE_HISTORY, defaultCurveState, withBasis } from '../../parts/curveState';
 import { Disposer, h } from '../../kit/dom';
 import type { Scene } from '../../kit/scene';
+import { addControl, createSceneFrame } from '../../kit/sceneFrame';
 import { createStore } from '../../kit/store';
 import { createTControl } from '../../parts/tControl';
-import { createHistoryControls, storeHistory, watchGestures } from '../../kit/undo';
+import { storeHistory } from '../../kit/undo';
 import { curveParams } from '../../kit/urlState';
 import { initialCurveState, stateCheckbox } from '../../parts/curveScene';
 
@@ -38,17 +39,22 @@ export const labScene: Scene = {
     const velocity = stateCheckbox(store, disposer, 'Velocity', 'showVelocity');
     const hull = stateCheckbox(store, disposer, 'Convex hull', 'showHull');
     const compare = h('input', { type: 'checkbox' });
-    const historyControls = createHistoryControls(history, {
+    const tControl = createTControl(store);
+    disposer.add(() => tControl.destroy());
+    // A heading and one line, as every scene has; Reset keeps the basis, as before.
+    const frame = createSceneFrame({
+      title: this.title,
+      history,
+      intro: [
+        'Free play with one curve $\\mathbf{Q}(t) = \\mathbf{T}\\,\\mathbf{M}\\,\\mathbf{G}$ in any basis: switch it and the shape stays, while $\\mathbf{G}$ and $\\mathbf{M}$ change.',
+      ],
       onReset: () => {
         store.set((s) => defaultCurveState(s.basis));
         requestAnimationFrame(() => bench.curve.fit());
       },
     });
-    const tControl = createTControl(store);
-    disposer.add(() => tControl.destroy());
-    const toolbar = h(
-      'div',
-      { class: 'toolbar', role: 'toolbar', 'aria-label': 'Lab controls' },
+    addControl(
+      frame,
       h(
         'div',
         { class: 'control' },
@@ -59,12 +65,11 @@ export const labScene: Scene = {
       velocity.label,
       hull.label,
       h('label', { class: 'check' }, compare, ' Compare families'),
-      historyControls.element,
     );
     const bench = createCurveWorkbench(store);
     disposer.add(() => bench.destroy());
-    host.append(toolbar, bench.element);
-    disposer.add(watchGestures(bench.element, history));
+    frame.body.append(bench.element);
+    host.append(frame.element);
 
     const sync = (s: CurveFigureState): void => {
       if (basisSelect.value !== s.basis) basisSelect.value = s.basis;
@@ -86,7 +91,7 @@ export const labScene: Scene = {
       history,
       destroy() {
         disposer.dispose();
-        toolbar.remove();
+        frame.element.remove();
       },
     };
   },

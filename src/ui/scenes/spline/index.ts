@@ -9,7 +9,7 @@ import { evaluate, naturalSpline, velocity } from '../../../math';
 import { boundsOf, worldToScreen } from '../../../render/camera';
 import { drawArrow } from '../../../render/shapes';
 import { Disposer, h } from '../../kit/dom';
-import { bindNumberField } from '../../parts/numberField';
+import { bindNumberField, RowMessages } from '../../parts/numberField';
 import { createPlane, fmtPoint } from '../../parts/plane';
 import type { PlaneHandle } from '../../parts/plane';
 import type { Scene } from '../../kit/scene';
@@ -256,9 +256,9 @@ export const splineScene: Scene = {
           duckRows,
         ),
       ),
-      h('p', { class: 'field-message', role: 'status', 'aria-live': 'polite' }),
     );
-    const fieldMessage = details.querySelector('.field-message') as HTMLElement;
+    // A refusal is said under the duck's own row (a long table hides its foot).
+    let peers = new RowMessages();
 
     const side = h('div', { class: 'spline-side' }, readout.element, definition, details);
     frame.body.append(h('div', { class: 'spline-grid' }, figure, side));
@@ -269,6 +269,8 @@ export const splineScene: Scene = {
       readonly y: HTMLInputElement;
       readonly arrives: HTMLElement;
       readonly leaves: HTMLElement;
+      /** The row under it, for what its fields say. */
+      readonly said: HTMLTableRowElement;
     }
     let rows: DuckRow[] = [];
     // The fields' listeners, released when the rows are built again for another count.
@@ -289,8 +291,10 @@ export const splineScene: Scene = {
       if (rows.length === n) return;
       rowDisposer.dispose();
       rowDisposer = new Disposer();
+      peers = new RowMessages();
       rows = Array.from({ length: n }, (_, i) => {
         const name = duckLabel(i);
+        const said = peers.row(5);
         const input = (axis: 'x' | 'y'): HTMLInputElement => {
           const col = axis === 'x' ? 0 : 1;
           const field = h('input', {
@@ -306,7 +310,8 @@ export const splineScene: Scene = {
               label: () => `${name} ${axis}`,
               current: () => store.get().ducks[i]?.[col] ?? 0,
               commit: (value) => moveDuck(i, col, value),
-              message: fieldMessage,
+              message: said.message,
+              peers,
               restore: () => (field.value = String(store.get().ducks[i]?.[col] ?? 0)),
               on: 'change',
             },
@@ -319,10 +324,11 @@ export const splineScene: Scene = {
           y: input('y'),
           arrives: h('td', { class: 'num', 'data-strip': `${name}-arrives` }),
           leaves: h('td', { class: 'num', 'data-strip': `${name}-leaves` }),
+          said: said.row,
         };
       });
       duckRows.replaceChildren(
-        ...rows.map((r, i) =>
+        ...rows.flatMap((r, i) => [
           h(
             'tr',
             { 'data-duck-row': duckLabel(i) },
@@ -332,7 +338,8 @@ export const splineScene: Scene = {
             r.arrives,
             r.leaves,
           ),
-        ),
+          r.said,
+        ]),
       );
     }
 
