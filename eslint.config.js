@@ -2,6 +2,15 @@ import js from '@eslint/js';
 import tseslint from 'typescript-eslint';
 import globals from 'globals';
 
+// No markup from strings (the block for every src file); shared so a later block can add to it.
+const NO_MARKUP_PROPERTIES = [
+  ...['innerHTML', 'outerHTML', 'insertAdjacentHTML', 'createContextualFragment', 'srcdoc'].map(
+    (property) => ({ property, message: 'Build DOM with h() and textContent (ui/dom.ts).' }),
+  ),
+  { object: 'document', property: 'write', message: 'Build DOM with h() (ui/dom.ts).' },
+  { object: 'document', property: 'writeln', message: 'Build DOM with h() (ui/dom.ts).' },
+];
+
 export default tseslint.config(
   { ignores: ['dist', 'coverage', 'node_modules', 'playwright-report', 'test-results', 'shots'] },
   js.configs.recommended,
@@ -18,21 +27,7 @@ export default tseslint.config(
     // TeX only through KaTeX with trust: false (ui/katexView.ts); no eval of any kind (CSP).
     files: ['src/**/*.ts'],
     rules: {
-      'no-restricted-properties': [
-        'error',
-        ...[
-          'innerHTML',
-          'outerHTML',
-          'insertAdjacentHTML',
-          'createContextualFragment',
-          'srcdoc',
-        ].map((property) => ({
-          property,
-          message: 'Build DOM with h() and textContent (ui/dom.ts).',
-        })),
-        { object: 'document', property: 'write', message: 'Build DOM with h() (ui/dom.ts).' },
-        { object: 'document', property: 'writeln', message: 'Build DOM with h() (ui/dom.ts).' },
-      ],
+      'no-restricted-properties': ['error', ...NO_MARKUP_PROPERTIES],
       'no-eval': 'error',
       'no-implied-eval': 'error',
       'no-new-func': 'error',
@@ -60,5 +55,42 @@ export default tseslint.config(
   {
     files: ['src/tex/**/*.ts'],
     rules: { 'no-restricted-imports': ['error', { patterns: ['../ui/*', '../render/*'] }] },
+  },
+  {
+    // The practice core (exercises, checking, progress) is pure too: it may use math and tex
+    // only, so the practice scene's UI can be rebuilt on it and Node tests run it as it is.
+    files: ['src/practice/**/*.ts'],
+    rules: {
+      'no-restricted-imports': [
+        'error',
+        {
+          patterns: [
+            'katex',
+            '../ui',
+            '../ui/*',
+            '../render',
+            '../render/*',
+            '../embed',
+            '../embed/*',
+            '../../ui/*',
+            '../../render/*',
+            '../../embed/*',
+          ],
+        },
+      ],
+      'no-restricted-globals': [
+        'error',
+        'window',
+        'document',
+        'navigator',
+        'localStorage',
+        'sessionStorage',
+      ],
+      'no-restricted-properties': [
+        'error',
+        ...NO_MARKUP_PROPERTIES,
+        { object: 'Math', property: 'random', message: 'Draw from the seeded Random (random.ts).' },
+      ],
+    },
   },
 );
