@@ -36,5 +36,32 @@ export {
   MATCH_TOLERANCE,
 } from './kinds/matching';
 export type { MatchScore } from './kinds/matching';
+export { SETS, SET_IDS, isSetId, practiceSet, MIXED_SIZE } from './sets';
+export type { SetId, SetInfo, SetItem, PracticeSet } from './sets';
+export {
+  PROGRESS_STORAGE_KEY,
+  PROGRESS_VERSION,
+  MAX_RECENT,
+  emptyProgress,
+  exerciseKey,
+  exerciseState,
+  recordCheck,
+  recordSolutionShown,
+  parseProgress,
+  serializeProgress,
+} from './progress';
+export type { Progress, KindProgress, ExerciseState, RecentExercise } from './progress';
+export {
+  DEFAULT_LOCATION,
+  DEFAULT_SEED,
+  readPracticeLocation,
+  practiceParams,
+  exerciseAt,
+  exerciseIdAt,
+  nextLocation,
+  previousLocation,
+  parseSeed,
+} from './location';
+export type { PracticeLocation, ParamSource } from './location';
 export { MAX_SEED, isSeed } from './random';
 export { FRIENDLY, T_VALUES, isFriendly } from './exact';
