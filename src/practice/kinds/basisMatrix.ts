@@ -185,18 +185,13 @@ function regularSteps(
   return steps;
 }
 
-export function basisMatrixExercise(random: Random, seed: number): Exercise {
-  const singular = random.chance(1, 3);
-  const constraints = singular
-    ? drawUntil(random, proposeSingular, () =>
-        lectureOrder([constraint(0, 0), constraint(0, 1), constraint(1, 0), constraint(1, 0)]),
-      )
-    : drawUntil(random, proposeRegular, () =>
-        lectureOrder([constraint(0, 0), constraint(0, 1), constraint(1, 0), constraint(1, 1)]),
-      );
-  const column = singular || random.chance(1, 4) ? undefined : random.below(4);
-  const a = constraintMatrixOf(constraints);
-  const result = invertExact(a);
+/** A; "a cubic?"; and, for a set that determines one, M or its asked column, opened by the choice. */
+function basisMatrixParts(
+  constraints: readonly Constraint[],
+  a: RationalMatrix,
+  result: InversionResult,
+  column: number | undefined,
+): Part[] {
   const parts: Part[] = [
     gridPart({
       id: 'A',
@@ -246,6 +241,22 @@ export function basisMatrixExercise(random: Random, seed: number): Exercise {
           }),
     );
   }
+  return parts;
+}
+
+export function basisMatrixExercise(random: Random, seed: number): Exercise {
+  const singular = random.chance(1, 3);
+  const constraints = singular
+    ? drawUntil(random, proposeSingular, () =>
+        lectureOrder([constraint(0, 0), constraint(0, 1), constraint(1, 0), constraint(1, 0)]),
+      )
+    : drawUntil(random, proposeRegular, () =>
+        lectureOrder([constraint(0, 0), constraint(0, 1), constraint(1, 0), constraint(1, 1)]),
+      );
+  const column = singular || random.chance(1, 4) ? undefined : random.below(4);
+  const a = constraintMatrixOf(constraints);
+  const result = invertExact(a);
+  const parts = basisMatrixParts(constraints, a, result, column);
   const list = constraints.map((c, i) => `${constraintTex(c)} = G_${i + 1}`).join(',\\quad ');
   const rows = constraints.map(
     (c) => [`${constraintTex(c)}:`, `\\;${rowTex(powerRow(c.derivative, c.t))}`] as const,
