@@ -153,5 +153,27 @@ describe('basis-matrix', () => {
     const texts = e.solution.steps.map((s) => s.text).join(' ');
     expect(texts).toContain('rank 3');
     expect(texts).toContain('nothing fixes $d$');
+    expect(texts).toContain('at most two second-derivative constraints can be independent');
+  });
+
+  it('names a repeated constraint as such', () => {
+    let found = 0;
+    for (let seed = 0; seed < 300; seed++) {
+      const e = exercise('basis-matrix', seed);
+      if (e.data.kind !== 'basis-matrix' || !e.data.singular) continue;
+      const cs = e.data.constraints;
+      const twice = cs.findIndex(
+        (c, i) =>
+          i > 0 && cs.slice(0, i).some((d) => d.derivative === c.derivative && d.t.equals(c.t)),
+      );
+      const text = e.solution.steps[1]!.text;
+      if (
+        twice >= 0 &&
+        /^Constraint \d is constraint \d again: .* twice says nothing new\.$/.test(text)
+      )
+        found++;
+      else if (twice >= 0) throw new Error(`seed ${seed}: ${text}`);
+    }
+    expect(found).toBeGreaterThan(10);
   });
 });

@@ -131,10 +131,23 @@ function eliminationSteps(a: RationalMatrix, steps: readonly InversionStep[]): S
 function singularSteps(
   result: Extract<InversionResult, { kind: 'singular' }>,
   a: RationalMatrix,
+  constraints: readonly Constraint[],
 ): Step[] {
   const steps: Step[] = [];
   const first = result.dependent[0];
-  if (first) {
+  const term = first?.combination[0];
+  const repeated =
+    first !== undefined &&
+    term !== undefined &&
+    first.combination.length === 1 &&
+    term.coefficient.equals(Rational.ONE) &&
+    sameConstraint(constraints[first.row]!, constraints[term.row]!);
+  if (first && repeated) {
+    steps.push({
+      text: `Constraint ${first.row + 1} is constraint ${term.row + 1} again: $${constraintTex(constraints[first.row]!)}$ twice says nothing new.`,
+      tex: `\\mathbf{A}_${first.row + 1} = \\mathbf{A}_${term.row + 1} = ${rowTex(a[first.row] ?? [])}`,
+    });
+  } else if (first) {
     const combination = weightedSumTex(
       first.combination.map((term) => ({
         coefficient: term.coefficient,
@@ -155,6 +168,11 @@ function singularSteps(
   steps.push({
     text: `So only ${result.rank} of the 4 rows are independent ($\\mathbf{A}$ has rank ${result.rank}): $\\mathbf{A}$ is singular and has no inverse, there is no basis matrix $\\mathbf{M}$, and these constraints determine no cubic — some geometry fits none, the rest fits infinitely many.`,
   });
+  if (constraints.filter((c) => c.derivative === 2).length >= 3) {
+    steps.push({
+      text: "$\\mathbf{T}''(t) = [6t\\;\\; 2\\;\\; 0\\;\\; 0]$ only reaches $a$ and $b$: at most two second-derivative constraints can be independent.",
+    });
+  }
   const column = (j: number): boolean => a.every((r) => r[j]?.isZero() ?? true);
   if (column(3)) {
     steps.push({
@@ -266,7 +284,9 @@ export function basisMatrixExercise(random: Random, seed: number): Exercise {
       text: "Each constraint $\\mathbf{Q}^{(k)}(t_i) = G_i$ contributes its row $\\mathbf{T}^{(k)}(t_i)$ ($\\mathbf{T}$, $\\mathbf{T}'$ or $\\mathbf{T}''$ at $t_i$), in the order of $\\mathbf{G}$:",
       tex: `\\begin{aligned}${rows.map(([l, r]) => `${l} &${r}`).join(' \\\\ ')}\\end{aligned} \\qquad \\mathbf{A} = ${matrixTex(a)}`,
     },
-    ...(result.kind === 'inverse' ? regularSteps(result, a, column) : singularSteps(result, a)),
+    ...(result.kind === 'inverse'
+      ? regularSteps(result, a, column)
+      : singularSteps(result, a, constraints)),
   ];
   return {
     kind: 'basis-matrix',

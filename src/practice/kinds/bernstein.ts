@@ -58,7 +58,9 @@ function valueTex(n: number, i: number, t: Rational, value: Rational): string {
       [wrap(s), n - i],
     ]),
   ];
-  if (i > 1 || n - i > 1) {
+  // The powers as numbers, when that is a step of its own (not for one bare factor like (1/2)^4).
+  const factors = (i > 0 ? 1 : 0) + (n - i > 0 ? 1 : 0);
+  if ((i > 1 || n - i > 1) && (c !== 1 || factors > 1)) {
     lines.push(
       productTex(c, [
         [smallTex(t.pow(i)), Math.min(i, 1)],
