@@ -7,8 +7,14 @@ import { basis } from './basisMatrix';
 import type { BasisId } from './basisMatrix';
 import { freezeMatrix, multiply } from './matrix';
 import type { Matrix } from './matrix';
-import { geometryFromMatrix, geometryMatrix } from './geometryVector';
-import type { GeometryVector } from './geometryVector';
+import {
+  geometryFromMatrix,
+  geometryFromMatrix3,
+  geometryMatrix,
+  geometryMatrix3,
+  isSpaceGeometry,
+} from './geometryVector';
+import type { GeometryVector, GeometryVector3 } from './geometryVector';
 
 const exactMemo = new Map<string, RationalMatrix>();
 const numberMemo = new Map<string, Matrix>();
@@ -26,15 +32,27 @@ export function conversionMatrix(from: BasisId, to: BasisId): RationalMatrix {
   return found;
 }
 
+/** The coordinates of G's rows: 3 when every row has x, y and z, else the plane's 2. */
+function columnsOf(g: GeometryVector | GeometryVector3): 2 | 3 {
+  return isSpaceGeometry(g) ? 3 : 2;
+}
+
 /**
  * G_to = M_to^-1 · M_from · G_from: the same curve described in the other basis's terms.
  * Worked out exactly (each coordinate is a dyadic fraction, the conversion a rational matrix)
  * and rounded once at the end, so integers that convert to integers stay integers and a round
- * trip through any bases comes back as close as one rounding allows.
+ * trip through any bases comes back as close as one rounding allows. A plane G (x, y) gives a
+ * plane G; a space G (x, y, z in every row) gives a space G, each column converted alike.
  */
-export function convertGeometry(from: BasisId, to: BasisId, g: GeometryVector): GeometryVector {
+export function convertGeometry(from: BasisId, to: BasisId, g: GeometryVector): GeometryVector;
+export function convertGeometry(from: BasisId, to: BasisId, g: GeometryVector3): GeometryVector3;
+export function convertGeometry(
+  from: BasisId,
+  to: BasisId,
+  g: GeometryVector | GeometryVector3,
+): GeometryVector | GeometryVector3 {
   const m = conversionMatrix(from, to);
-  const columns = geometryMatrix(g)[0]?.length ?? 2;
+  const columns = columnsOf(g);
   const exact = g.map((row) =>
     Array.from({ length: columns }, (_, c) => Rational.fromNumber(row[c as 0] ?? 0)),
   );
@@ -47,16 +65,27 @@ export function convertGeometry(from: BasisId, to: BasisId, g: GeometryVector): 
           .toNumber() || 0,
     ),
   );
-  return geometryFromMatrix(out);
+  return columns === 3 ? geometryFromMatrix3(out) : geometryFromMatrix(out);
 }
 
 /** The same conversion in floats, for hot paths that need no exactness (continuity's frame). */
-export function convertGeometryFast(from: BasisId, to: BasisId, g: GeometryVector): GeometryVector {
+export function convertGeometryFast(from: BasisId, to: BasisId, g: GeometryVector): GeometryVector;
+export function convertGeometryFast(
+  from: BasisId,
+  to: BasisId,
+  g: GeometryVector3,
+): GeometryVector3;
+export function convertGeometryFast(
+  from: BasisId,
+  to: BasisId,
+  g: GeometryVector | GeometryVector3,
+): GeometryVector | GeometryVector3 {
   const key = `${from}>${to}`;
   let m = numberMemo.get(key);
   if (m === undefined) {
     m = freezeMatrix(toNumbers(conversionMatrix(from, to)));
     numberMemo.set(key, m);
   }
+  if (isSpaceGeometry(g)) return geometryFromMatrix3(multiply(m, geometryMatrix3(g)));
   return geometryFromMatrix(multiply(m, geometryMatrix(g)));
 }

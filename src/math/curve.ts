@@ -44,6 +44,12 @@ export function acceleration(c: Matrix, t: number): number[] {
   return out;
 }
 
+/** Q'''(t) = T'''(t) · C = [6 0 0 0] · C = 6a: the same at every t (torsion needs it). */
+export function thirdDerivative(c: Matrix): number[] {
+  const [a] = rowsOf(c);
+  return a.map((x) => 6 * x);
+}
+
 /** The four rows a, b, c, d of C, each of the same length (a ragged C is a bug: RangeError). */
 function rowsOf(
   c: Matrix,

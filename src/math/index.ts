@@ -1,6 +1,7 @@
 /** The math core's public surface: pure TypeScript, no DOM, Q(t) = T · M · G throughout. */
 
 export * from './vector';
+export * from './vector3';
 export * from './matrix';
 export * from './rational';
 export {

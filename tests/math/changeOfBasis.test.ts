@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import type { BasisId, GeometryVector } from '../../src/math';
+import type { BasisId, GeometryVector, GeometryVector3 } from '../../src/math';
 import {
   BASIS_IDS,
   basis,
@@ -9,12 +9,24 @@ import {
   convertGeometry,
   equalsExact,
   evaluate,
+  convertGeometryFast,
+  dropZ,
   geometryMatrix,
+  geometryMatrix3,
   hermiteFromBezier,
   identityExact,
   multiplyExact,
 } from '../../src/math';
-import { RUNS, asStrings, basisId, expectClose, geometry, parameter, sizeOf } from './support';
+import {
+  RUNS,
+  asStrings,
+  basisId,
+  expectClose,
+  geometry,
+  geometry3,
+  parameter,
+  sizeOf,
+} from './support';
 
 describe('change of basis: G_to = M_to^-1 · M_from · G_from', () => {
   it('is M_hb from Bezier to Hermite, and the identity within one basis', () => {
@@ -104,5 +116,74 @@ describe('convertGeometry is exact, rounded once', () => {
       from = to;
     }
     expect(g).toEqual(arch);
+  });
+});
+
+describe('convertGeometry in space: three columns, each converted as the plane converts x and y', () => {
+  it('keeps the space curve for any pair of bases, and converting back is the identity', () => {
+    fc.assert(
+      fc.property(basisId, basisId, geometry3, parameter, (from, to, g, t) => {
+        const converted = convertGeometry(from, to, g);
+        expect(converted.every((row) => row.length === 3)).toBe(true);
+        const size = sizeOf([...g, ...converted]) * 10;
+        const before = evaluate(coefficients(basis(from).matrix, geometryMatrix3(g)), t);
+        const after = evaluate(coefficients(basis(to).matrix, geometryMatrix3(converted)), t);
+        expectClose(after, before, size);
+        convertGeometry(to, from, converted).forEach((row, i) =>
+          expectClose(row, g[i] ?? [], size),
+        );
+      }),
+      RUNS,
+    );
+  });
+
+  it('gives x and y exactly what the plane gives, and z as the plane gives a column', () => {
+    fc.assert(
+      fc.property(basisId, basisId, geometry3, (from, to, g) => {
+        const space = convertGeometry(from, to, g);
+        expect(dropZ(space)).toEqual(convertGeometry(from, to, dropZ(g)));
+        const zAsX: GeometryVector = [
+          [g[0][2], 0],
+          [g[1][2], 0],
+          [g[2][2], 0],
+          [g[3][2], 0],
+        ];
+        expect(space.map((row) => row[2])).toEqual(
+          convertGeometry(from, to, zAsX).map((row) => row[0]),
+        );
+      }),
+      RUNS,
+    );
+  });
+
+  it('keeps integers integers through every basis and back, z too', () => {
+    const arch: GeometryVector3 = [
+      [0, 0, 0],
+      [1, 3, 2],
+      [4, 3, -2],
+      [5, 0, 7],
+    ];
+    let g: GeometryVector3 = arch;
+    let from: BasisId = 'bezier';
+    for (const to of ['hermite', 'catmull-rom', 'bspline', 'hermite', 'bezier'] as const) {
+      g = convertGeometry(from, to, g);
+      from = to;
+    }
+    expect(g).toEqual(arch);
+  });
+
+  it('converts in floats too (convertGeometryFast), three columns in, three out', () => {
+    fc.assert(
+      fc.property(basisId, basisId, geometry3, (from, to, g) => {
+        const fast = convertGeometryFast(from, to, g);
+        const exact = convertGeometry(from, to, g);
+        const size = sizeOf(g) * 10;
+        fast.forEach((row, i) => {
+          expect(row.length).toBe(3);
+          expectClose(row, exact[i] ?? [], size);
+        });
+      }),
+      RUNS,
+    );
   });
 });

@@ -11,6 +11,7 @@ import {
   packCoefficients,
   powers,
   sampleCurve,
+  thirdDerivative,
   toNumbers,
   velocity,
 } from '../../src/math';
@@ -61,6 +62,18 @@ describe('Q(t) = T · C', () => {
     expect(acceleration(C, 2)).toEqual([12, 4]);
   });
 
+  it("has Q''' = T'''·C = [6 0 0 0]·C = 6a, in every column", () => {
+    expect(thirdDerivative(C)).toEqual([6, 0]);
+    const space = [
+      [1, -2, 0.5],
+      [9, 9, 9],
+      [9, 9, 9],
+      [9, 9, 9],
+    ];
+    expect(thirdDerivative(space)).toEqual([6, -12, 3]);
+    expect(() => thirdDerivative([[1, 2]])).toThrow(RangeError);
+  });
+
   it('refuses a C without the four rows a, b, c, d', () => {
     expect(() => evaluate([[1, 2]], 0)).toThrow(RangeError);
     expect(() => velocity([], 0)).toThrow(RangeError);
@@ -75,6 +88,7 @@ describe('Q(t) = T · C', () => {
           [0, 1].map((j) => ((f(c, t + h)[j] ?? 0) - (f(c, t - h)[j] ?? 0)) / (2 * h));
         expectClose(velocity(c, t), difference(evaluate), size, 1e-6);
         expectClose(acceleration(c, t), difference(velocity), size, 1e-6);
+        expectClose(thirdDerivative(c), difference(acceleration), size, 1e-6);
       }),
       RUNS,
     );

@@ -3,7 +3,15 @@
 import fc from 'fast-check';
 import { expect } from 'vitest';
 import { BASIS_IDS, Rational } from '../../src/math';
-import type { BasisId, GeometryVector, Matrix, RationalMatrix, Vec2 } from '../../src/math';
+import type {
+  BasisId,
+  GeometryVector,
+  GeometryVector3,
+  Matrix,
+  RationalMatrix,
+  Vec2,
+  Vec3,
+} from '../../src/math';
 
 /** Every property runs at least this often. */
 export const RUNS = { numRuns: 1000 } as const;
@@ -14,6 +22,10 @@ export const coordinate = fc.double({ min: -1000, max: 1000, noNaN: true });
 export const point: fc.Arbitrary<Vec2> = fc.tuple(coordinate, coordinate);
 
 export const geometry: fc.Arbitrary<GeometryVector> = fc.tuple(point, point, point, point);
+
+export const point3: fc.Arbitrary<Vec3> = fc.tuple(coordinate, coordinate, coordinate);
+
+export const geometry3: fc.Arbitrary<GeometryVector3> = fc.tuple(point3, point3, point3, point3);
 
 export const parameter = fc.double({ min: 0, max: 1, noNaN: true });
 
