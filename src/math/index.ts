@@ -32,3 +32,5 @@ export * from './naturalSpline';
 export * from './format';
 export * from './convexHull';
 export * from './segmentChain';
+export * from './parametricCurve';
+export * from './frenet';

@@ -1,0 +1,174 @@
+/**
+ * Curves given by their derivatives: what arc length, the Frenet frame, curvature and torsion
+ * need of a curve, and nothing more. A cubic segment Q(t) = T·C is one such curve; so is any
+ * curve whose derivatives are known in closed form (a helix, which no cubic is exactly), so the
+ * differential geometry can be checked against closed forms and a cubic checked through the
+ * same door.
+ *
+ * Conventions:
+ * - The parameter t runs over [start, end]; a cubic segment's is [0, 1].
+ * - The jet at t is Q(t), Q'(t), Q''(t), Q'''(t) (point, velocity, acceleration, jerk).
+ * - `scale` is a length typical of |Q'|, |Q''| and |Q'''| on [start, end]: what "the speed is
+ *   zero" or "the curve is straight here" is measured against (frenet.ts). It must not depend
+ *   on where the curve sits (no translation in it), so the verdicts do not either.
+ */
+
+import type { Matrix } from './matrix';
+import { columnCount } from './matrix';
+import type { Vec2 } from './vector';
+import type { Vec3 } from './vector3';
+import { basis } from './basisMatrix';
+import type { BasisId } from './basisMatrix';
+import { coefficients } from './curve';
+import { geometryMatrix, geometryMatrix3 } from './geometryVector';
+import type { GeometryVector, GeometryVector3 } from './geometryVector';
+
+/** Q(t) and its first three derivatives at one t. */
+export interface Jet<V> {
+  /** Q(t). */
+  readonly point: V;
+  /** Q'(t). */
+  readonly velocity: V;
+  /** Q''(t). */
+  readonly acceleration: V;
+  /** Q'''(t). */
+  readonly jerk: V;
+}
+
+export type Jet2 = Jet<Vec2>;
+export type Jet3 = Jet<Vec3>;
+
+/** What arc length needs: a parameter interval, a scale, and the speed |Q'(t)|. */
+export interface CurveDomain {
+  readonly start: number;
+  readonly end: number;
+  /** A length typical of |Q'|, |Q''|, |Q'''| on the domain, independent of translation. */
+  readonly scale: number;
+  /** |Q'(t)|. */
+  speed(t: number): number;
+}
+
+/** A plane curve by its derivatives. */
+export interface ParametricCurve2 extends CurveDomain {
+  jet(t: number): Jet2;
+}
+
+/** A space curve by its derivatives. */
+export interface ParametricCurve3 extends CurveDomain {
+  jet(t: number): Jet3;
+}
+
+/** What a caller writes to define a curve by its derivatives (the speed follows from them). */
+export interface CurveDefinition<V> {
+  readonly start: number;
+  readonly end: number;
+  readonly scale: number;
+  jet(t: number): Jet<V>;
+}
+
+/** A space curve from its jet, e.g. the helix (r cos t, r sin t, h t) with scale √(r² + h²). */
+export function defineCurve3(definition: CurveDefinition<Vec3>): ParametricCurve3 {
+  const { start, end, scale, jet } = definition;
+  return {
+    start,
+    end,
+    scale,
+    jet,
+    speed: (t) => {
+      const v = jet(t).velocity;
+      return Math.hypot(v[0], v[1], v[2]);
+    },
+  };
+}
+
+/** A plane curve from its jet. */
+export function defineCurve2(definition: CurveDefinition<Vec2>): ParametricCurve2 {
+  const { start, end, scale, jet } = definition;
+  return {
+    start,
+    end,
+    scale,
+    jet,
+    speed: (t) => {
+      const v = jet(t).velocity;
+      return Math.hypot(v[0], v[1]);
+    },
+  };
+}
+
+/** The rows a, b, c of C as numbers per column, and the scale of the cubic they make. */
+function cubicParts(c: Matrix, columns: number) {
+  if (c.length !== 4) throw new RangeError(`C has the 4 rows a, b, c, d, got ${c.length}`);
+  if (columnCount(c) !== columns)
+    throw new RangeError(`C needs ${columns} columns, got ${columnCount(c)}`);
+  const [a, b, cc, d] = [c[0]!, c[1]!, c[2]!, c[3]!];
+  const norm = (row: readonly number[]) => Math.hypot(...row);
+  const [na, nb, nc] = [norm(a), norm(b), norm(cc)];
+  // Bounds of |Q'|, |Q''|, |Q'''| on [0, 1]; rows a, b, c only, so translation leaves it alone.
+  const scale = Math.max(3 * na + 2 * nb + nc, 6 * na + 2 * nb);
+  return { a, b, c: cc, d, scale };
+}
+
+/** Q^(k)(t) of one column by Horner. */
+function columnJet(a: number, b: number, c: number, d: number, t: number) {
+  return {
+    point: ((a * t + b) * t + c) * t + d,
+    velocity: (3 * a * t + 2 * b) * t + c,
+    acceleration: 6 * a * t + 2 * b,
+    jerk: 6 * a,
+  };
+}
+
+/** The space cubic Q(t) = T·C, t in [0, 1], for a C of 4 rows and 3 columns (x, y, z). */
+export function cubicCurve3(c: Matrix): ParametricCurve3 {
+  const p = cubicParts(c, 3);
+  const jet = (t: number): Jet3 => {
+    const x = columnJet(p.a[0]!, p.b[0]!, p.c[0]!, p.d[0]!, t);
+    const y = columnJet(p.a[1]!, p.b[1]!, p.c[1]!, p.d[1]!, t);
+    const z = columnJet(p.a[2]!, p.b[2]!, p.c[2]!, p.d[2]!, t);
+    return {
+      point: [x.point, y.point, z.point],
+      velocity: [x.velocity, y.velocity, z.velocity],
+      acceleration: [x.acceleration, y.acceleration, z.acceleration],
+      jerk: [x.jerk, y.jerk, z.jerk],
+    };
+  };
+  const speed = (t: number): number =>
+    Math.hypot(
+      (3 * p.a[0]! * t + 2 * p.b[0]!) * t + p.c[0]!,
+      (3 * p.a[1]! * t + 2 * p.b[1]!) * t + p.c[1]!,
+      (3 * p.a[2]! * t + 2 * p.b[2]!) * t + p.c[2]!,
+    );
+  return { start: 0, end: 1, scale: p.scale, jet, speed };
+}
+
+/** The plane cubic Q(t) = T·C, t in [0, 1], for a C of 4 rows and 2 columns (x, y). */
+export function cubicCurve2(c: Matrix): ParametricCurve2 {
+  const p = cubicParts(c, 2);
+  const jet = (t: number): Jet2 => {
+    const x = columnJet(p.a[0]!, p.b[0]!, p.c[0]!, p.d[0]!, t);
+    const y = columnJet(p.a[1]!, p.b[1]!, p.c[1]!, p.d[1]!, t);
+    return {
+      point: [x.point, y.point],
+      velocity: [x.velocity, y.velocity],
+      acceleration: [x.acceleration, y.acceleration],
+      jerk: [x.jerk, y.jerk],
+    };
+  };
+  const speed = (t: number): number =>
+    Math.hypot(
+      (3 * p.a[0]! * t + 2 * p.b[0]!) * t + p.c[0]!,
+      (3 * p.a[1]! * t + 2 * p.b[1]!) * t + p.c[1]!,
+    );
+  return { start: 0, end: 1, scale: p.scale, jet, speed };
+}
+
+/** The segment T·M·G of a basis and a space geometry vector, as a curve. */
+export function segmentCurve3(id: BasisId, g: GeometryVector3): ParametricCurve3 {
+  return cubicCurve3(coefficients(basis(id).matrix, geometryMatrix3(g)));
+}
+
+/** The segment T·M·G of a basis and a plane geometry vector, as a curve. */
+export function segmentCurve2(id: BasisId, g: GeometryVector): ParametricCurve2 {
+  return cubicCurve2(coefficients(basis(id).matrix, geometryMatrix(g)));
+}
