@@ -4,6 +4,7 @@ import { Rational } from './rational';
 import type { Polynomial } from './polynomial';
 import { lerp, vec2 } from './vector';
 import type { Vec2 } from './vector';
+import type { GeometryVector, GeometryVector3 } from './geometryVector';
 
 function checkDegree(n: number): void {
   if (!Number.isInteger(n) || n < 0) throw new RangeError(`degree must be a natural number: ${n}`);
@@ -86,4 +87,36 @@ export function bernsteinCurvePoint(points: readonly Vec2[], t: number): Vec2 {
     y += weight * p[1];
   });
   return [x, y];
+}
+
+/** (1 - t)·a + t·b for points of any dimension. */
+function lerpN(a: readonly number[], b: readonly number[], t: number): number[] {
+  const s = 1 - t;
+  return a.map((x, i) => s * x + t * (b[i] ?? 0));
+}
+
+/**
+ * De Casteljau's split of a cubic Bezier segment P1..P4 at t: the Bezier segments that trace
+ * Q on [0, t] and on [t, 1], each over its own t in [0, 1]. They meet at Q(t), which both
+ * share exactly; in the plane or in space alike.
+ */
+export function splitBezier(g: GeometryVector, t: number): [GeometryVector, GeometryVector];
+export function splitBezier(g: GeometryVector3, t: number): [GeometryVector3, GeometryVector3];
+export function splitBezier(
+  g: GeometryVector | GeometryVector3,
+  t: number,
+): [GeometryVector, GeometryVector] | [GeometryVector3, GeometryVector3] {
+  const [p1, p2, p3, p4] = g;
+  const p12 = lerpN(p1, p2, t);
+  const p23 = lerpN(p2, p3, t);
+  const p34 = lerpN(p3, p4, t);
+  const p123 = lerpN(p12, p23, t);
+  const p234 = lerpN(p23, p34, t);
+  const q = lerpN(p123, p234, t);
+  const halves = [
+    [[...p1], p12, p123, q],
+    [[...q], p234, p34, [...p4]],
+  ];
+  // The rows have g's own dimension: lerpN keeps the length of its first point.
+  return halves as unknown as [GeometryVector, GeometryVector] | [GeometryVector3, GeometryVector3];
 }

@@ -34,3 +34,4 @@ export * from './convexHull';
 export * from './segmentChain';
 export * from './parametricCurve';
 export * from './frenet';
+export * from './arcLength';

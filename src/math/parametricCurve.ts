@@ -46,6 +46,12 @@ export interface CurveDomain {
   readonly scale: number;
   /** |Q'(t)|. */
   speed(t: number): number;
+  /**
+   * Parameters inside the domain, in order, where the speed may bend sharply or touch 0 (a
+   * cusp): arc length integrates up to each and on from it. A cubic gives the minima and
+   * maxima of its speed; a curve given by its jet may give none.
+   */
+  readonly breaks?: readonly number[];
 }
 
 /** A plane curve by its derivatives. */
@@ -109,6 +115,64 @@ function cubicParts(c: Matrix, columns: number) {
   return { a, b, c: cc, d, scale };
 }
 
+/** p(t) for number coefficients, highest power first. */
+function horner(p: readonly number[], t: number): number {
+  let value = 0;
+  for (const c of p) value = value * t + c;
+  return value;
+}
+
+/**
+ * The t in (lo, hi) where p (highest power first) changes sign, in order, each to the last bit
+ * by bisection: p is monotone between the places where p' changes sign, so each stretch holds
+ * at most one. No formula, so no cancellation in it; any degree.
+ */
+function signChanges(p: readonly number[], lo: number, hi: number): number[] {
+  const first = p.findIndex((c) => c !== 0);
+  if (first < 0 || first >= p.length - 1) return [];
+  const q = p.slice(first);
+  const n = q.length - 1;
+  const derivative = q.slice(0, n).map((c, i) => c * (n - i));
+  const edges = [lo, ...signChanges(derivative, lo, hi), hi];
+  const roots: number[] = [];
+  for (let j = 1; j < edges.length; j++) {
+    let [a, b] = [edges[j - 1]!, edges[j]!];
+    const fa = horner(q, a);
+    if (!(fa * horner(q, b) < 0)) continue;
+    for (let i = 0; i < 200; i++) {
+      const mid = (a + b) / 2;
+      if (mid <= a || mid >= b) break;
+      if (horner(q, mid) * fa > 0) a = mid;
+      else b = mid;
+    }
+    // A sign change closer to an end than the floats can tell is no break inside.
+    if (a > lo && a < hi) roots.push(a);
+  }
+  return roots;
+}
+
+/**
+ * Where |Q'|² = |3a t² + 2b t + c|² has a minimum or maximum on (0, 1): the sign changes of
+ * Q'·Q'' = 18|a|² t³ + 18 a·b t² + (4|b|² + 6 a·c) t + 2 b·c. Between them the speed is
+ * monotone and smooth (at a cusp |Q'| has a kink, at a sharp turn nearly one), so arc length
+ * integrates up to them and on from them.
+ */
+function speedBreaks(a: readonly number[], b: readonly number[], c: readonly number[]): number[] {
+  const dot = (u: readonly number[], v: readonly number[]) =>
+    u.reduce((sum, x, i) => sum + x * (v[i] ?? 0), 0);
+  return signChanges(
+    [18 * dot(a, a), 18 * dot(a, b), 4 * dot(b, b) + 6 * dot(a, c), 2 * dot(b, c)],
+    0,
+    1,
+  );
+}
+
+/** √(x² + y² + z²), by hypot only where the squares would under- or overflow (it is slow). */
+function norm3(x: number, y: number, z: number): number {
+  const r = Math.sqrt(x * x + y * y + z * z);
+  return r > 1e-150 && r < 1e150 ? r : Math.hypot(x, y, z);
+}
+
 /** Q^(k)(t) of one column by Horner. */
 function columnJet(a: number, b: number, c: number, d: number, t: number) {
   return {
@@ -133,13 +197,14 @@ export function cubicCurve3(c: Matrix): ParametricCurve3 {
       jerk: [x.jerk, y.jerk, z.jerk],
     };
   };
+  const [a, b, cc] = [p.a, p.b, p.c];
   const speed = (t: number): number =>
-    Math.hypot(
-      (3 * p.a[0]! * t + 2 * p.b[0]!) * t + p.c[0]!,
-      (3 * p.a[1]! * t + 2 * p.b[1]!) * t + p.c[1]!,
-      (3 * p.a[2]! * t + 2 * p.b[2]!) * t + p.c[2]!,
+    norm3(
+      (3 * a[0]! * t + 2 * b[0]!) * t + cc[0]!,
+      (3 * a[1]! * t + 2 * b[1]!) * t + cc[1]!,
+      (3 * a[2]! * t + 2 * b[2]!) * t + cc[2]!,
     );
-  return { start: 0, end: 1, scale: p.scale, jet, speed };
+  return { start: 0, end: 1, scale: p.scale, jet, speed, breaks: speedBreaks(a, b, cc) };
 }
 
 /** The plane cubic Q(t) = T·C, t in [0, 1], for a C of 4 rows and 2 columns (x, y). */
@@ -155,12 +220,10 @@ export function cubicCurve2(c: Matrix): ParametricCurve2 {
       jerk: [x.jerk, y.jerk],
     };
   };
+  const [a, b, cc] = [p.a, p.b, p.c];
   const speed = (t: number): number =>
-    Math.hypot(
-      (3 * p.a[0]! * t + 2 * p.b[0]!) * t + p.c[0]!,
-      (3 * p.a[1]! * t + 2 * p.b[1]!) * t + p.c[1]!,
-    );
-  return { start: 0, end: 1, scale: p.scale, jet, speed };
+    norm3((3 * a[0]! * t + 2 * b[0]!) * t + cc[0]!, (3 * a[1]! * t + 2 * b[1]!) * t + cc[1]!, 0);
+  return { start: 0, end: 1, scale: p.scale, jet, speed, breaks: speedBreaks(a, b, cc) };
 }
 
 /** The segment T·M·G of a basis and a space geometry vector, as a curve. */

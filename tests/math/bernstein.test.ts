@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import {
+  basis,
   bernstein,
   bernsteinCurvePoint,
   bernsteinPolynomial,
@@ -13,10 +14,12 @@ import {
   evaluatePolynomial,
   formatPolynomial,
   geometryMatrix,
+  geometryMatrix3,
+  splitBezier,
   toNumbers,
 } from '../../src/math';
-import type { Vec2 } from '../../src/math';
-import { RUNS, expectClose, geometry, parameter, point, sizeOf } from './support';
+import type { GeometryVector, GeometryVector3, Vec2 } from '../../src/math';
+import { RUNS, expectClose, geometry, geometry3, parameter, point, sizeOf } from './support';
 
 const degree = fc.integer({ min: 1, max: 12 });
 const controlPolygon = fc.array(point, { minLength: 1, maxLength: 13 });
@@ -163,6 +166,42 @@ describe('degree elevation', () => {
           sizeOf(points) * points.length,
           1e-10,
         );
+      }),
+      RUNS,
+    );
+  });
+});
+
+describe("splitting a cubic Bezier segment at t (de Casteljau's construction)", () => {
+  it('gives two segments tracing Q on [0, t] and [t, 1], meeting exactly at Q(t), in the plane', () => {
+    fc.assert(
+      fc.property(geometry, parameter, parameter, (g, t, u) => {
+        const [left, right] = splitBezier(g, t);
+        const q = (rows: GeometryVector, at: number) =>
+          evaluate(coefficients(basis('bezier').matrix, geometryMatrix(rows)), at);
+        const size = sizeOf(g) * 20;
+        expectClose(q(left, u), q(g, t * u), size);
+        expectClose(q(right, u), q(g, t + (1 - t) * u), size);
+        expect(left[3]).toEqual(right[0]);
+        expect(left[0]).toEqual(g[0]);
+        expect(right[3]).toEqual(g[3]);
+        expect(left.every((row) => row.length === 2)).toBe(true);
+      }),
+      RUNS,
+    );
+  });
+
+  it('and in space, every row keeping x, y and z', () => {
+    fc.assert(
+      fc.property(geometry3, parameter, parameter, (g, t, u) => {
+        const [left, right] = splitBezier(g, t);
+        const q = (rows: GeometryVector3, at: number) =>
+          evaluate(coefficients(basis('bezier').matrix, geometryMatrix3(rows)), at);
+        const size = sizeOf(g) * 20;
+        expectClose(q(left, u), q(g, t * u), size);
+        expectClose(q(right, u), q(g, t + (1 - t) * u), size);
+        expect(left[3]).toEqual(right[0]);
+        expect([...left, ...right].every((row) => row.length === 3)).toBe(true);
       }),
       RUNS,
     );

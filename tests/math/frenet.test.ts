@@ -101,7 +101,8 @@ describe('a cubic segment through the same interface', () => {
         expect([...jet.velocity]).toEqual(velocity(c, t));
         expect([...jet.acceleration]).toEqual(acceleration(c, t));
         expect([...jet.jerk]).toEqual(thirdDerivative(c));
-        expect(cubicCurve3(c).speed(t)).toBe(length3(jet.velocity));
+        const speed = length3(jet.velocity);
+        expect(Math.abs(cubicCurve3(c).speed(t) - speed)).toBeLessThanOrEqual(4e-16 * speed);
       }),
       RUNS,
     );
