@@ -35,3 +35,4 @@ export * from './segmentChain';
 export * from './parametricCurve';
 export * from './frenet';
 export * from './arcLength';
+export * from './spacePath';
