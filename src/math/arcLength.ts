@@ -8,10 +8,12 @@
  * piece, and a piece is accepted when its value and the sum over its two halves agree within
  * its share of `tolerance × length` (the halves' sum is kept, which is far more accurate than
  * the check). ARC_LENGTH_TOLERANCE = 10⁻¹⁰ relative to the length: a curve 10⁴ px long on a
- * screen is then right to a millionth of a pixel, and the speed of a cubic, the root of a
- * quartic, usually converges on the first or second split. Only where the speed touches 0
- * (a cusp: |Q'| has a kink there) does it split more, there alone (about twice per halving of
- * the piece, within a budget of 4000 halvings per integral that no cubic comes near).
+ * screen is then right to a millionth of a pixel. The speed of a cubic, the root of a quartic,
+ * is smooth except where it touches 0 (a cusp, or a segment turning back on itself: |Q'| has a
+ * kink there) or nearly does (a sharp turn); such a kink can fool the halves check, so the
+ * integral is first cut at the curve's `breaks` (a cubic's minima and maxima of |Q'|), and on
+ * each side the kink is an end, where the refinement converges. At most 4000 halvings per
+ * integral (a cusp needs about two per halving of the piece; no cubic comes near).
  *
  * ## The reparametrisation
  *
@@ -19,10 +21,13 @@
  * the tolerance), so s(t) and t(s) need one short integral each:
  * - `lengthAt(table, t)` is the table's s at the interval's start plus the integral from there;
  * - `parameterAt(table, s)` finds the interval by binary search, then t in it by bisection on
- *   that s(t) (each step integrates from the bracket's lower end, a short piece). Bisection decides by comparisons alone, so t(s) is monotone (s₁ < s₂ gives
- *   t(s₁) ≤ t(s₂)) even where rounding is not, and exact at the ends: t(0) = start,
- *   t(length) = end, and t(s(t_k)) = t_k at every sample where the speed is not zero.
- * Queries outside [0, length] are clamped to the ends (and NaN reads as 0).
+ *   that s(t), each step integrating from the bracket's lower end. Bisection decides by
+ *   comparisons alone, so t(s) is monotone (s₁ < s₂ gives t(s₁) ≤ t(s₂)) even where rounding
+ *   is not, and exact at the ends: t(0) = start, t(length) = end (start for a curve of length
+ *   0), and t(s(t_k)) = t_k at every sample where the speed is not zero.
+ * Queries outside [0, length] are clamped to the ends (and NaN reads as 0). A query costs about
+ * 50 bisection steps of one 5-point rule each: measured 13–24 µs once warm (the default
+ * flight path, a loaded 2-core machine), 0.2–0.6 ms to build that path's four tables.
  */
 
 import type { CurveDomain } from './parametricCurve';
