@@ -1,6 +1,7 @@
 /** The math core's public surface: pure TypeScript, no DOM, Q(t) = T · M · G throughout. */
 
 export * from './vector';
+export * from './vector3';
 export * from './matrix';
 export * from './rational';
 export {
@@ -31,3 +32,7 @@ export * from './naturalSpline';
 export * from './format';
 export * from './convexHull';
 export * from './segmentChain';
+export * from './parametricCurve';
+export * from './frenet';
+export * from './arcLength';
+export * from './spacePath';
