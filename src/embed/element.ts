@@ -4,8 +4,9 @@
  *   <curves-figure scene="hermite" g="0,0;4,0;3,6;3,-6" t="0.3"
  *                  parts="curve plot matrices" projector></curves-figure>
  *
- * Attributes are the app's URL state (`scene`, `basis`, `g`, `t`; `params` for
- * a scene's other settings), plus `parts` and `projector`. Changing one updates
+ * Attributes are the app's URL state (`scene`, `basis`, `g`, `t`; the practice
+ * scene's `kind`, `seed`, `set`, `item`; `params` for a scene's other settings),
+ * plus `parts` and `projector`. Changing one updates
  * the figure live; what the reader changes comes back out as attributes and as
  * a `change` event ({ scene, basis, g, geometry, t, params }). The figure lives
  * in a shadow root, so the page's CSS cannot reach it nor its CSS leak out;
@@ -49,9 +50,26 @@ export interface CurvesFigureDetail {
   readonly params: Readonly<Record<string, string>>;
 }
 
-const OBSERVED = ['scene', 'basis', 'g', 't', 'parts', 'projector', 'theme', 'params'] as const;
+const OBSERVED = [
+  'scene',
+  'basis',
+  'g',
+  't',
+  'parts',
+  'projector',
+  'theme',
+  'params',
+  'kind',
+  'seed',
+  'set',
+  'item',
+] as const;
 type Observed = (typeof OBSERVED)[number];
 const CURVE_KEYS = ['basis', 'g', 't'] as const;
+/** The practice scene's state as attributes of their own: `scene="practice" kind="…" seed="7"`. */
+const PRACTICE_KEYS = ['kind', 'seed', 'set', 'item'] as const;
+/** The URL keys a figure writes as attributes; a whole scene's others go into `params`. */
+const ATTRIBUTE_KEYS: readonly string[] = [...CURVE_KEYS, ...PRACTICE_KEYS];
 
 type Mounted =
   | { readonly kind: 'curve'; readonly scene: string; readonly figure: CurveFigure }
@@ -285,7 +303,7 @@ export class CurvesFigureElement extends HTMLElement {
     const scene = this.getAttribute('scene')?.trim() || 'lab';
     const params = new URLSearchParams(this.getAttribute('params') ?? '');
     params.set('scene', scene);
-    for (const key of CURVE_KEYS) {
+    for (const key of ATTRIBUTE_KEYS) {
       const value = this.getAttribute(key);
       if (value !== null) params.set(key, value);
     }
@@ -352,7 +370,7 @@ export class CurvesFigureElement extends HTMLElement {
     const rest = new URLSearchParams();
     const set: Record<string, string> = {};
     for (const [key, value] of Object.entries(detail.params)) {
-      if ((CURVE_KEYS as readonly string[]).includes(key)) set[key] = value;
+      if (ATTRIBUTE_KEYS.includes(key)) set[key] = value;
       else if (key !== 'scene') rest.set(key, value);
     }
     if (this.#mounted?.kind === 'scene' && (rest.size > 0 || this.hasAttribute('params'))) {
@@ -368,19 +386,30 @@ export class CurvesFigureElement extends HTMLElement {
     }
   }
 
-  /** The summary scene links to scenes as `?scene=…`: in a figure, that opens the scene here. */
+  /**
+   * Scenes link to scenes as `?scene=…` (the summary's links; practice's "See it live" with the
+   * exercise's state): in a figure, that opens the scene here, in the state the link gives.
+   */
   #followSceneLink(event: Event): void {
     const target = event.composedPath()[0];
     const link = target instanceof Element ? target.closest('a[href]') : null;
     const href = link?.getAttribute('href') ?? '';
     if (!href.startsWith('?')) return;
-    const next = new URLSearchParams(href.slice(1)).get('scene');
+    const query = new URLSearchParams(href.slice(1));
+    const next = query.get('scene');
     if (!next) return;
     event.preventDefault();
+    query.delete('scene');
     // The old scene's settings do not belong to the new one; quietly, then one rebuild.
     this.#reflecting = true;
     try {
-      for (const key of [...CURVE_KEYS, 'params', 'parts']) this.removeAttribute(key);
+      for (const key of [...ATTRIBUTE_KEYS, 'params', 'parts']) this.removeAttribute(key);
+      const rest = new URLSearchParams();
+      for (const [key, value] of query) {
+        if (ATTRIBUTE_KEYS.includes(key)) this.setAttribute(key, value);
+        else rest.append(key, value);
+      }
+      if (rest.size) this.setAttribute('params', rest.toString());
     } finally {
       this.#reflecting = false;
     }

@@ -13,6 +13,13 @@ export interface SlideNote {
   readonly text: string;
 }
 
+/** An exercise kind of the practice scene on this scene's idea, and the link's words. */
+export interface PracticeLink {
+  /** The practice scene's `kind` (src/practice: power-basis, hermite-point, …). */
+  readonly kind: string;
+  readonly label: string;
+}
+
 export interface SceneFrameOptions {
   readonly title: string;
   /** Sentences (with `$…$` math) saying what to notice. */
@@ -22,6 +29,8 @@ export interface SceneFrameOptions {
   readonly onReset?: () => void;
   /** The scene's undo history: Undo and Redo join Reset, and Reset becomes one step. */
   readonly history?: UndoHistory;
+  /** "Practise this": links beside the title to the practice scene's exercises on this idea. */
+  readonly practice?: readonly PracticeLink[];
 }
 
 export interface SceneFrame {
@@ -63,6 +72,7 @@ export function createSceneFrame(options: SceneFrameOptions): SceneFrame {
       'div',
       { class: 'scene-lead' },
       h('h1', { class: 'scene-title', text: options.title }),
+      ...(options.practice?.length ? [practiceLinks(options.practice)] : []),
       h('div', { class: 'scene-intro' }, ...options.intro.map((s) => texParagraph(s))),
     ),
     ...(notes.length ? [h('div', { class: 'scene-notes' }, ...notes)] : []),
@@ -71,6 +81,20 @@ export function createSceneFrame(options: SceneFrameOptions): SceneFrame {
   const element = h('article', { class: 'scene' }, head, body);
   if (options.history) watchGestures(element, options.history);
   return { element, body, toolbar };
+}
+
+/**
+ * "Practise this: a point Q(t) · …", plain links the app opens as a step of its own
+ * (`?scene=practice&kind=…`: the exercise of the default seed, then "Next exercise").
+ */
+function practiceLinks(links: readonly PracticeLink[]): HTMLElement {
+  const out = h('p', { class: 'scene-practice' }, 'Practise this: ');
+  links.forEach((link, i) => {
+    if (i > 0) out.append(' · ');
+    const query = new URLSearchParams({ scene: 'practice', kind: link.kind });
+    out.append(h('a', { href: `?${query.toString()}`, text: link.label }));
+  });
+  return out;
 }
 
 /** Adds a control before Undo, Redo and Reset, keeping them last. */

@@ -10,6 +10,7 @@ import { continuityScene } from './continuity';
 import { bezierScene } from './bezier';
 import { bernsteinScene } from './bernstein';
 import { summaryScene } from './summary';
+import { practiceScene } from './practice';
 import { labScene } from './lab';
 
 export const SCENES: readonly Scene[] = [
@@ -23,6 +24,7 @@ export const SCENES: readonly Scene[] = [
   bezierScene,
   bernsteinScene,
   summaryScene,
+  practiceScene,
   labScene,
 ];
 

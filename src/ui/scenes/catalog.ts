@@ -86,6 +86,13 @@ export const SCENE_CATALOG: readonly SceneEntry[] = [
     load: () => import('./summary').then((m) => m.summaryScene),
   },
   {
+    id: 'practice',
+    title: 'Practice',
+    summary:
+      'Generated exercises on every idea of the lecture, checked exactly, with worked solutions and the scene in the same state.',
+    load: () => import('./practice').then((m) => m.practiceScene),
+  },
+  {
     id: 'lab',
     title: 'Lab',
     summary:

@@ -252,15 +252,16 @@ export function createApp(root: HTMLElement): App {
   }
   let notifiedSettings = false;
 
-  function go(id: string | undefined): void {
+  /** `state`: a link's own state (practice's "See it live"), which means what it says. */
+  function go(id: string | undefined, state?: URLSearchParams): void {
     // Settle the scene being left in its own history entry first, then push the new one.
     if (urlTimer) {
       window.clearTimeout(urlTimer);
       writeUrl();
     }
     const entry = id === undefined ? undefined : sceneEntry(id);
-    const recalled = entry ? memory.recallScene(entry.id, entry.title) : {};
-    const params = new URLSearchParams(id ? { scene: id, ...recalled.params } : {});
+    const recalled = entry && !state ? memory.recallScene(entry.id, entry.title) : {};
+    const params = state ?? new URLSearchParams(id ? { scene: id, ...recalled.params } : {});
     history.pushState(
       null,
       '',
@@ -271,8 +272,12 @@ export function createApp(root: HTMLElement): App {
     window.scrollTo(0, 0);
   }
 
-  /** A plain link to a scene (`?scene=id`, the summary's and the answers'), as an app step. */
-  function sceneLinkOf(e: MouseEvent): string | undefined {
+  /**
+   * A link to a scene as an app step: a plain `?scene=id` (the summary's, the answers') opens
+   * the scene as this tab left it; a link with a state of its own (practice's "See it live" and
+   * "Practise this", an author's) opens that state, as a URL opened as such always does.
+   */
+  function sceneLinkOf(e: MouseEvent): { id: string; state?: URLSearchParams } | undefined {
     if (e.defaultPrevented || e.button !== 0 || e.ctrlKey || e.metaKey || e.shiftKey || e.altKey)
       return undefined;
     const link = e.target instanceof Element ? e.target.closest('a[href]') : null;
@@ -280,10 +285,9 @@ export function createApp(root: HTMLElement): App {
       return undefined;
     const url = new URL(link.href);
     if (url.origin !== location.origin || url.pathname !== location.pathname) return undefined;
-    const keys = [...url.searchParams.keys()];
     const id = url.searchParams.get('scene');
-    // A link with a state of its own (practice's, an author's) opens as it says.
-    return keys.length === 1 && id !== null && sceneEntry(id) ? id : undefined;
+    if (id === null || !sceneEntry(id)) return undefined;
+    return url.searchParams.size === 1 ? { id } : { id, state: url.searchParams };
   }
 
   /** Steps through the lecture: contents → scenes in order → lab. */
@@ -315,10 +319,10 @@ export function createApp(root: HTMLElement): App {
   disposer.listen(sceneSelect, 'change', () => go(sceneSelect.value || undefined));
   disposer.listen(window, 'popstate', () => open(new URLSearchParams(location.search)));
   disposer.listen(document, 'click', (e) => {
-    const id = sceneLinkOf(e);
-    if (id === undefined) return;
+    const link = sceneLinkOf(e);
+    if (link === undefined) return;
     e.preventDefault();
-    go(id);
+    go(link.id, link.state);
   });
   disposer.listen(document, 'keydown', (e) => {
     const ev = e as KeyboardEvent;

@@ -226,6 +226,45 @@ const DRAW: Record<string, Draw> = {
     }
     void h;
   },
+  practice(ctx, w, h) {
+    // Answer fields in the brackets of a matrix, one ticked; a curve laid on its faint target.
+    const [x0, y0, cw, ch] = [20, 34, 40, 20];
+    for (const side of [0, 1]) {
+      const x = side ? x0 + 2 * cw + 22 : x0;
+      const d = side ? -6 : 6;
+      polyline(
+        ctx,
+        [
+          [x + d, y0 - 4],
+          [x, y0 - 4],
+          [x, y0 + 2 * ch + 14],
+          [x + d, y0 + 2 * ch + 14],
+        ],
+        INK,
+        2,
+      );
+    }
+    for (let i = 0; i < 2; i++) {
+      for (let j = 0; j < 2; j++) {
+        ctx.strokeStyle = j === 1 && i === 0 ? (GEOMETRY_COLORS[2] ?? INK) : FAINT;
+        ctx.lineWidth = 2;
+        ctx.strokeRect(x0 + 8 + j * (cw + 4), y0 + i * (ch + 10), cw - 4, ch);
+      }
+    }
+    polyline(
+      ctx,
+      [
+        [x0 + 62, y0 + 10],
+        [x0 + 67, y0 + 15],
+        [x0 + 76, y0 + 4],
+      ],
+      GEOMETRY_COLORS[2] ?? INK,
+      2.5,
+    );
+    const to = (x: number, y: number): Vec2 => [130 + x * (w - 146), h - 18 - y * (h - 36)];
+    polyline(ctx, cubic('bezier', BEZ, to), FAINT, 9);
+    polyline(ctx, cubic('bezier', [BEZ[0]!, [0.25, 0.9], [0.8, 1], BEZ[3]!], to), INK, 2.5);
+  },
   lab(ctx, w, h) {
     const to = box(w, h);
     polyline(

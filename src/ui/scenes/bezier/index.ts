@@ -62,6 +62,10 @@ export const bezierScene: Scene = {
     const frame = createSceneFrame({
       title: this.title,
       history,
+      practice: [
+        { kind: 'bezier-hermite', label: 'Bezier and Hermite' },
+        { kind: 'de-casteljau', label: 'de Casteljau' },
+      ],
       intro: [
         'Four control points set a Bezier curve: it starts at $P_1$, ends at $P_4$, and the inner points $P_2$, $P_3$ set the end tangents indirectly, $R_1 = 3(P_2 - P_1)$ and $R_4 = 3(P_4 - P_3)$. Drag a point and watch the arrows and the numbers.',
       ],

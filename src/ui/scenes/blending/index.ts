@@ -75,6 +75,7 @@ export const blendingScene: Scene = {
     const frame = createSceneFrame({
       title: this.title,
       history,
+      practice: [{ kind: 'hermite-weights', label: 'the weights at t' }],
       intro: [
         'Each blending function weighs one row of the geometry vector: $Q(t) = B(t)\\,G = B_1 G_1 + B_2 G_2 + B_3 G_3 + B_4 G_4$. The arrows add the weighted rows tip to tail, from the origin $O$ to the point on the curve — for one curve, in Hermite terms on the left and Bezier terms on the right. Move $t$ or drag a point: both sums reach the same $Q(t)$, with different weights.',
         'The Bernstein weights are never negative and sum to 1 — a convex combination, hence the convex hull property. The Hermite weights of $P_1$ and $P_4$ sum to 1, but the tangents are weighted freely: $R_4$’s weight $t^3 - t^2$ is negative all along the segment.',

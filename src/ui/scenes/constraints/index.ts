@@ -49,6 +49,10 @@ export const constraintsScene: Scene = {
     const frame = createSceneFrame({
       title: this.title,
       history,
+      practice: [
+        { kind: 'constraint-row', label: 'a constraint as a row' },
+        { kind: 'basis-matrix', label: 'M from four constraints' },
+      ],
       intro: [
         "Each constraint is a row — $\\mathbf{T}(t)$, $\\mathbf{T}'(t)$ or $\\mathbf{T}''(t)$ at its $t$ — times $\\mathbf{M}\\mathbf{G}$. Stack four: $\\mathbf{A}\\mathbf{M}\\mathbf{G} = \\mathbf{G}$, so $\\mathbf{M} = \\mathbf{A}^{-1}$, computed here in exact fractions.",
         'Change one and the curve keeps its shape while $\\mathbf{G}$ takes on the new meaning; four that repeat each other determine no cubic.',

@@ -94,6 +94,7 @@ export const continuityScene: Scene = {
     const frame = createSceneFrame({
       title: 'Continuity across segments',
       history,
+      practice: [{ kind: 'continuity', label: 'continuity at a joint' }],
       intro: [
         'A long curve is made of cubic segments, and how smoothly they meet is a choice. $C^0$: the points coincide. $G^1$: the velocities also share a direction. $C^1$: the points and the velocities coincide.',
         'Pick a level and drag any point: the level holds as you move, and the plots show every jump left at the joint. Play rides the path at constant $dt$ — feel the speed change.',

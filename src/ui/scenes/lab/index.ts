@@ -45,6 +45,7 @@ export const labScene: Scene = {
     const frame = createSceneFrame({
       title: this.title,
       history,
+      practice: [{ kind: 'matching', label: 'match a curve' }],
       intro: [
         'Free play with one curve $\\mathbf{Q}(t) = \\mathbf{T}\\,\\mathbf{M}\\,\\mathbf{G}$ in any basis: switch it and the shape stays, while $\\mathbf{G}$ and $\\mathbf{M}$ change.',
       ],

@@ -1,0 +1,282 @@
+/**
+ * One exercise on the page: its title and prompt, the givens typeset in `data-matrix`
+ * elements, the parts to answer (only those open now: a gated part appears once its gate is
+ * answered right), Check, the worked solution on request, "See it live" once the exercise is
+ * solved or its solution is open, and a polite status that says how the check went. Every
+ * entry is kept in the tab's answer memory as it is typed; checks and solutions are counted
+ * in the progress store.
+ */
+import type { Exercise, ExerciseResponse, ExerciseVerdict, Part } from '../../../practice';
+import {
+  checkExercise,
+  exerciseState,
+  initiallyOpen,
+  recordCheck,
+  recordSolutionShown,
+} from '../../../practice';
+import type { TexEquation } from '../../../tex/latex';
+import { Disposer, h } from '../../kit/dom';
+import { registerTexSource } from '../../kit/exportSources';
+import type { AnswerMemory } from '../../kit/scene';
+import { appendTexText } from '../../kit/texText';
+import type { UndoHistory } from '../../kit/undoHistory';
+import { createChoicePart } from './choicePart';
+import { createGridPart } from './gridPart';
+import type { MatchView } from './matchPart';
+import { createMatchPart } from './matchPart';
+import type { PartCallbacks, PartView } from './partView';
+import { freshId } from './partView';
+import type { ProgressStore } from './progressStore';
+import type { SavedAnswers } from './savedAnswers';
+import { NO_ANSWERS, answersKey, parseAnswers, serializeAnswers } from './savedAnswers';
+import type { SolutionView } from './solutionView';
+import { createSolutionView } from './solutionView';
+import { typesetWrapping } from './wrapTex';
+
+export interface ExerciseViewOptions {
+  readonly exercise: Exercise;
+  /** "Seed 7", "Review, exercise 3 of 10 (seed 7)". */
+  readonly where: string;
+  readonly progress: ProgressStore;
+  /** The tab's memory of typed answers (absent in the embed: nothing is kept). */
+  readonly answers: AnswerMemory | undefined;
+  onNext(): void;
+}
+
+export interface ExerciseView {
+  /** The exercise: prompt, givens, parts, actions. */
+  readonly element: HTMLElement;
+  /** The worked solution (hidden until asked for); the scene places it beside the exercise. */
+  readonly solution: HTMLElement;
+  /** The matching part's undo history, when there is one. */
+  readonly history: UndoHistory | undefined;
+  /** Moves the focus to the exercise's title (after "Next exercise"). */
+  focus(): void;
+  destroy(): void;
+}
+
+/** `\mathbf{C} = …` as the TeX export's equation: its name, and what it equals. */
+function givenEquation(tex: string): TexEquation {
+  const at = tex.indexOf(' = ');
+  return at < 0 ? { symbol: tex, tex: '' } : { symbol: tex.slice(0, at), tex: tex.slice(at + 3) };
+}
+
+function givensElement(exercise: Exercise): HTMLElement {
+  const element = h(
+    'div',
+    { class: 'exercise-givens' },
+    ...exercise.givens.map((given) => {
+      const el = h('div', { class: 'practice-given', 'data-matrix': given.name });
+      typesetWrapping(el, given.tex);
+      return el;
+    }),
+  );
+  // TeX exports the givens (a worksheet's numbers), never the answers.
+  if (exercise.givens.length)
+    registerTexSource(element, () => exercise.givens.map((g) => givenEquation(g.tex)));
+  return element;
+}
+
+/** The link to the scene in this exercise's state, as the app writes its URLs (`,` and `;` plain). */
+export function liveHref(exercise: Exercise): string {
+  const query = new URLSearchParams(exercise.live.params).toString();
+  return `?${query.replace(/%2C/gi, ',').replace(/%3B/gi, ';')}`;
+}
+
+/** What the status says after a check. */
+function checkWords(
+  exercise: Exercise,
+  verdict: ExerciseVerdict,
+  before: ExerciseVerdict | undefined,
+  firstTry: boolean,
+): string {
+  if (verdict.solved) {
+    return firstTry
+      ? 'Right, all of it, at the first try. On to the next exercise when you are ready.'
+      : 'Right, all of it. On to the next exercise when you are ready.';
+  }
+  const opened = verdict.open.filter(
+    (id) => !(before?.open ?? initiallyOpen(exercise)).includes(id),
+  );
+  if (opened.length) return 'Right. The next part is open below.';
+  if (!verdict.anyEntered) {
+    return exercise.kind === 'matching'
+      ? 'Drag the handles of your curve onto the pale band first.'
+      : 'Type or choose your answers first: integers, fractions such as 3/8, or decimals such as 0.375.';
+  }
+  if (verdict.anyMalformed)
+    return 'Some entries could not be read: see the messages beside them. Nothing was counted.';
+  if (verdict.anyWrong)
+    return 'Not yet: what is marked ✗ is not right. Correct it and check again, or open the worked solution.';
+  return exercise.kind === 'matching'
+    ? 'Not yet: the hint below says where the curves are furthest apart.'
+    : 'Right so far. Some answers are still to come.';
+}
+
+/** A part's view, built from what the tab kept of it. */
+function partView(
+  part: Part,
+  saved: SavedAnswers,
+  callbacks: PartCallbacks,
+  onPass: () => void,
+): PartView | MatchView {
+  if (part.kind === 'grid') return createGridPart(part, saved.cells[part.id], callbacks);
+  if (part.kind === 'choice') return createChoicePart(part, saved.chosen[part.id], callbacks);
+  return createMatchPart(part, saved.geometry, { ...callbacks, onPass });
+}
+
+export function createExerciseView(options: ExerciseViewOptions): ExerciseView {
+  const { exercise, progress, answers } = options;
+  const disposer = new Disposer();
+  const key = answersKey(exercise.kind, exercise.seed);
+  let saved = answers ? parseAnswers(answers.recall(key), exercise) : NO_ANSWERS;
+
+  const title = h('h2', {
+    class: 'exercise-title',
+    id: freshId('exercise-title'),
+    tabindex: '-1',
+    text: exercise.title,
+  });
+  const partsArea = h('div', { class: 'exercise-parts' });
+  const status = h('p', { class: 'exercise-status', role: 'status', 'aria-live': 'polite' });
+  const check = h('button', { type: 'button', class: 'chip primary', text: 'Check' });
+  const solution: SolutionView = createSolutionView(exercise);
+  const reveal = h('button', {
+    type: 'button',
+    class: 'chip',
+    'aria-expanded': 'false',
+    'aria-controls': solution.id,
+    text: 'Show the worked solution',
+  });
+  const next = h('button', { type: 'button', class: 'chip', text: 'Next exercise →' });
+  const live = h(
+    'p',
+    { class: 'practice-live', hidden: true },
+    h('a', { class: 'chip', href: liveHref(exercise), text: `${exercise.live.label} →` }),
+  );
+  const element = h(
+    'section',
+    { class: 'part practice-exercise', 'aria-labelledby': title.id },
+    h('p', { class: 'exercise-where', text: options.where }),
+    title,
+    appendTexText(h('p', { class: 'exercise-prompt' }), exercise.prompt),
+    givensElement(exercise),
+    partsArea,
+    h('div', { class: 'exercise-actions' }, check, reveal, next),
+    status,
+    live,
+  );
+
+  const views = new Map<string, PartView | MatchView>();
+  let verdict: ExerciseVerdict | undefined;
+
+  const responses = (): ExerciseResponse =>
+    Object.fromEntries([...views].map(([id, view]) => [id, view.response()]));
+
+  const remember = (): void => {
+    if (!answers) return;
+    // A gated part not open yet keeps what was typed in it before.
+    const cells: Record<string, readonly (readonly string[])[]> = { ...saved.cells };
+    const chosen: Record<string, readonly string[]> = { ...saved.chosen };
+    let geometry = saved.geometry;
+    for (const [id, view] of views) {
+      const r = view.response();
+      if (r?.kind === 'grid') cells[id] = r.cells;
+      else if (r?.kind === 'choice') chosen[id] = r.chosen;
+      else if (r?.kind === 'match') geometry = r.geometry;
+      else chosen[id] = [];
+    }
+    saved = { ...saved, cells, chosen, ...(geometry ? { geometry } : {}) };
+    answers.remember(key, serializeAnswers(saved));
+  };
+
+  const showLive = (): void => {
+    live.hidden = !(verdict?.solved || solution.isOpen);
+  };
+
+  /** Builds, shows and hides the parts so that exactly those in `open` are on the page. */
+  const openParts = (open: readonly string[]): void => {
+    for (const part of exercise.parts) {
+      const shown = open.includes(part.id);
+      let view = views.get(part.id);
+      if (shown && !view) {
+        view = partView(part, saved, callbacks, () => runCheck(true));
+        views.set(part.id, view);
+      }
+      if (!view) continue;
+      view.element.hidden = !shown;
+      // In the exercise's order, whichever opened first.
+      partsArea.append(view.element);
+    }
+  };
+
+  /** Checks every open part: the marks, the parts a gate opens, and (counted) the progress. */
+  const runCheck = (count: boolean): void => {
+    const before = verdict;
+    const stateBefore = exerciseState(progress.get(), exercise.kind, exercise.seed);
+    const now = checkExercise(exercise, responses());
+    verdict = now;
+    openParts(now.open);
+    for (const [id, view] of views) view.show(now.parts.find((p) => p.part === id));
+    if (count) {
+      const firstTry = stateBefore !== 'missed' && stateBefore !== 'solved';
+      progress.set(recordCheck(progress.get(), exercise, now));
+      status.textContent = checkWords(exercise, now, before, firstTry);
+      saved = { ...saved, checked: true };
+      remember();
+    }
+    next.classList.toggle('primary', now.solved);
+    check.classList.toggle('primary', !now.solved);
+    showLive();
+  };
+
+  const callbacks: PartCallbacks = {
+    onEdit: remember,
+    onSubmit: () => runCheck(true),
+  };
+
+  const openSolution = (count: boolean): void => {
+    solution.open();
+    reveal.setAttribute('aria-expanded', 'true');
+    reveal.textContent = 'Hide the worked solution';
+    if (count) {
+      progress.set(recordSolutionShown(progress.get(), exercise));
+      saved = { ...saved, solution: true };
+      remember();
+    }
+    showLive();
+  };
+
+  disposer.listen(check, 'click', () => runCheck(true));
+  disposer.listen(next, 'click', () => options.onNext());
+  disposer.listen(reveal, 'click', () => {
+    if (!solution.isOpen) return openSolution(true);
+    solution.element.hidden = true;
+    reveal.setAttribute('aria-expanded', 'false');
+    reveal.textContent = 'Show the worked solution';
+    saved = { ...saved, solution: false };
+    remember();
+    showLive();
+  });
+
+  // What the tab kept: the entries, the marks of a check (counted once, already), the solution.
+  openParts(initiallyOpen(exercise));
+  if (saved.checked) runCheck(false);
+  if (saved.solution) openSolution(false);
+
+  return {
+    element,
+    solution: solution.element,
+    get history() {
+      const match = [...views.values()].find((v): v is MatchView => 'history' in v);
+      return match?.history;
+    },
+    focus: () => title.focus(),
+    destroy() {
+      disposer.dispose();
+      for (const view of views.values()) view.destroy();
+      solution.destroy();
+      element.remove();
+    },
+  };
+}
