@@ -222,6 +222,45 @@ test.describe('axe: the export menus, open', () => {
   });
 });
 
+test.describe('axe: the practice scene as it is worked', () => {
+  test.describe.configure({ timeout: 300_000 });
+  /** Marks of every kind, a message, a gated part open, the solution open; then matching. */
+  async function worked(page: Page, where: string, found: string[]): Promise<void> {
+    // The tab keeps typed answers and the open solution: each pass starts afresh.
+    if (page.url().startsWith('http')) await page.evaluate(() => sessionStorage.clear());
+    await openApp(page, 'scene=practice&kind=basis-matrix&seed=7');
+    const cell = (name: string) => page.getByRole('textbox', { name, exact: true });
+    await cell('A row 1 column 1').fill('27/64');
+    await cell('A row 1 column 2').fill('1');
+    await cell('A row 1 column 3').fill('3//4');
+    await page.getByRole('radio', { name: /^Yes/ }).check();
+    await page.getByRole('button', { name: 'Check', exact: true }).click();
+    await expect(page.locator('[data-part="M"]')).toBeVisible();
+    await page.getByRole('button', { name: 'Show the worked solution', exact: true }).click();
+    await expect(page.locator('.practice-live')).toBeVisible();
+    await settled(page);
+    await check(page, `${where} practice, checked, solution open`, found);
+    await page.getByRole('button', { name: 'Forget my progress', exact: true }).click();
+    await check(page, `${where} practice, forget asked`, found);
+    await openApp(page, 'scene=practice&kind=matching&seed=1');
+    await page.getByRole('button', { name: 'Check', exact: true }).click();
+    await settled(page);
+    await check(page, `${where} practice, matching`, found);
+  }
+
+  test('light, dark and projected', async ({ page }) => {
+    const found: string[] = [];
+    await worked(page, 'light', found);
+    await page.emulateMedia({ colorScheme: 'dark' });
+    await worked(page, 'dark', found);
+    await page.evaluate(() =>
+      localStorage.setItem('curves-lab:settings', JSON.stringify({ projector: true })),
+    );
+    await worked(page, 'dark projector', found);
+    expect(found, found.join('\n')).toEqual([]);
+  });
+});
+
 test.describe('screen readers', () => {
   const LAB = 'scene=lab&basis=bezier&g=0,0;1,3;4,3;5,0&t=0.25';
   const description = (page: Page) => page.locator('.curve-view .plane-description');

@@ -27,6 +27,7 @@ const SCENES = [
   'continuity',
   'bernstein',
   'summary',
+  'practice',
 ];
 
 test('create/remove cycles of <curves-figure> leave no frames, listeners, observers or timers', async ({

@@ -49,13 +49,18 @@ async function openCoursePage(page: Page, body: string): Promise<void> {
   );
 }
 
+/** Where a scene shows its canvas only in some states: the practice scene's matching exercise. */
+const PLANE_QUERY: Readonly<Partial<Record<string, string>>> = {
+  practice: 'scene=practice&kind=matching&seed=7',
+};
+
 test.describe('sizes come from the layout', () => {
   for (const id of SCENE_ORDER) {
     test(`${id}: a taller window and back returns every canvas to its first size`, async ({
       page,
     }) => {
       await page.setViewportSize({ width: 1280, height: 800 });
-      await openApp(page, `scene=${id}`);
+      await openApp(page, PLANE_QUERY[id] ?? `scene=${id}`);
       await frames(page);
       const first = await canvasHeights(page);
       // Every canvas fills a stage out of the flow: its own backing size never props it open.
@@ -192,7 +197,7 @@ test.describe('projector mode refits the view', () => {
     test(`${id}: P at 1920×1080 keeps every handle on its canvas, framed as "Fit view" would`, async ({
       page,
     }) => {
-      await openApp(page, `scene=${id}`);
+      await openApp(page, PLANE_QUERY[id] ?? `scene=${id}`);
       await frames(page);
       expect(outside(await handleSpots(page)), 'before P').toEqual([]);
       for (const mode of ['on', 'off']) {

@@ -44,6 +44,13 @@ const IMPORTANT: Readonly<Record<SceneId, readonly string[]>> = {
   ],
   bernstein: ['.bern-plot .plot-canvas', '.toolbar'],
   summary: ['.scene-title'],
+  // The exercise as an instructor projects it: its givens, every field to fill, and Check.
+  practice: [
+    '.exercise-givens [data-matrix]',
+    '.practice-grid-part .answer-input',
+    '.exercise-actions',
+    '.toolbar',
+  ],
   lab: [
     '.curve-view .plane-canvas',
     '.blending-plot .plot-canvas',

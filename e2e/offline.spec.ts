@@ -148,6 +148,13 @@ test('the hosted app works offline after a first visit (service worker)', async 
     [5, 0],
   ]);
   expect(await katexMainLoaded(page)).toBe(true);
+  // Practice too, never visited: the exercise, checked.
+  await page.goto(`${site.origin}/?scene=practice&kind=hermite-point&seed=7`);
+  await page.waitForSelector('html[data-ready="true"]');
+  await page.getByRole('textbox', { name: 'Q(t) x', exact: true }).fill('33/32');
+  await page.getByRole('textbox', { name: 'Q(t) y', exact: true }).fill('133/32');
+  await page.getByRole('button', { name: 'Check', exact: true }).click();
+  await expect(page.locator('.exercise-status')).toHaveText(/^Right, all of it/);
 });
 
 test('the single file’s Embed dialog keeps its Close button in view on a 700 px screen', async ({

@@ -226,7 +226,7 @@ const CASES: readonly KindCase[] = [
       await expect(page.locator('[data-part="M"]')).toHaveCount(0);
       await page.getByRole('radio', { name: /Yes:/ }).check();
       await check(page);
-      await expect(status(page)).toHaveText('Right. The next part is open below.');
+      await expect(status(page)).toHaveText('Right so far: the next part is open below.');
       await expect(page.locator('[data-part="M"]')).toBeVisible();
     },
     live: async (page, e) => {

@@ -10,6 +10,7 @@ export const SCENE_ORDER = [
   'bezier',
   'bernstein',
   'summary',
+  'practice',
   'lab',
 ] as const;
 

@@ -48,8 +48,7 @@ export function buildPractice(
   const frame = createSceneFrame({
     title: PRACTICE_TITLE,
     intro: [
-      'Compute it by hand, type your answer and check it: integers, fractions ($3/8$) and decimals ($0.375$) are all read exactly. Then open the worked solution, or see the exercise live in its scene.',
-      'Every exercise comes from its seed: the same link shows the same numbers on every screen, so a whole class can work on one.',
+      'Compute it by hand, type your answer and check it: integers, fractions ($3/8$) and decimals ($0.375$) are read exactly. Each exercise comes from its seed, so the same link shows the same numbers on every screen.',
     ],
   });
   let location = first;

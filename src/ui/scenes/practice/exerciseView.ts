@@ -98,18 +98,27 @@ function checkWords(
   const opened = verdict.open.filter(
     (id) => !(before?.open ?? initiallyOpen(exercise)).includes(id),
   );
-  if (opened.length) return 'Right. The next part is open below.';
+  const rest = restWords(exercise, verdict);
+  if (opened.length)
+    return verdict.anyWrong || verdict.anyMalformed
+      ? `The next part is open below. ${rest}`
+      : 'Right so far: the next part is open below.';
+  return rest;
+}
+
+/** What the status says of a check that neither solved the exercise nor opened a part. */
+function restWords(exercise: Exercise, verdict: ExerciseVerdict): string {
   if (!verdict.anyEntered) {
     return exercise.kind === 'matching'
       ? 'Drag the handles of your curve onto the pale band first.'
       : 'Type or choose your answers first: integers, fractions such as 3/8, or decimals such as 0.375.';
   }
   if (verdict.anyMalformed)
-    return 'Some entries could not be read: see the messages beside them. Nothing was counted.';
+    return 'Some entries could not be read: see the messages under them. Nothing was counted.';
   if (verdict.anyWrong)
     return 'Not yet: what is marked ✗ is not right. Correct it and check again, or open the worked solution.';
   return exercise.kind === 'matching'
-    ? 'Not yet: the hint below says where the curves are furthest apart.'
+    ? 'Not yet: the hint above says where the curves are furthest apart.'
     : 'Right so far. Some answers are still to come.';
 }
 
@@ -157,8 +166,12 @@ export function createExerciseView(options: ExerciseViewOptions): ExerciseView {
   const element = h(
     'section',
     { class: 'part practice-exercise', 'aria-labelledby': title.id },
-    h('p', { class: 'exercise-where', text: options.where }),
-    title,
+    h(
+      'div',
+      { class: 'exercise-head' },
+      title,
+      h('p', { class: 'exercise-where', text: options.where }),
+    ),
     appendTexText(h('p', { class: 'exercise-prompt' }), exercise.prompt),
     givensElement(exercise),
     partsArea,

@@ -83,6 +83,7 @@ function showCell(cell: CellNodes, verdict: CellVerdict | undefined): void {
 
 /** The words of the line under the grid after a check. */
 function gridWords(cells: readonly CellNodes[], verdicts: readonly CellVerdict[]): string {
+  if (verdicts.every((v) => v.status === 'empty')) return '';
   const labelsWith = (s: CellVerdict['status']): string[] =>
     cells.filter((_, i) => verdicts[i]?.status === s).map((c) => c.label);
   const wrong = labelsWith('wrong');
@@ -95,7 +96,7 @@ function gridWords(cells: readonly CellNodes[], verdicts: readonly CellVerdict[]
   if (wrong.length) parts.push(`not right: ${listLabels(wrong)}`);
   if (malformed.length)
     parts.push(
-      `${malformed.length === 1 ? 'one entry' : `${malformed.length} entries`} could not be read (see below)`,
+      `${malformed.length === 1 ? 'one entry' : `${malformed.length} entries`} could not be read (its message is above)`,
     );
   if (empty.length) parts.push(`${empty.length === 1 ? 'one' : empty.length} still empty`);
   const right = total - wrong.length - malformed.length - empty.length;
@@ -112,7 +113,8 @@ export function createGridPart(
   const disposer = new Disposer();
   const rows = part.cells.length;
   const columns = part.cells[0]?.length ?? 0;
-  const hasRowLabels = part.rowLabels.length > 0;
+  // A name on the left that is itself the column of row names ([P12; P23; P34] =) says them once.
+  const hasRowLabels = part.rowLabels.length > 0 && !/^\\begin\{bmatrix\}/.test(part.lhsTex);
   const hasColumnLabels = part.columnLabels.length > 0;
   const firstCellColumn = (hasRowLabels ? 1 : 0) + 2;
   const firstCellRow = hasColumnLabels ? 2 : 1;
@@ -133,7 +135,7 @@ export function createGridPart(
   // Row by row, so the Tab order (the DOM's) follows the rows.
   const cells: CellNodes[] = [];
   part.cells.forEach((row, i) => {
-    const label = part.rowLabels[i];
+    const label = hasRowLabels ? part.rowLabels[i] : undefined;
     if (label !== undefined)
       grid.append(
         place(
@@ -167,7 +169,12 @@ export function createGridPart(
     'section',
     { class: 'practice-part practice-grid-part', 'data-part': part.id },
     prompt,
-    h('div', { class: 'answer-row' }, lhs, grid),
+    h(
+      'div',
+      { class: hasColumnLabels ? 'answer-row with-column-labels' : 'answer-row' },
+      lhs,
+      grid,
+    ),
     messages,
     verdict,
   );
@@ -199,7 +206,11 @@ export function createGridPart(
       const flat = v?.kind === 'grid' ? v.cells.flat() : [];
       cells.forEach((cell, i) => showCell(cell, flat[i]));
       if (v?.kind !== 'grid') writeVerdict(verdict, undefined, '');
-      else writeVerdict(verdict, v.status, gridWords(cells, flat));
+      else {
+        // A part with nothing typed in it yet gets no line: the status says what to do.
+        const words = gridWords(cells, flat);
+        writeVerdict(verdict, words ? v.status : undefined, words);
+      }
     },
     first: () => cells[0]?.input,
     destroy() {
