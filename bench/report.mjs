@@ -219,6 +219,12 @@ export function printTable(r) {
     row('first complete render', st.firstRenderMs, ms, `blank page ${ms(st.blankPageMs.median)}`),
   );
   rows.push(row('  first contentful paint', st.firstContentfulPaintMs, ms));
+  if (st.practice) {
+    rows.push(
+      row('first complete render, practice', st.practice.firstRenderMs, ms, st.practice.query),
+    );
+    rows.push(row('  first contentful paint', st.practice.firstContentfulPaintMs, ms));
+  }
   console.log(`\n${table(rows)}`);
 
   const b = r.bundle;

@@ -856,3 +856,19 @@ test.describe('embedded', () => {
     await expect(figure.locator('.exercise-status')).toHaveText(/^Right, all of it/);
   });
 });
+
+test.describe('TeX export', () => {
+  test.use({ permissions: ['clipboard-read', 'clipboard-write'] });
+  test('copies the exercise’s givens for a worksheet, never its answers', async ({ page }) => {
+    await openApp(page, 'scene=practice&kind=hermite-point&seed=7');
+    await page.evaluate(() => navigator.clipboard.writeText(''));
+    await page.locator('.tex-toggle').click();
+    await page.locator('[data-export="tex-plain"]').click();
+    await expect.poll(() => page.evaluate(() => navigator.clipboard.readText())).not.toBe('');
+    const tex = await page.evaluate(() => navigator.clipboard.readText());
+    expect(tex).toContain('\\mathbf{G}_h');
+    expect(tex).toContain('-3 & -3');
+    expect(tex).toContain('t &= \\frac{3}{4}');
+    expect(tex).not.toContain('33');
+  });
+});

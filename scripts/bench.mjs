@@ -22,6 +22,8 @@ const RUNS = Math.max(1, Number(process.env.BENCH_RUNS ?? 3));
 const PORT = Number(process.env.BENCH_PORT ?? 4350);
 const DRAG = { moves: 600, rate: 60 };
 const GROWTH_SIZES = [10, 100, 1000];
+/** The practice scene's first render is measured on this exercise (issue 17). */
+const PRACTICE_QUERY = 'scene=practice&kind=hermite-point&seed=7';
 const started = Date.now();
 const log = (msg) =>
   process.stderr.write(`[bench ${((Date.now() - started) / 1000).toFixed(0)}s] ${msg}\n`);
@@ -182,19 +184,27 @@ try {
     },
   };
 
-  // 6: startup and bundle, the lab against a blank page of the same server, in turn.
+  // 6: startup and bundle, the lab and an exercise of the practice scene against a blank page
+  // of the same server, in turn.
   const app = [];
   const blank = [];
-  log(`startup: ${RUNS + 2} first visits of the lab and of a blank page`);
+  const practice = [];
+  log(`startup: ${RUNS + 2} first visits of the lab, of an exercise and of a blank page`);
   await startupRun(browser, base, '?scene=lab'); // the browser's own first start, not counted
   for (let run = 0; run < RUNS + 2; run++) {
     blank.push(await startupRun(browser, base, 'bench-blank.html'));
     app.push(await startupRun(browser, base, '?scene=lab'));
+    practice.push(await startupRun(browser, base, `?${PRACTICE_QUERY}`));
   }
   results.startup = {
     firstRenderMs: spread(app.map((r) => r.ms)),
     firstContentfulPaintMs: spread(app.map((r) => r.fcp)),
     blankPageMs: spread(blank.map((r) => r.ms)),
+    practice: {
+      query: PRACTICE_QUERY,
+      firstRenderMs: spread(practice.map((r) => r.ms)),
+      firstContentfulPaintMs: spread(practice.map((r) => r.fcp)),
+    },
   };
   results.bundle = bundleFigures(
     root,

@@ -7,7 +7,7 @@ import type { ChoicePart, PartVerdict } from '../../../practice';
 import { Disposer, h } from '../../kit/dom';
 import { appendTexText } from '../../kit/texText';
 import type { PartCallbacks, PartView } from './partView';
-import { freshId, verdictLine, writeVerdict } from './partView';
+import { checkOnEnter, freshId, verdictLine, writeVerdict } from './partView';
 
 export function createChoicePart(
   part: ChoicePart,
@@ -56,12 +56,7 @@ export function createChoicePart(
       writeVerdict(verdict, undefined, '');
       callbacks.onEdit();
     });
-    disposer.listen(input, 'keydown', (e) => {
-      if ((e as KeyboardEvent).key === 'Enter') {
-        e.preventDefault();
-        callbacks.onSubmit();
-      }
-    });
+    checkOnEnter(disposer, input, callbacks);
   }
 
   return {

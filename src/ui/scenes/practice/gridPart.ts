@@ -11,7 +11,7 @@ import { Disposer, h } from '../../kit/dom';
 import { renderTex } from '../../kit/katexView';
 import { appendTexText } from '../../kit/texText';
 import type { PartCallbacks, PartView } from './partView';
-import { freshId, listLabels, verdictLine, writeVerdict } from './partView';
+import { checkOnEnter, freshId, listLabels, verdictLine, writeVerdict } from './partView';
 
 /** What a cell's mark and its description say. */
 const MARKS: Readonly<Record<CellVerdict['status'], { mark: string; words: string }>> = {
@@ -185,12 +185,7 @@ export function createGridPart(
       writeVerdict(verdict, undefined, '');
       callbacks.onEdit();
     });
-    disposer.listen(cell.input, 'keydown', (e) => {
-      if ((e as KeyboardEvent).key === 'Enter') {
-        e.preventDefault();
-        callbacks.onSubmit();
-      }
-    });
+    checkOnEnter(disposer, cell.input, callbacks);
   }
 
   return {

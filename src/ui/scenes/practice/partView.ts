@@ -1,5 +1,6 @@
 /** What the exercise view needs of each part's view: its element, what was given, the marks. */
 import type { PartResponse, PartVerdict } from '../../../practice';
+import type { Disposer } from '../../kit/dom';
 import { h } from '../../kit/dom';
 
 export interface PartView {
@@ -57,4 +58,17 @@ export function listLabels(labels: readonly string[], max = 4): string {
       : `${labels.slice(0, -1).join(', ')} and ${labels.at(-1)}`;
   }
   return `${labels.slice(0, max).join(', ')} and ${labels.length - max} more`;
+}
+
+/** Enter in a field checks the exercise (keyboard first: type, Enter, read the marks). */
+export function checkOnEnter(
+  disposer: Disposer,
+  input: HTMLElement,
+  callbacks: PartCallbacks,
+): void {
+  disposer.listen(input, 'keydown', (e) => {
+    if ((e as KeyboardEvent).key !== 'Enter') return;
+    e.preventDefault();
+    callbacks.onSubmit();
+  });
 }
