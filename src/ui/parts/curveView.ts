@@ -35,6 +35,8 @@ export interface CurveViewOptions {
   readonly fitPoints?: (s: CurveFigureState) => readonly Vec2[];
   /** The legend under the picture; default: the basis's own; `null` for none. */
   readonly legend?: ((s: CurveFigureState) => string) | null;
+  /** Draw the moving point Q(t) (default true; a curve to match has no t to show). */
+  readonly movingPoint?: boolean;
 }
 
 export interface CurveView {
@@ -61,7 +63,13 @@ const LEGENDS: Record<CurveFigureState['basis'], string> = {
 };
 
 /** Draws one curve figure: polygon or tangent arrows, the curve, Q(t) and its velocity. */
-export function drawCurveFigure(pen: Pen, cam: Camera, th: Theme, s: CurveFigureState): void {
+export function drawCurveFigure(
+  pen: Pen,
+  cam: Camera,
+  th: Theme,
+  s: CurveFigureState,
+  movingPoint = true,
+): void {
   const k = th.strokeScale;
   const scr = (p: Vec2): Vec2 => worldToScreen(cam, p[0], p[1]);
   const { c, samples } = derive(s);
@@ -98,6 +106,7 @@ export function drawCurveFigure(pen: Pen, cam: Camera, th: Theme, s: CurveFigure
   pen.lineCap = 'round';
   strokeSamples(pen, cam, samples);
   pen.restore();
+  if (!movingPoint) return;
 
   const q = evaluate(c, s.t) as unknown as Vec2;
   if (s.showVelocity) {
@@ -158,7 +167,7 @@ export function createCurveView(
     draw(pen, cam, th) {
       const s = store.get();
       options.underlay?.(pen, cam, th, s);
-      drawCurveFigure(pen, cam, th, s);
+      drawCurveFigure(pen, cam, th, s, options.movingPoint);
       options.overlay?.(pen, cam, th, s);
     },
     fitPoints() {

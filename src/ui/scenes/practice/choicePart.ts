@@ -67,7 +67,9 @@ export function createChoicePart(
       return ids.length ? { kind: 'choice', chosen: ids } : undefined;
     },
     show(v: PartVerdict | undefined) {
-      if (v?.kind !== 'choice') return writeVerdict(verdict, undefined, '');
+      // Nothing chosen yet: no line (the status says what to do).
+      if (v?.kind !== 'choice' || (v.status === 'incomplete' && !v.message))
+        return writeVerdict(verdict, undefined, '');
       const words =
         v.status === 'right'
           ? 'Right.'
@@ -75,7 +77,7 @@ export function createChoicePart(
             ? part.multiple
               ? 'Not right: look again at each one.'
               : 'Not right.'
-            : (v.message ?? (part.multiple ? 'Choose every one that holds.' : 'Choose one.'));
+            : (v.message ?? '');
       writeVerdict(verdict, v.status, words);
     },
     first: () => inputs[0]?.input,

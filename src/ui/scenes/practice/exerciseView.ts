@@ -110,7 +110,7 @@ function checkWords(
 function restWords(exercise: Exercise, verdict: ExerciseVerdict): string {
   if (!verdict.anyEntered) {
     return exercise.kind === 'matching'
-      ? 'Drag the handles of your curve onto the pale band first.'
+      ? 'Drag the handles of your curve onto the faint band first.'
       : 'Type or choose your answers first: integers, fractions such as 3/8, or decimals such as 0.375.';
   }
   if (verdict.anyMalformed)

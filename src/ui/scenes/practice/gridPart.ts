@@ -120,7 +120,8 @@ export function createGridPart(
   const firstCellRow = hasColumnLabels ? 2 : 1;
 
   const grid = h('div', { class: 'answer-grid' });
-  grid.style.gridTemplateColumns = `${hasRowLabels ? 'auto ' : ''}var(--bracket) repeat(${columns}, auto) var(--bracket)`;
+  // The fields share what width there is, between a narrow phone's and their natural width.
+  grid.style.gridTemplateColumns = `${hasRowLabels ? 'auto ' : ''}var(--bracket) repeat(${columns}, minmax(var(--cell-min), var(--cell-max))) var(--bracket)`;
   if (hasColumnLabels) {
     part.columnLabels.forEach((text, j) =>
       grid.append(

@@ -33,7 +33,7 @@ export interface MatchCallbacks extends PartCallbacks {
   onPass(): void;
 }
 
-/** The target: a wide, pale band under the student's curve (matching it is covering it). */
+/** The target: a wide, faint band under the student's curve (matching it is covering it). */
 function drawTarget(pen: Pen, cam: Camera, th: Theme, samples: Float64Array): void {
   pen.save();
   pen.globalAlpha = 0.35;
@@ -81,8 +81,9 @@ export function createMatchPart(
       for (let i = 0; i < target.length; i += 16) pts.push([target[i]!, target[i + 1]!]);
       return pts;
     },
+    movingPoint: false,
     legend: () =>
-      `The wide pale band is the target; the dark line is your ${b.name} curve. Drag its handles (or focus one and use the arrow keys) until it covers the band.`,
+      `The wide faint band is the target; the thin solid line is your ${b.name} curve. Drag its handles (or focus one and use the arrow keys) until it covers the band.`,
   });
   disposer.add(() => view.destroy());
 
