@@ -16,6 +16,7 @@ import { NOTES, createProgressStore } from '../../src/ui/scenes/practice/progres
 import {
   NO_ANSWERS,
   answersKey,
+  createAnswerKeeper,
   parseAnswers,
   serializeAnswers,
 } from '../../src/ui/scenes/practice/savedAnswers';
@@ -128,6 +129,34 @@ describe('the typed answers a tab keeps', () => {
       matching,
     );
     expect(bad.geometry).toBeUndefined();
+  });
+});
+
+describe('the answer keeper', () => {
+  it('writes each change into the memory, keeping a gated part not open now', () => {
+    const exercise = generateExercise('basis-matrix', 7);
+    const memory = new Map<string, string>();
+    const store = {
+      recall: (k: string) => memory.get(k) ?? '',
+      remember: (k: string, v: string) => void (v ? memory.set(k, v) : memory.delete(k)),
+    };
+    const keeper = createAnswerKeeper(store, exercise);
+    const m = [['0'], ['0'], ['1'], ['-3/4']];
+    keeper.keep([['M', { kind: 'grid', cells: m }]]);
+    keeper.keep([
+      ['A', { kind: 'grid', cells: [['1', '', '', '']] }],
+      ['cubic', undefined],
+    ]);
+    keeper.mark({ checked: true });
+    const again = createAnswerKeeper(store, exercise).get();
+    expect(again.cells.M).toEqual(m);
+    expect(again.cells.A?.[0]).toEqual(['1', '', '', '']);
+    expect(again.chosen.cubic).toEqual([]);
+    expect(again.checked).toBe(true);
+    // Without a memory (the embed) nothing is kept and nothing throws.
+    const none = createAnswerKeeper(undefined, exercise);
+    none.keep([['M', { kind: 'grid', cells: m }]]);
+    expect(none.get().cells.M).toEqual(m);
   });
 });
 

@@ -6,7 +6,13 @@
  * entry is kept in the tab's answer memory as it is typed; checks and solutions are counted
  * in the progress store.
  */
-import type { Exercise, ExerciseResponse, ExerciseVerdict, Part } from '../../../practice';
+import type {
+  Exercise,
+  ExerciseResponse,
+  ExerciseVerdict,
+  Part,
+  PartResponse,
+} from '../../../practice';
 import {
   checkExercise,
   exerciseState,
@@ -28,7 +34,7 @@ import type { PartCallbacks, PartView } from './partView';
 import { freshId } from './partView';
 import type { ProgressStore } from './progressStore';
 import type { SavedAnswers } from './savedAnswers';
-import { NO_ANSWERS, answersKey, parseAnswers, serializeAnswers } from './savedAnswers';
+import { createAnswerKeeper } from './savedAnswers';
 import type { SolutionView } from './solutionView';
 import { createSolutionView } from './solutionView';
 import { typesetWrapping } from './wrapTex';
@@ -134,12 +140,19 @@ function partView(
   return createMatchPart(part, saved.geometry, { ...callbacks, onPass });
 }
 
-export function createExerciseView(options: ExerciseViewOptions): ExerciseView {
-  const { exercise, progress, answers } = options;
-  const disposer = new Disposer();
-  const key = answersKey(exercise.kind, exercise.seed);
-  let saved = answers ? parseAnswers(answers.recall(key), exercise) : NO_ANSWERS;
+interface ExerciseDom {
+  readonly element: HTMLElement;
+  readonly title: HTMLElement;
+  readonly partsArea: HTMLElement;
+  readonly status: HTMLElement;
+  readonly check: HTMLButtonElement;
+  readonly reveal: HTMLButtonElement;
+  readonly next: HTMLButtonElement;
+  readonly live: HTMLElement;
+}
 
+/** The exercise's page: head, prompt, givens, the parts' place, the actions, status, live link. */
+function exerciseDom(exercise: Exercise, where: string, solutionId: string): ExerciseDom {
   const title = h('h2', {
     class: 'exercise-title',
     id: freshId('exercise-title'),
@@ -149,12 +162,11 @@ export function createExerciseView(options: ExerciseViewOptions): ExerciseView {
   const partsArea = h('div', { class: 'exercise-parts' });
   const status = h('p', { class: 'exercise-status', role: 'status', 'aria-live': 'polite' });
   const check = h('button', { type: 'button', class: 'chip primary', text: 'Check' });
-  const solution: SolutionView = createSolutionView(exercise);
   const reveal = h('button', {
     type: 'button',
     class: 'chip',
     'aria-expanded': 'false',
-    'aria-controls': solution.id,
+    'aria-controls': solutionId,
     text: 'Show the worked solution',
   });
   const next = h('button', { type: 'button', class: 'chip', text: 'Next exercise →' });
@@ -166,12 +178,7 @@ export function createExerciseView(options: ExerciseViewOptions): ExerciseView {
   const element = h(
     'section',
     { class: 'part practice-exercise', 'aria-labelledby': title.id },
-    h(
-      'div',
-      { class: 'exercise-head' },
-      title,
-      h('p', { class: 'exercise-where', text: options.where }),
-    ),
+    h('div', { class: 'exercise-head' }, title, h('p', { class: 'exercise-where', text: where })),
     appendTexText(h('p', { class: 'exercise-prompt' }), exercise.prompt),
     givensElement(exercise),
     partsArea,
@@ -179,117 +186,109 @@ export function createExerciseView(options: ExerciseViewOptions): ExerciseView {
     status,
     live,
   );
+  return { element, title, partsArea, status, check, reveal, next, live };
+}
 
+/** The parts' views, built when first open, in the exercise's order inside `area`. */
+function createPartViews(
+  exercise: Exercise,
+  area: HTMLElement,
+  make: (part: Part) => PartView | MatchView,
+) {
   const views = new Map<string, PartView | MatchView>();
-  let verdict: ExerciseVerdict | undefined;
-
-  const responses = (): ExerciseResponse =>
-    Object.fromEntries([...views].map(([id, view]) => [id, view.response()]));
-
-  const remember = (): void => {
-    if (!answers) return;
-    // A gated part not open yet keeps what was typed in it before.
-    const cells: Record<string, readonly (readonly string[])[]> = { ...saved.cells };
-    const chosen: Record<string, readonly string[]> = { ...saved.chosen };
-    let geometry = saved.geometry;
-    for (const [id, view] of views) {
-      const r = view.response();
-      if (r?.kind === 'grid') cells[id] = r.cells;
-      else if (r?.kind === 'choice') chosen[id] = r.chosen;
-      else if (r?.kind === 'match') geometry = r.geometry;
-      else chosen[id] = [];
-    }
-    saved = { ...saved, cells, chosen, ...(geometry ? { geometry } : {}) };
-    answers.remember(key, serializeAnswers(saved));
-  };
-
-  const showLive = (): void => {
-    live.hidden = !(verdict?.solved || solution.isOpen);
-  };
-
-  /** Builds, shows and hides the parts so that exactly those in `open` are on the page. */
-  const openParts = (open: readonly string[]): void => {
-    for (const part of exercise.parts) {
-      const shown = open.includes(part.id);
-      let view = views.get(part.id);
-      if (shown && !view) {
-        view = partView(part, saved, callbacks, () => runCheck(true));
-        views.set(part.id, view);
+  return {
+    /** Builds, shows and hides the parts so that exactly those in `open` are on the page. */
+    open(open: readonly string[]): void {
+      for (const part of exercise.parts) {
+        const shown = open.includes(part.id);
+        let view = views.get(part.id);
+        if (shown && !view) views.set(part.id, (view = make(part)));
+        if (!view) continue;
+        view.element.hidden = !shown;
+        // In the exercise's order, whichever opened first.
+        area.append(view.element);
       }
-      if (!view) continue;
-      view.element.hidden = !shown;
-      // In the exercise's order, whichever opened first.
-      partsArea.append(view.element);
-    }
+    },
+    responses: (): [string, PartResponse | undefined][] =>
+      [...views].map(([id, view]) => [id, view.response()]),
+    show(verdict: ExerciseVerdict): void {
+      for (const [id, view] of views) view.show(verdict.parts.find((p) => p.part === id));
+    },
+    history: (): UndoHistory | undefined =>
+      [...views.values()].find((v): v is MatchView => 'history' in v)?.history,
+    destroy(): void {
+      for (const view of views.values()) view.destroy();
+    },
+  };
+}
+
+export function createExerciseView(options: ExerciseViewOptions): ExerciseView {
+  const { exercise, progress } = options;
+  const disposer = new Disposer();
+  const kept = createAnswerKeeper(options.answers, exercise);
+  const solution: SolutionView = createSolutionView(exercise);
+  const dom = exerciseDom(exercise, options.where, solution.id);
+  let verdict: ExerciseVerdict | undefined;
+  const parts = createPartViews(exercise, dom.partsArea, (part) =>
+    partView(part, kept.get(), callbacks, () => runCheck(true)),
+  );
+  const remember = (): void => kept.keep(parts.responses());
+  const showLive = (): void => {
+    dom.live.hidden = !(verdict?.solved || solution.isOpen);
   };
 
   /** Checks every open part: the marks, the parts a gate opens, and (counted) the progress. */
   const runCheck = (count: boolean): void => {
     const before = verdict;
     const stateBefore = exerciseState(progress.get(), exercise.kind, exercise.seed);
-    const now = checkExercise(exercise, responses());
+    const now = checkExercise(exercise, Object.fromEntries(parts.responses()) as ExerciseResponse);
     verdict = now;
-    openParts(now.open);
-    for (const [id, view] of views) view.show(now.parts.find((p) => p.part === id));
+    parts.open(now.open);
+    parts.show(now);
     if (count) {
       const firstTry = stateBefore !== 'missed' && stateBefore !== 'solved';
       progress.set(recordCheck(progress.get(), exercise, now));
-      status.textContent = checkWords(exercise, now, before, firstTry);
-      saved = { ...saved, checked: true };
+      dom.status.textContent = checkWords(exercise, now, before, firstTry);
       remember();
+      kept.mark({ checked: true });
     }
-    next.classList.toggle('primary', now.solved);
-    check.classList.toggle('primary', !now.solved);
+    dom.next.classList.toggle('primary', now.solved);
+    dom.check.classList.toggle('primary', !now.solved);
+    showLive();
+  };
+  const callbacks: PartCallbacks = { onEdit: remember, onSubmit: () => runCheck(true) };
+
+  const showSolution = (open: boolean, count: boolean): void => {
+    if (open) solution.open();
+    else solution.element.hidden = true;
+    dom.reveal.setAttribute('aria-expanded', String(open));
+    dom.reveal.textContent = open ? 'Hide the worked solution' : 'Show the worked solution';
+    if (count && open) progress.set(recordSolutionShown(progress.get(), exercise));
+    if (count) kept.mark({ solution: open });
     showLive();
   };
 
-  const callbacks: PartCallbacks = {
-    onEdit: remember,
-    onSubmit: () => runCheck(true),
-  };
-
-  const openSolution = (count: boolean): void => {
-    solution.open();
-    reveal.setAttribute('aria-expanded', 'true');
-    reveal.textContent = 'Hide the worked solution';
-    if (count) {
-      progress.set(recordSolutionShown(progress.get(), exercise));
-      saved = { ...saved, solution: true };
-      remember();
-    }
-    showLive();
-  };
-
-  disposer.listen(check, 'click', () => runCheck(true));
-  disposer.listen(next, 'click', () => options.onNext());
-  disposer.listen(reveal, 'click', () => {
-    if (!solution.isOpen) return openSolution(true);
-    solution.element.hidden = true;
-    reveal.setAttribute('aria-expanded', 'false');
-    reveal.textContent = 'Show the worked solution';
-    saved = { ...saved, solution: false };
-    remember();
-    showLive();
-  });
+  disposer.listen(dom.check, 'click', () => runCheck(true));
+  disposer.listen(dom.next, 'click', () => options.onNext());
+  disposer.listen(dom.reveal, 'click', () => showSolution(!solution.isOpen, true));
 
   // What the tab kept: the entries, the marks of a check (counted once, already), the solution.
-  openParts(initiallyOpen(exercise));
-  if (saved.checked) runCheck(false);
-  if (saved.solution) openSolution(false);
+  parts.open(initiallyOpen(exercise));
+  if (kept.get().checked) runCheck(false);
+  if (kept.get().solution) showSolution(true, false);
 
   return {
-    element,
+    element: dom.element,
     solution: solution.element,
     get history() {
-      const match = [...views.values()].find((v): v is MatchView => 'history' in v);
-      return match?.history;
+      return parts.history();
     },
-    focus: () => title.focus(),
+    focus: () => dom.title.focus(),
     destroy() {
       disposer.dispose();
-      for (const view of views.values()) view.destroy();
+      parts.destroy();
       solution.destroy();
-      element.remove();
+      dom.element.remove();
     },
   };
 }

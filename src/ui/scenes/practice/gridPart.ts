@@ -105,6 +105,51 @@ function gridWords(cells: readonly CellNodes[], verdicts: readonly CellVerdict[]
   return text.charAt(0).toUpperCase() + text.slice(1);
 }
 
+/** A labelled element, `aria-hidden` (the fields carry their own names). */
+const label = (cls: string, text: string): HTMLElement =>
+  h('span', { class: cls, 'aria-hidden': 'true', text });
+
+/**
+ * The fields in the brackets of a bmatrix, with the names of the columns above and of the rows
+ * to the left, on one CSS grid. Returns the grid and the cells in row order.
+ */
+function buildGrid(
+  part: GridPart,
+  typed: readonly (readonly string[])[] | undefined,
+): { grid: HTMLElement; cells: CellNodes[]; hasColumnLabels: boolean } {
+  const rows = part.cells.length;
+  const columns = part.cells[0]?.length ?? 0;
+  // A name on the left that is itself the column of row names ([P12; P23; P34] =) says them once.
+  const hasRowLabels = part.rowLabels.length > 0 && !/^\\begin\{bmatrix\}/.test(part.lhsTex);
+  const hasColumnLabels = part.columnLabels.length > 0;
+  const firstColumn = (hasRowLabels ? 1 : 0) + 2;
+  const firstRow = hasColumnLabels ? 2 : 1;
+  const grid = h('div', { class: 'answer-grid' });
+  // The fields share what width there is, between a narrow phone's and their natural width.
+  grid.style.gridTemplateColumns = `${hasRowLabels ? 'auto ' : ''}var(--bracket) repeat(${columns}, minmax(var(--cell-min), var(--cell-max))) var(--bracket)`;
+  if (hasColumnLabels)
+    part.columnLabels.forEach((text, j) =>
+      grid.append(place(label('answer-column-label', text), 1, firstColumn + j)),
+    );
+  // Row by row, so the Tab order (the DOM's) follows the rows.
+  const cells: CellNodes[] = [];
+  part.cells.forEach((row, i) => {
+    const name = hasRowLabels ? part.rowLabels[i] : undefined;
+    if (name !== undefined) grid.append(place(label('answer-row-label', name), firstRow + i, 1));
+    row.forEach((cell, j) => {
+      const nodes = cellNodes(cell.label, typed?.[i]?.[j] ?? '');
+      cells.push(nodes);
+      grid.append(place(nodes.box, firstRow + i, firstColumn + j));
+    });
+  });
+  const span = `${firstRow} / span ${rows}`;
+  grid.append(
+    place(label('bracket left', ''), span, firstColumn - 1),
+    place(label('bracket right', ''), span, firstColumn + columns),
+  );
+  return { grid, cells, hasColumnLabels };
+}
+
 export function createGridPart(
   part: GridPart,
   typed: readonly (readonly string[])[] | undefined,
@@ -113,54 +158,7 @@ export function createGridPart(
   const disposer = new Disposer();
   const rows = part.cells.length;
   const columns = part.cells[0]?.length ?? 0;
-  // A name on the left that is itself the column of row names ([P12; P23; P34] =) says them once.
-  const hasRowLabels = part.rowLabels.length > 0 && !/^\\begin\{bmatrix\}/.test(part.lhsTex);
-  const hasColumnLabels = part.columnLabels.length > 0;
-  const firstCellColumn = (hasRowLabels ? 1 : 0) + 2;
-  const firstCellRow = hasColumnLabels ? 2 : 1;
-
-  const grid = h('div', { class: 'answer-grid' });
-  // The fields share what width there is, between a narrow phone's and their natural width.
-  grid.style.gridTemplateColumns = `${hasRowLabels ? 'auto ' : ''}var(--bracket) repeat(${columns}, minmax(var(--cell-min), var(--cell-max))) var(--bracket)`;
-  if (hasColumnLabels) {
-    part.columnLabels.forEach((text, j) =>
-      grid.append(
-        place(
-          h('span', { class: 'answer-column-label', 'aria-hidden': 'true', text }),
-          1,
-          firstCellColumn + j,
-        ),
-      ),
-    );
-  }
-  // Row by row, so the Tab order (the DOM's) follows the rows.
-  const cells: CellNodes[] = [];
-  part.cells.forEach((row, i) => {
-    const label = hasRowLabels ? part.rowLabels[i] : undefined;
-    if (label !== undefined)
-      grid.append(
-        place(
-          h('span', { class: 'answer-row-label', 'aria-hidden': 'true', text: label }),
-          firstCellRow + i,
-          1,
-        ),
-      );
-    row.forEach((cell, j) => {
-      const nodes = cellNodes(cell.label, typed?.[i]?.[j] ?? '');
-      cells.push(nodes);
-      grid.append(place(nodes.box, firstCellRow + i, firstCellColumn + j));
-    });
-  });
-  const span = `${firstCellRow} / span ${rows}`;
-  grid.append(
-    place(h('span', { class: 'bracket left', 'aria-hidden': 'true' }), span, firstCellColumn - 1),
-    place(
-      h('span', { class: 'bracket right', 'aria-hidden': 'true' }),
-      span,
-      firstCellColumn + columns,
-    ),
-  );
-
+  const { grid, cells, hasColumnLabels } = buildGrid(part, typed);
   const lhs = h('div', { class: 'answer-lhs' });
   renderTex(lhs, part.lhsTex, true);
   const prompt = appendTexText(h('p', { class: 'part-prompt' }), part.prompt);

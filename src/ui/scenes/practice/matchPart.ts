@@ -14,12 +14,14 @@ import type { Pen } from '../../../render/pen';
 import type { Theme } from '../../../render/palette';
 import { strokeSamples } from '../../../render/shapes';
 import { Disposer, h } from '../../kit/dom';
+import type { Store } from '../../kit/store';
 import { createStore } from '../../kit/store';
 import { createHistoryControls, storeHistory, watchGestures } from '../../kit/undo';
 import type { UndoHistory } from '../../kit/undoHistory';
 import { appendTexText } from '../../kit/texText';
 import type { CurveFigureState } from '../../parts/curveState';
 import { CURVE_HISTORY } from '../../parts/curveState';
+import type { CurveView } from '../../parts/curveView';
 import { createCurveView } from '../../parts/curveView';
 import type { PartCallbacks, PartView } from './partView';
 import { verdictLine, writeVerdict } from './partView';
@@ -53,14 +55,30 @@ function scoreWords(score: MatchScore): string {
     : `The curves are up to ${apart} apart; within ${within} passes.`;
 }
 
+/** The student's curve on the plane with the target under it, framed to show both. */
+function matchFigure(part: MatchPart, store: Store<CurveFigureState>): CurveView {
+  const name = basis(part.basis).name;
+  const target = sampleMatchCurve(part.basis, part.target);
+  return createCurveView(store, {
+    label: `Your ${name} curve and the target`,
+    underlay: (pen, cam, th) => drawTarget(pen, cam, th, target),
+    fitPoints: () => {
+      const pts: [number, number][] = [];
+      for (let i = 0; i < target.length; i += 16) pts.push([target[i]!, target[i + 1]!]);
+      return pts;
+    },
+    movingPoint: false,
+    legend: () =>
+      `The wide faint band is the target; the thin solid line is your ${name} curve. Drag its handles (or focus one and use the arrow keys) until it covers the band.`,
+  });
+}
+
 export function createMatchPart(
   part: MatchPart,
   saved: GeometryVector | undefined,
   callbacks: MatchCallbacks,
 ): MatchView {
   const disposer = new Disposer();
-  const b = basis(part.basis);
-  const target = sampleMatchCurve(part.basis, part.target);
   const store = createStore<CurveFigureState>({
     basis: part.basis,
     geometry: saved ?? part.start,
@@ -72,19 +90,7 @@ export function createMatchPart(
   disposer.add(() => store.destroy());
   const history = storeHistory(store, CURVE_HISTORY);
   disposer.add(() => history.destroy());
-
-  const view = createCurveView(store, {
-    label: `Your ${b.name} curve and the target`,
-    underlay: (pen, cam, th) => drawTarget(pen, cam, th, target),
-    fitPoints: () => {
-      const pts: [number, number][] = [];
-      for (let i = 0; i < target.length; i += 16) pts.push([target[i]!, target[i + 1]!]);
-      return pts;
-    },
-    movingPoint: false,
-    legend: () =>
-      `The wide faint band is the target; the thin solid line is your ${b.name} curve. Drag its handles (or focus one and use the arrow keys) until it covers the band.`,
-  });
+  const view = matchFigure(part, store);
   disposer.add(() => view.destroy());
 
   const score = h('p', { class: 'match-score' });

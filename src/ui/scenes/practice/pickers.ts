@@ -39,6 +39,65 @@ function labelled(text: string, control: HTMLElement): HTMLElement {
   );
 }
 
+interface SeedField {
+  readonly element: HTMLElement;
+  show(seed: number): void;
+}
+
+/**
+ * The seed, typed: Enter or leaving the field uses it; one that is not a seed is refused beside
+ * the field (aria-invalid, the reason tied by aria-describedby) and Escape shows the one in use.
+ */
+function createSeedField(disposer: Disposer, use: (seed: number) => void): SeedField {
+  const input = h('input', {
+    type: 'text',
+    class: 'practice-seed',
+    inputmode: 'numeric',
+    autocomplete: 'off',
+    spellcheck: 'false',
+    size: 10,
+  });
+  const message = h('span', {
+    class: 'field-message',
+    id: freshId('seed-message'),
+    role: 'status',
+    'aria-live': 'polite',
+  });
+  input.setAttribute('aria-describedby', message.id);
+  let current = 0;
+  const say = (text: string): void => {
+    message.textContent = text;
+    if (text) input.setAttribute('aria-invalid', 'true');
+    else input.removeAttribute('aria-invalid');
+  };
+  const apply = (): void => {
+    const value = parseSeed(input.value);
+    if (value === undefined) {
+      say(`${quote(input.value)} is not a seed: a seed is a whole number from 0 to ${MAX_SEED}.`);
+      return;
+    }
+    say('');
+    if (value !== current) use(value);
+  };
+  disposer.listen(input, 'change', apply);
+  disposer.listen(input, 'keydown', (e) => {
+    const key = (e as KeyboardEvent).key;
+    if (key === 'Enter') apply();
+    if (key === 'Escape') {
+      input.value = String(current);
+      say('');
+    }
+  });
+  return {
+    element: h('span', { class: 'picker' }, labelled('Seed', input), message),
+    show(seed) {
+      current = seed;
+      input.value = String(seed);
+      say('');
+    },
+  };
+}
+
 export function createPickers(go: (location: PracticeLocation) => void): Pickers {
   const disposer = new Disposer();
   const kind = h(
@@ -52,40 +111,13 @@ export function createPickers(go: (location: PracticeLocation) => void): Pickers
     h('option', { value: NO_SET, text: 'None: one kind' }),
     ...SETS.map((s) => h('option', { value: s.id, text: s.title })),
   );
-  const seed = h('input', {
-    type: 'text',
-    class: 'practice-seed',
-    inputmode: 'numeric',
-    autocomplete: 'off',
-    spellcheck: 'false',
-    size: 10,
+  let at: PracticeLocation | undefined;
+  const seed = createSeedField(disposer, (value) => {
+    if (at) go(at.mode === 'set' ? { ...at, seed: value, item: 0 } : { ...at, seed: value });
   });
-  const seedMessage = h('span', {
-    class: 'field-message',
-    id: freshId('seed-message'),
-    role: 'status',
-    'aria-live': 'polite',
-  });
-  seed.setAttribute('aria-describedby', seedMessage.id);
   const previous = h('button', { type: 'button', class: 'chip', text: '← Previous' });
   const position = h('span', { class: 'practice-position' });
   const inSet = h('span', { class: 'practice-in-set' }, position, previous);
-
-  let at: PracticeLocation | undefined;
-
-  const applySeed = (): void => {
-    if (!at) return;
-    const value = parseSeed(seed.value);
-    if (value === undefined) {
-      seed.setAttribute('aria-invalid', 'true');
-      seedMessage.textContent = `${quote(seed.value)} is not a seed: a seed is a whole number from 0 to ${MAX_SEED}.`;
-      return;
-    }
-    seed.removeAttribute('aria-invalid');
-    seedMessage.textContent = '';
-    if (value !== at.seed)
-      go(at.mode === 'set' ? { ...at, seed: value, item: 0 } : { ...at, seed: value });
-  };
 
   disposer.listen(kind, 'change', () => {
     if (!at) return;
@@ -99,35 +131,18 @@ export function createPickers(go: (location: PracticeLocation) => void): Pickers
       go({ mode: 'single', kind: k, seed: s });
     } else go({ mode: 'set', set: set.value as SetId, seed: at.seed, item: 0 });
   });
-  disposer.listen(seed, 'change', applySeed);
-  disposer.listen(seed, 'keydown', (e) => {
-    const key = (e as KeyboardEvent).key;
-    if (key === 'Enter') applySeed();
-    if (key === 'Escape' && at) {
-      seed.value = String(at.seed);
-      seed.removeAttribute('aria-invalid');
-      seedMessage.textContent = '';
-    }
-  });
   disposer.listen(previous, 'click', () => {
     const back = at && previousLocation(at);
     if (back) go(back);
   });
 
   return {
-    controls: [
-      labelled('Exercise', kind),
-      labelled('Set', set),
-      h('span', { class: 'picker' }, labelled('Seed', seed), seedMessage),
-      inSet,
-    ],
+    controls: [labelled('Exercise', kind), labelled('Set', set), seed.element, inSet],
     show(location) {
       at = location;
       kind.value = exerciseIdAt(location).kind;
       set.value = location.mode === 'set' ? location.set : NO_SET;
-      seed.value = String(location.seed);
-      seed.removeAttribute('aria-invalid');
-      seedMessage.textContent = '';
+      seed.show(location.seed);
       inSet.hidden = location.mode !== 'set';
       if (location.mode === 'set') {
         const size = practiceSet(location.set, location.seed).items.length;

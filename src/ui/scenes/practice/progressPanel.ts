@@ -16,13 +16,16 @@ export interface ProgressPanel {
   destroy(): void;
 }
 
-export function createProgressPanel(
-  store: ProgressStore,
-  practise: (kind: KindId) => void,
-): ProgressPanel {
-  const disposer = new Disposer();
-  const titleId = freshId('progress-title');
-  const rows = KINDS.map((k) => {
+interface KindRow {
+  readonly id: KindId;
+  readonly row: HTMLTableRowElement;
+  readonly attempted: HTMLElement;
+  readonly firstTry: HTMLElement;
+}
+
+/** The table's rows: a kind's name as a link (a plain click stays in the scene), its counts. */
+function kindRows(disposer: Disposer, practise: (kind: KindId) => void): KindRow[] {
+  return KINDS.map((k) => {
     const link = h('a', {
       href: `?${new URLSearchParams({ scene: 'practice', kind: k.id }).toString()}`,
       text: k.title,
@@ -35,52 +38,75 @@ export function createProgressPanel(
     });
     const attempted = h('td');
     const firstTry = h('td');
-    return {
-      id: k.id,
-      row: h('tr', {}, h('th', { scope: 'row' }, link), attempted, firstTry),
-      attempted,
-      firstTry,
-    };
+    const row = h('tr', {}, h('th', { scope: 'row' }, link), attempted, firstTry);
+    return { id: k.id, row, attempted, firstTry };
   });
-  const note = h('p', { class: 'progress-note', role: 'status', 'aria-live': 'polite' });
+}
+
+function progressTable(rows: readonly KindRow[]): HTMLTableElement {
+  const head = (text: string): HTMLElement => h('th', { scope: 'col', text });
+  return h(
+    'table',
+    { class: 'readout-table progress-table' },
+    h(
+      'thead',
+      {},
+      h('tr', {}, head('Exercise'), head('Attempted'), head('Right at the first try')),
+    ),
+    h('tbody', {}, ...rows.map((r) => r.row)),
+  );
+}
+
+/** "Forget my progress", then "Yes, forget it" or "Keep it"; what was done, said politely. */
+function forgetControls(disposer: Disposer, store: ProgressStore): HTMLElement[] {
   const forget = h('button', { type: 'button', class: 'chip', text: 'Forget my progress' });
-  const confirmYes = h('button', { type: 'button', class: 'chip', text: 'Yes, forget it' });
-  const confirmNo = h('button', { type: 'button', class: 'chip', text: 'Keep it' });
+  const yes = h('button', { type: 'button', class: 'chip', text: 'Yes, forget it' });
+  const no = h('button', { type: 'button', class: 'chip', text: 'Keep it' });
   const confirm = h(
     'span',
     { class: 'progress-confirm', hidden: true },
     h('span', { text: 'Forget every count, in this browser? ' }),
-    confirmYes,
-    confirmNo,
+    yes,
+    no,
   );
   const said = h('p', { class: 'progress-said', role: 'status', 'aria-live': 'polite' });
+  const asking = (on: boolean): void => {
+    forget.hidden = on;
+    confirm.hidden = !on;
+    (on ? no : forget).focus();
+  };
+  disposer.listen(forget, 'click', () => {
+    said.textContent = '';
+    asking(true);
+  });
+  disposer.listen(no, 'click', () => asking(false));
+  disposer.listen(yes, 'click', () => {
+    store.forget();
+    asking(false);
+    said.textContent = 'Your progress is forgotten: every count is back at 0.';
+  });
+  return [h('div', { class: 'progress-actions' }, forget, confirm), said];
+}
+
+export function createProgressPanel(
+  store: ProgressStore,
+  practise: (kind: KindId) => void,
+): ProgressPanel {
+  const disposer = new Disposer();
+  const titleId = freshId('progress-title');
+  const rows = kindRows(disposer, practise);
+  const note = h('p', { class: 'progress-note', role: 'status', 'aria-live': 'polite' });
   const element = h(
     'section',
     { class: 'part practice-progress', 'aria-labelledby': titleId },
     h('h2', { class: 'part-title', id: titleId, text: 'Your progress' }),
-    h(
-      'table',
-      { class: 'readout-table progress-table' },
-      h(
-        'thead',
-        {},
-        h(
-          'tr',
-          {},
-          h('th', { scope: 'col', text: 'Exercise' }),
-          h('th', { scope: 'col', text: 'Attempted' }),
-          h('th', { scope: 'col', text: 'Right at the first try' }),
-        ),
-      ),
-      h('tbody', {}, ...rows.map((r) => r.row)),
-    ),
+    progressTable(rows),
     note,
     h('p', {
       class: 'progress-privacy',
       text: 'Counted in this browser only; nothing leaves the page.',
     }),
-    h('div', { class: 'progress-actions' }, forget, confirm),
-    said,
+    ...forgetControls(disposer, store),
   );
 
   const render = (): void => {
@@ -93,22 +119,6 @@ export function createProgressPanel(
   };
   render();
   disposer.add(store.subscribe(render));
-
-  const asking = (on: boolean): void => {
-    forget.hidden = on;
-    confirm.hidden = !on;
-    (on ? confirmNo : forget).focus();
-  };
-  disposer.listen(forget, 'click', () => {
-    said.textContent = '';
-    asking(true);
-  });
-  disposer.listen(confirmNo, 'click', () => asking(false));
-  disposer.listen(confirmYes, 'click', () => {
-    store.forget();
-    asking(false);
-    said.textContent = 'Your progress is forgotten: every count is back at 0.';
-  });
 
   return {
     element,

@@ -60,6 +60,27 @@ function readable(raw: string): boolean {
 }
 
 /**
+ * The stored record, or a note: storage that throws is blocked; an unreadable record is removed
+ * (it would say so on every visit) and the progress starts afresh.
+ */
+function readStored(s: ProgressStorage): { progress?: Progress; note?: string } {
+  let raw: string | null;
+  try {
+    raw = s.getItem(PROGRESS_STORAGE_KEY);
+  } catch {
+    return { note: NOTES.blocked };
+  }
+  if (raw === null) return { progress: emptyProgress() };
+  if (readable(raw)) return { progress: parseProgress(raw) };
+  try {
+    s.removeItem(PROGRESS_STORAGE_KEY);
+  } catch {
+    // Dropped in memory only; the next visit says so again.
+  }
+  return { progress: emptyProgress(), note: NOTES.unreadable };
+}
+
+/**
  * The store over `open()` (window.localStorage in the app). `open` undefined: an embedded
  * figure, which keeps the progress of the visit in memory and says why it keeps no more.
  */
@@ -83,32 +104,12 @@ export function createProgressStore(
     }
   };
 
-  /** Reads the stored record; an unreadable one is removed (it would say so on every visit). */
   const load = (): void => {
     const s = storage();
     if (!s) return;
-    let raw: string | null;
-    try {
-      raw = s.getItem(PROGRESS_STORAGE_KEY);
-    } catch {
-      note = NOTES.blocked;
-      return;
-    }
-    if (raw === null) {
-      progress = emptyProgress();
-      return;
-    }
-    if (!readable(raw)) {
-      progress = emptyProgress();
-      note = NOTES.unreadable;
-      try {
-        s.removeItem(PROGRESS_STORAGE_KEY);
-      } catch {
-        // Dropped in memory only; the next visit says so again.
-      }
-      return;
-    }
-    progress = parseProgress(raw);
+    const read = readStored(s);
+    if (read.progress) progress = read.progress;
+    if (read.note) note = read.note;
   };
   load();
 

@@ -5,9 +5,10 @@
  * its solution opened. Stored text is input like a URL: whatever does not fit the exercise's
  * parts is dropped, and reading never throws.
  */
-import type { Exercise, KindId } from '../../../practice';
+import type { Exercise, KindId, PartResponse } from '../../../practice';
 import { MAX_ENTRY_LENGTH } from '../../../practice';
 import type { GeometryVector, Vec2 } from '../../../math';
+import type { AnswerMemory } from '../../kit/scene';
 
 export interface SavedAnswers {
   /** Typed cells by grid part id, rows × columns, as typed. */
@@ -117,5 +118,43 @@ export function parseAnswers(raw: string, exercise: Exercise): SavedAnswers {
     ...(geometry ? { geometry } : {}),
     checked: parsed.checked === true,
     solution: parsed.solution === true,
+  };
+}
+
+export interface AnswerKeeper {
+  /** What is kept now (NO_ANSWERS where there is no memory). */
+  get(): SavedAnswers;
+  /** Keeps what each part holds now; a part not given (a gated one not open) keeps its last. */
+  keep(responses: Iterable<readonly [string, PartResponse | undefined]>): void;
+  /** Keeps whether the exercise was checked and its solution is open. */
+  mark(flags: Partial<Pick<SavedAnswers, 'checked' | 'solution'>>): void;
+}
+
+/** One exercise's entries in the tab's memory, written as they change; nothing without one. */
+export function createAnswerKeeper(
+  memory: AnswerMemory | undefined,
+  exercise: Exercise,
+): AnswerKeeper {
+  const key = answersKey(exercise.kind, exercise.seed);
+  let saved = memory ? parseAnswers(memory.recall(key), exercise) : NO_ANSWERS;
+  const write = (): void => memory?.remember(key, serializeAnswers(saved));
+  return {
+    get: () => saved,
+    keep(responses) {
+      const cells: Record<string, readonly (readonly string[])[]> = { ...saved.cells };
+      const chosen: Record<string, readonly string[]> = { ...saved.chosen };
+      let geometry = saved.geometry;
+      for (const [id, r] of responses) {
+        if (r?.kind === 'grid') cells[id] = r.cells;
+        else if (r?.kind === 'match') geometry = r.geometry;
+        else chosen[id] = r?.kind === 'choice' ? r.chosen : [];
+      }
+      saved = { ...saved, cells, chosen, ...(geometry ? { geometry } : {}) };
+      write();
+    },
+    mark(flags) {
+      saved = { ...saved, ...flags };
+      write();
+    },
   };
 }
