@@ -70,7 +70,7 @@ export function createSceneFrame(options: SceneFrameOptions): SceneFrame {
     { class: notes.length ? 'scene-head with-notes' : 'scene-head' },
     h(
       'div',
-      { class: 'scene-lead' },
+      { class: options.practice?.length ? 'scene-lead with-practice' : 'scene-lead' },
       h('h1', { class: 'scene-title', text: options.title }),
       ...(options.practice?.length ? [practiceLinks(options.practice)] : []),
       h('div', { class: 'scene-intro' }, ...options.intro.map((s) => texParagraph(s))),
