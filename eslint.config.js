@@ -2,16 +2,32 @@ import js from '@eslint/js';
 import tseslint from 'typescript-eslint';
 import globals from 'globals';
 import { layers } from './eslint-layers.js';
+import { importExtensions } from './eslint-import-extensions.js';
 
 export default tseslint.config(
-  { ignores: ['dist', 'coverage', 'node_modules', 'playwright-report', 'test-results', 'shots'] },
+  {
+    ignores: [
+      'dist',
+      'lib',
+      'coverage',
+      'node_modules',
+      'playwright-report',
+      'test-results',
+      'shots',
+    ],
+  },
   js.configs.recommended,
   ...tseslint.configs.recommended,
   {
     // The tree's import rules (eslint-layers.js; ARCHITECTURE.md).
     files: ['src/**/*.ts'],
-    plugins: { 'curves-lab': { rules: { layers } } },
+    plugins: { 'curves-lab': { rules: { layers, 'import-extensions': importExtensions } } },
     rules: { 'curves-lab/layers': 'error' },
+  },
+  {
+    // src/math is the library curves-lab/math: its relative imports name their .js files.
+    files: ['src/math/**/*.ts'],
+    rules: { 'curves-lab/import-extensions': 'error' },
   },
   {
     languageOptions: { globals: { ...globals.browser, ...globals.node } },

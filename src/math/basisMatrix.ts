@@ -1,13 +1,13 @@
 /** The registry of bases every view uses: one frame Q(t) = T · M · G for all of them. */
 
-import type { RationalMatrix } from './rational';
-import { identityExact, toNumbers } from './rationalMatrix';
-import { freezeMatrix } from './matrix';
-import type { Matrix } from './matrix';
-import { hermiteBasis } from './hermite';
-import { bezierBasis, hermiteFromBezier } from './bezier';
-import { catmullRomBasis, hermiteFromCatmullRom } from './catmullRom';
-import { bsplineBasis, hermiteFromBSpline } from './bspline';
+import type { RationalMatrix } from './rational.js';
+import { identityExact, toNumbers } from './rationalMatrix.js';
+import { freezeMatrix } from './matrix.js';
+import type { Matrix } from './matrix.js';
+import { hermiteBasis } from './hermite.js';
+import { bezierBasis, hermiteFromBezier } from './bezier.js';
+import { catmullRomBasis, hermiteFromCatmullRom } from './catmullRom.js';
+import { bsplineBasis, hermiteFromBSpline } from './bspline.js';
 
 /** The bases the app knows, in the order a picker lists them (also the URL's `basis=` values). */
 export type BasisId = 'hermite' | 'bezier' | 'catmull-rom' | 'bspline';

@@ -1,9 +1,9 @@
 /** Bernstein polynomials of any degree n and de Casteljau's construction (Bezier beyond cubics). */
 
-import { Rational } from './rational';
-import type { Polynomial } from './polynomial';
-import { lerp, vec2 } from './vector';
-import type { Vec2 } from './vector';
+import { Rational } from './rational.js';
+import type { Polynomial } from './polynomial.js';
+import { lerp, vec2 } from './vector.js';
+import type { Vec2 } from './vector.js';
 
 function checkDegree(n: number): void {
   if (!Number.isInteger(n) || n < 0) throw new RangeError(`degree must be a natural number: ${n}`);

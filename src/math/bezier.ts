@@ -1,10 +1,10 @@
 /** The Bezier basis, as the lecture derives it: through the Hermite geometry, M_b = M_h · M_hb. */
 
-import type { RationalMatrix } from './rational';
-import { multiplyExact } from './rationalMatrix';
-import { geometryRows, minus, relationMatrix, times } from './geometryRelation';
-import { hermiteBasis } from './hermite';
-import { freezeMatrix } from './matrix';
+import type { RationalMatrix } from './rational.js';
+import { multiplyExact } from './rationalMatrix.js';
+import { geometryRows, minus, relationMatrix, times } from './geometryRelation.js';
+import { hermiteBasis } from './hermite.js';
+import { freezeMatrix } from './matrix.js';
 
 let conversionMemo: RationalMatrix | undefined;
 let basisMemo: RationalMatrix | undefined;

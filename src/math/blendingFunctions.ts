@@ -1,9 +1,9 @@
 /** Blending functions B(t) = T(t) · M: the weights of the geometry rows in Q(t) = B(t) · G. */
 
-import type { RationalMatrix } from './rational';
-import { columnCount, entry } from './matrix';
-import type { Matrix } from './matrix';
-import type { Polynomial } from './polynomial';
+import type { RationalMatrix } from './rational.js';
+import { columnCount, entry } from './matrix.js';
+import type { Matrix } from './matrix.js';
+import type { Polynomial } from './polynomial.js';
 
 /** B_j(t) = Σ_i T_i(t)·M[i][j]: column j of M is B_j's coefficients, highest power first. */
 export function blendingPolynomials(

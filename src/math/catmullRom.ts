@@ -1,11 +1,11 @@
 /** The Catmull-Rom basis (beyond the lecture), defined like Bezier through the Hermite geometry. */
 
-import { Rational } from './rational';
-import type { RationalMatrix } from './rational';
-import { multiplyExact } from './rationalMatrix';
-import { geometryRows, minus, relationMatrix, times } from './geometryRelation';
-import { hermiteBasis } from './hermite';
-import { freezeMatrix } from './matrix';
+import { Rational } from './rational.js';
+import type { RationalMatrix } from './rational.js';
+import { multiplyExact } from './rationalMatrix.js';
+import { geometryRows, minus, relationMatrix, times } from './geometryRelation.js';
+import { hermiteBasis } from './hermite.js';
+import { freezeMatrix } from './matrix.js';
 
 const HALF = Rational.of(1, 2);
 

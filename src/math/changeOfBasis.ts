@@ -1,14 +1,14 @@
 /** Switching a curve's basis without changing its shape: G_to = M_to^-1 · M_from · G_from. */
 
-import { Rational } from './rational';
-import type { RationalMatrix } from './rational';
-import { invertExact, multiplyExact, toNumbers } from './rationalMatrix';
-import { basis } from './basisMatrix';
-import type { BasisId } from './basisMatrix';
-import { freezeMatrix, multiply } from './matrix';
-import type { Matrix } from './matrix';
-import { geometryFromMatrix, geometryMatrix } from './geometryVector';
-import type { GeometryVector } from './geometryVector';
+import { Rational } from './rational.js';
+import type { RationalMatrix } from './rational.js';
+import { invertExact, multiplyExact, toNumbers } from './rationalMatrix.js';
+import { basis } from './basisMatrix.js';
+import type { BasisId } from './basisMatrix.js';
+import { freezeMatrix, multiply } from './matrix.js';
+import type { Matrix } from './matrix.js';
+import { geometryFromMatrix, geometryMatrix } from './geometryVector.js';
+import type { GeometryVector } from './geometryVector.js';
 
 const exactMemo = new Map<string, RationalMatrix>();
 const numberMemo = new Map<string, Matrix>();

@@ -3,10 +3,10 @@
  * M·G; four of them stacked give the constraint matrix A with G = A·M·G, hence M = A^-1.
  */
 
-import { Rational } from './rational';
-import type { RationalMatrix } from './rational';
-import { invertExact } from './rationalMatrix';
-import type { InversionResult } from './rationalMatrix';
+import { Rational } from './rational.js';
+import type { RationalMatrix } from './rational.js';
+import { invertExact } from './rationalMatrix.js';
+import type { InversionResult } from './rationalMatrix.js';
 
 /** 0 for Q(t), 1 for Q'(t), 2 for Q''(t). */
 export type DerivativeOrder = 0 | 1 | 2;

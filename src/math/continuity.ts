@@ -38,20 +38,20 @@
  * chain fills the view), so a gap the test calls a gap is one the numbers can show.
  */
 
-import { cross, dot, length, sub } from './vector';
-import type { Vec2 } from './vector';
-import type { JointFrame, ScaledSide, Segment } from './jointFrame';
-import { jointFrame, scaledSide } from './jointFrame';
-import type { GeometryVector } from './geometryVector';
-import { basis } from './basisMatrix';
+import { cross, dot, length, sub } from './vector.js';
+import type { Vec2 } from './vector.js';
+import type { JointFrame, ScaledSide, Segment } from './jointFrame.js';
+import { jointFrame, scaledSide } from './jointFrame.js';
+import type { GeometryVector } from './geometryVector.js';
+import { basis } from './basisMatrix.js';
 import {
   blendingDerivativeValues,
   blendingSecondDerivativeValues,
   blendingValues,
-} from './blendingFunctions';
-import { vec2 } from './vector';
+} from './blendingFunctions.js';
+import { vec2 } from './vector.js';
 
-export type { Segment } from './jointFrame';
+export type { Segment } from './jointFrame.js';
 
 /** The continuity levels, weakest first. */
 export type ContinuityLevel = 'C0' | 'G1' | 'C1' | 'G2' | 'C2';

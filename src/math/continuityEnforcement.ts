@@ -4,25 +4,25 @@
  * worked out in the joint's frame (jointFrame.ts), the same frame continuityAt judges in, so
  * what this writes is judged continuous wherever the chain sits and however large it is.
  */
-import { basis } from './basisMatrix';
-import type { BasisId } from './basisMatrix';
-import { constraint, constraintRow } from './constraint';
-import type { ContinuityLevel } from './continuity';
-import { effectiveTolerance, impliedLevels, jointValues, judgeJoint } from './continuity';
+import { basis } from './basisMatrix.js';
+import type { BasisId } from './basisMatrix.js';
+import { constraint, constraintRow } from './constraint.js';
+import type { ContinuityLevel } from './continuity.js';
+import { effectiveTolerance, impliedLevels, jointValues, judgeJoint } from './continuity.js';
 import {
   blendingDerivativeValues,
   blendingSecondDerivativeValues,
   blendingValues,
-} from './blendingFunctions';
-import { geometryFromMatrix } from './geometryVector';
-import type { JointFrame, ScaledSide, Segment } from './jointFrame';
-import { jointFrame, scaledSide } from './jointFrame';
-import { entry, multiply } from './matrix';
-import type { Matrix } from './matrix';
-import { Rational } from './rational';
-import { invertExact, multiplyExact, toNumbers } from './rationalMatrix';
-import { add, dot, length, scale, sub, vec2 } from './vector';
-import type { Vec2 } from './vector';
+} from './blendingFunctions.js';
+import { geometryFromMatrix } from './geometryVector.js';
+import type { JointFrame, ScaledSide, Segment } from './jointFrame.js';
+import { jointFrame, scaledSide } from './jointFrame.js';
+import { entry, multiply } from './matrix.js';
+import type { Matrix } from './matrix.js';
+import { Rational } from './rational.js';
+import { invertExact, multiplyExact, toNumbers } from './rationalMatrix.js';
+import { add, dot, length, scale, sub, vec2 } from './vector.js';
+import type { Vec2 } from './vector.js';
 
 /**
  * A tangent shorter than this many tolerances (τ·W_1·L) gives b no direction to follow and no

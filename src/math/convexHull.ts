@@ -1,5 +1,5 @@
 /** The convex hull of a few points (Andrew's monotone chain), counter-clockwise. */
-import type { Vec2 } from './vector';
+import type { Vec2 } from './vector.js';
 
 const turn = (o: Vec2, a: Vec2, b: Vec2): number =>
   (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);

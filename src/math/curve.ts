@@ -1,7 +1,7 @@
 /** Evaluating Q(t) = T · C from the power-basis coefficients C = M · G (rows a, b, c, d). */
 
-import { columnCount, entry, multiply } from './matrix';
-import type { Matrix } from './matrix';
+import { columnCount, entry, multiply } from './matrix.js';
+import type { Matrix } from './matrix.js';
 
 /** T(t) = [t^3, t^2, t, 1]. */
 export function powers(t: number): readonly [number, number, number, number] {

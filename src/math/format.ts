@@ -1,7 +1,7 @@
 /** Numbers for display, as PRODUCT.md fixes them: exact fractions for bases, short decimals for geometry. */
 
-import type { Rational } from './rational';
-import type { Polynomial } from './polynomial';
+import type { Rational } from './rational.js';
+import type { Polynomial } from './polynomial.js';
 
 /** At most 3 decimals, trailing zeros dropped, -0 as "0" ("2", "-0.5", "1.333"); "—" if not finite. */
 export function formatDecimal(x: number): string {

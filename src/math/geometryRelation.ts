@@ -4,8 +4,8 @@
  * relations gives the conversion matrix (G_h = M_hb · G_b).
  */
 
-import { Rational } from './rational';
-import type { RationalMatrix } from './rational';
+import { Rational } from './rational.js';
+import type { RationalMatrix } from './rational.js';
 
 /** The coefficients c_1..c_4 of one relation Σ c_k·G_k. */
 export type GeometryRelation = readonly Rational[];

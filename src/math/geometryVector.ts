@@ -1,8 +1,8 @@
 /** The geometry vector G as four 2D rows, and as the 4×2 matrix the products need. */
 
-import type { Vec2 } from './vector';
-import { entry } from './matrix';
-import type { Matrix } from './matrix';
+import type { Vec2 } from './vector.js';
+import { entry } from './matrix.js';
+import type { Matrix } from './matrix.js';
 
 /** The rows of G in the basis's order (Hermite P1; P4; R1; R4, Bezier P1; P2; P3; P4). */
 export type GeometryVector = readonly [Vec2, Vec2, Vec2, Vec2];

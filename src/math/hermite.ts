@@ -1,10 +1,10 @@
 /** The Hermite basis, derived by the lecture's general procedure rather than typed in. */
 
-import { rationalMatrix } from './rationalMatrix';
-import type { RationalMatrix } from './rational';
-import { basisFromConstraints, constraint } from './constraint';
-import type { Constraint } from './constraint';
-import { freezeMatrix } from './matrix';
+import { rationalMatrix } from './rationalMatrix.js';
+import type { RationalMatrix } from './rational.js';
+import { basisFromConstraints, constraint } from './constraint.js';
+import type { Constraint } from './constraint.js';
+import { freezeMatrix } from './matrix.js';
 
 /** Q(0) = P1, Q(1) = P4, Q'(0) = R1, Q'(1) = R4: the geometry order P1; P4; R1; R4. */
 export const hermiteConstraints: readonly Constraint[] = Object.freeze([

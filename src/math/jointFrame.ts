@@ -6,19 +6,19 @@
  * every normalised joint value as it was (up to rounding), so verdicts taken from them do not
  * depend on where the curve is drawn or how large.
  */
-import { basis } from './basisMatrix';
-import type { BasisId } from './basisMatrix';
+import { basis } from './basisMatrix.js';
+import type { BasisId } from './basisMatrix.js';
 import {
   blendingDerivativeValues,
   blendingSecondDerivativeValues,
   blendingValues,
-} from './blendingFunctions';
-import { convertGeometryFast } from './changeOfBasis';
-import type { GeometryVector } from './geometryVector';
-import { Rational } from './rational';
-import { invertExact, multiplyExact, toNumbers } from './rationalMatrix';
-import type { Vec2 } from './vector';
-import { vec2 } from './vector';
+} from './blendingFunctions.js';
+import { convertGeometryFast } from './changeOfBasis.js';
+import type { GeometryVector } from './geometryVector.js';
+import { Rational } from './rational.js';
+import { invertExact, multiplyExact, toNumbers } from './rationalMatrix.js';
+import type { Vec2 } from './vector.js';
+import { vec2 } from './vector.js';
 
 /** One segment of a piecewise curve, in its own basis. */
 export interface Segment {

@@ -3,10 +3,10 @@
  * point and Q'' = 0 at both ends, like a strip of wood that is free at its ends.
  */
 
-import { hermiteBasis } from './hermite';
-import { toNumbers } from './rationalMatrix';
-import type { Matrix } from './matrix';
-import type { Vec2 } from './vector';
+import { hermiteBasis } from './hermite.js';
+import { toNumbers } from './rationalMatrix.js';
+import type { Matrix } from './matrix.js';
+import type { Vec2 } from './vector.js';
 
 /**
  * x with A·x = rhs for tridiagonal A, by the Thomas algorithm. Row i reads

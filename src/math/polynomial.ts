@@ -1,6 +1,6 @@
 /** Exact polynomials in t, coefficients highest power first, as T = [t^3 t^2 t 1] orders them. */
 
-import { Rational } from './rational';
+import { Rational } from './rational.js';
 
 /** p[0]·t^n + … + p[n]; [2, -3, 0, 1] is 2t^3 - 3t^2 + 1. */
 export type Polynomial = readonly Rational[];

@@ -1,11 +1,11 @@
 /** Exact matrices and Gauss-Jordan inversion, recorded step by step so a scene can replay it. */
 
-import { Rational } from './rational';
-import type { RationalMatrix } from './rational';
-import { columnCount } from './matrix';
-import type { Matrix } from './matrix';
+import { Rational } from './rational.js';
+import type { RationalMatrix } from './rational.js';
+import { columnCount } from './matrix.js';
+import type { Matrix } from './matrix.js';
 
-export type { RationalMatrix } from './rational';
+export type { RationalMatrix } from './rational.js';
 
 /** An exact matrix from integers (or rationals), row-major as the lecture writes it. */
 export function rationalMatrix(

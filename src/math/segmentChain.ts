@@ -6,12 +6,12 @@
  * reshaped segment itself is never touched.
  */
 
-import type { BasisId } from './basisMatrix';
-import type { ContinuityLevel } from './continuity';
-import { enforceContinuity, enforcedRows } from './continuityEnforcement';
-import type { Segment } from './jointFrame';
-import type { GeometryVector } from './geometryVector';
-import type { Vec2 } from './vector';
+import type { BasisId } from './basisMatrix.js';
+import type { ContinuityLevel } from './continuity.js';
+import { enforceContinuity, enforcedRows } from './continuityEnforcement.js';
+import type { Segment } from './jointFrame.js';
+import type { GeometryVector } from './geometryVector.js';
+import type { Vec2 } from './vector.js';
 
 /** Row r of a reversed segment comes from row REVERSED_ROW[basis][r] of the original. */
 const REVERSED_ROW: Readonly<Record<BasisId, readonly number[]>> = {

@@ -3,10 +3,10 @@
  * and their running sums, so a view can build the point tip to tail from the origin.
  */
 
-import { blendingValues } from './blendingFunctions';
-import type { Matrix } from './matrix';
-import type { GeometryVector } from './geometryVector';
-import type { Vec2 } from './vector';
+import { blendingValues } from './blendingFunctions.js';
+import type { Matrix } from './matrix.js';
+import type { GeometryVector } from './geometryVector.js';
+import type { Vec2 } from './vector.js';
 
 export interface WeightedSum {
   /** B_j(t), one per row of G. */
