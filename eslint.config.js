@@ -4,6 +4,9 @@ import globals from 'globals';
 import { layers } from './eslint-layers.js';
 import { importExtensions } from './eslint-import-extensions.js';
 
+const KATEX_OUTSIDE_UI =
+  'KaTeX belongs to the page: src/math, src/tex, src/render and src/practice run without it (typeset through ui/kit/katexView.ts).';
+
 export default tseslint.config(
   {
     ignores: [
@@ -74,18 +77,24 @@ export default tseslint.config(
     rules: { 'no-restricted-imports': 'off' },
   },
   {
-    // The math core runs in Node and in the browser alike: no DOM, no KaTeX.
-    files: ['src/math/**/*.ts', 'src/tex/**/*.ts'],
+    // The pure layers run without KaTeX (math and practice in Node too, tex only writes TeX
+    // strings, render draws through a Pen): only ui/kit/katexView.ts may import it. This block
+    // replaces the one above for them, so it says `katex` again (flat config replaces a rule's
+    // options, it does not merge them: tests/lint/rules.test.ts). Folders: eslint-layers.js.
+    files: ['src/math/**/*.ts', 'src/tex/**/*.ts', 'src/render/**/*.ts', 'src/practice/**/*.ts'],
     rules: {
       'no-restricted-imports': [
         'error',
-        { patterns: ['katex', '../ui/*', '../render/*', '../../ui/*', '../../render/*'] },
+        {
+          paths: [{ name: 'katex', message: KATEX_OUTSIDE_UI }],
+          patterns: [{ group: ['katex/*'], message: KATEX_OUTSIDE_UI }],
+        },
       ],
-      'no-restricted-globals': ['error', 'window', 'document', 'navigator'],
     },
   },
   {
-    files: ['src/tex/**/*.ts'],
-    rules: { 'no-restricted-imports': ['error', { patterns: ['../ui/*', '../render/*'] }] },
+    // The math core and the TeX strings run in Node and in the browser alike: no DOM.
+    files: ['src/math/**/*.ts', 'src/tex/**/*.ts'],
+    rules: { 'no-restricted-globals': ['error', 'window', 'document', 'navigator'] },
   },
 );

@@ -1,7 +1,8 @@
 /**
  * The lint rules that keep the layers pure, run through ESLint's Node API on fixture sources
- * placed (in name only) in each folder: the library's relative imports with their .js
- * (eslint-import-extensions.js).
+ * placed (in name only) in each folder: KaTeX only in the page's code (eslint.config.js once let
+ * src/tex import it, since its last block replaced the rule's options), and the library's
+ * relative imports with their .js (eslint-import-extensions.js).
  */
 import { beforeAll, describe, expect, it } from 'vitest';
 import { ESLint } from 'eslint';
@@ -19,6 +20,42 @@ async function lint(code: string, file: string) {
   const [result] = await eslint.lintText(code, { filePath: `${ROOT}/${file}` });
   return (result?.messages ?? []).map((m) => ({ rule: m.ruleId, message: m.message }));
 }
+
+const KATEX = "import katex from 'katex';\nexport const k = katex;\n";
+const KATEX_CSS = "import css from 'katex/dist/katex.min.css?raw';\nexport const c = css;\n";
+
+describe('KaTeX stays in the page', () => {
+  for (const folder of ['src/math', 'src/tex', 'src/render', 'src/practice']) {
+    it(`is refused in ${folder}, as the package and as a file of it`, async () => {
+      for (const code of [KATEX, KATEX_CSS]) {
+        const messages = await lint(code, `${folder}/fixture.ts`);
+        expect(messages).toEqual([
+          {
+            rule: 'no-restricted-imports',
+            message: expect.stringMatching(/src\/math, src\/tex, src\/render and src\/practice/),
+          },
+        ]);
+      }
+    });
+  }
+
+  it('is imported by ui/kit/katexView.ts alone', async () => {
+    expect(await lint(KATEX, 'src/ui/kit/katexView.ts')).toEqual([]);
+    const elsewhere = await lint(KATEX, 'src/ui/parts/fixture.ts');
+    expect(elsewhere.map((m) => m.rule)).toEqual(['no-restricted-imports']);
+    expect(elsewhere[0]?.message).toMatch(/katexView/);
+  });
+
+  it('leaves the pure layers their other rules: no DOM in src/tex, no src/ui in src/render', async () => {
+    const dom = await lint('export const w = window.innerWidth;\n', 'src/tex/fixture.ts');
+    expect(dom.map((m) => m.rule)).toEqual(['no-restricted-globals']);
+    const up = await lint(
+      "import { h } from '../ui/kit/dom';\nexport const x = h;\n",
+      'src/render/fixture.ts',
+    );
+    expect(up.map((m) => m.rule)).toEqual(['curves-lab/layers']);
+  });
+});
 
 describe("the math library's relative imports name their files", () => {
   it('refuses an import without .js in src/math, and --fix writes it', async () => {
