@@ -97,6 +97,9 @@ const memo = new Map<BasisId, Basis>();
 export function basis(id: BasisId): Basis {
   let found = memo.get(id);
   if (found === undefined) {
+    // A caller without the types (plain JavaScript, a URL) learns the names, not "undefined".
+    if (!isBasisId(id))
+      throw new RangeError(`no basis "${String(id)}": the bases are ${BASIS_IDS.join(', ')}`);
     const definition = DEFINITIONS[id];
     const exact = freezeMatrix(definition.exact());
     found = Object.freeze({

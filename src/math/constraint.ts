@@ -54,16 +54,3 @@ export function basisFromConstraints(cs: readonly Constraint[]): InversionResult
 export function constraintName(c: Constraint): string {
   return `Q${"'".repeat(c.derivative)}(${c.t.toString()})`;
 }
-
-const CONSTRAINT_NAME = /^Q('{0,2})\((.*)\)$/;
-
-/** The inverse of constraintName ("Q'(1/3)" → Q'(1/3)), for URL state; undefined if malformed. */
-export function parseConstraint(text: string): Constraint | undefined {
-  const match = CONSTRAINT_NAME.exec(text.trim());
-  if (!match) return undefined;
-  const t = Rational.parse(match[2] ?? '');
-  const derivative = (match[1] ?? '').length;
-  if (t === undefined || (derivative !== 0 && derivative !== 1 && derivative !== 2))
-    return undefined;
-  return constraint(derivative, t);
-}

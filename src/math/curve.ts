@@ -1,16 +1,124 @@
 /** Evaluating Q(t) = T · C from the power-basis coefficients C = M · G (rows a, b, c, d). */
 
-import { columnCount, entry, multiply } from './matrix.js';
+import { columnCount, entry, freezeMatrix, multiply } from './matrix.js';
 import type { Matrix } from './matrix.js';
+import { Rational } from './rational.js';
+import type { RationalMatrix } from './rational.js';
+import { toNumbers } from './rationalMatrix.js';
+import { basis } from './basisMatrix.js';
+import type { Basis, BasisId } from './basisMatrix.js';
 
 /** T(t) = [t^3, t^2, t, 1]. */
 export function powers(t: number): readonly [number, number, number, number] {
   return [t * t * t, t * t, t, 1];
 }
 
-/** C = M · G: rows a, b, c, d, one column per coordinate (any number of them). */
-export function coefficients(m: Matrix, g: Matrix): Matrix {
-  return multiply(m, g);
+/**
+ * M in any of the forms a caller holds it: a basis (`basis('hermite')`), its exact matrix
+ * (`hermiteBasis()`) or plain numbers (`basis('hermite').matrix`). C = M · G is numbers either way.
+ */
+export type BasisMatrix = Basis | RationalMatrix | Matrix;
+
+/** What x is, for a TypeError's message. */
+function kindOf(x: unknown): string {
+  if (x instanceof Rational) return `the Rational ${x.toString()}`;
+  return typeof x === 'string' ? `the string "${x}"` : `${typeof x} ${String(x)}`;
+}
+
+/** M as numbers, whichever form it came in; a TypeError now rather than NaN in every point later. */
+function numbersOf(m: BasisMatrix): Matrix {
+  if (!Array.isArray(m)) {
+    const matrix = (m as Partial<Basis> | null)?.matrix;
+    if (Array.isArray(matrix)) return matrix;
+    throw new TypeError(`M is a basis, a RationalMatrix or rows of numbers, got ${kindOf(m)}`);
+  }
+  const rows = m as readonly (readonly unknown[])[];
+  if (rows.every((row) => Array.isArray(row) && row.every((x) => typeof x === 'number'))) {
+    return rows as Matrix;
+  }
+  if (rows.every((row) => Array.isArray(row) && row.every((x) => x instanceof Rational))) {
+    return toNumbers(rows as RationalMatrix);
+  }
+  const bad = rows.flat().find((x) => typeof x !== 'number' && !(x instanceof Rational));
+  if (bad === undefined && rows.every(Array.isArray))
+    throw new TypeError('M holds numbers or Rationals, not a mix of the two');
+  throw new TypeError(`M holds numbers or Rationals, got ${kindOf(bad)}`);
+}
+
+/** G as numbers: one row per geometry element, each with the same coordinates, all finite. */
+function geometryOf(g: Matrix, labels?: readonly string[]): Matrix {
+  const rows = labels ? ` (${labels.join(', ')})` : '';
+  if (!Array.isArray(g) || g.length !== 4) {
+    const got = Array.isArray(g) ? `${g.length} rows` : kindOf(g);
+    throw new RangeError(`G has 4 rows${rows}, got ${got}`);
+  }
+  g.forEach((row, i) => {
+    if (!Array.isArray(row) || row.length === 0)
+      throw new TypeError(`row ${i + 1} of G is a list of coordinates, got ${kindOf(row)}`);
+    row.forEach((x, j) => {
+      if (typeof x !== 'number')
+        throw new TypeError(`G holds numbers: entry (${i + 1}, ${j + 1}) is ${kindOf(x)}`);
+      if (!Number.isFinite(x))
+        throw new RangeError(`G holds finite numbers: entry (${i + 1}, ${j + 1}) is ${x}`);
+    });
+  });
+  columnCount(g);
+  return g;
+}
+
+/**
+ * C = M · G: rows a, b, c, d, one column per coordinate (any number of them). M may be a
+ * basis, its exact matrix or numbers; G and C are numbers.
+ */
+export function coefficients(m: BasisMatrix, g: Matrix): Matrix {
+  return multiply(numbersOf(m), g);
+}
+
+/** A cubic segment Q(t) = T(t) · M · G, ready to evaluate: what `curve(basis, G)` returns. */
+export interface Curve {
+  /** The basis, when the curve was given one (or its id). */
+  readonly basis: Basis | undefined;
+  /** M as numbers. */
+  readonly M: Matrix;
+  /** G: one row per geometry element (Hermite P1; P4; R1; R4), one column per coordinate. */
+  readonly G: Matrix;
+  /** C = M · G: rows a, b, c, d of Q(t) = a t³ + b t² + c t + d. */
+  readonly C: Matrix;
+  /** Q(t): the point at t (0 ≤ t ≤ 1 is the segment). */
+  point(t: number): number[];
+  /** Q'(t) = T'(t) · C. */
+  velocity(t: number): number[];
+  /** Q''(t) = T''(t) · C. */
+  acceleration(t: number): number[];
+}
+
+/**
+ * The curve Q(t) = T · M · G of a basis (`basis('hermite')`, or its id 'hermite', or any 4×4 M,
+ * exact or numbers) and a geometry G of numbers, checked once here with messages that say what
+ * is wrong: `curve(basis('hermite'), [[0, 0], [4, 0], [3, 6], [3, -6]]).point(0.5)`.
+ */
+export function curve(m: BasisMatrix | BasisId, g: Matrix): Curve {
+  const given = typeof m === 'string' ? basis(m) : Array.isArray(m) ? undefined : (m as Basis);
+  const M = freezeMatrix(numbersOf(given ?? (m as BasisMatrix)));
+  if (M.length !== 4 || columnCount(M) !== 4)
+    throw new RangeError(`M of a cubic is 4×4, got ${M.length}×${columnCount(M)}`);
+  const G = freezeMatrix(geometryOf(g, given?.labels));
+  const C = freezeMatrix(multiply(M, G));
+  const at =
+    (f: (c: Matrix, t: number) => number[]) =>
+    (t: number): number[] => {
+      if (typeof t !== 'number') throw new TypeError(`t is a number, got ${kindOf(t)}`);
+      return f(C, t);
+    };
+  return Object.freeze({
+    basis: given,
+    M,
+    G,
+    C,
+    point: at(evaluate),
+    velocity: at(velocity),
+    acceleration: at(acceleration),
+  });
 }
 
 /** The columns of C, checking it has the four rows a, b, c, d. */

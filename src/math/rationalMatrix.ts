@@ -15,8 +15,26 @@ export function rationalMatrix(
   return rows.map((row) => row.map((x) => (x instanceof Rational ? x : Rational.of(x))));
 }
 
+/**
+ * m itself when every entry is a Rational; a TypeError naming the way to an exact matrix when
+ * one is a plain number (which would otherwise fail deep inside with "x.mul is not a function").
+ */
+function exactly(m: RationalMatrix, what: string): RationalMatrix {
+  m.forEach((row, i) =>
+    row.forEach((x, j) => {
+      if (!(x instanceof Rational))
+        throw new TypeError(
+          `${what} works exactly: entry (${i + 1}, ${j + 1}) is ${typeof x} ${String(x)}, not a Rational (rationalMatrix([[2, -2, 1, 1], …]) makes an exact matrix from integers)`,
+        );
+    }),
+  );
+  return m;
+}
+
 /** a · b, exactly. */
 export function multiplyExact(a: RationalMatrix, b: RationalMatrix): RationalMatrix {
+  exactly(a, 'multiplyExact');
+  exactly(b, 'multiplyExact');
   const inner = columnCount(a);
   const columns = columnCount(b);
   if (inner !== b.length)
@@ -130,6 +148,7 @@ function dependentRows(a: RationalMatrix): RowDependency[] {
  * dependent rows. Never throws, never produces NaN for a singular A (only for a non-square one).
  */
 export function invertExact(a: RationalMatrix): InversionResult {
+  exactly(a, 'invertExact');
   const n = a.length;
   if (columnCount(a) !== n) throw new RangeError('only a square matrix has an inverse');
   const augmented: Rational[][] = a.map((row, i) => [...row, ...unitRow(n, i)]);

@@ -1,5 +1,13 @@
 import { describe, expect, it } from 'vitest';
-import { Rational, invertExact, rationalMatrix } from '../../src/math';
+import {
+  Rational,
+  constraint,
+  constraintName,
+  equalsExact,
+  hermiteBasis,
+  invertExact,
+  rationalMatrix,
+} from '../../src/math';
 import {
   HERMITE_SLOTS,
   PRESETS,
@@ -52,6 +60,21 @@ describe('the constraint matrix of the slots', () => {
       ['1', '0', '0', '0'],
     ]);
   });
+
+  it("holds the slide's whole constraint matrix, whose inverse is not M_h (ERRATA 1)", () => {
+    // Moved from the math core's hermite test: the slide's slip is the scene's to show.
+    const slide = slotsMatrix(preset('slide'));
+    expect(strings(slide)).toEqual([
+      ['0', '0', '0', '1'],
+      ['1', '1', '1', '1'],
+      ['0', '0', '1', '1'],
+      ['3', '2', '1', '0'],
+    ]);
+    const inverse = invertExact(slide);
+    expect(inverse.kind).toBe('inverse');
+    if (inverse.kind !== 'inverse') return;
+    expect(equalsExact(inverse.inverse, hermiteBasis())).toBe(false);
+  });
 });
 
 describe('URL tokens', () => {
@@ -62,6 +85,15 @@ describe('URL tokens', () => {
     expect(parseSlotToken("Q''(1/4)")).toEqual({ ok: true, slot: slot(2, Rational.of(1, 4)) });
     expect(parseSlotToken('dd0.25')).toEqual({ ok: true, slot: slot(2, Rational.of(1, 4)) });
     expect(parseSlotToken('slide')).toEqual({ ok: true, slot: { kind: 'slide' } });
+    // The math core's constraintName, read back (the core's own parser was this one's twin).
+    const third = Rational.of(1, 3);
+    for (const c of [constraint(0, 0), constraint(1, 1), constraint(2, third)])
+      expect(parseSlotToken(constraintName(c))).toEqual({
+        ok: true,
+        slot: slot(c.derivative, c.t),
+      });
+    expect(parseSlotToken(" Q''(1/3) ")).toEqual({ ok: true, slot: slot(2, third) });
+    expect(parseSlotToken("Q'(0.5)")).toEqual({ ok: true, slot: slot(1, Rational.of(1, 2)) });
   });
 
   it('round-trips every preset', () => {
@@ -84,6 +116,8 @@ describe('URL tokens', () => {
     expect(parseSlotToken('v1/0').ok).toBe(false);
     expect(parseSlotToken('v1/1000').ok).toBe(false);
     expect(parseSlotToken("Q'''(0)").ok).toBe(false);
+    for (const bad of ['', 'Q', 'Q()', 'P(0)', 'Q(x)', 'Q(1/0)'])
+      expect(parseSlotToken(bad).ok).toBe(false);
   });
 });
 

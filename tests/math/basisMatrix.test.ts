@@ -12,6 +12,14 @@ import {
 import { tryToMutate, writable } from './support';
 
 describe('the basis registry', () => {
+  it('names the bases when asked for one it does not know (plain JavaScript, a typo)', () => {
+    const loose = basis as (id: string) => unknown;
+    expect(() => loose('hermit')).toThrow(
+      'no basis "hermit": the bases are hermite, bezier, catmull-rom, bspline',
+    );
+    expect(() => loose('toString')).toThrow(RangeError);
+  });
+
   it('lists the four bases in picker order and recognises their ids', () => {
     expect(BASIS_IDS).toEqual(['hermite', 'bezier', 'catmull-rom', 'bspline']);
     expect(BASIS_IDS.every(isBasisId)).toBe(true);

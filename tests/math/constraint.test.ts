@@ -12,7 +12,6 @@ import {
   evaluate,
   identityExact,
   multiplyExact,
-  parseConstraint,
   velocity,
 } from '../../src/math';
 import type { Constraint, DerivativeOrder } from '../../src/math';
@@ -44,15 +43,11 @@ describe('constraints as rows of the constraint matrix A', () => {
     expect(Object.isFrozen(constraint(0, 0))).toBe(true);
   });
 
-  it('names constraints as the lecture writes them, and parses the names back', () => {
+  it('names constraints as the lecture writes them', () => {
+    // (Reading a name back is URL state, the constraints scene's parseSlotToken.)
     expect(constraintName(constraint(0, 0))).toBe('Q(0)');
     expect(constraintName(constraint(1, 1))).toBe("Q'(1)");
     expect(constraintName(constraint(2, third))).toBe("Q''(1/3)");
-    expect(parseConstraint(" Q''(1/3) ")).toEqual(constraint(2, third));
-    expect(parseConstraint("Q'(0.5)")).toEqual(constraint(1, Rational.of(1, 2)));
-    for (const bad of ['', 'Q', 'Q()', "Q'''(0)", 'P(0)', 'Q(x)', 'Q(1/0)']) {
-      expect(parseConstraint(bad)).toBeUndefined();
-    }
   });
 
   it('stacks rows into A, one per constraint', () => {

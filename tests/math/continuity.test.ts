@@ -3,9 +3,6 @@ import fc from 'fast-check';
 import {
   BASIS_IDS,
   CONTINUITY_LEVELS,
-  DIRECTIONLESS_SPEED,
-  JOINT_TOLERANCE,
-  MAX_G2_ACCELERATION_GROWTH,
   basis,
   coefficients,
   continuityAt,
@@ -15,11 +12,17 @@ import {
   impliedLevels,
   jointFrame,
   jointValues,
-  scaledSide,
   length,
   velocity,
 } from '../../src/math';
 import type { BasisId, ContinuityLevel, GeometryVector, Segment } from '../../src/math';
+// The test's tuning constants and the frame's parts are the modules' own, not the library's.
+import { JOINT_TOLERANCE } from '../../src/math/continuity.js';
+import {
+  DIRECTIONLESS_SPEED,
+  MAX_G2_ACCELERATION_GROWTH,
+} from '../../src/math/continuityEnforcement.js';
+import { scaledSide } from '../../src/math/jointFrame.js';
 import { RUNS, basisId, geometry } from './support';
 
 const bezier = (geometry: GeometryVector): Segment => ({ basis: 'bezier', geometry });

@@ -11,16 +11,16 @@ import type { BasisId, ContinuityLevel, GeometryVector, Segment, Vec2 } from '..
 import {
   BASIS_IDS,
   CONTINUITY_LEVELS,
-  JOINT_TOLERANCE,
   continuityAt,
   convertGeometry,
   enforceContinuity,
   impliedLevels,
   jointFrame,
   jointTolerances,
-  scaledSide,
-  translationPattern,
 } from '../../src/math';
+// The test's tolerance and the frame's parts are the modules' own, not the library's.
+import { JOINT_TOLERANCE } from '../../src/math/continuity.js';
+import { scaledSide, translationPattern } from '../../src/math/jointFrame.js';
 
 const geometryOf = (rows: readonly Vec2[]): GeometryVector => rows as unknown as GeometryVector;
 const bezier = (rows: readonly Vec2[]): Segment => ({

@@ -1,13 +1,16 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import {
+  Rational,
   acceleration,
   basis,
   coefficients,
+  curve,
   evaluate,
   evaluateInto,
   geometryMatrix,
   hermiteBasis,
+  identity,
   packCoefficients,
   powers,
   sampleCurve,
@@ -206,3 +209,107 @@ describe('evaluateInto on packed C (the single-point hot path)', () => {
 function point3() {
   return fc.tuple(coordinate, coordinate, coordinate);
 }
+
+describe('the first call: curve(basis, G) and coefficients(M, G) take M in any form', () => {
+  const ARCH = [
+    [0, 0],
+    [4, 0],
+    [3, 6],
+    [3, -6],
+  ];
+  const C_ARCH = [
+    [-2, 0],
+    [3, -6],
+    [3, 6],
+    [0, 0],
+  ];
+
+  it('gives the same C for a basis, its exact matrix (no more NaN) and its numbers', () => {
+    expect(coefficients(hermiteBasis(), ARCH)).toEqual(C_ARCH);
+    expect(coefficients(basis('hermite'), ARCH)).toEqual(C_ARCH);
+    expect(coefficients(basis('hermite').matrix, ARCH)).toEqual(C_ARCH);
+    expect(coefficients(toNumbers(hermiteBasis()), ARCH)).toEqual(C_ARCH);
+  });
+
+  it("evaluates the README's Hermite arch: C, Q(1/2), Q'(0) = R1, Q''", () => {
+    const q = curve(basis('hermite'), ARCH);
+    expect(q.C).toEqual(C_ARCH);
+    expect(q.point(0.5)).toEqual([2, 1.5]);
+    expect(q.point(1)).toEqual([4, 0]);
+    expect(q.velocity(0)).toEqual([3, 6]);
+    expect(q.acceleration(0.5)).toEqual(acceleration(C_ARCH, 0.5));
+    expect(q.basis?.id).toBe('hermite');
+    expect(q.M).toEqual(basis('hermite').matrix);
+    expect(curve('hermite', ARCH).C).toEqual(C_ARCH);
+    expect(curve(hermiteBasis(), ARCH).C).toEqual(C_ARCH);
+    expect(curve(hermiteBasis(), ARCH).basis).toBeUndefined();
+  });
+
+  it('agrees with coefficients and evaluate for every basis and geometry, in 3D too', () => {
+    fc.assert(
+      fc.property(basisId, geometry, parameter, (id, g, t) => {
+        const q = curve(basis(id), geometryMatrix(g));
+        const c = coefficients(basis(id).matrix, geometryMatrix(g));
+        expect(q.C).toEqual(c);
+        expect(q.point(t)).toEqual(evaluate(c, t));
+        expect(q.velocity(t)).toEqual(velocity(c, t));
+      }),
+      RUNS,
+    );
+    const space = curve('bezier', [
+      [0, 0, 0],
+      [1, 3, 2],
+      [4, 3, -2],
+      [5, 0, 7],
+    ]);
+    expect(space.point(0)).toEqual([0, 0, 0]);
+    expect(space.point(1)).toEqual([5, 0, 7]);
+  });
+
+  it('keeps its own frozen copies: changing the G it was given changes nothing', () => {
+    const g = ARCH.map((row) => [...row]);
+    const q = curve('hermite', g);
+    g[0]![0] = 100;
+    expect(q.G[0]).toEqual([0, 0]);
+    expect(Object.isFrozen(q) && Object.isFrozen(q.C) && Object.isFrozen(q.C[0])).toBe(true);
+  });
+
+  it('says what is wrong with a call it cannot take, instead of returning NaN', () => {
+    const loose = curve as (m: unknown, g: unknown) => unknown;
+    expect(() => loose('hermit', ARCH)).toThrow(/no basis "hermit": the bases are hermite, bezier/);
+    expect(() => loose('hermite', ARCH.slice(0, 2))).toThrow(
+      /G has 4 rows \(P1, P4, R1, R4\), got 2 rows/,
+    );
+    expect(() =>
+      loose('bezier', [
+        [0, 0],
+        [1, '2'],
+        [3, 3],
+        [4, 4],
+      ]),
+    ).toThrow(/G holds numbers: entry \(2, 2\) is the string "2"/);
+    expect(() =>
+      loose('bezier', [
+        [0, 0],
+        [1, NaN],
+        [3, 3],
+        [4, 4],
+      ]),
+    ).toThrow(RangeError);
+    expect(() => loose('bezier', [[0, 0], [1], [3, 3], [4, 4]])).toThrow(RangeError);
+    expect(() => loose('bezier', basis('bezier').exact)).toThrow(/G holds numbers.*Rational/);
+    expect(() =>
+      loose(
+        [
+          [1, 0],
+          [0, 1],
+        ],
+        ARCH,
+      ),
+    ).toThrow(/M of a cubic is 4×4, got 2×2/);
+    expect(() => loose({ name: 'hermite' }, ARCH)).toThrow(TypeError);
+    expect(() => curve('hermite', ARCH).point('0.5' as unknown as number)).toThrow(TypeError);
+    const mixed = [[1, Rational.ONE, 0, 0], ...identity(4).slice(1)];
+    expect(() => coefficients(mixed as unknown as Matrix, ARCH)).toThrow(/not a mix/);
+  });
+});

@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { columnCount, entry, freezeMatrix, identity, multiply, transpose } from '../../src/math';
+import { columnCount, entry, identity, multiply, transpose } from '../../src/math';
+import { freezeMatrix } from '../../src/math/matrix.js';
 import type { Matrix } from '../../src/math';
 import { RUNS, coordinate, expectMatrixClose, tryToMutate, writable } from './support';
 

@@ -65,6 +65,18 @@ describe('exact matrices', () => {
     expect(() => multiplyExact(half, identityExact(3))).toThrow(RangeError);
   });
 
+  it('refuse plain numbers where they work exactly, naming rationalMatrix', () => {
+    const numbers = [
+      [1, 0],
+      [0, 1],
+    ] as unknown as RationalMatrix;
+    expect(() => invertExact(numbers)).toThrow(
+      /invertExact works exactly: entry \(1, 1\) is number 1/,
+    );
+    expect(() => multiplyExact(identityExact(2), numbers)).toThrow(/rationalMatrix/);
+    expect(() => multiplyExact(identityExact(2), numbers)).toThrow(TypeError);
+  });
+
   it('convert to numbers for the hot path', () => {
     expect(toNumbers(exactRows([['1/4', '-3/2']]))).toEqual([[0.25, -1.5]]);
   });
