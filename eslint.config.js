@@ -3,9 +3,7 @@ import tseslint from 'typescript-eslint';
 import globals from 'globals';
 import { layers } from './eslint-layers.js';
 import { importExtensions } from './eslint-import-extensions.js';
-
-const KATEX_OUTSIDE_UI =
-  'KaTeX belongs to the page: src/math, src/tex, src/render and src/practice run without it (typeset through ui/kit/katexView.ts).';
+import { packages } from './eslint-packages.js';
 
 export default tseslint.config(
   {
@@ -22,10 +20,14 @@ export default tseslint.config(
   js.configs.recommended,
   ...tseslint.configs.recommended,
   {
-    // The tree's import rules (eslint-layers.js; ARCHITECTURE.md).
     files: ['src/**/*.ts'],
-    plugins: { 'curves-lab': { rules: { layers, 'import-extensions': importExtensions } } },
-    rules: { 'curves-lab/layers': 'error' },
+    // The tree's import rules (eslint-layers.js; ARCHITECTURE.md), and no package in the pure
+    // layers: no KaTeX in math, tex, render and practice, no dependency of the math library
+    // (eslint-packages.js, a rule of its own so that no later block can replace it).
+    plugins: {
+      'curves-lab': { rules: { layers, packages, 'import-extensions': importExtensions } },
+    },
+    rules: { 'curves-lab/layers': 'error', 'curves-lab/packages': 'error' },
   },
   {
     // src/math is the library curves-lab/math: its relative imports name their .js files.
@@ -75,22 +77,6 @@ export default tseslint.config(
   {
     files: ['src/ui/kit/katexView.ts'],
     rules: { 'no-restricted-imports': 'off' },
-  },
-  {
-    // The pure layers run without KaTeX (math and practice in Node too, tex only writes TeX
-    // strings, render draws through a Pen): only ui/kit/katexView.ts may import it. This block
-    // replaces the one above for them, so it says `katex` again (flat config replaces a rule's
-    // options, it does not merge them: tests/lint/rules.test.ts). Folders: eslint-layers.js.
-    files: ['src/math/**/*.ts', 'src/tex/**/*.ts', 'src/render/**/*.ts', 'src/practice/**/*.ts'],
-    rules: {
-      'no-restricted-imports': [
-        'error',
-        {
-          paths: [{ name: 'katex', message: KATEX_OUTSIDE_UI }],
-          patterns: [{ group: ['katex/*'], message: KATEX_OUTSIDE_UI }],
-        },
-      ],
-    },
   },
   {
     // The math core and the TeX strings run in Node and in the browser alike: no DOM.

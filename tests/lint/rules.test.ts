@@ -29,15 +29,45 @@ describe('KaTeX stays in the page', () => {
     it(`is refused in ${folder}, as the package and as a file of it`, async () => {
       for (const code of [KATEX, KATEX_CSS]) {
         const messages = await lint(code, `${folder}/fixture.ts`);
-        expect(messages).toEqual([
+        // (The app-wide no-restricted-imports may name katexView.ts as well, for 'katex' itself.)
+        expect(messages.filter((m) => m.rule !== 'no-restricted-imports')).toEqual([
           {
-            rule: 'no-restricted-imports',
-            message: expect.stringMatching(/src\/math, src\/tex, src\/render and src\/practice/),
+            rule: 'curves-lab/packages',
+            message: expect.stringMatching(/may not import 'katex'.*ui\/kit\/katexView\.ts/),
           },
         ]);
       }
     });
   }
+
+  it('stays refused whatever a later config block sets for no-restricted-imports', async () => {
+    // What broke src/tex: a later block's options replace an earlier one's for the same rule.
+    const later = new ESLint({
+      cwd: ROOT,
+      overrideConfig: [
+        {
+          files: ['src/**/*.ts'],
+          rules: { 'no-restricted-imports': ['error', { patterns: ['../nothing/*'] }] },
+        },
+      ],
+    });
+    const [result] = await later.lintText(KATEX, { filePath: `${ROOT}/src/tex/fixture.ts` });
+    expect(result?.messages.map((m) => m.ruleId)).toEqual(['curves-lab/packages']);
+  });
+
+  it('keeps every package out of the math library, node: modules too', async () => {
+    for (const spec of ['fast-check', 'node:fs', '@scope/thing/deep'])
+      expect(
+        await lint(`import x from '${spec}';\nexport const y = x;\n`, 'src/math/fixture.ts'),
+      ).toEqual([
+        {
+          rule: 'curves-lab/packages',
+          message: expect.stringMatching(
+            /^src\/math may not import '.+': src\/math is the library/,
+          ),
+        },
+      ]);
+  });
 
   it('is imported by ui/kit/katexView.ts alone', async () => {
     expect(await lint(KATEX, 'src/ui/kit/katexView.ts')).toEqual([]);
