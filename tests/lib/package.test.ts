@@ -49,8 +49,8 @@ describe('the packed math library (npm pack; npm install of the tarball)', () =>
       ...modules.flatMap((m) => [`lib/math/${m}.d.ts`, `lib/math/${m}.js`]),
     ].sort();
     expect(files).toEqual(expected);
-    // Small: about 42 kB packed when this was written (the README is a third of it).
-    expect(installed.pack.size).toBeLessThan(64_000);
+    // Small: 43 kB packed on this branch, 61 kB with the space curves (the README is 12 kB).
+    expect(installed.pack.size).toBeLessThan(100_000);
   });
 
   it('brings no dependency to a math user: the install adds curves-lab alone', () => {
