@@ -2,6 +2,8 @@ import js from '@eslint/js';
 import tseslint from 'typescript-eslint';
 import globals from 'globals';
 import { layers } from './eslint-layers.js';
+import { importExtensions } from './eslint-import-extensions.js';
+import { packages } from './eslint-packages.js';
 
 // No markup from strings (the block for every src file); shared so a later block can add to it.
 const NO_MARKUP_PROPERTIES = [
@@ -13,14 +15,33 @@ const NO_MARKUP_PROPERTIES = [
 ];
 
 export default tseslint.config(
-  { ignores: ['dist', 'coverage', 'node_modules', 'playwright-report', 'test-results', 'shots'] },
+  {
+    ignores: [
+      'dist',
+      'lib',
+      'coverage',
+      'node_modules',
+      'playwright-report',
+      'test-results',
+      'shots',
+    ],
+  },
   js.configs.recommended,
   ...tseslint.configs.recommended,
   {
-    // The tree's import rules (eslint-layers.js; ARCHITECTURE.md).
     files: ['src/**/*.ts'],
-    plugins: { 'curves-lab': { rules: { layers } } },
-    rules: { 'curves-lab/layers': 'error' },
+    // The tree's import rules (eslint-layers.js; ARCHITECTURE.md), and no package in the pure
+    // layers: no KaTeX in math, tex, render and practice, no dependency of the math library
+    // (eslint-packages.js, a rule of its own so that no later block can replace it).
+    plugins: {
+      'curves-lab': { rules: { layers, packages, 'import-extensions': importExtensions } },
+    },
+    rules: { 'curves-lab/layers': 'error', 'curves-lab/packages': 'error' },
+  },
+  {
+    // src/math is the library curves-lab/math: its relative imports name their .js files.
+    files: ['src/math/**/*.ts'],
+    rules: { 'curves-lab/import-extensions': 'error' },
   },
   {
     languageOptions: { globals: { ...globals.browser, ...globals.node } },
@@ -53,19 +74,9 @@ export default tseslint.config(
     rules: { 'no-restricted-imports': 'off' },
   },
   {
-    // The math core runs in Node and in the browser alike: no DOM, no KaTeX.
+    // The math core and the TeX strings run in Node and in the browser alike: no DOM.
     files: ['src/math/**/*.ts', 'src/tex/**/*.ts'],
-    rules: {
-      'no-restricted-imports': [
-        'error',
-        { patterns: ['katex', '../ui/*', '../render/*', '../../ui/*', '../../render/*'] },
-      ],
-      'no-restricted-globals': ['error', 'window', 'document', 'navigator'],
-    },
-  },
-  {
-    files: ['src/tex/**/*.ts'],
-    rules: { 'no-restricted-imports': ['error', { patterns: ['../ui/*', '../render/*'] }] },
+    rules: { 'no-restricted-globals': ['error', 'window', 'document', 'navigator'] },
   },
   {
     // The practice core (exercises, checking, progress) is pure too: it may use math and tex

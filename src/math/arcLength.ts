@@ -30,7 +30,7 @@
  * flight path, a loaded 2-core machine), 0.2–0.6 ms to build that path's four tables.
  */
 
-import type { CurveDomain } from './parametricCurve';
+import type { CurveDomain } from './parametricCurve.js';
 
 /** Relative tolerance of every arc length: |error| ≤ ARC_LENGTH_TOLERANCE × length. */
 export const ARC_LENGTH_TOLERANCE = 1e-10;

@@ -4,10 +4,10 @@
  * The plane's functions keep their names and their 2-column results; the space ones carry a 3.
  */
 
-import type { Vec2 } from './vector';
-import type { Vec3 } from './vector3';
-import { entry } from './matrix';
-import type { Matrix } from './matrix';
+import type { Vec2 } from './vector.js';
+import type { Vec3 } from './vector3.js';
+import { entry } from './matrix.js';
+import type { Matrix } from './matrix.js';
 
 /** The rows of G in the basis's order (Hermite P1; P4; R1; R4, Bezier P1; P2; P3; P4). */
 export type GeometryVector = readonly [Vec2, Vec2, Vec2, Vec2];

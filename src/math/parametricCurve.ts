@@ -13,15 +13,15 @@
  *   on where the curve sits (no translation in it), so the verdicts do not either.
  */
 
-import type { Matrix } from './matrix';
-import { columnCount } from './matrix';
-import type { Vec2 } from './vector';
-import type { Vec3 } from './vector3';
-import { basis } from './basisMatrix';
-import type { BasisId } from './basisMatrix';
-import { coefficients } from './curve';
-import { geometryMatrix, geometryMatrix3 } from './geometryVector';
-import type { GeometryVector, GeometryVector3 } from './geometryVector';
+import type { Matrix } from './matrix.js';
+import { columnCount } from './matrix.js';
+import type { Vec2 } from './vector.js';
+import type { Vec3 } from './vector3.js';
+import { basis } from './basisMatrix.js';
+import type { BasisId } from './basisMatrix.js';
+import { coefficients } from './curve.js';
+import { geometryMatrix, geometryMatrix3 } from './geometryVector.js';
+import type { GeometryVector, GeometryVector3 } from './geometryVector.js';
 
 /** Q(t) and its first three derivatives at one t. */
 export interface Jet<V> {

@@ -1,7 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import {
-  UNDEFINED_WHY,
   acceleration,
   basis,
   coefficients,
@@ -37,6 +36,7 @@ import type {
 } from '../../src/math';
 import { RUNS, expectClose, geometry, geometry3, parameter, point3, sizeOf } from './support';
 import { helix, moveBezier, onGround, rotate, rotation, translation } from './space';
+import { UNDEFINED_WHY } from '../../src/math/frenet.js';
 
 const valueOf = <T>(d: Defined<T>): T => {
   if (!d.defined) throw new Error(`undefined here: ${d.reason}`);
