@@ -43,6 +43,19 @@ export function formatPrecise(x: number, max = 6): string {
   return /^-0$/.test(text) ? '0' : text;
 }
 
+/**
+ * A point or vector as the page writes it, "(2, 3)": its first two coordinates, each by
+ * `format` (formatDecimal unless told; formatPrecise where a sentence compares what it holds),
+ * joined by `comma` (TeX puts a thin space there). A missing coordinate reads "—".
+ */
+export function formatPoint(
+  p: ArrayLike<number>,
+  format: (x: number) => string = formatDecimal,
+  comma = ', ',
+): string {
+  return `(${format(p[0] ?? NaN)}${comma}${format(p[1] ?? NaN)})`;
+}
+
 /** "3/2", "-1", "0". */
 export function formatRational(r: Rational): string {
   return r.toString();

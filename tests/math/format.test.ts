@@ -3,6 +3,7 @@ import fc from 'fast-check';
 import {
   Rational,
   formatDecimal,
+  formatPoint,
   formatPolynomial,
   formatPrecise,
   formatRational,
@@ -43,6 +44,25 @@ describe('formatDecimal: geometry-derived numbers', () => {
       }),
       RUNS,
     );
+  });
+});
+
+describe('formatPoint: one way to write a point', () => {
+  it('writes "(2, 3)" with formatDecimal\'s numbers, its first two coordinates', () => {
+    expect(formatPoint([2, 3])).toBe('(2, 3)');
+    expect(formatPoint([4 / 3, -0.5])).toBe('(1.333, -0.5)');
+    expect(formatPoint([-1e-4, 7, 9])).toBe('(0, 7)');
+    expect(formatPoint(new Float64Array([0.25, 1]))).toBe('(0.25, 1)');
+  });
+
+  it('reads "—" for a missing or non-finite coordinate', () => {
+    expect(formatPoint([NaN, 1])).toBe('(—, 1)');
+    expect(formatPoint([1])).toBe('(1, —)');
+  });
+
+  it('takes another number format and another comma', () => {
+    expect(formatPoint([2.0001, 0], formatPrecise)).toBe('(2.0001, 0)');
+    expect(formatPoint([1, 2], formatDecimal, ',\\,')).toBe('(1,\\,2)');
   });
 });
 

@@ -4,7 +4,7 @@
  * moving point Q(t) and, on request, its velocity and the convex hull.
  */
 import type { Vec2 } from '../../math';
-import { basis, evaluate, formatDecimal, velocity } from '../../math';
+import { basis, evaluate, formatDecimal, formatPoint, velocity } from '../../math';
 import { convexHull } from '../../math/convexHull';
 import type { Camera } from '../../render/camera';
 import { worldToScreen } from '../../render/camera';
@@ -14,7 +14,7 @@ import { drawArrow, drawMovingPoint, pathThrough, strokeSamples } from '../../re
 import type { CurveFigureState } from './curveState';
 import { derive, handlesOf, moveHandle } from './curveState';
 import { Disposer, h } from '../kit/dom';
-import { createPlane, fmtPoint } from './plane';
+import { createPlane } from './plane';
 import type { FigureTheme } from '../kit/figureTheme';
 import { APP_THEME } from '../kit/figureTheme';
 import type { Store } from '../kit/store';
@@ -117,9 +117,9 @@ export function drawCurveFigure(pen: Pen, cam: Camera, th: Theme, s: CurveFigure
 /** The figure in words: the basis, each row of G, and Q(t) — what the picture shows. */
 export function describeCurve(s: CurveFigureState): string {
   const b = basis(s.basis);
-  const rows = s.geometry.map((g, i) => `${b.labels[i as 0]} = ${fmtPoint(g)}`).join(', ');
+  const rows = s.geometry.map((g, i) => `${b.labels[i as 0]} = ${formatPoint(g)}`).join(', ');
   const q = evaluate(derive(s).c, s.t) as unknown as Vec2;
-  return `${b.name} curve with ${rows}. Q(${formatDecimal(s.t)}) = ${fmtPoint(q)}.`;
+  return `${b.name} curve with ${rows}. Q(${formatDecimal(s.t)}) = ${formatPoint(q)}.`;
 }
 
 export function createCurveView(
@@ -144,8 +144,8 @@ export function createCurveView(
         shape: hd.role === 'tangent' ? 'tangent' : 'point',
         description:
           hd.role === 'tangent'
-            ? `Tangent ${hd.label} = ${fmtPoint(s.geometry[hd.row as 0])}, handle`
-            : `${hd.label} at ${fmtPoint(hd.position)}`,
+            ? `Tangent ${hd.label} = ${formatPoint(s.geometry[hd.row as 0])}, handle`
+            : `${hd.label} at ${formatPoint(hd.position)}`,
       }));
     },
     moveHandle(index, to) {
@@ -171,7 +171,7 @@ export function createCurveView(
     },
     announce(index) {
       const s = store.get();
-      return `${basis(s.basis).labels[index as 0]} moved to ${fmtPoint(s.geometry[index as 0])}`;
+      return `${basis(s.basis).labels[index as 0]} moved to ${formatPoint(s.geometry[index as 0])}`;
     },
     describe: () => describeCurve(store.get()),
   });

@@ -7,7 +7,7 @@
  * keyboard, a polite live region, and crisp high-DPI drawing.
  */
 import type { Vec2 } from '../../math';
-import { formatDecimal } from '../../math';
+import { formatPoint } from '../../math';
 import type { Camera } from '../../render/camera';
 import {
   boundsOf,
@@ -96,8 +96,6 @@ const IN_VIEW_MARGIN = 8;
 
 /** Above this many handles only the hovered or dragged one is labelled. */
 export const LABEL_LIMIT = 40;
-
-export const fmtPoint = (p: Vec2): string => `(${formatDecimal(p[0])}, ${formatDecimal(p[1])})`;
 
 /**
  * Quiet time before the text alternative is rewritten: a screen reader hears the
@@ -312,7 +310,7 @@ export function createPlane(options: PlaneOptions): Plane {
       was.cam = cam;
       if (was.label !== hd.label) b.dataset.handle = was.label = hd.label;
       if (was.color !== hd.color) b.style.setProperty('--handle-color', (was.color = hd.color));
-      const name = hd.description ?? `${hd.label} at ${fmtPoint(hd.position)}`;
+      const name = hd.description ?? `${hd.label} at ${formatPoint(hd.position)}`;
       if (was.name !== name) b.setAttribute('aria-label', (was.name = name));
       if (cam) {
         const [x, y] = worldToScreen(cam, hd.position[0], hd.position[1]);
@@ -551,7 +549,7 @@ export function createPlane(options: PlaneOptions): Plane {
       const hd = options.handles()[index];
       if (!hd) return;
       live.textContent =
-        options.announce?.(index) ?? `${hd.label} moved to ${fmtPoint(hd.position)}`;
+        options.announce?.(index) ?? `${hd.label} moved to ${formatPoint(hd.position)}`;
     }, 60);
   }
   disposer.add(() => window.clearTimeout(announceTimer));
@@ -565,7 +563,7 @@ export function createPlane(options: PlaneOptions): Plane {
     const text =
       options.describe?.() ??
       (handles.length <= LABEL_LIMIT
-        ? handles.map((hd) => `${hd.label} at ${fmtPoint(hd.position)}`).join(', ') + '.'
+        ? handles.map((hd) => `${hd.label} at ${formatPoint(hd.position)}`).join(', ') + '.'
         : `${handles.length} points.`);
     // Unchanged words are not said again (a pan or a zoom changes no number).
     if (description.textContent !== text) description.textContent = text;

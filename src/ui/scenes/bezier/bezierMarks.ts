@@ -3,14 +3,13 @@
  * R1 = 3(P2 − P1) and R4 = 3(P4 − P3) as arrows, and de Casteljau's levels at t.
  */
 import type { GeometryVector, Vec2 } from '../../../math';
-import { add, scale, sub } from '../../../math';
+import { add, formatPoint, scale, sub } from '../../../math';
 import type { Camera } from '../../../render/camera';
 import { worldToScreen } from '../../../render/camera';
 import type { Theme } from '../../../render/palette';
 import { GEOMETRY_COLORS } from '../../../render/palette';
 import type { Pen } from '../../../render/pen';
 import { drawArrow, haloText } from '../../../render/shapes';
-import { fmtPoint } from '../../parts/plane';
 
 /** Full length shows R itself; a third of it is exactly the polygon's leg P1→P2 (or P3→P4). */
 export type TangentLength = 'full' | 'third';
@@ -119,7 +118,7 @@ export function drawTangentLabels(
     const mid: Vec2 = [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2];
     let [nx, ny] = [-uy, ux];
     if (nx * (mid[0] - centre[0]) + ny * (mid[1] - centre[1]) < 0) [nx, ny] = [-nx, -ny];
-    const text = `${arrow.name} = ${fmtPoint(arrow.vector)}${note}`;
+    const text = `${arrow.name} = ${formatPoint(arrow.vector)}${note}`;
     const width = textWidth(text, font);
     const off = 14 * k;
     // Anchor the text so it grows away from the arrow on the chosen side.

@@ -4,10 +4,9 @@
  * The numbers come from the math core's deCasteljau(points, t).
  */
 import type { Vec2 } from '../../../math';
-import { deCasteljau, formatDecimal } from '../../../math';
+import { deCasteljau, formatDecimal, formatPoint } from '../../../math';
 import type { CurveFigureState } from '../../parts/curveState';
 import { Disposer, h } from '../../kit/dom';
-import { fmtPoint } from '../../parts/plane';
 import type { Store } from '../../kit/store';
 
 export interface CasteljauPanel {
@@ -98,7 +97,7 @@ export function createCasteljauPanel(store: Store<CurveFigureState>): CasteljauP
       items.forEach((out, j) => {
         const p = pts[j];
         if (!p) return;
-        const text = fmtPoint(p);
+        const text = formatPoint(p);
         if (out.textContent !== text) out.textContent = text;
         out.dataset.x = formatDecimal(p[0]);
         out.dataset.y = formatDecimal(p[1]);

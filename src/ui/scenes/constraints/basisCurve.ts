@@ -4,12 +4,12 @@
  * a derivative row is an arrow leaving the curve at Q(t). Singular sets draw no curve.
  */
 import type { Vec2 } from '../../../math';
-import { evaluate, velocity } from '../../../math';
+import { evaluate, formatPoint, velocity } from '../../../math';
 import { worldToScreen } from '../../../render/camera';
 import { GEOMETRY_DASHES } from '../../../render/palette';
 import { drawArrow, haloText, strokeSamples } from '../../../render/shapes';
 import { Disposer, h } from '../../kit/dom';
-import { createPlane, fmtPoint } from '../../parts/plane';
+import { createPlane } from '../../parts/plane';
 import { theme } from '../../kit/settings';
 import type { Store } from '../../kit/store';
 import { hasSlideRow, slotDerivative, slotHandleLabel, slotLabel, slotT } from './constraintSet';
@@ -25,11 +25,11 @@ export interface BasisCurve {
 /** The figure in words: each geometry row with its constraint, and Q at t = 0, ½ and 1. */
 export function describeBasisCurve(s: ConstraintsState): string {
   const rows = s.geometry
-    .map((g, i) => `G${i + 1} = ${slotLabel(s.slots[i as 0])} = ${fmtPoint(g)}`)
+    .map((g, i) => `G${i + 1} = ${slotLabel(s.slots[i as 0])} = ${formatPoint(g)}`)
     .join(', ');
   const d = derive(s);
   if (!d.c) return `${rows}. No curve: these constraints do not determine one.`;
-  const q = (t: number): string => fmtPoint(evaluate(d.c!, t) as unknown as Vec2);
+  const q = (t: number): string => formatPoint(evaluate(d.c!, t));
   return `The curve of your basis with ${rows}. Q(0) = ${q(0)}, Q(1/2) = ${q(0.5)}, Q(1) = ${q(1)}.`;
 }
 
@@ -53,8 +53,8 @@ export function createBasisCurve(store: Store<ConstraintsState>): BasisCurve {
           shape: hd.kind === 'vector' ? 'tangent' : 'point',
           description:
             hd.kind === 'vector'
-              ? `G${hd.row + 1} = ${slotLabel(slot)} = ${fmtPoint(g)}, a vector: the arrow's tip`
-              : `G${hd.row + 1} = ${slotLabel(slot)} at ${fmtPoint(g)}`,
+              ? `G${hd.row + 1} = ${slotLabel(slot)} = ${formatPoint(g)}, a vector: the arrow's tip`
+              : `G${hd.row + 1} = ${slotLabel(slot)} at ${formatPoint(g)}`,
         };
       });
     },
@@ -149,7 +149,7 @@ export function createBasisCurve(store: Store<ConstraintsState>): BasisCurve {
     },
     announce(index) {
       const s = store.get();
-      return `G${index + 1}, ${slotLabel(s.slots[index as 0])}, moved to ${fmtPoint(s.geometry[index as 0])}`;
+      return `G${index + 1}, ${slotLabel(s.slots[index as 0])}, moved to ${formatPoint(s.geometry[index as 0])}`;
     },
   });
 

@@ -4,7 +4,7 @@
  * steps of t so speed can be seen standing still, and the point Q(t) with its velocity.
  */
 import type { GeometryVector, Vec2 } from '../../../math';
-import { formatDecimal } from '../../../math';
+import { formatDecimal, formatPoint } from '../../../math';
 import type { Camera } from '../../../render/camera';
 import { screenToWorld, worldToScreen } from '../../../render/camera';
 import type { Theme } from '../../../render/palette';
@@ -13,7 +13,7 @@ import type { Pen } from '../../../render/pen';
 import { drawArrow, drawMovingPoint, haloText } from '../../../render/shapes';
 import { h } from '../../kit/dom';
 import type { Plane, PlaneHandle } from '../../parts/plane';
-import { createPlane, fmtPoint } from '../../parts/plane';
+import { createPlane } from '../../parts/plane';
 import { theme } from '../../kit/settings';
 import type { Store } from '../../kit/store';
 import type { ChainCurves } from './chainCurves';
@@ -106,10 +106,10 @@ export function createChainFigure(
         color: ref.joint >= 0 ? JOINT_COLOR : segmentColor(k, th),
         shape: tangent ? 'tangent' : 'point',
         description: tangent
-          ? `Tangent ${label} = ${fmtPoint(g[ref.row as 0])}, handle`
+          ? `Tangent ${label} = ${formatPoint(g[ref.row as 0])}, handle`
           : ref.joint >= 0
-            ? `Joint ${label} at ${fmtPoint(position)}`
-            : `${label} at ${fmtPoint(position)}`,
+            ? `Joint ${label} at ${formatPoint(position)}`
+            : `${label} at ${formatPoint(position)}`,
       });
     }
     return out;
@@ -229,7 +229,7 @@ export function createChainFigure(
     announce(index) {
       const hd = handles[index];
       if (!hd) return '';
-      return `${hd.label} moved to ${fmtPoint(hd.position)}. ${options.describeJoint()}`;
+      return `${hd.label} moved to ${formatPoint(hd.position)}. ${options.describeJoint()}`;
     },
   });
 
@@ -298,7 +298,7 @@ export function describeChain(s: ChainState, curves: ChainCurves, joint: string)
       .slice(0, n)
       .map(
         (g, k) =>
-          `segment ${k + 1}: ${g.map((p, r) => `${rowLabel(s.basis, k, r)} = ${fmtPoint(p)}`).join(', ')}`,
+          `segment ${k + 1}: ${g.map((p, r) => `${rowLabel(s.basis, k, r)} = ${formatPoint(p)}`).join(', ')}`,
       );
     parts.push(rows.join('; '));
   }
@@ -306,7 +306,7 @@ export function describeChain(s: ChainState, curves: ChainCurves, joint: string)
   if (n > 0) {
     const { segment, u } = locate(s.t, n);
     curves.at(segment, u, 0, described);
-    text += ` Q(${formatDecimal(s.t)}) = ${fmtPoint([described[0]!, described[1]!])}, on segment ${segment + 1} at its own t = ${formatDecimal(u)}.`;
+    text += ` Q(${formatDecimal(s.t)}) = ${formatPoint(described)}, on segment ${segment + 1} at its own t = ${formatDecimal(u)}.`;
   }
   return text;
 }

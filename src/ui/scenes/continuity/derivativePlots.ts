@@ -6,7 +6,7 @@
  * arrow keys) to move t.
  */
 import type { JointReport } from '../../../math';
-import { formatDecimal } from '../../../math';
+import { formatDecimal, formatPoint } from '../../../math';
 import type { Theme } from '../../../render/palette';
 import type { Pen } from '../../../render/pen';
 import { tickLabel } from '../../../render/drawGrid';
@@ -328,12 +328,12 @@ export function createDerivativePlots(
     );
     if (curves.count === 0) return;
     curves.at(segment, u, 0, value);
-    const q = `(${formatDecimal(value[0]!)}, ${formatDecimal(value[1]!)})`;
+    const q = formatPoint(value);
     curves.at(segment, u, 1, value);
-    const v = `(${formatDecimal(value[0]!)}, ${formatDecimal(value[1]!)})`;
+    const v = formatPoint(value);
     const speed = formatDecimal(Math.hypot(value[0]!, value[1]!));
     curves.at(segment, u, 2, value);
-    const a = `(${formatDecimal(value[0]!)}, ${formatDecimal(value[1]!)})`;
+    const a = formatPoint(value);
     readout.textContent = `At t = ${formatDecimal(s.t)} (segment ${segment + 1}, u = ${formatDecimal(u)}): Q = ${q}, Q′ = ${v}, |Q′| = ${speed}, Q″ = ${a}.`;
   }
 

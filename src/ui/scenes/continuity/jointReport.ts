@@ -4,10 +4,15 @@
  * table of both sides' Q, Q', Q'' at the joint with their gaps.
  */
 import type { ContinuityLevel, JointReport, JointValues } from '../../../math';
-import { CONTINUITY_LEVELS, enforcedRows, formatDecimal, formatShowingSign } from '../../../math';
+import {
+  CONTINUITY_LEVELS,
+  enforcedRows,
+  formatDecimal,
+  formatPoint,
+  formatShowingSign,
+} from '../../../math';
 import { enforcedEndRows } from '../../../math/segmentChain';
 import { h } from '../../kit/dom';
-import { fmtPoint } from '../../parts/plane';
 import { appendTexText } from '../../kit/texText';
 import type { ChainBasis, LevelChoice } from './chainState';
 import { rowLabel } from './chainState';
@@ -230,8 +235,8 @@ export function createJointTable(): JointTable {
         startHead.textContent = `start of segment ${j + 2} (u = 0)`;
       }
       for (const c of cells) {
-        set(c.end, fmtPoint(end[c.row.key]));
-        set(c.start, fmtPoint(start[c.row.key]));
+        set(c.end, formatPoint(end[c.row.key]));
+        set(c.start, formatPoint(start[c.row.key]));
         const gap = gapText(report[c.row.gap], report.coincide[c.row.order]);
         set(c.gap, c.row.key === 'velocity' ? gap + apartText(report) : gap);
       }

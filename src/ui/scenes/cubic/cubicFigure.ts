@@ -4,12 +4,12 @@
  * at Q(t), and the velocity Q'(t) = T'·C as an arrow at the moving point.
  */
 import type { Vec2 } from '../../../math';
-import { evaluate, formatDecimal, sampleCurve, velocity } from '../../../math';
+import { evaluate, formatDecimal, formatPoint, sampleCurve, velocity } from '../../../math';
 import { worldToScreen } from '../../../render/camera';
 import { GEOMETRY_DASHES } from '../../../render/palette';
 import { drawArrow, drawMovingPoint, haloText, strokeSamples } from '../../../render/shapes';
 import { Disposer, h } from '../../kit/dom';
-import { createPlane, fmtPoint } from '../../parts/plane';
+import { createPlane } from '../../parts/plane';
 import { theme } from '../../kit/settings';
 import type { Store } from '../../kit/store';
 import type { CubicState } from './state';
@@ -54,8 +54,8 @@ export function createCubicFigure(store: Store<CubicState>): CubicFigure {
           shape: link === 0 ? 'point' : 'tangent',
           description:
             link === 0
-              ? `d = Q(0) at ${fmtPoint(position)}`
-              : `Tip of ${name} = ${fmtPoint(row)}, at ${fmtPoint(position)}`,
+              ? `d = Q(0) at ${formatPoint(position)}`
+              : `Tip of ${name} = ${formatPoint(row)}, at ${formatPoint(position)}`,
         };
       });
     },
@@ -148,15 +148,15 @@ export function createCubicFigure(store: Store<CubicState>): CubicFigure {
     announce(link) {
       const s = store.get();
       const i = CHAIN[link] ?? 3;
-      return `${ROW_NAMES[i]} is now ${fmtPoint([s.c[i]?.[0] ?? 0, s.c[i]?.[1] ?? 0])}`;
+      return `${ROW_NAMES[i]} is now ${formatPoint([s.c[i]?.[0] ?? 0, s.c[i]?.[1] ?? 0])}`;
     },
     describe() {
       const s = store.get();
       const rows = ROW_NAMES.map(
-        (n, i) => `${n} = ${fmtPoint([s.c[i]?.[0] ?? 0, s.c[i]?.[1] ?? 0])}`,
+        (n, i) => `${n} = ${formatPoint([s.c[i]?.[0] ?? 0, s.c[i]?.[1] ?? 0])}`,
       );
       const q = evaluate(s.c, s.t) as unknown as Vec2;
-      return `Cubic in the power basis with rows ${rows.join(', ')}. Q(${formatDecimal(s.t)}) = ${fmtPoint(q)}.`;
+      return `Cubic in the power basis with rows ${rows.join(', ')}. Q(${formatDecimal(s.t)}) = ${formatPoint(q)}.`;
     },
   });
 

@@ -6,7 +6,7 @@
  */
 import './representations.css';
 import type { Vec2 } from '../../../math';
-import { formatDecimal, formatPrecise, formatShowingSign } from '../../../math';
+import { formatDecimal, formatPoint, formatPrecise, formatShowingSign } from '../../../math';
 import type { Camera } from '../../../render/camera';
 import { gridStep, screenToWorld, worldToScreen } from '../../../render/camera';
 import type { Theme } from '../../../render/palette';
@@ -77,12 +77,10 @@ const FRAME: readonly Vec2[] = [
 const LINE_HANDLE_Y = -2.35;
 
 const fmt = formatDecimal;
-const fmtPair = (p: Vec2): string => `(${fmt(p[0])}, ${fmt(p[1])})`;
 // What a sentence compares is printed as exactly as it is held (the URL's and a drag's six
 // decimals), and a value compared with 0 with the digits that show its sign: never "x = 2
 // meets the circle at 0 points" for x = 2.0001, nor "f = 0 > 0".
 const exact = (x: number): string => formatPrecise(x);
-const exactPair = (p: Vec2): string => `(${exact(p[0])}, ${exact(p[1])})`;
 const signed = formatShowingSign;
 const round3 = (x: number): number => Math.round(x * 1000) / 1000 || 0;
 
@@ -477,11 +475,11 @@ export const representationsScene: Scene = {
         const [x, y] = store.get().probe;
         const f = implicitValue(x, y);
         const side = f < 0 ? 'inside the circle' : f > 0 ? 'outside the circle' : 'on the curve';
-        return `The circle as the level set f(x, y) = x² + y² − 4 = 0, with f < 0 inside and f > 0 outside. The probe P at ${exactPair([x, y])}: f = ${signed(f)}, ${side}.`;
+        return `The circle as the level set f(x, y) = x² + y² − 4 = 0, with f < 0 inside and f > 0 outside. The probe P at ${formatPoint([x, y], exact)}: f = ${signed(f)}, ${side}.`;
       },
       announce: () => {
         const s = store.get();
-        return `P at ${exactPair(s.probe)}: f = ${signed(implicitValue(s.probe[0], s.probe[1]))}`;
+        return `P at ${formatPoint(s.probe, exact)}: f = ${signed(implicitValue(s.probe[0], s.probe[1]))}`;
       },
     });
     let implicitFor: RepresentationsState | undefined;
@@ -494,7 +492,7 @@ export const representationsScene: Scene = {
             label: 'P',
             position: s.probe,
             color: theme().curve,
-            description: `Probe P at ${exactPair(s.probe)}`,
+            description: `Probe P at ${formatPoint(s.probe, exact)}`,
           },
         ];
       }
@@ -558,11 +556,11 @@ export const representationsScene: Scene = {
       fitPoints: () => FRAME,
       describe: () => {
         const s = store.get();
-        return `The circle traced by (f(u), g(u)) = (2 cos u, 2 sin u) for 0 ≤ u ≤ 2π. At u = ${fmt(s.u)} the point is ${fmtPair(parametricPoint(s.u))}.`;
+        return `The circle traced by (f(u), g(u)) = (2 cos u, 2 sin u) for 0 ≤ u ≤ 2π. At u = ${fmt(s.u)} the point is ${formatPoint(parametricPoint(s.u))}.`;
       },
       announce: () => {
         const s = store.get();
-        return `u = ${fmt(s.u)}: the point is ${fmtPair(parametricPoint(s.u))}`;
+        return `u = ${fmt(s.u)}: the point is ${formatPoint(parametricPoint(s.u))}`;
       },
     });
     let parametricFor: RepresentationsState | undefined;
@@ -576,7 +574,7 @@ export const representationsScene: Scene = {
             label: '(f(u), g(u))',
             position: q,
             color: colors().point,
-            description: `Point (f(u), g(u)) = ${fmtPair(q)} at u = ${fmt(s.u)}`,
+            description: `Point (f(u), g(u)) = ${formatPoint(q)} at u = ${fmt(s.u)}`,
           },
         ];
       }
@@ -718,7 +716,7 @@ export const representationsScene: Scene = {
       if (!previous || previous.probe !== s.probe) {
         implicitPlane.render();
         const v = implicitValue(s.probe[0], s.probe[1]);
-        probeAt.textContent = exactPair(s.probe);
+        probeAt.textContent = formatPoint(s.probe, exact);
         probeValue.textContent = signed(v);
         probeSide.textContent =
           v < 0 ? ' < 0: P is inside' : v > 0 ? ' > 0: P is outside' : ': P is on the curve';

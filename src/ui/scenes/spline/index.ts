@@ -5,12 +5,12 @@
  */
 import './spline.css';
 import type { Matrix, Vec2 } from '../../../math';
-import { evaluate, naturalSpline, velocity } from '../../../math';
+import { evaluate, formatPoint, naturalSpline, velocity } from '../../../math';
 import { boundsOf, worldToScreen } from '../../../render/camera';
 import { drawArrow } from '../../../render/shapes';
 import { Disposer, h } from '../../kit/dom';
 import { bindNumberField } from '../../parts/numberField';
-import { createPlane, fmtPoint } from '../../parts/plane';
+import { createPlane } from '../../parts/plane';
 import type { PlaneHandle } from '../../parts/plane';
 import type { Scene } from '../../kit/scene';
 import { addControl, createSceneFrame } from '../../kit/sceneFrame';
@@ -44,7 +44,7 @@ function describeSpline(s: SplineState, pieces: readonly Matrix[]): string {
   const n = s.ducks.length;
   const list =
     n <= DESCRIBED_DUCKS
-      ? `: ${s.ducks.map((d, i) => `${duckLabel(i)} at ${fmtPoint(d)}`).join(', ')}`
+      ? `: ${s.ducks.map((d, i) => `${duckLabel(i)} at ${formatPoint(d)}`).join(', ')}`
       : '';
   const sides = duckSides(pieces, s.selected);
   const at = sides.left ?? sides.right;
@@ -133,7 +133,7 @@ export const splineScene: Scene = {
               label,
               position: d,
               color,
-              description: `Duck ${label} at ${fmtPoint(d)}`,
+              description: `Duck ${label} at ${formatPoint(d)}`,
             };
             handleCache.set(d, fresh);
             return fresh;

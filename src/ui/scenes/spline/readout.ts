@@ -4,7 +4,7 @@
  * numbers on both sides are what "C2 at every duck" means; at a free end Q″ is zero.
  */
 import type { Matrix } from '../../../math';
-import { acceleration, evaluate, formatDecimal, velocity } from '../../../math';
+import { acceleration, evaluate, formatPoint, velocity } from '../../../math';
 import { h } from '../../kit/dom';
 import { LiveTex } from '../../kit/katexView';
 import { duckLabel } from './ducks';
@@ -31,8 +31,7 @@ export function duckSides(pieces: readonly Matrix[], index: number): DuckSides {
   };
 }
 
-export const fmtVector = (v: readonly number[] | undefined): string =>
-  v ? `(${formatDecimal(v[0] ?? NaN)}, ${formatDecimal(v[1] ?? NaN)})` : '—';
+export const fmtVector = (v: readonly number[] | undefined): string => (v ? formatPoint(v) : '—');
 
 /** Equal up to floating-point noise, relative to the numbers' size. */
 function same(a: readonly number[], b: readonly number[]): boolean {
