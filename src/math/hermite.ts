@@ -1,6 +1,5 @@
 /** The Hermite basis, derived by the lecture's general procedure rather than typed in. */
 
-import { rationalMatrix } from './rationalMatrix';
 import type { RationalMatrix } from './rational';
 import { basisFromConstraints, constraint } from './constraint';
 import type { Constraint } from './constraint';
@@ -24,17 +23,4 @@ export function hermiteBasis(): RationalMatrix {
     memo = freezeMatrix(result.inverse);
   }
   return memo;
-}
-
-/**
- * The constraint matrix as the slide prints it (ERRATA item 1): its Q'(0) row reads [0 0 1 1]
- * instead of T'(0) = [0 0 1 0], so its inverse is not M_h — kept so a scene can show the slip.
- */
-export function slideHermiteConstraintMatrix(): RationalMatrix {
-  return rationalMatrix([
-    [0, 0, 0, 1],
-    [1, 1, 1, 1],
-    [0, 0, 1, 1],
-    [3, 2, 1, 0],
-  ]);
 }

@@ -11,9 +11,7 @@ import {
   geometryMatrix,
   hermiteBasis,
   hermiteConstraints,
-  invertExact,
   rationalMatrix,
-  slideHermiteConstraintMatrix,
   toNumbers,
   velocity,
 } from '../../src/math';
@@ -41,25 +39,6 @@ describe('the Hermite basis M_h', () => {
     expect(asStrings(hermiteBasis())).toEqual(asStrings(M_H));
     const derived = basisFromConstraints(hermiteConstraints);
     expect(derived.kind === 'inverse' && equalsExact(derived.inverse, M_H)).toBe(true);
-  });
-
-  it("differs from the inverse of the slide's constraint matrix, whose Q'(0) row is [0 0 1 1] (ERRATA 1)", () => {
-    const slide = slideHermiteConstraintMatrix();
-    expect(asStrings(slide)[2]).toEqual(['0', '0', '1', '1']);
-    const inverse = invertExact(slide);
-    expect(inverse.kind).toBe('inverse');
-    if (inverse.kind !== 'inverse') return;
-    expect(asStrings(inverse.inverse)).toEqual(
-      asStrings(
-        rationalMatrix([
-          [1, -2, 1, 1],
-          [-1, 3, -2, -1],
-          [-1, 0, 1, 0],
-          [1, 0, 0, 0],
-        ]),
-      ),
-    );
-    expect(equalsExact(inverse.inverse, M_H)).toBe(false);
   });
 
   it('is memoised and cannot be altered by a caller', () => {

@@ -8,9 +8,11 @@ import {
   bernstein,
   blendingValues,
   coefficients,
+  constraintMatrix,
   deCasteljau,
   evaluate,
   geometryMatrix,
+  hermiteConstraints,
   naturalSpline,
   sampleCurve,
 } from '../../math';
@@ -106,12 +108,8 @@ const DRAW: Record<string, Draw> = {
     dot(ctx, to(0.3, 0.62), INK, 4);
   },
   constraints(ctx, w, h) {
-    const rows = [
-      [0, 0, 0, 1],
-      [1, 1, 1, 1],
-      [0, 0, 1, 0],
-      [3, 2, 1, 0],
-    ];
+    // The Hermite constraint matrix A, as the scene derives it.
+    const rows = constraintMatrix(hermiteConstraints);
     ctx.font = '600 15px system-ui, sans-serif';
     ctx.textAlign = 'center';
     ctx.textBaseline = 'middle';

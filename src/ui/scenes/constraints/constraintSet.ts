@@ -5,15 +5,20 @@
  * singular — a plain-words explanation naming the dependent rows. No DOM: runs in Node.
  */
 import type { Constraint, DerivativeOrder, InversionResult, RationalMatrix } from '../../../math';
-import { Rational, constraint, constraintRow, equalsExact, invertExact } from '../../../math';
+import {
+  Rational,
+  constraint,
+  constraintRow,
+  equalsExact,
+  hermiteConstraints,
+  invertExact,
+} from '../../../math';
+import { SLIDE_TANGENT_CLAIM, SLIDE_TANGENT_ROW } from '../../../math/slideErrata';
 
 export type Slot =
   { readonly kind: 'constraint'; readonly constraint: Constraint } | { readonly kind: 'slide' };
 
 export type Slots = readonly [Slot, Slot, Slot, Slot];
-
-/** The row the slide prints for Q'(0): [0 0 1 1] (it should be T'(0) = [0 0 1 0]). */
-export const SLIDE_ROW: readonly Rational[] = [0, 0, 1, 1].map((x) => Rational.of(x));
 
 /** The parameter values the menu offers; any other rational in [0, 1] can be typed. */
 export const MENU_TS: readonly Rational[] = [
@@ -34,11 +39,17 @@ export const slot = (derivative: DerivativeOrder, t: number | Rational): Slot =>
 
 export const SLIDE_SLOT: Slot = { kind: 'slide' };
 
+/** The slot that asks what the slide's row claims to ask: Q'(0). */
+const CLAIMED_SLOT: Slot = { kind: 'constraint', constraint: SLIDE_TANGENT_CLAIM };
+
 const third = Rational.of(1, 3);
 const twoThirds = Rational.of(2, 3);
 
 /** Q(0), Q(1), Q'(0), Q'(1): the Hermite set, in the order of G_h = [P1; P4; R1; R4]. */
-export const HERMITE_SLOTS: Slots = [slot(0, 0), slot(0, 1), slot(1, 0), slot(1, 1)];
+export const HERMITE_SLOTS = hermiteConstraints.map((c): Slot => ({
+  kind: 'constraint',
+  constraint: c,
+})) as unknown as Slots;
 
 export interface Preset {
   readonly id: string;
@@ -90,17 +101,17 @@ export function slotHandleLabel(s: Slot): string {
 
 /** The slot's row of A: T(t), T'(t), T''(t) — or the slide's [0 0 1 1]. */
 export function slotRow(s: Slot): readonly Rational[] {
-  return s.kind === 'slide' ? SLIDE_ROW : constraintRow(s.constraint);
+  return s.kind === 'slide' ? SLIDE_TANGENT_ROW : constraintRow(s.constraint);
 }
 
 /** 0 for a value (a point), 1 or 2 for a derivative (a vector); the slide's row claims 1. */
 export function slotDerivative(s: Slot): DerivativeOrder {
-  return s.kind === 'slide' ? 1 : s.constraint.derivative;
+  return s.kind === 'slide' ? SLIDE_TANGENT_CLAIM.derivative : s.constraint.derivative;
 }
 
 /** The t the slot speaks about (the slide's row claims t = 0). */
 export function slotT(s: Slot): Rational {
-  return s.kind === 'slide' ? Rational.ZERO : s.constraint.t;
+  return s.kind === 'slide' ? SLIDE_TANGENT_CLAIM.t : s.constraint.t;
 }
 
 export function sameSlot(a: Slot, b: Slot): boolean {
@@ -304,7 +315,7 @@ export function hasSlideRow(slots: Slots): boolean {
 
 /** The same slots with the slide's row replaced by the correct T'(0). */
 export function corrected(slots: Slots): Slots {
-  return slots.map((s) => (s.kind === 'slide' ? slot(1, 0) : s)) as unknown as Slots;
+  return slots.map((s) => (s.kind === 'slide' ? CLAIMED_SLOT : s)) as unknown as Slots;
 }
 
 /** a = b exactly, re-exported for the scene's checks (A·M = I, M = M_h). */
