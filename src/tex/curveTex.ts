@@ -1,13 +1,25 @@
 /**
- * The cells of each live factor of Q(t) = T · M · G, as TeX. Pure functions of
- * math values, so Node tests can check exactly what the page will typeset.
+ * The cells of each live factor of Q(t) = T · M · G, as TeX, and the equations a curve's
+ * matrix panel shows. Pure functions of math values, so Node tests can check exactly what the
+ * page will typeset and what the TeX export holds.
  */
 import type { Matrix } from '../math/matrix';
 import type { RationalMatrix } from '../math/rational';
-import { powers } from '../math/curve';
+import type { BasisId } from '../math/basisMatrix';
+import { basis } from '../math/basisMatrix';
+import type { GeometryVector } from '../math/geometryVector';
+import { geometryMatrix } from '../math/geometryVector';
+import { coefficients, evaluate, powers } from '../math/curve';
+import { formatDecimal } from '../math/format';
+import type { TexEquation } from './latex';
+import { bmatrix } from './matrixTex';
+import { bold } from './names';
 import { decimalTex, rationalTex } from './number';
 
 export type Cells = readonly (readonly string[])[];
+
+/** Colours by row or column index (CSS hex); a missing one leaves its entries uncoloured. */
+export type Colors = readonly (string | undefined)[];
 
 /** T(t) = [t^3 t^2 t 1] with the numbers of the current t. */
 export function powersCells(t: number): Cells {
@@ -22,4 +34,59 @@ export function exactCells(m: RationalMatrix): Cells {
 /** A matrix of geometry-derived numbers (G, C = M·G, Q(t)) as rounded decimals. */
 export function decimalCells(m: Matrix): Cells {
   return m.map((row) => row.map(decimalTex));
+}
+
+/** An exact basis matrix, each column in the colour of the row of G it weighs. */
+export function exactTex(m: RationalMatrix, columnColors?: Colors): string {
+  return bmatrix(exactCells(m), { columnColors });
+}
+
+/** G as a matrix of decimals, each row in its colour. */
+export function geometryTex(g: GeometryVector, rowColors?: Colors): string {
+  return bmatrix(decimalCells(geometryMatrix(g)), { rowColors });
+}
+
+/** One curve at one t: what a matrix panel shows. */
+export interface CurveAt {
+  readonly basis: BasisId;
+  readonly geometry: GeometryVector;
+  readonly t: number;
+}
+
+/**
+ * A curve's matrices: T(t), M, G, C = M·G and Q(t) = T·C, the rows of G and the columns of M
+ * in `colors` (the print colours for the TeX export).
+ */
+export function curveEquations(s: CurveAt, colors: Colors): TexEquation[] {
+  const b = basis(s.basis);
+  const c = coefficients(b.matrix, geometryMatrix(s.geometry));
+  const t = formatDecimal(s.t);
+  const [m, g] = [bold('M', b.symbol), bold('G', b.symbol)];
+  return [
+    { symbol: `${bold('T')}(${t})`, tex: bmatrix(powersCells(s.t)) },
+    { symbol: m, tex: exactTex(b.exact, colors) },
+    { symbol: g, tex: geometryTex(s.geometry, colors) },
+    { symbol: bold('C'), relation: `${m}${g}`, tex: bmatrix(decimalCells(c)) },
+    {
+      symbol: `${bold('Q')}(${t})`,
+      relation: `${bold('T')}(${t})\\,${bold('C')}`,
+      tex: bmatrix(decimalCells([evaluate(c, s.t)])),
+    },
+  ];
+}
+
+/** The caption under C: what its rows are. */
+export const COEFFICIENT_ROWS_TEX = '\\text{rows } a, b, c, d';
+/** The caption under Q(t): its two coordinates. */
+export const POINT_ROW_TEX = '[\\,x \\;\\; y\\,]';
+
+/** The matrix panel's left-hand sides and captions for the basis whose subscript is `sub`. */
+export function curvePanelTex(sub: string): Record<'q' | 'c' | 'qc' | 'm' | 'g', string> {
+  return {
+    q: `\\mathbf{Q}(t) = \\mathbf{T}\\,\\mathbf{M}_{${sub}}\\,\\mathbf{G}_{${sub}} =`,
+    c: `\\mathbf{C} = \\mathbf{M}_{${sub}}\\mathbf{G}_{${sub}} =`,
+    qc: `\\mathbf{Q}(t) = \\mathbf{T}\\,\\mathbf{C} =`,
+    m: `\\mathbf{M}_{${sub}}`,
+    g: `\\mathbf{G}_{${sub}}`,
+  };
 }

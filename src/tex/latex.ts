@@ -16,12 +16,6 @@ export interface TexEquation {
   readonly tex: string;
 }
 
-/** A matrix's name as the lecture sets it: `bold('M', 'hb')` is `\mathbf{M}_{hb}`, `bold('G', 'h')` `\mathbf{G}_h`. */
-export function bold(letter: string, subscript = ''): string {
-  const sub = subscript.length > 1 ? `_{${subscript}}` : subscript ? `_${subscript}` : '';
-  return `\\mathbf{${letter}}${sub}`;
-}
-
 /** In colour (xcolor's HTML model) or plain (no colour at all). */
 export type TexColors = 'color' | 'plain';
 

@@ -1,7 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import { bezierBasis, hermiteBasis, hermiteFromBezier, Rational } from '../../src/math';
 import { exactCells } from '../../src/tex/curveTex';
-import { bold, latexSnippet, toLatex, uniqueEquations } from '../../src/tex/latex';
+import { latexSnippet, toLatex, uniqueEquations } from '../../src/tex/latex';
+import { bold } from '../../src/tex/names';
 import type { TexEquation } from '../../src/tex/latex';
 import { bmatrix } from '../../src/tex/matrixTex';
 
@@ -40,14 +41,6 @@ describe('toLatex: KaTeX colours in xcolor spelling, or none', () => {
     expect(toLatex('\\textcolor{#0072B2}{1', 'color')).toBe('\\textcolor{#0072B2}{1');
     // \textcolorful is not \textcolor.
     expect(toLatex('\\textcolorful{#0072B2}{1}', 'plain')).toBe('\\textcolorful{#0072B2}{1}');
-  });
-});
-
-describe('bold: the lecture’s names', () => {
-  it('braces a subscript of two letters, not one', () => {
-    expect(bold('M', 'hb')).toBe('\\mathbf{M}_{hb}');
-    expect(bold('G', 'h')).toBe('\\mathbf{G}_h');
-    expect(bold('C')).toBe('\\mathbf{C}');
   });
 });
 

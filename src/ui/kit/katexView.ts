@@ -109,10 +109,6 @@ export class LiveMatrix {
     this.annotation = this.element.querySelector('annotation');
   }
 
-  get source(): string {
-    return this.annotation?.textContent ?? '';
-  }
-
   /** Finds each cell's nodes in KaTeX's output; undefined (so: always typeset) if the shape is not the one expected. */
   private index(rows: number, cols: number): CellNodes[][] | undefined {
     const columns = this.element.querySelectorAll<HTMLElement>(

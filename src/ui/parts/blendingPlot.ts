@@ -5,18 +5,11 @@
 import { drawBlendingCurves } from '../../render/blendingCurves';
 import { drawPlotFrame } from '../../render/plotFrame';
 import type { BasisId, BlendingSamples } from '../../math';
-import {
-  basis,
-  blendingPolynomials,
-  blendingValues,
-  formatDecimal,
-  sampleBlending,
-} from '../../math';
+import { basis, blendingValues, formatDecimal, sampleBlending } from '../../math';
 import { GEOMETRY_DASH_NAMES } from '../../render/palette';
 import type { Pen } from '../../render/pen';
 import { createSurface } from '../../render/surface';
-import { colorTex } from '../../tex/matrixTex';
-import { bernsteinTex, polynomialTex } from '../../tex/polynomialTex';
+import { blendingLegendTex } from '../../tex/blendingTex';
 import type { CurveFigureState } from './curveState';
 import { Disposer, h } from '../kit/dom';
 import { registerFigurePart } from '../kit/exportSources';
@@ -81,16 +74,12 @@ export function createBlendingPlot(
 
   function rebuildLegend(id: BasisId): void {
     const b = basis(id);
-    const polys = blendingPolynomials(b.exact);
     title.textContent = `${b.name} blending functions B(t) = T(t)·M`;
     legend.replaceChildren();
-    legendValues = polys.map((p, j) => {
+    legendValues = b.labels.map((_, j) => {
       const color = theme().geometry[j]!;
       const formula = h('span', { class: 'legend-formula' });
-      const label = b.labels[j as 0 | 1 | 2 | 3].replace(/^([PR])(\d)$/, '$1_{$2}');
-      // Bernstein polynomials read best factored, as the lecture names them.
-      const poly = id === 'bezier' ? bernsteinTex(3, j) : polynomialTex(p);
-      renderTex(formula, `${colorTex(`\\mathbf{${label}}`, color)}\\colon\\; ${poly}`);
+      renderTex(formula, blendingLegendTex(id, j, color));
       const value = h('span', { class: 'legend-value' });
       legend.append(
         h(

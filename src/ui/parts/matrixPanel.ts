@@ -3,12 +3,19 @@
  * Q(t) = T·C. Each factor sits in its own `[data-matrix]` element (PRODUCT.md).
  * Rows of G and columns of M wear their geometry row's colour.
  */
-import { basis, evaluate, formatDecimal, geometryMatrix } from '../../math';
+import type { Basis } from '../../math';
+import { basis, evaluate, geometryMatrix } from '../../math';
 import { GEOMETRY_COLORS } from '../../render/palette';
-import { decimalCells, exactCells, powersCells } from '../../tex/curveTex';
-import type { TexEquation } from '../../tex/latex';
-import { bold } from '../../tex/latex';
-import { bmatrix, colorTex } from '../../tex/matrixTex';
+import {
+  COEFFICIENT_ROWS_TEX,
+  POINT_ROW_TEX,
+  curveEquations,
+  curvePanelTex,
+  decimalCells,
+  exactTex,
+  powersCells,
+} from '../../tex/curveTex';
+import { labelColumnTex } from '../../tex/names';
 import type { CurveFigureState } from './curveState';
 import { derive } from './curveState';
 import { Disposer, h } from '../kit/dom';
@@ -36,44 +43,8 @@ function factor<L>(
 }
 const decimals = (el: HTMLElement): LiveMatrix => new LiveMatrix(el);
 
-function texSpan(tex: string, cls = 'op'): HTMLElement {
-  const el = h('span', { class: cls });
-  renderTex(el, tex);
-  return el;
-}
-
-/**
- * The panel's matrices for the TeX export, from the state: T(t), M, G, C = M·G and
- * Q(t) = T·C, in the print colours (a page is white, whatever the screen's scheme).
- */
-export function panelEquations(s: CurveFigureState): TexEquation[] {
-  const b = basis(s.basis);
-  const { c } = derive(s);
-  const t = formatDecimal(s.t);
-  const [m, g] = [bold('M', b.symbol), bold('G', b.symbol)];
-  const colors = GEOMETRY_COLORS;
-  return [
-    { symbol: `${bold('T')}(${t})`, tex: bmatrix(powersCells(s.t)) },
-    { symbol: m, tex: bmatrix(exactCells(b.exact), { columnColors: colors }) },
-    {
-      symbol: g,
-      tex: bmatrix(decimalCells(geometryMatrix(s.geometry)), { rowColors: colors }),
-    },
-    { symbol: bold('C'), relation: `${m}${g}`, tex: bmatrix(decimalCells(c)) },
-    {
-      symbol: `${bold('Q')}(${t})`,
-      relation: `${bold('T')}(${t})\\,${bold('C')}`,
-      tex: bmatrix(decimalCells([evaluate(c, s.t)])),
-    },
-  ];
-}
-
-export function createMatrixPanel(
-  store: Store<CurveFigureState>,
-  figureTheme: FigureTheme = APP_THEME,
-): MatrixPanel {
-  const disposer = new Disposer();
-  const theme = (): ReturnType<FigureTheme['current']> => figureTheme.current();
+/** The panel's elements: the five factors, their captions, G's row names, the left-hand sides. */
+function panelView() {
   const captions = {
     T: h('span', { class: 'caption' }),
     M: h('span', { class: 'caption' }),
@@ -91,15 +62,17 @@ export function createMatrixPanel(
   };
   const rowLabels = h('span', { class: 'row-labels', 'aria-hidden': 'true' });
   f.G.box.insertBefore(rowLabels, captions.G);
-  const lhsQ = h('span', { class: 'op' });
-  const lhsC = h('span', { class: 'op' });
-  const lhsQ2 = h('span', { class: 'op' });
+  const lhs = {
+    q: h('span', { class: 'op' }),
+    c: h('span', { class: 'op' }),
+    qc: h('span', { class: 'op' }),
+  };
   const row = h(
     'div',
     { class: 'matrix-row' },
-    h('span', { class: 'matrix-group' }, lhsQ, f.T.box, f.M.box, f.G.box),
-    h('span', { class: 'matrix-group' }, lhsC, f.C.box),
-    h('span', { class: 'matrix-group' }, lhsQ2, f.Q.box),
+    h('span', { class: 'matrix-group' }, lhs.q, f.T.box, f.M.box, f.G.box),
+    h('span', { class: 'matrix-group' }, lhs.c, f.C.box),
+    h('span', { class: 'matrix-group' }, lhs.qc, f.Q.box),
   );
   const element = h(
     'section',
@@ -107,36 +80,44 @@ export function createMatrixPanel(
     h('h3', { class: 'visually-hidden', text: 'The matrices, live' }),
     row,
   );
-  registerTexSource(element, () => panelEquations(store.get()));
+  return { element, captions, f, rowLabels, lhs };
+}
+
+/** Names the products and captions after basis `b`, G's rows in `colors`. */
+function relabel(view: ReturnType<typeof panelView>, b: Basis, colors: readonly string[]): void {
+  const tex = curvePanelTex(b.symbol);
+  renderTex(view.lhs.q, tex.q);
+  renderTex(view.lhs.c, tex.c);
+  renderTex(view.lhs.qc, tex.qc);
+  renderTex(view.captions.T, `\\mathbf{T}(t)`);
+  renderTex(view.captions.M, tex.m);
+  renderTex(view.captions.G, tex.g);
+  renderTex(view.captions.C, COEFFICIENT_ROWS_TEX);
+  renderTex(view.captions.Q, POINT_ROW_TEX);
+  renderTex(view.rowLabels, labelColumnTex(b.labels, colors));
+}
+
+export function createMatrixPanel(
+  store: Store<CurveFigureState>,
+  figureTheme: FigureTheme = APP_THEME,
+): MatrixPanel {
+  const disposer = new Disposer();
+  const view = panelView();
+  const { element, f } = view;
+  // The TeX export, from the state, in the print colours (a page is white, whatever the scheme).
+  registerTexSource(element, () => curveEquations(store.get(), GEOMETRY_COLORS));
 
   let shownBasis = '';
-  function relabel(s: CurveFigureState): void {
-    const b = basis(s.basis);
-    const sub = b.symbol;
-    renderTex(lhsQ, `\\mathbf{Q}(t) = \\mathbf{T}\\,\\mathbf{M}_{${sub}}\\,\\mathbf{G}_{${sub}} =`);
-    renderTex(lhsC, `\\mathbf{C} = \\mathbf{M}_{${sub}}\\mathbf{G}_{${sub}} =`);
-    renderTex(lhsQ2, `\\mathbf{Q}(t) = \\mathbf{T}\\,\\mathbf{C} =`);
-    renderTex(captions.T, `\\mathbf{T}(t)`);
-    renderTex(captions.M, `\\mathbf{M}_{${sub}}`);
-    renderTex(captions.G, `\\mathbf{G}_{${sub}}`);
-    renderTex(captions.C, `\\text{rows } a, b, c, d`);
-    renderTex(captions.Q, `[\\,x \\;\\; y\\,]`);
-    const labels = b.labels.map((l, i) =>
-      colorTex(`\\mathbf{${l[0]}}_{${l.slice(1)}}`, theme().geometry[i]),
-    );
-    renderTex(rowLabels, `\\begin{matrix}${labels.join('\\\\')}\\end{matrix}`);
-  }
-
   function update(s: CurveFigureState): void {
     const b = basis(s.basis);
+    const colors = figureTheme.current().geometry;
     if (b.id !== shownBasis) {
       shownBasis = b.id;
-      relabel(s);
+      relabel(view, b, colors);
     }
     const { c } = derive(s);
     f.T.live.set(powersCells(s.t));
-    const colors = theme().geometry;
-    f.M.live.set(bmatrix(exactCells(b.exact), { columnColors: colors }));
+    f.M.live.set(exactTex(b.exact, colors));
     f.G.live.set(decimalCells(geometryMatrix(s.geometry)), { rowColors: colors });
     f.C.live.set(decimalCells(c));
     f.Q.live.set(decimalCells([evaluate(c, s.t)]));
@@ -159,5 +140,3 @@ export function createMatrixPanel(
     },
   };
 }
-
-export { texSpan };

@@ -4,10 +4,8 @@
  * every t, B_{i,n} mirrors B_{n−i,n} about t = 1/2, and B_{i,n} peaks exactly at t = i/n.
  */
 import './bernstein.css';
-import { bernstein, bernsteinPolynomial, formatDecimal } from '../../../math';
-import { polynomialTex, bernsteinTex } from '../../../tex/polynomialTex';
-import { rationalTex } from '../../../tex/number';
-import { colorTex } from '../../../tex/matrixTex';
+import { bernstein, formatDecimal } from '../../../math';
+import { bernsteinFormulas, bernsteinName } from '../../../tex/bernsteinFormulas';
 import { GEOMETRY_DASH_NAMES } from '../../../render/palette';
 import { createBernsteinPlot } from './plot';
 import type { BernsteinState } from './state';
@@ -216,7 +214,7 @@ export const bernsteinScene: Scene = {
       tableRows = Array.from({ length: n + 1 }, (_, i) => {
         const swatch = lineSwatch(i, functionColor(n, i, dark));
         const name = h('span', { class: 'pick-name' });
-        renderTex(name, `B_{${i},${n}}`);
+        renderTex(name, bernsteinName(n, i));
         const pick = h(
           'button',
           {
@@ -355,30 +353,14 @@ export const bernsteinScene: Scene = {
 
       // The chosen function (or the one previewed) and its mirror pair.
       const i = emphasis;
-      const j = n - i;
-      const ci = functionColor(n, i, dark);
-      const cj = functionColor(n, j, dark);
-      const name = (k: number, color: string, arg: string): string =>
-        colorTex(`B_{${k},${n}}`, color) + `(${arg})`;
-      formulaDefinition.set(
-        `${name(i, ci, 't')} = \\binom{${n}}{${i}}\\, t^{${i}}(1-t)^{${n - i}} = ${bernsteinTex(n, i)}`,
+      const formulas = bernsteinFormulas({ n, i, t: s.t, max: maximumValue(n, i) }, (k) =>
+        functionColor(n, k, dark),
       );
-      formulaExpanded.set(
-        `\\phantom{${name(i, ci, 't')}} = ${polynomialTex(bernsteinPolynomial(n, i))}`,
-      );
-      const t = formatDecimal(s.t);
-      const mirrorT = formatDecimal(1 - s.t);
-      symmetryTex.set(`${name(i, ci, 't')} = ${name(j, cj, '1-t')}`);
-      symmetryAtT.set(
-        `${name(i, ci, t)} = ${formatDecimal(bernstein(n, i, s.t))} = ${name(j, cj, mirrorT)}`,
-      );
-      const max = maximumValue(n, i);
-      // The exact peak where it is short enough to read; its decimal unless it is a whole number.
-      const exact = max.toString().length <= 15 ? ` = ${rationalTex(max)}` : '';
-      const approx = max.isInteger() ? '' : ` \\approx ${formatDecimal(max.toNumber())}`;
-      maximumTex.set(
-        `\\max_{t} ${name(i, ci, 't')} = ${name(i, ci, `\\tfrac{${i}}{${n}}`)}${exact}${approx}`,
-      );
+      formulaDefinition.set(formulas.definition);
+      formulaExpanded.set(formulas.expanded);
+      symmetryTex.set(formulas.symmetry);
+      symmetryAtT.set(formulas.symmetryAt);
+      maximumTex.set(formulas.maximum);
       context.setParams(bernsteinParams(s));
     }
     disposer.add(store.subscribe((s, previous) => sync(s, previous)));

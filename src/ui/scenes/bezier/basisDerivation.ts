@@ -3,23 +3,15 @@
  * Q(t) = T · M_h · G_h and regroup, so M_b = M_h · M_hb — every factor exact,
  * the product computed by the math core (multiplyExact), never typed in.
  */
-import { hermiteBasis, hermiteFromBezier, multiplyExact } from '../../../math';
-import { GEOMETRY_COLORS } from '../../../render/palette';
-import { exactCells } from '../../../tex/curveTex';
-import { bold } from '../../../tex/latex';
-import { bmatrix } from '../../../tex/matrixTex';
+import { bezierBasisEquations } from '../../../tex/bezierTex';
 import { h } from '../../kit/dom';
 import { registerTexSource } from '../../kit/exportSources';
 import { renderTex } from '../../kit/katexView';
 import { appendTexText } from '../../kit/texText';
-import { HERMITE_ROW_COLORS } from './conversionPanel';
-import { factor, op } from './factors';
+import { factor, op } from '../../parts/matrixFactor';
+import { BEZIER_COLORS } from './conversionPanel';
 
 export function createBasisDerivation(): HTMLElement {
-  const mh = hermiteBasis();
-  const mhb = hermiteFromBezier();
-  const mb = multiplyExact(mh, mhb);
-
   const steps = h('p', { class: 'derivation-steps' });
   renderTex(
     steps,
@@ -29,18 +21,13 @@ export function createBasisDerivation(): HTMLElement {
       ' = \\mathbf{T}\\,\\mathbf{M}_b\\,\\mathbf{G}_b',
   );
 
-  // A column of a factor wears the colour of the geometry row it multiplies.
-  const tex = {
-    mh: bmatrix(exactCells(mh), { columnColors: HERMITE_ROW_COLORS }),
-    mhb: bmatrix(exactCells(mhb), { columnColors: GEOMETRY_COLORS }),
-    mb: bmatrix(exactCells(mb), { columnColors: GEOMETRY_COLORS }),
-  };
+  const eq = bezierBasisEquations(BEZIER_COLORS);
   const fMh = factor('Mh', '\\mathbf{M}_h');
-  fMh.live.set(tex.mh);
+  fMh.live.set(eq.mh.tex);
   const fMhb = factor('Mhb', '\\mathbf{M}_{hb}');
-  fMhb.live.set(tex.mhb);
+  fMhb.live.set(eq.mhb.tex);
   const fMb = factor('M', '\\mathbf{M}_b');
-  fMb.live.set(tex.mb);
+  fMb.live.set(eq.mb.tex);
 
   const element = h(
     'section',
@@ -69,10 +56,6 @@ export function createBasisDerivation(): HTMLElement {
     ),
   );
   // Exact and fixed: the same three matrices whatever the points.
-  registerTexSource(element, () => [
-    { symbol: bold('M', 'h'), tex: tex.mh },
-    { symbol: bold('M', 'hb'), tex: tex.mhb },
-    { symbol: bold('M', 'b'), relation: `${bold('M', 'h')}${bold('M', 'hb')}`, tex: tex.mb },
-  ]);
+  registerTexSource(element, () => [eq.mh, eq.mhb, eq.mb]);
   return element;
 }

@@ -3,7 +3,7 @@
  * with the numbers of the current points, and the product G_h = M_hb · G_b with
  * M_hb exact from the math core (the slide also calls it M_bh: ERRATA item 3).
  */
-import type { GeometryVector, Vec2 } from '../../../math';
+import type { GeometryVector } from '../../../math';
 import {
   formatDecimal,
   geometryFromMatrix,
@@ -13,18 +13,18 @@ import {
   toNumbers,
 } from '../../../math';
 import { GEOMETRY_COLORS } from '../../../render/palette';
-import { decimalCells, exactCells } from '../../../tex/curveTex';
-import type { TexEquation } from '../../../tex/latex';
-import { bold } from '../../../tex/latex';
-import { bmatrix, colorTex } from '../../../tex/matrixTex';
+import type { BezierColors } from '../../../tex/bezierTex';
+import { conversionEquations, tangentTex } from '../../../tex/bezierTex';
+import { exactTex, geometryTex } from '../../../tex/curveTex';
+import { labelColumnTex } from '../../../tex/names';
 import type { CurveFigureState } from '../../parts/curveState';
 import { Disposer, h } from '../../kit/dom';
 import { registerTexSource } from '../../kit/exportSources';
 import { LiveTex } from '../../kit/katexView';
 import { appendTexText } from '../../kit/texText';
 import type { Store } from '../../kit/store';
+import { factor, op } from '../../parts/matrixFactor';
 import { TANGENT_COLORS } from './bezierMarks';
-import { factor, op, rowLabels } from './factors';
 
 /** Colours of G_h's rows in this scene: P1 and P4 as themselves, R1 like P2, R4 like P3. */
 export const HERMITE_ROW_COLORS = [
@@ -33,6 +33,12 @@ export const HERMITE_ROW_COLORS = [
   TANGENT_COLORS[0],
   TANGENT_COLORS[1],
 ] as const;
+
+/** The colours of G_h's rows and of G_b's, as the scene's matrices wear them. */
+export const BEZIER_COLORS: BezierColors = {
+  hermite: HERMITE_ROW_COLORS,
+  bezier: GEOMETRY_COLORS,
+};
 
 export interface ConversionPanel {
   readonly element: HTMLElement;
@@ -47,26 +53,6 @@ export function hermiteGeometryOf(gb: GeometryVector): GeometryVector {
   return geometryFromMatrix(multiply(M_HB_NUMBERS, geometryMatrix(gb)));
 }
 
-/** G_h = M_hb · G_b for the TeX export, from the state, coloured as the panel is. */
-export function conversionEquations(s: CurveFigureState): TexEquation[] {
-  const [gh, mhb, gb] = [bold('G', 'h'), bold('M', 'hb'), bold('G', 'b')];
-  const g = hermiteGeometryOf(s.geometry);
-  return [
-    {
-      symbol: gh,
-      relation: `${mhb}${gb}`,
-      tex: bmatrix(decimalCells(geometryMatrix(g)), { rowColors: HERMITE_ROW_COLORS }),
-    },
-    { symbol: mhb, tex: bmatrix(exactCells(M_HB), { columnColors: GEOMETRY_COLORS }) },
-    {
-      symbol: gb,
-      tex: bmatrix(decimalCells(geometryMatrix(s.geometry)), { rowColors: GEOMETRY_COLORS }),
-    },
-  ];
-}
-
-const vecTex = (p: Vec2): string => `(${formatDecimal(p[0])},\\, ${formatDecimal(p[1])})`;
-
 export function createConversionPanel(store: Store<CurveFigureState>): ConversionPanel {
   const disposer = new Disposer();
 
@@ -75,10 +61,18 @@ export function createConversionPanel(store: Store<CurveFigureState>): Conversio
     return { el, live: new LiveTex(el) };
   });
 
-  const gh = factor('Gh', '\\mathbf{G}_h', rowLabels(['P1', 'P4', 'R1', 'R4'], HERMITE_ROW_COLORS));
+  const gh = factor(
+    'Gh',
+    '\\mathbf{G}_h',
+    labelColumnTex(['P1', 'P4', 'R1', 'R4'], HERMITE_ROW_COLORS),
+  );
   const mhb = factor('Mhb', '\\mathbf{M}_{hb}');
-  const gb = factor('G', '\\mathbf{G}_b', rowLabels(['P1', 'P2', 'P3', 'P4']));
-  mhb.live.set(bmatrix(exactCells(M_HB), { columnColors: GEOMETRY_COLORS }));
+  const gb = factor(
+    'G',
+    '\\mathbf{G}_b',
+    labelColumnTex(['P1', 'P2', 'P3', 'P4'], GEOMETRY_COLORS),
+  );
+  mhb.live.set(exactTex(M_HB, GEOMETRY_COLORS));
 
   const product = h(
     'div',
@@ -103,33 +97,24 @@ export function createConversionPanel(store: Store<CurveFigureState>): Conversio
     tangentLines[1]!.el,
     product,
   );
-  registerTexSource(element, () => conversionEquations(store.get()));
+  registerTexSource(element, () => {
+    const gb = store.get().geometry;
+    return conversionEquations(gb, hermiteGeometryOf(gb), BEZIER_COLORS);
+  });
 
   function update(s: CurveFigureState): void {
     const [p1, p2, p3, p4] = s.geometry;
     const g = hermiteGeometryOf(s.geometry);
-    const r1 = g[2];
-    const r4 = g[3];
-    const line = (
-      i: 0 | 1,
-      name: string,
-      tex: string,
-      a: Vec2,
-      b: Vec2,
-      r: Vec2,
-      color: string,
-    ): void => {
+    const show = (i: 0 | 1, tex: string, r: readonly number[]): void => {
       const { el, live } = tangentLines[i]!;
-      live.set(
-        `${colorTex(`\\mathbf{${name[0]}}_{${name[1]}}`, color)} = ${tex} = 3\\,\\bigl(${vecTex(b)} - ${vecTex(a)}\\bigr) = ${colorTex(vecTex(r), color)}`,
-      );
-      el.dataset.x = formatDecimal(r[0]);
-      el.dataset.y = formatDecimal(r[1]);
+      live.set(tex);
+      el.dataset.x = formatDecimal(r[0]!);
+      el.dataset.y = formatDecimal(r[1]!);
     };
-    line(0, 'R1', '3(\\mathbf{P}_2 - \\mathbf{P}_1)', p1, p2, r1, TANGENT_COLORS[0]);
-    line(1, 'R4', '3(\\mathbf{P}_4 - \\mathbf{P}_3)', p3, p4, r4, TANGENT_COLORS[1]);
-    gh.live.set(bmatrix(decimalCells(geometryMatrix(g)), { rowColors: HERMITE_ROW_COLORS }));
-    gb.live.set(bmatrix(decimalCells(geometryMatrix(s.geometry)), { rowColors: GEOMETRY_COLORS }));
+    show(0, tangentTex('R1', p1, p2, g[2], TANGENT_COLORS[0]), g[2]);
+    show(1, tangentTex('R4', p3, p4, g[3], TANGENT_COLORS[1]), g[3]);
+    gh.live.set(geometryTex(g, HERMITE_ROW_COLORS));
+    gb.live.set(geometryTex(s.geometry, GEOMETRY_COLORS));
   }
 
   update(store.get());

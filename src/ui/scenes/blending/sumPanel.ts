@@ -4,63 +4,17 @@
  * weighted rows as vectors (the arrows of the figure), then what the weights
  * of this family always do.
  */
-import { basis, formatDecimal } from '../../../math';
-import type { Vec2 } from '../../../math';
 import { GEOMETRY_COLORS } from '../../../render/palette';
-import { bold } from '../../../tex/latex';
-import { bmatrix, colorTex } from '../../../tex/matrixTex';
+import { sumEquation, weightedSumTex } from '../../../tex/sumTex';
 import type { CurveFigureState } from '../../parts/curveState';
 import { Disposer, h } from '../../kit/dom';
 import { registerTexSource } from '../../kit/exportSources';
 import { LiveTex } from '../../kit/katexView';
 import type { Store } from '../../kit/store';
-import { sumOf } from './tipToTail';
 
 export interface SumPanel {
   readonly element: HTMLElement;
   destroy(): void;
-}
-
-const symbol = (label: string): string => `\\mathbf{${label[0]}}_{${label.slice(1)}}`;
-const vec = (p: Vec2): string => `(${formatDecimal(p[0])},\\,${formatDecimal(p[1])})`;
-
-/** The weighted sum's TeX: signs pulled out of the weights, each term in its row's colour. */
-export function weightedSumTex(s: CurveFigureState): {
-  sum: string;
-  terms: string;
-  vectors: string;
-} {
-  const b = basis(s.basis);
-  const { weights, terms } = sumOf(s);
-  const parts = weights.map((w, j) => {
-    const shown = formatDecimal(Math.abs(w));
-    const body = colorTex(`${shown}\\,${symbol(b.labels[j as 0])}`, GEOMETRY_COLORS[j]);
-    const negative = formatDecimal(w).startsWith('-');
-    if (j === 0) return negative ? `-${body}` : body;
-    return `${negative ? '-' : '+'} ${body}`;
-  });
-  const vectors = terms.map((v, j) => colorTex(vec(v), GEOMETRY_COLORS[j])).join(' + ');
-  return {
-    sum: parts.join(' '),
-    terms: `\\mathbf{Q}(${formatDecimal(s.t)}) = ${parts.join(' ')} =`,
-    vectors: `= ${vectors}`,
-  };
-}
-
-function propertyTex(s: CurveFigureState): string {
-  const { weights } = sumOf(s);
-  const w = weights.map(formatDecimal);
-  if (s.basis === 'hermite') {
-    return (
-      `B_1 + B_2 = ${w[0]} + ${w[1]} = ${formatDecimal(weights[0] + weights[1])}` +
-      `\\text{ for the points;}\\quad B_4 = ${w[3]} \\le 0\\text{ for } \\mathbf{R}_4`
-    );
-  }
-  const sum = weights[0] + weights[1] + weights[2] + weights[3];
-  return (
-    `B_1 + B_2 + B_3 + B_4 = ${formatDecimal(sum)}` +
-    `\\text{ and every } B_i \\ge 0\\text{: a convex combination}`
-  );
 }
 
 export function createSumPanel(store: Store<CurveFigureState>): SumPanel {
@@ -84,23 +38,15 @@ export function createSumPanel(store: Store<CurveFigureState>): SumPanel {
     property,
   );
 
-  const qTex = (s: CurveFigureState): string => {
-    const end = sumOf(s).partial[4];
-    return bmatrix([[formatDecimal(end[0]), formatDecimal(end[1])]]);
-  };
   // Q(t) as this family's weighted sum: the Hermite and the Bezier sums are two lines of one Q.
-  registerTexSource(element, () => {
-    const s = store.get();
-    const symbol = `${bold('Q')}(${formatDecimal(s.t)})`;
-    return [{ symbol, relation: weightedSumTex(s).sum, tex: qTex(s) }];
-  });
+  registerTexSource(element, () => [sumEquation(store.get(), GEOMETRY_COLORS)]);
 
   function update(s: CurveFigureState): void {
-    const tex = weightedSumTex(s);
+    const tex = weightedSumTex(s, GEOMETRY_COLORS);
     live.terms.set(tex.terms);
-    live.q.set(qTex(s));
+    live.q.set(tex.point);
     live.vectors.set(tex.vectors);
-    live.property.set(propertyTex(s));
+    live.property.set(tex.property);
   }
   update(store.get());
   disposer.add(

@@ -10,8 +10,7 @@ import { blendingPolynomials, formatDecimal, sampleBlending, toNumbers } from '.
 import { GEOMETRY_DASH_NAMES } from '../../../render/palette';
 import type { Pen } from '../../../render/pen';
 import { createSurface } from '../../../render/surface';
-import { colorTex } from '../../../tex/matrixTex';
-import { polynomialTex } from '../../../tex/polynomialTex';
+import { blendingFunctionTex } from '../../../tex/blendingTex';
 import { Disposer, h } from '../../kit/dom';
 import { registerFigurePart } from '../../kit/exportSources';
 import { renderTex } from '../../kit/katexView';
@@ -74,7 +73,7 @@ export function createBasisPlot(store: Store<ConstraintsState>): BasisPlot {
       // The scheme's own colours, as the curves have: the legend is built again when it changes.
       const color = theme().geometry[j]!;
       const formula = h('span', { class: 'legend-formula' });
-      renderTex(formula, `${colorTex(`B_{${j + 1}}`, color)}(t) = ${polynomialTex(p)}`);
+      renderTex(formula, blendingFunctionTex(j, p, color));
       const what = h('span', {
         class: 'legend-value',
         text: `weight of G${j + 1} = ${slotLabel(s.slots[j as 0])}`,

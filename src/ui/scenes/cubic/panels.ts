@@ -3,16 +3,14 @@
  * matrix C as labelled inputs ("a x" … "d y"), the t control, and the lecture's question
  * "How many constraints determine a cubic?" as a check-yourself prompt.
  */
-import type { Matrix } from '../../../math';
-import { evaluate, formatDecimal, powers, velocity } from '../../../math';
 import { GEOMETRY_COLORS } from '../../../render/palette';
-import { decimalCells } from '../../../tex/curveTex';
-import type { TexEquation } from '../../../tex/latex';
-import { bold } from '../../../tex/latex';
-import { bmatrix, colorTex } from '../../../tex/matrixTex';
+import { coordinateTex, cubicEquations } from '../../../tex/cubicTex';
+import { COEFFICIENT_ROWS_TEX, POINT_ROW_TEX } from '../../../tex/curveTex';
+import { nameColumnTex } from '../../../tex/names';
 import { Disposer, h } from '../../kit/dom';
 import { registerTexSource } from '../../kit/exportSources';
-import { LiveTex, renderTex } from '../../kit/katexView';
+import { LiveTex } from '../../kit/katexView';
+import { factor, op } from '../../parts/matrixFactor';
 import { createNumberGrid } from '../../parts/numberGrid';
 import type { AnswerMemory } from '../../kit/scene';
 import type { Store } from '../../kit/store';
@@ -25,75 +23,16 @@ export interface Panel {
   destroy(): void;
 }
 
-/** One column of C as a polynomial in t with decimals: "2t^3 - 3t^2 + 6t + 2". */
-export function decimalPolynomialTex(c: Matrix, column: number): string {
-  const terms: string[] = [];
-  ['t^3', 't^2', 't', ''].forEach((power, i) => {
-    const x = c[i]?.[column] ?? 0;
-    const text = formatDecimal(Math.abs(x));
-    if (text === '0') return;
-    const body = power && text === '1' ? power : `${text}${power}`;
-    const negative = x < 0;
-    terms.push(
-      terms.length === 0 ? (negative ? `-${body}` : body) : `${negative ? '-' : '+'} ${body}`,
-    );
-  });
-  return terms.length ? terms.join(' ') : '0';
-}
-
-const op = (tex: string): HTMLElement => {
-  const el = h('span', { class: 'op' });
-  renderTex(el, tex);
-  return el;
-};
-
-function factor(name: string, caption: string): { box: HTMLElement; live: LiveTex } {
-  const el = h('span', { class: 'matrix', 'data-matrix': name });
-  const cap = h('span', { class: 'caption' });
-  renderTex(cap, caption);
-  return { box: h('span', { class: 'factor' }, el, cap), live: new LiveTex(el) };
-}
-
 const ROW_COLORS = GEOMETRY_COLORS;
-
-/** The five live matrices, from the state: what the panel typesets and the TeX export holds. */
-export function cubicEquations(s: CubicState): Record<'T' | 'dT' | 'C' | 'Q' | 'dQ', TexEquation> {
-  const t = s.t;
-  const at = `(${formatDecimal(t)})`;
-  return {
-    T: { symbol: `${bold('T')}${at}`, tex: bmatrix([powers(t).map(formatDecimal)]) },
-    C: { symbol: bold('C'), tex: bmatrix(decimalCells(s.c), { rowColors: ROW_COLORS }) },
-    Q: {
-      symbol: `${bold('Q')}${at}`,
-      relation: `${bold('T')}${at}\\,${bold('C')}`,
-      tex: bmatrix(decimalCells([evaluate(s.c, t)])),
-    },
-    dT: {
-      symbol: `${bold('T')}'${at}`,
-      tex: bmatrix([[3 * t * t, 2 * t, 1, 0].map(formatDecimal)]),
-    },
-    dQ: {
-      symbol: `${bold('Q')}'${at}`,
-      relation: `${bold('T')}'${at}\\,${bold('C')}`,
-      tex: bmatrix(decimalCells([velocity(s.c, t)])),
-    },
-  };
-}
 
 /** Q(t) = T·C and Q'(t) = T'·C, every factor live, plus x(t) and y(t) written out. */
 export function createCubicMatrices(store: Store<CubicState>): Panel {
   const disposer = new Disposer();
   const T = factor('T', '\\mathbf{T}(t) = [t^3\\;\\, t^2\\;\\, t\\;\\, 1]');
-  const C = factor('C', '\\text{rows } a, b, c, d');
-  const Q = factor('Q', '[\\,x \\;\\; y\\,]');
+  const C = factor('C', COEFFICIENT_ROWS_TEX, nameColumnTex(ROW_NAMES, ROW_COLORS));
+  const Q = factor('Q', POINT_ROW_TEX);
   const dT = factor("T'", "\\mathbf{T}'(t) = [3t^2\\;\\, 2t\\;\\, 1\\;\\, 0]");
   const dQ = factor("Q'", "[\\,x' \\;\\; y'\\,]");
-  const labels = h('span', { class: 'row-labels', 'aria-hidden': 'true' });
-  renderTex(
-    labels,
-    `\\begin{matrix}${ROW_NAMES.map((n, i) => colorTex(n, ROW_COLORS[i])).join('\\\\')}\\end{matrix}`,
-  );
-  C.box.insertBefore(labels, C.box.lastChild);
   const xPoly = h('span', { class: 'cubic-poly-line' });
   const yPoly = h('span', { class: 'cubic-poly-line' });
   const element = h(
@@ -133,19 +72,19 @@ export function createCubicMatrices(store: Store<CubicState>): Panel {
   const yTex = new LiveTex(yPoly);
 
   registerTexSource(element, () => {
-    const eq = cubicEquations(store.get());
+    const eq = cubicEquations(store.get(), ROW_COLORS);
     return [eq.T, eq.C, eq.Q, eq.dT, eq.dQ];
   });
 
   function update(s: CubicState): void {
-    const eq = cubicEquations(s);
+    const eq = cubicEquations(s, ROW_COLORS);
     T.live.set(eq.T.tex);
     dT.live.set(eq.dT.tex);
     C.live.set(eq.C.tex);
     Q.live.set(eq.Q.tex);
     dQ.live.set(eq.dQ.tex);
-    xTex.set(`x(t) = ${decimalPolynomialTex(s.c, 0)}`);
-    yTex.set(`y(t) = ${decimalPolynomialTex(s.c, 1)}`);
+    xTex.set(coordinateTex(s.c, 0));
+    yTex.set(coordinateTex(s.c, 1));
   }
   update(store.get());
   disposer.add(store.subscribe((s) => update(s)));

@@ -12,7 +12,7 @@ import { gridStep, screenToWorld, worldToScreen } from '../../../render/camera';
 import type { Theme } from '../../../render/palette';
 import type { Pen } from '../../../render/pen';
 import { drawHandle, haloText } from '../../../render/shapes';
-import { colorTex } from '../../../tex/matrixTex';
+import { explicitCircleTex } from '../../../tex/circleTex';
 import { Disposer, h } from '../../kit/dom';
 import { renderTex } from '../../kit/katexView';
 import { bindNumberField } from '../../parts/numberField';
@@ -337,8 +337,7 @@ function drawParametric(pen: Pen, cam: Camera, th: Theme, s: RepresentationsStat
 }
 
 /** The explicit form, its halves coloured as drawn. */
-const explicitTex = (): string =>
-  `y = ${colorTex('+\\sqrt{4 - x^2}', colors().upper)} \\;\\text{or}\\; y = ${colorTex('-\\sqrt{4 - x^2}', colors().lower)}`;
+const explicitTex = (): string => explicitCircleTex(colors().upper, colors().lower);
 
 export const representationsScene: Scene = {
   id: 'representations',

@@ -1,12 +1,10 @@
 /**
- * Small builders for the products this scene typesets: a factor (one bmatrix in
- * its own `[data-matrix]` element, with a caption hanging below, as the matrix
- * panel lays them out), an operator, and coloured row labels.
+ * The pieces a typeset product is laid out from: a factor (one matrix in its own
+ * `[data-matrix]` element, with a caption hanging below and optionally its rows' names
+ * beside it, as the matrix panel lays them out) and an operator between factors.
  */
-import { GEOMETRY_COLORS } from '../../../render/palette';
-import { colorTex } from '../../../tex/matrixTex';
-import { h } from '../../kit/dom';
-import { LiveTex, renderTex } from '../../kit/katexView';
+import { h } from '../kit/dom';
+import { LiveTex, renderTex } from '../kit/katexView';
 
 export interface Factor {
   readonly box: HTMLElement;
@@ -33,18 +31,4 @@ export function op(tex: string): HTMLElement {
   const el = h('span', { class: 'op' });
   renderTex(el, tex);
   return el;
-}
-
-/** "P1" → `\mathbf{P}_{1}`. */
-export function symbolTex(label: string): string {
-  return `\\mathbf{${label[0]}}_{${label.slice(1)}}`;
-}
-
-/** A column of coloured row names, as beside G in the matrix panel. */
-export function rowLabels(
-  labels: readonly string[],
-  colors: readonly string[] = GEOMETRY_COLORS,
-): string {
-  const rows = labels.map((l, i) => colorTex(symbolTex(l), colors[i]));
-  return `\\begin{matrix}${rows.join('\\\\')}\\end{matrix}`;
 }
