@@ -59,6 +59,7 @@ const SURFACE = [
   'evaluatePolynomial',
   'formatDecimal',
   'formatPolynomial',
+  'formatPoint',
   'formatPrecise',
   'formatRational',
   'formatShowingSign',
