@@ -31,7 +31,8 @@ const ALLOWED = {
   'ui/parts': [...BASE, 'tex', 'render', 'ui/kit'],
   'ui/scene': [...BASE, 'tex', 'render', 'practice', 'ui/kit', 'ui/parts'],
   'ui/scenes/catalog.ts': ['ui/kit', 'ui/scene'],
-  'ui/scenes/all.ts': ['ui/kit', 'ui/scene'],
+  // The eager list is keyed by the catalogue's ids (a type), so it lists exactly its scenes.
+  'ui/scenes/all.ts': ['ui/kit', 'ui/scene', 'ui/scenes/catalog.ts'],
   'ui/shell': [...BASE, 'tex', 'render', 'ui/kit', 'ui/parts', 'ui/scenes/catalog.ts'],
   embed: [
     ...BASE,
@@ -45,6 +46,16 @@ const ALLOWED = {
     'ui/scenes/all.ts',
   ],
   'main.ts': ['ui/shell', 'ui/kit', 'embed', 'styles.css'],
+};
+
+/**
+ * Files only some areas may import, beyond the rules above. The app-wide settings (the
+ * system's scheme, the projector setting) are the shell's and the embed's to read; a scene and
+ * its parts draw in the theme their context hands them (SceneContext.theme), so a whole scene
+ * embedded in a scheme of its own draws in that scheme. figureTheme.ts wraps them for the app.
+ */
+const PRIVATE = {
+  'ui/kit/settings.ts': ['ui/shell', 'embed', 'main.ts', 'ui/kit/figureTheme.ts'],
 };
 
 const MESSAGE = {
@@ -61,7 +72,7 @@ function resolveArea(fromFile, spec) {
     : /\.[a-z]+$/.test(target)
       ? target
       : `${target}.ts`;
-  return areaOf(guess);
+  return { ...areaOf(guess), file: path.relative(SRC, guess).split(path.sep).join('/') };
 }
 
 export const layers = {
@@ -76,6 +87,15 @@ export const layers = {
       if (typeof spec !== 'string' || !spec.startsWith('.')) return;
       const to = resolveArea(file, spec);
       if (!to) return;
+      const readers = PRIVATE[to.file];
+      const self = path.relative(SRC, file).split(path.sep).join('/');
+      if (readers && !readers.includes(from.area) && !readers.includes(self)) {
+        context.report({
+          node,
+          message: `${from.area} may not import ${to.file}: only ${readers.join(', ')} read it. A scene and its parts draw in the theme their context gives (SceneContext.theme).`,
+        });
+        return;
+      }
       if (to.area === from.area && (from.area !== 'ui/scene' || to.scene === from.scene)) return;
       if (allowed.includes(to.area)) return;
       // A scene folder's index is its entry: the catalogue loads it; nothing else reaches inside.

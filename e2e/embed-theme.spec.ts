@@ -141,3 +141,69 @@ test('embed.html passes theme= to its figure', async ({ page }) => {
   const [r, g, b] = background.pixel.split(',').map(Number) as [number, number, number];
   expect(r + g + b).toBeLessThan(3 * 60);
 });
+
+/** The whole scenes that draw on canvases (the single-curve ones are tested above). */
+const WHOLE_SCENES = [
+  'spline',
+  'representations',
+  'cubic',
+  'constraints',
+  'blending',
+  'continuity',
+  'bernstein',
+];
+
+/** The mean brightness (0 to 255) of every canvas shown in figure `id`. */
+async function canvasBrightness(page: Page, id: string): Promise<number[]> {
+  return page.evaluate((figureId) => {
+    const root = document.getElementById(figureId)!.shadowRoot!;
+    return [...root.querySelectorAll('canvas')]
+      .filter((c) => c.width > 0 && c.height > 0 && c.getClientRects().length > 0)
+      .map((canvas) => {
+        const { data } = canvas.getContext('2d')!.getImageData(0, 0, canvas.width, canvas.height);
+        let sum = 0;
+        let n = 0;
+        for (let i = 0; i < data.length; i += 4 * 7, n++)
+          sum += (data[i]! + data[i + 1]! + data[i + 2]!) / 3;
+        return Math.round(sum / n);
+      });
+  }, id);
+}
+
+/** Every canvas of the figure dark (the dark background is 21, 25, 31: brightness 26). */
+const allDark = (values: number[]): boolean => values.length > 0 && values.every((v) => v < 70);
+/** Every canvas light (a white background, lines and tints on it). */
+const allLight = (values: number[]): boolean => values.length > 0 && values.every((v) => v > 190);
+
+test('a whole scene embedded with theme="dark" on a light page draws every canvas dark', async ({
+  page,
+}) => {
+  test.setTimeout(120_000);
+  await page.emulateMedia({ colorScheme: 'light' });
+  const script = new URL('embed/curves-figure.js', test.info().project.use.baseURL).href;
+  for (const scene of WHOLE_SCENES) {
+    pageHtml = `<!doctype html><html lang="en"><head><meta charset="utf-8"><title>Course</title></head>
+<body><curves-figure id="dark" scene="${scene}" theme="dark"></curves-figure>
+<curves-figure id="light" scene="${scene}" theme="light"></curves-figure>
+<script type="module" src="${script}"></script></body></html>`;
+    await page.goto(`${hostOrigin}/course.html?${scene}`);
+    await page.waitForFunction(() => customElements.get('curves-figure') !== undefined);
+    await page.evaluate(() =>
+      Promise.all(
+        [...document.querySelectorAll('curves-figure')].map(
+          (f) => (f as HTMLElement & { ready: Promise<void> }).ready,
+        ),
+      ),
+    );
+    // Each figure in its own scheme: the host decides, not the page's (or the system's).
+    await expect
+      .poll(async () => allDark(await canvasBrightness(page, 'dark')), { message: scene })
+      .toBe(true);
+    await expect
+      .poll(async () => allLight(await canvasBrightness(page, 'light')), { message: scene })
+      .toBe(true);
+  }
+  // Live: the attribute switches the scene's canvases too.
+  await page.evaluate(() => document.getElementById('light')!.setAttribute('theme', 'dark'));
+  await expect.poll(async () => allDark(await canvasBrightness(page, 'light'))).toBe(true);
+});

@@ -10,14 +10,17 @@
 import fc from 'fast-check';
 import { BASIS_IDS } from '../src/math';
 import { parseBernsteinParams } from '../src/ui/scenes/bernstein/state';
-import { parseBezierOptions } from '../src/ui/scenes/bezier/options';
+import { parseBezierDisplay } from '../src/ui/scenes/bezier/options';
+import { parseBlendingParams } from '../src/ui/scenes/blending/state';
 import { derive } from '../src/ui/scenes/constraints/state';
 import { parseConstraintsParams } from '../src/ui/scenes/constraints/urlParams';
 import { parseChainParams } from '../src/ui/scenes/continuity/chainUrl';
 import { parseCubicParams } from '../src/ui/scenes/cubic/state';
 import { parseRepresentationsParams } from '../src/ui/scenes/representations/circle';
 import { parseSplineParams } from '../src/ui/scenes/spline/ducks';
+import type { Parsed } from '../src/ui/kit/urlState';
 import { parseCurveParams } from '../src/ui/kit/urlState';
+import { parseCurveScene } from '../src/ui/parts/curveScene';
 
 /** A key and its value as it stands in the query string (already percent-encoded). */
 export type Pair = readonly [key: string, encoded: string];
@@ -171,7 +174,7 @@ const VALID: Readonly<Record<string, ValidParts>> = {
     .map(({ step, ...rest }) => {
       if (step === undefined) return rest;
       // A step this inversion has (the Hermite one when c is absent, as when it is refused).
-      const steps = derive(parseConstraintsParams(new URLSearchParams(rest)).state).result.steps;
+      const steps = derive(parseConstraintsParams(new URLSearchParams(rest)).value).result.steps;
       const most = steps.length;
       return { ...rest, step: String(Math.min(step, most)) };
     }),
@@ -235,53 +238,42 @@ export const SCENE_KEYS: Readonly<Record<string, readonly string[]>> = {
 // ---- the scenes' parsers, as one state and its messages ----------------------------------
 
 /** The state a scene reads from a query, and what it says about it (the app adds no more). */
+/** Each scene's own parser (the one its definition names), one shape for all. */
+const PARSERS: Readonly<Record<string, (params: URLSearchParams) => Parsed<unknown>>> = {
+  lab: (params) => parseCurveScene('lab', params),
+  hermite: (params) => parseCurveScene('hermite', params),
+  // The scene's messages, and the curve as read: the scene shows it in both bases, where a
+  // converted G may leave the map (the scene's drawing, not what the URL set).
+  blending: (params) => ({
+    value: parseCurveParams(params).value,
+    messages: parseBlendingParams(params).messages,
+  }),
+  // The curve as read, not converted to Bezier points: the conversion's note is no refusal.
+  bezier: (params) => {
+    const curve = parseCurveParams(params);
+    const display = parseBezierDisplay(params);
+    return {
+      value: [curve.value, display.value],
+      messages: [...curve.messages, ...display.messages],
+    };
+  },
+  spline: parseSplineParams,
+  representations: parseRepresentationsParams,
+  cubic: parseCubicParams,
+  constraints: parseConstraintsParams,
+  continuity: parseChainParams,
+  bernstein: parseBernsteinParams,
+};
+
 export function parseScene(
   scene: string,
   params: URLSearchParams,
 ): { state: unknown; messages: readonly string[] } {
-  switch (scene) {
-    case 'lab':
-    case 'blending':
-      return pick(parseCurveParams(params));
-    case 'hermite': {
-      // The Hermite scene is Hermite by definition and does not read `basis`.
-      const own = new URLSearchParams(params);
-      own.delete('basis');
-      return pick(parseCurveParams(own));
-    }
-    case 'bezier': {
-      const curve = parseCurveParams(params);
-      const options = parseBezierOptions(params);
-      return {
-        state: [curve.value, options.options, options.hull, options.velocity],
-        messages: [...curve.messages, ...options.messages],
-      };
-    }
-    case 'spline':
-      return pick(parseSplineParams(params));
-    case 'representations':
-      return pick(parseRepresentationsParams(params));
-    case 'cubic':
-      return pickState(parseCubicParams(params));
-    case 'constraints':
-      return pickState(parseConstraintsParams(params));
-    case 'continuity':
-      return pickState(parseChainParams(params));
-    case 'bernstein':
-      return pick(parseBernsteinParams(params));
-    default:
-      return { state: undefined, messages: [] };
-  }
+  const parse = PARSERS[scene];
+  if (!parse) return { state: undefined, messages: [] };
+  const { value, messages } = parse(params);
+  return { state: value, messages };
 }
-
-const pick = (p: { value: unknown; messages: readonly string[] }) => ({
-  state: p.value,
-  messages: p.messages,
-});
-const pickState = (p: { state: unknown; messages: readonly string[] }) => ({
-  state: p.state,
-  messages: p.messages,
-});
 
 /** True when the scene refuses `key=<encoded>` on its own (it says something about it). */
 export function refuses(scene: string, key: string, encoded: string): boolean {

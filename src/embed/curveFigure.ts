@@ -2,61 +2,43 @@
  * A single-curve figure for embedding (scenes lab, hermite, bezier): the
  * curve lab's parts — curve view, blending plot, live matrices, geometry
  * table, controls — composed around one store, showing the parts asked for.
- * Each scene keeps the rules its app URL has, so `?scene=hermite&g=…` and
- * `<curves-figure scene="hermite" g="…">` show the same figure.
+ * Each scene keeps the rules its app URL has (parts/curveScene.ts), so
+ * `?scene=hermite&g=…` and `<curves-figure scene="hermite" g="…">` show the
+ * same figure.
  */
 import type { BasisId } from '../math';
 import { BASIS_IDS, basis } from '../math';
 import { createBlendingPlot } from '../ui/parts/blendingPlot';
 import type { CurveFigureState } from '../ui/parts/curveState';
-import { CURVE_HISTORY, DEFAULT_T, defaultCurveState, withBasis } from '../ui/parts/curveState';
+import { CURVE_HISTORY, DEFAULT_T, withBasis } from '../ui/parts/curveState';
 import type { CurveView } from '../ui/parts/curveView';
 import { createCurveView } from '../ui/parts/curveView';
 import { Disposer, h } from '../ui/kit/dom';
 import type { FigureTheme } from '../ui/kit/figureTheme';
 import { createGeometryTable } from '../ui/parts/geometryTable';
 import { createMatrixPanel } from '../ui/parts/matrixPanel';
-import { HERMITE_DEFAULT, initialCurveState, stateCheckbox } from '../ui/parts/curveScene';
+import type { CurveSceneId, CurveSceneRules } from '../ui/parts/curveScene';
+import { curveSceneRules, parseCurveScene, stateCheckbox } from '../ui/parts/curveScene';
 import type { Store } from '../ui/kit/store';
 import { createStore } from '../ui/kit/store';
 import { createTControl } from '../ui/parts/tControl';
+import type { UndoHistory } from '../ui/kit/undoHistory';
 import { createHistoryControls, storeHistory, watchGestures } from '../ui/kit/undo';
 import { undoShortcut } from '../ui/kit/undoKeys';
 import { parseCurveParams, quote } from '../ui/kit/urlState';
 import type { PartName } from '../ui/shell/exportSnippets';
 import { CURVE_FIGURE_SCENES } from '../ui/shell/exportSnippets';
 
-export const CURVE_SCENES = CURVE_FIGURE_SCENES;
-export type CurveSceneId = (typeof CURVE_SCENES)[number];
+export const CURVE_SCENES: readonly CurveSceneId[] = CURVE_FIGURE_SCENES;
 
 export const isCurveScene = (id: string): id is CurveSceneId =>
   (CURVE_SCENES as readonly string[]).includes(id);
 
-interface SceneRules {
-  readonly title: string;
-  readonly fallbackBasis: BasisId;
-  /** The one basis the scene shows, converting geometry given in another; none for the lab. */
-  readonly fixedBasis?: BasisId;
-  defaults(id: BasisId): CurveFigureState;
-}
-
-const RULES: Record<CurveSceneId, SceneRules> = {
-  lab: { title: 'Curve lab', fallbackBasis: 'bezier', defaults: defaultCurveState },
-  hermite: {
-    title: 'Hermite curve',
-    fallbackBasis: 'hermite',
-    fixedBasis: 'hermite',
-    defaults: (id) =>
-      id === 'hermite'
-        ? { ...defaultCurveState('hermite'), geometry: HERMITE_DEFAULT }
-        : defaultCurveState(id),
-  },
-  bezier: {
-    title: 'Bezier curve',
-    fallbackBasis: 'bezier',
-    fixedBasis: 'bezier',
-    defaults: (id) => ({ ...defaultCurveState(id), showHull: true, showVelocity: false }),
-  },
+/** The toolbar's name, "<title> controls". */
+const TITLES: Readonly<Record<CurveSceneId, string>> = {
+  lab: 'Curve lab',
+  hermite: 'Hermite curve',
+  bezier: 'Bezier curve',
 };
 
 export interface CurveFigure {
@@ -69,28 +51,6 @@ export interface CurveFigure {
   /** Applies a changed attribute; returns polite messages about what was ignored. */
   apply(name: 'basis' | 'g' | 't', value: string | null): string[];
   destroy(): void;
-}
-
-/** The state for a scene from URL-style parameters, with the scene's own rules. */
-export function curveSceneState(
-  scene: CurveSceneId,
-  params: URLSearchParams,
-): { state: CurveFigureState; messages: string[] } {
-  const rules = RULES[scene];
-  const p = new URLSearchParams(params);
-  // The Hermite scene is Hermite by definition (as in the app): a basis is not asked for.
-  if (scene === 'hermite') p.delete('basis');
-  const { state, messages } = initialCurveState(p, rules.fallbackBasis, (id) => rules.defaults(id));
-  const out = [...messages];
-  if (rules.fixedBasis && state.basis !== rules.fixedBasis) {
-    if (p.get('g') !== null) {
-      out.push(
-        `The geometry was given in ${basis(state.basis).name} terms; it is shown as the same curve’s ${basis(rules.fixedBasis).name} geometry.`,
-      );
-    }
-    return { state: withBasis(state, rules.fixedBasis), messages: out };
-  }
-  return { state, messages: out };
 }
 
 /**
@@ -130,22 +90,43 @@ function primeBlendingLegend(store: Store<CurveFigureState>): void {
   store.flush();
 }
 
+/** What the pieces of one figure share. */
+interface FigureParts {
+  readonly scene: CurveSceneId;
+  readonly rules: CurveSceneRules;
+  readonly store: Store<CurveFigureState>;
+  readonly history: UndoHistory;
+  readonly disposer: Disposer;
+  readonly theme: FigureTheme;
+  /** The page's attributes, for Reset. */
+  readonly params: URLSearchParams;
+  view?: CurveView;
+}
+
 export function createCurveFigure(
   scene: CurveSceneId,
   params: URLSearchParams,
   parts: ReadonlySet<PartName>,
   notify: (messages: readonly string[]) => void,
-  theme?: FigureTheme,
+  theme: FigureTheme,
 ): CurveFigure {
-  const rules = RULES[scene];
   const disposer = new Disposer();
-  const initial = curveSceneState(scene, params);
+  const initial = parseCurveScene(scene, params);
   notify(initial.messages);
-  const store = createStore(initial.state);
+  const store = createStore(initial.value);
   disposer.add(() => store.destroy());
   // Undo as in the app's scene: moves, typed values, a basis switch and Reset are steps.
   const history = storeHistory(store, CURVE_HISTORY);
   disposer.add(() => history.destroy());
+  const figure: FigureParts = {
+    scene,
+    rules: curveSceneRules(scene),
+    store,
+    history,
+    disposer,
+    theme,
+    params,
+  };
 
   const element = h('div', { class: 'cf-figure', 'data-figure': scene });
   disposer.add(watchGestures(element, history));
@@ -156,24 +137,43 @@ export function createCurveFigure(
     e.preventDefault();
     history[action]();
   });
-  let view: CurveView | undefined;
+  if (parts.has('controls')) element.append(controls(figure));
+  const grid = figureGrid(figure, parts);
+  if (grid.element.childElementCount) element.append(grid.element);
 
-  if (parts.has('controls')) element.append(controls());
+  return {
+    element,
+    store,
+    view: figure.view,
+    matrices: grid.matrices,
+    apply: (name, value) => applyAttribute(figure, name, value),
+    destroy() {
+      disposer.dispose();
+      element.remove();
+    },
+  };
+}
 
+/** The parts asked for: the curve beside the plot and table, the matrices under them. */
+function figureGrid(
+  figure: FigureParts,
+  parts: ReadonlySet<PartName>,
+): { element: HTMLElement; matrices: HTMLElement | undefined } {
+  const { store, disposer, theme } = figure;
   const grid = h('div', { class: 'cf-grid' });
   const side = h('div', { class: 'cf-side' });
   if (parts.has('curve')) {
-    const b = basis(initial.state.basis);
-    view = createCurveView(store, {
+    const b = basis(store.get().basis);
+    const view = createCurveView(store, {
       label: `${b.name} curve: drag the handles, or focus one and use the arrow keys`,
       theme,
     });
-    const v = view;
-    disposer.add(() => v.destroy());
+    figure.view = view;
+    disposer.add(() => view.destroy());
     grid.append(h('div', { class: 'cf-curve' }, view.element));
   }
   if (parts.has('plot')) {
-    const plot = createBlendingPlot(store, undefined, theme);
+    const plot = createBlendingPlot(store, theme);
     disposer.add(() => plot.destroy());
     side.append(plot.element);
     primeBlendingLegend(store);
@@ -187,7 +187,7 @@ export function createCurveFigure(
   }
   if (side.childElementCount) grid.append(side);
   // Side by side only when there is both a picture and something to put beside it.
-  grid.classList.toggle('two-up', Boolean(view) && side.childElementCount > 0);
+  grid.classList.toggle('two-up', Boolean(figure.view) && side.childElementCount > 0);
 
   let matrices: HTMLElement | undefined;
   if (parts.has('matrices')) {
@@ -196,110 +196,106 @@ export function createCurveFigure(
     matrices = panel.element;
     grid.append(h('div', { class: 'cf-matrices' }, panel.element));
   }
-  if (grid.childElementCount) element.append(grid);
+  return { element: grid, matrices };
+}
 
-  function controls(): HTMLElement {
-    const tControl = createTControl(store);
-    disposer.add(() => tControl.destroy());
-    const bar = h('div', {
-      class: 'toolbar',
-      role: 'toolbar',
-      'aria-label': `${rules.title} controls`,
-    });
-    if (!rules.fixedBasis) {
-      const select = h(
-        'select',
-        { class: 'select', 'aria-label': 'Basis' },
-        ...BASIS_IDS.map((id) => h('option', { value: id, text: basis(id).name })),
-      );
-      select.value = store.get().basis;
-      disposer.listen(select, 'change', () => {
-        const id = select.value;
-        if ((BASIS_IDS as readonly string[]).includes(id))
-          store.set((s) => withBasis(s, id as BasisId));
-      });
-      disposer.add(
-        store.subscribe((s) => {
-          if (select.value !== s.basis) select.value = s.basis;
-        }),
-      );
-      bar.append(
-        h(
-          'label',
-          { class: 'control' },
-          h('span', { class: 'control-label', text: 'Basis' }),
-          select,
-        ),
-      );
-    }
-    bar.append(tControl.element);
-    bar.append(stateCheckbox(store, disposer, 'Velocity', 'showVelocity').label);
-    if (rules.fixedBasis !== 'hermite') {
-      const hull = stateCheckbox(store, disposer, 'Convex hull', 'showHull');
-      const sync = (s: CurveFigureState): void => {
-        // The hull property belongs to bases whose geometry is all points.
-        hull.input.disabled = s.basis === 'hermite';
-        hull.label.classList.toggle('disabled', s.basis === 'hermite');
-      };
-      sync(store.get());
-      disposer.add(store.subscribe(sync));
-      bar.append(hull.label);
-    }
-    // Reset goes back to what the page asked for (its attributes or URL), not to the app's defaults.
-    const buttons = createHistoryControls(history, {
-      onReset: () => {
-        store.set(curveSceneState(scene, params).state);
-        requestAnimationFrame(() => view?.fit());
-      },
-    });
-    disposer.add(() => buttons.destroy());
-    bar.append(buttons.element);
-    return bar;
+/** The toolbar: the basis (the lab only), t, the toggles, Undo, Redo and Reset. */
+function controls(figure: FigureParts): HTMLElement {
+  const { store, disposer, rules } = figure;
+  const tControl = createTControl(store);
+  disposer.add(() => tControl.destroy());
+  const bar = h('div', {
+    class: 'toolbar',
+    role: 'toolbar',
+    'aria-label': `${TITLES[figure.scene]} controls`,
+  });
+  if (!rules.fixedBasis) bar.append(basisControl(store, disposer));
+  bar.append(tControl.element);
+  bar.append(stateCheckbox(store, disposer, 'Velocity', 'showVelocity').label);
+  if (rules.fixedBasis !== 'hermite') {
+    const hull = stateCheckbox(store, disposer, 'Convex hull', 'showHull');
+    const sync = (s: CurveFigureState): void => {
+      // The hull property belongs to bases whose geometry is all points.
+      hull.input.disabled = s.basis === 'hermite';
+      hull.label.classList.toggle('disabled', s.basis === 'hermite');
+    };
+    sync(store.get());
+    disposer.add(store.subscribe(sync));
+    bar.append(hull.label);
   }
+  // Reset goes back to what the page asked for (its attributes or URL), not to the app's defaults.
+  const buttons = createHistoryControls(figure.history, {
+    onReset: () => {
+      store.set(parseCurveScene(figure.scene, figure.params).value);
+      requestAnimationFrame(() => figure.view?.fit());
+    },
+  });
+  disposer.add(() => buttons.destroy());
+  bar.append(buttons.element);
+  return bar;
+}
 
-  function apply(name: 'basis' | 'g' | 't', value: string | null): string[] {
-    const s = store.get();
-    if (name === 't') {
-      if (value === null) {
-        store.set({ ...s, t: DEFAULT_T });
-        return [];
-      }
-      const parsed = parseCurveParams(new URLSearchParams({ t: value }));
-      if (parsed.value.t !== undefined) store.set({ ...s, t: parsed.value.t });
-      return [...parsed.messages];
+function basisControl(store: Store<CurveFigureState>, disposer: Disposer): HTMLElement {
+  const select = h(
+    'select',
+    { class: 'select', 'aria-label': 'Basis' },
+    ...BASIS_IDS.map((id) => h('option', { value: id, text: basis(id).name })),
+  );
+  select.value = store.get().basis;
+  disposer.listen(select, 'change', () => {
+    const id = select.value;
+    if ((BASIS_IDS as readonly string[]).includes(id))
+      store.set((s) => withBasis(s, id as BasisId));
+  });
+  disposer.add(
+    store.subscribe((s) => {
+      if (select.value !== s.basis) select.value = s.basis;
+    }),
+  );
+  return h(
+    'label',
+    { class: 'control' },
+    h('span', { class: 'control-label', text: 'Basis' }),
+    select,
+  );
+}
+
+/** A changed `basis`, `g` or `t` attribute, read as the URL's; the messages for what was ignored. */
+function applyAttribute(
+  figure: FigureParts,
+  name: 'basis' | 'g' | 't',
+  value: string | null,
+): string[] {
+  const { store, rules } = figure;
+  const s = store.get();
+  if (name === 't') {
+    if (value === null) {
+      store.set({ ...s, t: DEFAULT_T });
+      return [];
     }
-    if (name === 'g') {
-      if (value === null) {
-        store.set({ ...s, geometry: rules.defaults(s.basis).geometry });
-        return [];
-      }
-      const parsed = parseCurveParams(new URLSearchParams({ g: value }));
-      if (parsed.value.geometry) store.set({ ...s, geometry: parsed.value.geometry });
-      return [...parsed.messages];
-    }
-    // basis: the lab switches (the shape stays, G is converted); the lecture scenes keep theirs.
-    if (rules.fixedBasis) {
-      return value === null || value === rules.fixedBasis
-        ? []
-        : [
-            `This figure shows the ${basis(rules.fixedBasis).name} form; basis=${quote(value)} was ignored.`,
-          ];
-    }
-    const target = value ?? rules.fallbackBasis;
-    const parsed = parseCurveParams(new URLSearchParams({ basis: target }));
-    if (parsed.value.basis) store.set(withBasis(s, parsed.value.basis));
+    const parsed = parseCurveParams(new URLSearchParams({ t: value }));
+    if (parsed.value.t !== undefined) store.set({ ...s, t: parsed.value.t });
     return [...parsed.messages];
   }
-
-  return {
-    element,
-    store,
-    view,
-    matrices,
-    apply,
-    destroy() {
-      disposer.dispose();
-      element.remove();
-    },
-  };
+  if (name === 'g') {
+    if (value === null) {
+      store.set({ ...s, geometry: rules.defaults(s.basis).geometry });
+      return [];
+    }
+    const parsed = parseCurveParams(new URLSearchParams({ g: value }));
+    if (parsed.value.geometry) store.set({ ...s, geometry: parsed.value.geometry });
+    return [...parsed.messages];
+  }
+  // basis: the lab switches (the shape stays, G is converted); the lecture scenes keep theirs.
+  if (rules.fixedBasis) {
+    return value === null || value === rules.fixedBasis
+      ? []
+      : [
+          `This figure shows the ${basis(rules.fixedBasis).name} form; basis=${quote(value)} was ignored.`,
+        ];
+  }
+  const target = value ?? rules.fallbackBasis;
+  const parsed = parseCurveParams(new URLSearchParams({ basis: target }));
+  if (parsed.value.basis) store.set(withBasis(s, parsed.value.basis));
+  return [...parsed.messages];
 }

@@ -17,7 +17,7 @@ import {
   iframeSnippet,
   iframeUrl,
 } from '../ui/shell/exportSnippets';
-import { SCENES } from '../ui/scenes/all';
+import { SCENE_CATALOG } from '../ui/scenes/catalog';
 import { applyToDocument } from '../ui/kit/settings';
 
 const HERMITE: EmbedSpec = {
@@ -48,7 +48,7 @@ const code = (text: string): HTMLElement => h('code', { text });
 
 function attributeTable(): HTMLElement {
   const rows: [string, string][] = [
-    ['scene', `Which figure: ${SCENES.map((s) => s.id).join(', ')}. Default lab.`],
+    ['scene', `Which figure: ${SCENE_CATALOG.map((s) => s.id).join(', ')}. Default lab.`],
     [
       'basis',
       'hermite, bezier, catmull-rom or bspline (the lab; the lecture scenes keep their own).',

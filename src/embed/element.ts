@@ -18,11 +18,15 @@ import { h } from '../ui/kit/dom';
 import type { OwnTheme } from '../ui/kit/figureTheme';
 import { createOwnTheme } from '../ui/kit/figureTheme';
 import { figurePng, figureSvg, sceneTex } from '../ui/shell/export';
-import { SCENES, sceneById } from '../ui/scenes/all';
+import { SCENE_CATALOG, sceneEntry } from '../ui/scenes/catalog';
+import { sceneDefinition } from '../ui/scenes/all';
+import type { Notices } from '../ui/kit/notices';
+import { createNotices } from '../ui/kit/notices';
 import { onSettingsChange, settings } from '../ui/kit/settings';
 import { curveParams, quote } from '../ui/kit/urlState';
 import type { CurveFigure } from './curveFigure';
 import { createCurveFigure, isCurveScene } from './curveFigure';
+import type { CurveSceneId } from '../ui/parts/curveScene';
 import {
   essentialFontsSettled,
   katexFontsReady,
@@ -83,7 +87,7 @@ export class CurvesFigureElement extends HTMLElement {
 
   readonly #shadow: ShadowRoot;
   readonly #root: HTMLDivElement;
-  readonly #notices: HTMLDivElement;
+  readonly #notices: Notices;
   readonly #body: HTMLDivElement;
   #mounted: Mounted | undefined;
   #teardown: (() => void)[] = [];
@@ -101,9 +105,9 @@ export class CurvesFigureElement extends HTMLElement {
     super();
     this.#shadow = this.attachShadow({ mode: 'open' });
     adoptFigureStyles(this.#shadow);
-    this.#notices = h('div', { class: 'notices', role: 'status', 'aria-live': 'polite' });
+    this.#notices = createNotices();
     this.#body = h('div', { class: 'cf-body' });
-    this.#root = h('div', { class: 'cf-root' }, this.#notices, this.#body);
+    this.#root = h('div', { class: 'cf-root' }, this.#notices.element, this.#body);
     this.#shadow.append(this.#root);
   }
 
@@ -257,17 +261,7 @@ export class CurvesFigureElement extends HTMLElement {
   }
 
   #notify(messages: readonly string[]): void {
-    for (const text of messages) {
-      const close = h('button', {
-        type: 'button',
-        class: 'notice-close',
-        'aria-label': 'Dismiss this message',
-        text: '×',
-      });
-      const item = h('p', { class: 'notice' }, h('span', { text }), close);
-      close.addEventListener('click', () => item.remove());
-      this.#notices.append(item);
-    }
+    this.#notices.notify(messages);
   }
 
   #unmount(): void {
@@ -277,7 +271,7 @@ export class CurvesFigureElement extends HTMLElement {
     this.#mounted = undefined;
     if (m && m.kind !== 'none') m.figure.destroy();
     this.#body.replaceChildren();
-    this.#notices.replaceChildren();
+    this.#notices.clear();
   }
 
   #build(): void {
@@ -289,46 +283,8 @@ export class CurvesFigureElement extends HTMLElement {
       const value = this.getAttribute(key);
       if (value !== null) params.set(key, value);
     }
-    const notify = (messages: readonly string[]): void => this.#notify(messages);
-
-    if (isCurveScene(scene)) {
-      const { parts, messages } = parseParts(this.getAttribute('parts'));
-      notify(messages);
-      const figure = createCurveFigure(scene, params, parts, notify, this.#theme);
-      this.#body.append(figure.element);
-      this.#mounted = { kind: 'curve', scene, figure };
-      this.#detail = curveDetail(scene, figure.store.get());
-      this.#known = keyOf(this.#detail);
-      figure.store.subscribe((s) => this.#announce(curveDetail(scene, s)));
-    } else {
-      const found = sceneById(scene);
-      if (found) {
-        if (this.hasAttribute('parts')) {
-          notify([
-            `parts chooses among the parts of the single-curve figures (lab, hermite, bezier); the ${found.title} scene is shown whole.`,
-          ]);
-        }
-        let mounting = true;
-        this.#detail = { scene, params: {} };
-        this.#known = keyOf(this.#detail);
-        const figure = createSceneFigure(found, params, notify, (p) => {
-          const detail = sceneDetail(scene, p);
-          if (mounting) {
-            this.#detail = detail;
-            this.#known = keyOf(detail);
-          } else this.#announce(detail);
-        });
-        mounting = false;
-        this.#body.append(figure.element);
-        this.#mounted = { kind: 'scene', scene, figure };
-      } else {
-        notify([
-          `There is no scene ${quote(scene)}. A figure can show ${SCENES.map((s) => s.id).join(', ')}.`,
-        ]);
-        this.#detail = { scene, params: {} };
-        this.#mounted = { kind: 'none', scene };
-      }
-    }
+    if (isCurveScene(scene)) this.#mountCurve(scene, params);
+    else this.#mountScene(scene, params);
 
     this.#ready = new Promise((resolve) => {
       this.#readyFrame = requestAnimationFrame(() => {
@@ -336,6 +292,54 @@ export class CurvesFigureElement extends HTMLElement {
         void katexFontsReady(this.ownerDocument).then(resolve);
       });
     });
+  }
+
+  #mountCurve(scene: CurveSceneId, params: URLSearchParams): void {
+    const notify = (messages: readonly string[]): void => this.#notify(messages);
+    const { parts, messages } = parseParts(this.getAttribute('parts'));
+    notify(messages);
+    const figure = createCurveFigure(scene, params, parts, notify, this.#theme);
+    this.#body.append(figure.element);
+    this.#mounted = { kind: 'curve', scene, figure };
+    this.#detail = curveDetail(scene, figure.store.get());
+    this.#known = keyOf(this.#detail);
+    figure.store.subscribe((s) => this.#announce(curveDetail(scene, s)));
+  }
+
+  /** Any other scene, whole: mounted as the app mounts it, in this figure's theme. */
+  #mountScene(scene: string, params: URLSearchParams): void {
+    const card = sceneEntry(scene);
+    const definition = card && sceneDefinition(card.id);
+    this.#detail = { scene, params: {} };
+    this.#known = keyOf(this.#detail);
+    if (!card || !definition) {
+      this.#notify([
+        `There is no scene ${quote(scene)}. A figure can show ${SCENE_CATALOG.map((s) => s.id).join(', ')}.`,
+      ]);
+      this.#mounted = { kind: 'none', scene };
+      return;
+    }
+    if (this.hasAttribute('parts')) {
+      this.#notify([
+        `parts chooses among the parts of the single-curve figures (lab, hermite, bezier); the ${card.title} scene is shown whole.`,
+      ]);
+    }
+    let mounting = true;
+    const figure = createSceneFigure(card, definition, {
+      params,
+      notify: (messages) => this.#notify(messages),
+      setParams: (p) => {
+        const detail = sceneDetail(scene, { ...p });
+        if (mounting) {
+          this.#detail = detail;
+          this.#known = keyOf(detail);
+        } else this.#announce(detail);
+      },
+      theme: this.#theme,
+    });
+    mounting = false;
+    this.#body.append(figure.element);
+    this.#mounted = { kind: 'scene', scene, figure };
   }
 
   /** A change made inside the figure: written back to the attributes, then announced. */

@@ -21,6 +21,8 @@ export const GEOMETRY_DASHES: readonly (readonly number[])[] = [[], [9, 5], [2, 
 export const GEOMETRY_DASH_NAMES = ['solid', 'dashed', 'dotted', 'dash-dot'] as const;
 
 export interface Theme {
+  /** The dark scheme (for a figure's colours of its own: lighter kin of the same hues). */
+  readonly dark: boolean;
   /** The colours of the rows of G, for this scheme. */
   readonly geometry: readonly string[];
   readonly background: string;
@@ -44,6 +46,7 @@ export interface Theme {
 const FONT = 'system-ui, -apple-system, "Segoe UI", Roboto, "Helvetica Neue", Arial, sans-serif';
 
 export const LIGHT_THEME: Theme = {
+  dark: false,
   geometry: GEOMETRY_COLORS,
   background: '#ffffff',
   gridMinor: '#eef0f3',
@@ -63,6 +66,7 @@ export const LIGHT_THEME: Theme = {
 
 export const DARK_THEME: Theme = {
   ...LIGHT_THEME,
+  dark: true,
   geometry: DARK_GEOMETRY_COLORS,
   background: '#15191f',
   gridMinor: '#1f252d',

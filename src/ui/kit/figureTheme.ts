@@ -3,26 +3,34 @@
  * (the system's colour scheme, the projector setting); an embedded figure
  * follows its own `theme` and `projector` attributes, so a dark course page can
  * hold a dark figure whatever the reader's system says, and two figures on one
- * page can differ. Parts take one of these instead of reading the settings.
+ * page can differ. A scene gets its figure's theme in its context
+ * (SceneContext.theme) and hands it to its parts; nothing below the shell reads
+ * the settings.
  */
 import type { Theme } from '../../render/palette';
 import { DARK_THEME, LIGHT_THEME, projectorTheme } from '../../render/palette';
-import { onSettingsChange, theme } from './settings';
-
-export interface FigureTheme {
-  /** The palette, stroke scale and type size to draw with now. */
-  current(): Theme;
-  /** Calls `fn` whenever the theme changes; returns the unsubscribe. */
-  onChange(fn: () => void): () => void;
-}
-
-/** The app's own theme: the settings. */
-export const APP_THEME: FigureTheme = { current: theme, onChange: onSettingsChange };
+import { onSettingsChange, settings, theme } from './settings';
 
 export interface ThemeChoice {
   readonly dark: boolean;
   readonly projector: boolean;
 }
+
+export interface FigureTheme {
+  /** The palette, stroke scale and type size to draw with now. */
+  current(): Theme;
+  /** Whether the figure is shown on a projector (large type: a scene may fold its secondary panels). */
+  projector(): boolean;
+  /** Calls `fn` whenever the theme changes; returns the unsubscribe. */
+  onChange(fn: () => void): () => void;
+}
+
+/** The app's own theme: the settings. */
+export const APP_THEME: FigureTheme = {
+  current: theme,
+  projector: () => settings().projector,
+  onChange: onSettingsChange,
+};
 
 export function themeFor(choice: ThemeChoice): Theme {
   const base = choice.dark ? DARK_THEME : LIGHT_THEME;
@@ -36,19 +44,19 @@ export interface OwnTheme extends FigureTheme {
 
 export function createOwnTheme(choice: ThemeChoice): OwnTheme {
   const listeners = new Set<() => void>();
-  let now = themeFor(choice);
-  let key = `${choice.dark}/${choice.projector}`;
+  let chosen = { dark: choice.dark, projector: choice.projector };
+  let now = themeFor(chosen);
   return {
     current: () => now,
+    projector: () => chosen.projector,
     onChange(fn) {
       listeners.add(fn);
       return () => listeners.delete(fn);
     },
     set(next) {
-      const nextKey = `${next.dark}/${next.projector}`;
-      if (nextKey === key) return;
-      key = nextKey;
-      now = themeFor(next);
+      if (next.dark === chosen.dark && next.projector === chosen.projector) return;
+      chosen = { dark: next.dark, projector: next.projector };
+      now = themeFor(chosen);
       listeners.forEach((fn) => fn());
     },
   };

@@ -1,9 +1,27 @@
 /**
- * What a scene is to the app: an id for the URL, a title, and a mount function. What it
- * exports (its canvases, its matrices) its parts register themselves (exportSources.ts).
+ * The scene kit: one way to define a scene. A scene file says only what is its own — how
+ * its URL reads (`parse`), what Reset puts back (`defaults`), what the URL records
+ * (`params`), what undo tracks (`history`), its words (`intro`, `notes`) and `build`, which
+ * mounts its DOM and parts. The kit does what every scene does: it reads the URL and shows
+ * the polite messages, makes the store and its history, frames the scene (title, intro,
+ * toolbar with Undo, Redo and Reset), records the state in the URL after every change,
+ * and releases it all when the scene goes.
+ *
+ * A scene's id, title and summary are the catalogue's (scenes/catalog.ts), not the scene
+ * file's: the app and the embed hand them to `mount` as its card.
  */
+import { Disposer, h } from './dom';
+import type { FigureTheme } from './figureTheme';
+import type { SceneFrame, SlideNote } from './sceneFrame';
+import { addControl, createSceneFrame } from './sceneFrame';
+import type { Store } from './store';
+import { createStore } from './store';
+import type { StoreHistoryOptions } from './undo';
+import { createHistoryControls, storeHistory, watchGestures } from './undo';
 import type { UndoHistory } from './undoHistory';
+import type { Parsed } from './urlState';
 
+/** What the page that shows a scene (the app, an embedded figure) gives it. */
 export interface SceneContext {
   /** The URL's parameters when the scene opened. */
   readonly params: URLSearchParams;
@@ -11,6 +29,8 @@ export interface SceneContext {
   notify(messages: readonly string[]): void;
   /** Records the scene's state in the URL (throttled by the app). */
   setParams(params: Readonly<Record<string, string>>): void;
+  /** The scheme and projector setting the scene draws in: the app's, or an embedded figure's own. */
+  readonly theme: FigureTheme;
   /** Keeps what a student types into a check-yourself prompt (the app: per tab); absent in the embed. */
   readonly answers?: AnswerMemory;
 }
@@ -21,16 +41,186 @@ export interface AnswerMemory {
   remember(key: string, text: string): void;
 }
 
+/** A scene as the catalogue lists it. */
+export interface SceneCard {
+  /** The URL's `scene=`. */
+  readonly id: string;
+  readonly title: string;
+  /** One line for the table of contents. */
+  readonly summary: string;
+}
+
 export interface SceneInstance {
   /** The scene's undo history, for Ctrl+Z (absent where there is nothing to undo). */
   readonly history?: UndoHistory;
   destroy(): void;
 }
 
-export interface Scene {
-  readonly id: string;
-  readonly title: string;
-  /** One line for the table of contents. */
-  readonly summary: string;
-  mount(host: HTMLElement, context: SceneContext): SceneInstance;
+/** A scene's code, as `defineScene` makes it: mounted into a host under its card. */
+export interface SceneDefinition {
+  mount(host: HTMLElement, context: SceneContext, card: SceneCard): SceneInstance;
+}
+
+/** What a scene file says about itself. `S` is its state; `T` the slice undo tracks. */
+export interface SceneSpec<S, T = unknown> {
+  /** Sentences (with `$…$` math) saying what to notice. Without them the scene has no head (the lab). */
+  readonly intro?: readonly string[];
+  /** The slide's slips, corrected (ERRATA.md). */
+  readonly notes?: readonly SlideNote[];
+  /** Reads the URL: the state it asks for, and polite messages about what was ignored. */
+  parse(params: URLSearchParams): Parsed<S>;
+  /** What Reset puts back, from the state it is pressed in (the lab keeps its basis); none, no Reset. */
+  defaults?(current: S): S;
+  /** The URL form of a state, recorded when the scene opens and after every change. */
+  params?(state: S): Readonly<Record<string, string>>;
+  /** Records the URL this long after a change rather than every frame (a long chain's drag). */
+  readonly paramsDelayMs?: number;
+  /**
+   * false: the URL the scene opened with stays as given until the state changes (the tab's
+   * memory keeps that URL, not the state it reads as). Default true: recorded at once.
+   */
+  readonly paramsOnOpen?: boolean;
+  /** What undo tracks; none, nothing to undo. */
+  readonly history?: StoreHistoryOptions<S, T>;
+  /** Mounts the scene's DOM and parts (into `kit.frame.body` and the toolbar). */
+  build(kit: SceneKit<S>): SceneBuilt | void;
+}
+
+/** What `build` gets. */
+export interface SceneKit<S> {
+  readonly store: Store<S>;
+  /** The head, the toolbar and the body the scene fills. */
+  readonly frame: SceneFrame;
+  readonly context: SceneContext;
+  /** The figure's theme (context.theme), for every part that draws. */
+  readonly theme: FigureTheme;
+  readonly history: UndoHistory | undefined;
+  /** Released when the scene goes: listeners (`disposer.listen`), subscriptions, timers. */
+  readonly disposer: Disposer;
+  /** Adds controls to the toolbar, before Undo, Redo and Reset. */
+  controls(...elements: HTMLElement[]): void;
+  /** Keeps a part until the scene goes, then destroys it; returns the part. */
+  own<P extends { destroy(): void }>(part: P): P;
+}
+
+/** What `build` may hand back to the kit. */
+export interface SceneBuilt {
+  /** Frames the scene's figures again; Reset calls it a frame after the defaults are drawn. */
+  fit?(): void;
+  /** Whatever else Reset puts back, outside the store (a message, say). */
+  onReset?(): void;
+}
+
+export function defineScene<S, T = unknown>(spec: SceneSpec<S, T>): SceneDefinition {
+  return { mount: (host, context, card) => mountScene(spec, host, context, card) };
+}
+
+function mountScene<S, T>(
+  spec: SceneSpec<S, T>,
+  host: HTMLElement,
+  context: SceneContext,
+  card: SceneCard,
+): SceneInstance {
+  const disposer = new Disposer();
+  const parsed = spec.parse(context.params);
+  context.notify(parsed.messages);
+  const store = createStore(parsed.value);
+  disposer.add(() => store.destroy());
+  const history = spec.history && storeHistory(store, spec.history);
+  if (history) disposer.add(() => history.destroy());
+
+  const { defaults } = spec;
+  const onReset = defaults
+    ? (): void => {
+        store.set((s) => defaults(s));
+        built?.onReset?.();
+        const fit = built?.fit;
+        if (fit) requestAnimationFrame(() => fit());
+      }
+    : undefined;
+  const frame = spec.intro
+    ? createSceneFrame({
+        title: card.title,
+        intro: spec.intro,
+        notes: spec.notes,
+        history,
+        onReset,
+      })
+    : createToolbarFrame(host, card.title, disposer, history, onReset);
+  const built = spec.build({
+    store,
+    frame,
+    context,
+    theme: context.theme,
+    history,
+    disposer,
+    controls: (...elements) => addControl(frame, ...elements),
+    own(part) {
+      disposer.add(() => part.destroy());
+      return part;
+    },
+  });
+  // A scene with nothing to set (the summary) shows no empty toolbar.
+  if (frame.toolbar.childElementCount === 0) frame.toolbar.remove();
+  if (frame.element.parentNode !== host) host.append(frame.element);
+  if (spec.params) recordParams(store, spec, context, disposer);
+  return {
+    history,
+    destroy() {
+      disposer.dispose();
+      host.replaceChildren();
+    },
+  };
+}
+
+/**
+ * A scene without a head (the lab): its toolbar straight in the host, its parts after it.
+ * The toolbar is in the host at once, so the body the scene fills is the host itself.
+ */
+function createToolbarFrame(
+  host: HTMLElement,
+  title: string,
+  disposer: Disposer,
+  history: UndoHistory | undefined,
+  onReset: (() => void) | undefined,
+): SceneFrame {
+  const toolbar = h('div', {
+    class: 'toolbar',
+    role: 'toolbar',
+    'aria-label': `${title} controls`,
+  });
+  if (history) {
+    const controls = createHistoryControls(history, onReset ? { onReset } : undefined);
+    disposer.add(() => controls.destroy());
+    toolbar.append(controls.element);
+    disposer.add(watchGestures(host, history));
+  }
+  host.append(toolbar);
+  return { element: toolbar, body: host, toolbar };
+}
+
+/** Records the state in the URL on opening and after every change (or once a change is `delayMs` old). */
+function recordParams<S, T>(
+  store: Store<S>,
+  spec: SceneSpec<S, T>,
+  context: SceneContext,
+  disposer: Disposer,
+): void {
+  const { params, paramsDelayMs: delayMs } = spec;
+  if (!params) return;
+  const record = (): void => context.setParams(params(store.get()));
+  let timer = 0;
+  const schedule =
+    delayMs === undefined
+      ? record
+      : (): void => {
+          if (timer) return;
+          timer = window.setTimeout(() => {
+            timer = 0;
+            record();
+          }, delayMs);
+        };
+  disposer.add(() => window.clearTimeout(timer));
+  if (spec.paramsOnOpen !== false) schedule();
+  disposer.add(store.subscribe(schedule));
 }

@@ -39,6 +39,24 @@ export function readUrlNumber(raw: string): number {
 }
 
 /**
+ * A parameter from 0 to `max` (t along a curve or a chain): undefined when the URL has none,
+ * or when it is not such a number, which adds a polite message naming it.
+ */
+export function readParameter(
+  params: URLSearchParams,
+  key: string,
+  max: number,
+  messages: string[],
+): number | undefined {
+  const raw = params.get(key);
+  if (raw === null) return undefined;
+  const value = readUrlNumber(raw);
+  if (value >= 0 && value <= max) return value;
+  messages.push(`${key}=${quote(raw)} was ignored: ${key} is a number from 0 to ${max}.`);
+  return undefined;
+}
+
+/**
  * A key given more than once (`t=0.2&t=0.9`): every parser reads the first value, so the
  * others are ignored, and said to be.
  */
@@ -77,12 +95,8 @@ export function parseCurveParams(params: URLSearchParams): Parsed<CurveParams> {
     else messages.push(`The geometry g=${quote(gRaw)} was ignored: ${g.why}`);
   }
 
-  const tRaw = params.get('t');
-  if (tRaw !== null) {
-    const t = readUrlNumber(tRaw);
-    if (Number.isFinite(t) && t >= 0 && t <= 1) out.t = t;
-    else messages.push(`t=${quote(tRaw)} was ignored: t is a number from 0 to 1.`);
-  }
+  const t = readParameter(params, 't', 1, messages);
+  if (t !== undefined) out.t = t;
   return { value: out, messages };
 }
 

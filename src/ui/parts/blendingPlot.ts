@@ -24,7 +24,6 @@ import { scrubT } from './plotScrub';
 import { renderTex } from '../kit/katexView';
 import { lineSwatch } from './lineSwatch';
 import type { FigureTheme } from '../kit/figureTheme';
-import { APP_THEME } from '../kit/figureTheme';
 import type { Store } from '../kit/store';
 
 export interface BlendingPlot {
@@ -46,8 +45,8 @@ function plotData(id: BasisId): BlendingSamples {
 /** The plot of one basis's blending functions; `basisOf` picks which (the figure's own, or a fixed one to compare). */
 export function createBlendingPlot(
   store: Store<CurveFigureState>,
+  figureTheme: FigureTheme,
   basisOf: (s: CurveFigureState) => BasisId = (s) => s.basis,
-  figureTheme: FigureTheme = APP_THEME,
 ): BlendingPlot {
   const disposer = new Disposer();
   const theme = (): ReturnType<FigureTheme['current']> => figureTheme.current();

@@ -57,15 +57,22 @@ export function withBasis(state: CurveFigureState, id: BasisId): CurveFigureStat
   return { ...state, basis: id, geometry: convertGeometry(state.basis, id, state.geometry) };
 }
 
-/** What undo tracks of a curve: its basis and G (t, play and the toggles are how one looks). */
-export const CURVE_HISTORY: StoreHistoryOptions<
-  CurveFigureState,
+/**
+ * What undo tracks of a curve: its basis and G (t, play and the toggles are how one looks), in
+ * any state that holds a curve (the Bezier scene's adds its own display options).
+ */
+export function curveHistory<S extends CurveFigureState>(): StoreHistoryOptions<
+  S,
   Pick<CurveFigureState, 'basis' | 'geometry'>
-> = {
-  pick: (s) => ({ basis: s.basis, geometry: s.geometry }),
-  put: (s, v) => ({ ...s, basis: v.basis, geometry: v.geometry }),
-  describe: (a, b) => (a.basis !== b.basis ? `switch to ${basis(b.basis).name}` : 'change'),
-};
+> {
+  return {
+    pick: (s) => ({ basis: s.basis, geometry: s.geometry }),
+    put: (s, v) => ({ ...s, basis: v.basis, geometry: v.geometry }),
+    describe: (a, b) => (a.basis !== b.basis ? `switch to ${basis(b.basis).name}` : 'change'),
+  };
+}
+
+export const CURVE_HISTORY = curveHistory<CurveFigureState>();
 
 /** Replaces one row of G. */
 export function withRow(state: CurveFigureState, row: number, value: Vec2): CurveFigureState {

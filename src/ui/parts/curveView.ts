@@ -16,7 +16,6 @@ import { derive, handlesOf, moveHandle } from './curveState';
 import { Disposer, h } from '../kit/dom';
 import { createPlane, fmtPoint } from './plane';
 import type { FigureTheme } from '../kit/figureTheme';
-import { APP_THEME } from '../kit/figureTheme';
 import type { Store } from '../kit/store';
 
 /** A scene's own marks, drawn with the view's camera and theme. */
@@ -25,8 +24,8 @@ export type CurveLayer = (pen: Pen, cam: Camera, th: Theme, s: CurveFigureState)
 export interface CurveViewOptions {
   /** Accessible name of the figure. */
   readonly label: string;
-  /** The theme to draw with (default: the app's settings). */
-  readonly theme?: FigureTheme;
+  /** The theme to draw with: the scene's (SceneContext.theme). */
+  readonly theme: FigureTheme;
   /** Drawn after the grid, before the curve figure (de Casteljau's levels, tangent arrows). */
   readonly underlay?: CurveLayer;
   /** Drawn after the curve figure, before the handles (labels, a tip-to-tail sum). */
@@ -124,11 +123,9 @@ export function describeCurve(s: CurveFigureState): string {
 
 export function createCurveView(
   store: Store<CurveFigureState>,
-  labelOrOptions: string | CurveViewOptions = 'Curve',
+  options: CurveViewOptions,
 ): CurveView {
-  const options: CurveViewOptions =
-    typeof labelOrOptions === 'string' ? { label: labelOrOptions } : labelOrOptions;
-  const figureTheme = options.theme ?? APP_THEME;
+  const figureTheme = options.theme;
   const disposer = new Disposer();
   const legend = h('p', { class: 'curve-legend' });
 

@@ -9,6 +9,7 @@ import { createBlendingPlot, type BlendingPlot } from './blendingPlot';
 import type { CurveFigureState } from './curveState';
 import { createCurveView, type CurveView } from './curveView';
 import { h } from '../kit/dom';
+import type { FigureTheme } from '../kit/figureTheme';
 import { createGeometryTable } from './geometryTable';
 import { createMatrixPanel } from './matrixPanel';
 import type { Store } from '../kit/store';
@@ -24,15 +25,18 @@ export interface CurveWorkbench {
 /** The other family to compare with: Hermite against Bernstein, and vice versa. */
 export const compareBasis = (id: BasisId): BasisId => (id === 'hermite' ? 'bezier' : 'hermite');
 
-export function createCurveWorkbench(store: Store<CurveFigureState>): CurveWorkbench {
-  const curve = createCurveView(
-    store,
-    `${basis(store.get().basis).name} curve: drag the handles, or focus one and use the arrow keys`,
-  );
-  const plot = createBlendingPlot(store);
+export function createCurveWorkbench(
+  store: Store<CurveFigureState>,
+  theme: FigureTheme,
+): CurveWorkbench {
+  const curve = createCurveView(store, {
+    label: `${basis(store.get().basis).name} curve: drag the handles, or focus one and use the arrow keys`,
+    theme,
+  });
+  const plot = createBlendingPlot(store, theme);
   const plots = h('div', { class: 'plots' }, plot.element);
   let comparePlot: BlendingPlot | undefined;
-  const matrices = createMatrixPanel(store);
+  const matrices = createMatrixPanel(store, theme);
   const table = createGeometryTable(store);
   const element = h(
     'div',
@@ -47,7 +51,7 @@ export function createCurveWorkbench(store: Store<CurveFigureState>): CurveWorkb
     curve,
     setCompare(on) {
       if (on && !comparePlot) {
-        comparePlot = createBlendingPlot(store, (s) => compareBasis(s.basis));
+        comparePlot = createBlendingPlot(store, theme, (s) => compareBasis(s.basis));
         plots.append(comparePlot.element);
       } else if (!on && comparePlot) {
         comparePlot.destroy();

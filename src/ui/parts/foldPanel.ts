@@ -6,15 +6,15 @@
  */
 import './foldPanel.css';
 import { h } from '../kit/dom';
-import { settings } from '../kit/settings';
+import type { FigureTheme } from '../kit/figureTheme';
 import { appendTexText } from '../kit/texText';
 
 /** Screens at least this tall, in the normal setting, show every panel open (1920×1080 and up). */
 export const TALL_SCREEN = '(min-height: 1000px)';
 
 /** Whether a scene's secondary panels should start open: a tall screen, normal type. */
-export function roomForEverything(): boolean {
-  return window.matchMedia(TALL_SCREEN).matches && !settings().projector;
+export function roomForEverything(theme: FigureTheme): boolean {
+  return window.matchMedia(TALL_SCREEN).matches && !theme.projector();
 }
 
 export interface FoldOptions {

@@ -15,7 +15,6 @@ import { Disposer, h } from '../kit/dom';
 import { registerTexSource } from '../kit/exportSources';
 import { LiveMatrix, LiveTex, renderTex } from '../kit/katexView';
 import type { FigureTheme } from '../kit/figureTheme';
-import { APP_THEME } from '../kit/figureTheme';
 import type { Store } from '../kit/store';
 
 export type MatrixName = 'T' | 'M' | 'G' | 'C' | 'Q';
@@ -70,7 +69,7 @@ export function panelEquations(s: CurveFigureState): TexEquation[] {
 
 export function createMatrixPanel(
   store: Store<CurveFigureState>,
-  figureTheme: FigureTheme = APP_THEME,
+  figureTheme: FigureTheme,
 ): MatrixPanel {
   const disposer = new Disposer();
   const theme = (): ReturnType<FigureTheme['current']> => figureTheme.current();

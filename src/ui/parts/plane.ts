@@ -27,7 +27,6 @@ import { createSurface } from '../../render/surface';
 import { Disposer, h } from '../kit/dom';
 import { registerFigurePart } from '../kit/exportSources';
 import type { FigureTheme } from '../kit/figureTheme';
-import { APP_THEME } from '../kit/figureTheme';
 import { emitGesture } from '../kit/undo';
 
 export interface PlaneHandle {
@@ -62,8 +61,8 @@ export interface PlaneOptions {
   describe?(): string;
   /** Draw the grid (default true). */
   readonly grid?: boolean;
-  /** The theme to draw with (default: the app's settings). */
-  readonly theme?: FigureTheme;
+  /** The theme to draw with: the scene's (SceneContext.theme). */
+  readonly theme: FigureTheme;
   /** A title for the picture in an export, where the page titles it apart from its neighbours. */
   readonly caption?: string;
 }
@@ -163,7 +162,7 @@ function roundTo(value: number, quantum: number): number {
 
 export function createPlane(options: PlaneOptions): Plane {
   const disposer = new Disposer();
-  const figureTheme = options.theme ?? APP_THEME;
+  const figureTheme = options.theme;
   const canvas = h('canvas', { class: 'plane-canvas', 'aria-hidden': 'true' });
   const handleLayer = h('div', { class: 'handle-layer' });
   const live = h('div', { class: 'visually-hidden', 'aria-live': 'polite', role: 'status' });

@@ -1,8 +1,9 @@
 /**
  * Scrubbing t on a plot: a drag on the plot's stage puts t under the pointer,
  * and the keys of every t control (sliderKeys.ts: arrows, Page Up / Page Down, Home, End)
- * move it from the plot's focusable cursor. Shared by the blending plot (t in [0, 1]) and the
- * continuity scene's derivative plots (t in [0, n] along a chain).
+ * move it from the plot's focusable cursor. Shared by every plot with a t: the blending plot
+ * (t in [0, 1]), the continuity scene's derivative plots (t in [0, n] along a chain) and the
+ * Bernstein plot.
  */
 import type { Disposer } from '../kit/dom';
 import { moveValue, sliderMove } from '../kit/sliderKeys';
@@ -20,7 +21,12 @@ export interface PlotScrubOptions {
   setT(next: (t: number) => number): void;
 }
 
-export function scrubT(disposer: Disposer, options: PlotScrubOptions): void {
+export interface PlotScrub {
+  /** True while a pointer drags t (a plot's hover waits for it to end). */
+  dragging(): boolean;
+}
+
+export function scrubT(disposer: Disposer, options: PlotScrubOptions): PlotScrub {
   const { stage, cursor } = options;
   const fit = (t: number): number =>
     Math.min(options.tMax(), Math.max(0, Math.round(t * 1000) / 1000));
@@ -56,4 +62,5 @@ export function scrubT(disposer: Disposer, options: PlotScrubOptions): void {
     e.preventDefault();
     options.setT((t) => moveValue(move, t, 0, options.tMax()));
   });
+  return { dragging: () => dragging !== -1 };
 }

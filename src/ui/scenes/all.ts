@@ -1,31 +1,38 @@
-/** Every scene, in the lecture's order; the lab comes last. */
-import type { Scene } from '../kit/scene';
-import { splineScene } from './spline';
-import { representationsScene } from './representations';
-import { cubicScene } from './cubic';
-import { constraintsScene } from './constraints';
-import { hermiteScene } from './hermite';
-import { blendingScene } from './blending';
-import { continuityScene } from './continuity';
-import { bezierScene } from './bezier';
-import { bernsteinScene } from './bernstein';
-import { summaryScene } from './summary';
-import { labScene } from './lab';
+/**
+ * Every scene's code loaded up front, for the embed (one file by design), keyed by the
+ * catalogue's ids: the record's type makes TypeScript refuse a scene the catalogue lacks,
+ * or a catalogue entry with no code here. The app loads each scene lazily instead
+ * (catalog.ts).
+ */
+import type { SceneDefinition } from '../kit/scene';
+import type { SceneId } from './catalog';
+import { scene as spline } from './spline';
+import { scene as representations } from './representations';
+import { scene as cubic } from './cubic';
+import { scene as constraints } from './constraints';
+import { scene as hermite } from './hermite';
+import { scene as blending } from './blending';
+import { scene as continuity } from './continuity';
+import { scene as bezier } from './bezier';
+import { scene as bernstein } from './bernstein';
+import { scene as summary } from './summary';
+import { scene as lab } from './lab';
 
-export const SCENES: readonly Scene[] = [
-  splineScene,
-  representationsScene,
-  cubicScene,
-  constraintsScene,
-  hermiteScene,
-  blendingScene,
-  continuityScene,
-  bezierScene,
-  bernsteinScene,
-  summaryScene,
-  labScene,
-];
+const DEFINITIONS: Readonly<Record<SceneId, SceneDefinition>> = {
+  spline,
+  representations,
+  cubic,
+  constraints,
+  hermite,
+  blending,
+  continuity,
+  bezier,
+  bernstein,
+  summary,
+  lab,
+};
 
-export function sceneById(id: string): Scene | undefined {
-  return SCENES.find((s) => s.id === id);
+/** The code of the scene with this id, or undefined for an id the catalogue does not list. */
+export function sceneDefinition(id: string): SceneDefinition | undefined {
+  return Object.hasOwn(DEFINITIONS, id) ? DEFINITIONS[id as SceneId] : undefined;
 }

@@ -4,11 +4,14 @@
  * lecture hall, and the URL kept in step with the scene's state.
  */
 import { Disposer, h } from '../kit/dom';
+import { APP_THEME } from '../kit/figureTheme';
+import type { ExportMenu } from './exportMenu';
 import { createExportMenu } from './exportMenu';
 import { createHelpDialog } from './helpDialog';
 import { loadKatexFonts } from '../kit/katexFonts';
+import { createNotices } from '../kit/notices';
 import { sceneMounted, sceneOpening } from '../kit/readiness';
-import type { AnswerMemory, Scene, SceneContext, SceneInstance } from '../kit/scene';
+import type { AnswerMemory, SceneContext, SceneDefinition, SceneInstance } from '../kit/scene';
 import { SCENE_CATALOG, sceneEntry } from '../scenes/catalog';
 import type { SceneEntry } from '../scenes/catalog';
 import { createContents } from './contents';
@@ -55,42 +58,95 @@ function pageKeysBelongToControl(target: EventTarget | null): boolean {
   return target.isContentEditable || target.closest(PAGE_KEY_CONTROLS) !== null;
 }
 
-export function createApp(root: HTMLElement): App {
-  const disposer = new Disposer();
-  applyToDocument();
+/** The header's controls. */
+interface Header {
+  readonly element: HTMLElement;
+  readonly prev: HTMLButtonElement;
+  readonly next: HTMLButtonElement;
+  readonly sceneSelect: HTMLSelectElement;
+  readonly projector: HTMLButtonElement;
+  readonly helpButton: HTMLButtonElement;
+}
 
-  const prev = h('button', {
-    type: 'button',
-    class: 'chip nav-prev',
-    'aria-label': 'Previous scene',
-    text: '←',
-  });
-  const next = h('button', {
-    type: 'button',
-    class: 'chip nav-next',
-    'aria-label': 'Next scene',
-    text: '→',
-  });
+function createHeader(exportMenu: ExportMenu): Header {
+  const chip = (text: string, attrs: Record<string, string> = {}): HTMLButtonElement =>
+    h('button', { type: 'button', class: 'chip', ...attrs, text });
+  const prev = chip('←', { class: 'chip nav-prev', 'aria-label': 'Previous scene' });
+  const next = chip('→', { class: 'chip nav-next', 'aria-label': 'Next scene' });
   const sceneSelect = h(
     'select',
     { class: 'select scene-select', 'aria-label': 'Scene' },
     h('option', { value: '', text: 'Contents' }),
     ...SCENE_CATALOG.map((s, i) => h('option', { value: s.id, text: `${i + 1}. ${s.title}` })),
   );
-  const projector = h('button', {
-    type: 'button',
-    class: 'chip',
-    'aria-pressed': 'false',
-    text: 'Projector',
-  });
-  const helpButton = h('button', {
-    type: 'button',
-    class: 'chip',
-    'aria-label': 'Keyboard help',
-    text: '?',
-  });
+  const projector = chip('Projector', { 'aria-pressed': 'false' });
+  const helpButton = chip('?', { 'aria-label': 'Keyboard help' });
+  const element = h(
+    'header',
+    { class: 'app-header' },
+    h('a', { class: 'brand', href: './', text: 'Curves Lab' }),
+    h('nav', { class: 'lecture-nav', 'aria-label': 'Lecture' }, prev, sceneSelect, next),
+    h('div', { class: 'header-actions' }, exportMenu.element, projector, helpButton),
+  );
+  return { element, prev, next, sceneSelect, projector, helpButton };
+}
+
+/** A plain link to a scene (`?scene=id`, the summary's and the answers'), as an app step. */
+function sceneLinkOf(e: MouseEvent): string | undefined {
+  if (e.defaultPrevented || e.button !== 0 || e.ctrlKey || e.metaKey || e.shiftKey || e.altKey)
+    return undefined;
+  const link = e.target instanceof Element ? e.target.closest('a[href]') : null;
+  if (!(link instanceof HTMLAnchorElement) || (link.target && link.target !== '_self'))
+    return undefined;
+  const url = new URL(link.href);
+  if (url.origin !== location.origin || url.pathname !== location.pathname) return undefined;
+  const keys = [...url.searchParams.keys()];
+  const id = url.searchParams.get('scene');
+  // A link with a state of its own (practice's, an author's) opens as it says.
+  return keys.length === 1 && id !== null && sceneEntry(id) ? id : undefined;
+}
+
+/** The keys of the lecture hall, on the page: what each does to the app. */
+interface HallKeys {
+  undo(action: 'undo' | 'redo'): boolean;
+  step(delta: 1 | -1): void;
+  help(): void;
+}
+
+function onHallKey(ev: KeyboardEvent, keys: HallKeys): void {
+  const undo = undoShortcut(ev);
+  if (undo && keys.undo(undo)) {
+    ev.preventDefault();
+    return;
+  }
+  if (ev.ctrlKey || ev.metaKey || ev.altKey || ev.defaultPrevented) return;
+  // Presentation clickers send PageUp/PageDown: honour them but on a control that uses them.
+  if ((ev.key === 'PageDown' || ev.key === 'PageUp') && !pageKeysBelongToControl(ev.target)) {
+    ev.preventDefault();
+    keys.step(ev.key === 'PageDown' ? 1 : -1);
+    return;
+  }
+  if (keyBelongsToControl(ev.target)) return;
+  if (ev.key === 'ArrowRight' || ev.key === 'ArrowLeft') {
+    ev.preventDefault();
+    keys.step(ev.key === 'ArrowRight' ? 1 : -1);
+  } else if (ev.key === 'f' || ev.key === 'F') {
+    ev.preventDefault();
+    toggleFullscreen();
+  } else if (ev.key === '?') {
+    ev.preventDefault();
+    keys.help();
+  } else if (ev.key === 'p' || ev.key === 'P') {
+    setProjector(!settings().projector);
+  }
+}
+
+export function createApp(root: HTMLElement): App {
+  const disposer = new Disposer();
+  applyToDocument();
+
   const exportMenu = createExportMenu({
-    notify: (messages) => notify(messages),
+    notify: (messages) => notices.notify(messages),
     onEmbed(target) {
       const spec = { scene: target.id, params: currentParams(), title: target.title };
       // The dialog and the exporters are their own chunks: few visits ever use them.
@@ -98,47 +154,125 @@ export function createApp(root: HTMLElement): App {
     },
   });
   disposer.add(() => exportMenu.destroy());
-  const header = h(
-    'header',
-    { class: 'app-header' },
-    h('a', { class: 'brand', href: './', text: 'Curves Lab' }),
-    h('nav', { class: 'lecture-nav', 'aria-label': 'Lecture' }, prev, sceneSelect, next),
-    h('div', { class: 'header-actions' }, exportMenu.element, projector, helpButton),
-  );
-  const notices = h('div', { class: 'notices', role: 'status', 'aria-live': 'polite' });
+  const header = createHeader(exportMenu);
+  const notices = createNotices();
   const host = h('div', { class: 'scene-host' });
-  const main = h('main', { class: 'app-main', id: 'main' }, notices, host);
+  const main = h('main', { class: 'app-main', id: 'main' }, notices.element, host);
   const help = createHelpDialog();
-  root.replaceChildren(header, main, help.element);
+  root.replaceChildren(header.element, main, help.element);
 
   const syncSettings = (): void => {
-    projector.setAttribute('aria-pressed', String(settings().projector));
+    header.projector.setAttribute('aria-pressed', String(settings().projector));
   };
   syncSettings();
   disposer.add(onSettingsChange(syncSettings));
-  disposer.listen(projector, 'click', () => setProjector(!settings().projector));
-  disposer.listen(helpButton, 'click', () => help.open());
+  disposer.listen(header.projector, 'click', () => setProjector(!settings().projector));
+  disposer.listen(header.helpButton, 'click', () => help.open());
 
-  function notify(messages: readonly string[]): void {
-    for (const text of messages) {
-      const close = h('button', {
-        type: 'button',
-        class: 'notice-close',
-        'aria-label': 'Dismiss this message',
-        text: '×',
-      });
-      const item = h('p', { class: 'notice' }, h('span', { text }), close);
-      close.addEventListener('click', () => item.remove());
-      notices.append(item);
-    }
+  const scenes = createSceneSwitcher({
+    host,
+    header,
+    exportMenu,
+    notify: notices.notify,
+    go: (id) => go(id),
+  });
+
+  function open(params: URLSearchParams): void {
+    notices.clear();
+    scenes.open(params);
   }
 
+  function go(id: string | undefined): void {
+    // Settle the scene being left in its own history entry first, then push the new one.
+    scenes.flushUrl();
+    const entry = id === undefined ? undefined : sceneEntry(id);
+    const recalled = entry ? scenes.memory.recallScene(entry.id, entry.title) : {};
+    const params = new URLSearchParams(id ? { scene: id, ...recalled.params } : {});
+    history.pushState(
+      null,
+      '',
+      id ? `${location.pathname}?${params.toString()}` : location.pathname,
+    );
+    open(params);
+    if (recalled.problem) notices.notify([recalled.problem]);
+    window.scrollTo(0, 0);
+  }
+
+  /** Steps through the lecture: contents → scenes in order → lab. */
+  function step(delta: 1 | -1): void {
+    const order = [undefined, ...SCENE_CATALOG.map((s) => s.id)];
+    const to = order.indexOf(scenes.shown()?.id) + delta;
+    if (to < 0 || to >= order.length) return;
+    go(order[to]);
+  }
+
+  const currentParams = (): Record<string, string> => ({
+    ...Object.fromEntries(new URLSearchParams(location.search)),
+    ...scenes.pendingParams(),
+  });
+  disposer.listen(header.prev, 'click', () => step(-1));
+  disposer.listen(header.next, 'click', () => step(1));
+  disposer.listen(header.sceneSelect, 'change', () => go(header.sceneSelect.value || undefined));
+  disposer.listen(window, 'popstate', () => open(new URLSearchParams(location.search)));
+  disposer.listen(document, 'click', (e) => {
+    const id = sceneLinkOf(e);
+    if (id === undefined) return;
+    e.preventDefault();
+    go(id);
+  });
+  disposer.listen(document, 'keydown', (e) =>
+    onHallKey(e as KeyboardEvent, {
+      undo: (action) => scenes.undo(action),
+      step,
+      help: () => help.open(),
+    }),
+  );
+
+  open(new URLSearchParams(location.search));
+
+  return {
+    go,
+    destroy() {
+      scenes.destroy();
+      disposer.dispose();
+    },
+  };
+}
+
+interface SwitcherOptions {
+  readonly host: HTMLElement;
+  readonly header: Header;
+  readonly exportMenu: ExportMenu;
+  notify(messages: readonly string[]): void;
+  /** Opens a scene as a step of the lecture (the contents' links). */
+  go(id: string): void;
+}
+
+/** The scene shown in the host: opening one, the URL it records, and its memory in this tab. */
+interface SceneSwitcher {
+  /** Opens the scene `params` name (or the contents), dropping a chunk that comes too late. */
+  open(params: URLSearchParams): void;
+  /** Writes the URL now if a write is pending (before a new history entry). */
+  flushUrl(): void;
+  /** What the scene recorded and the URL does not show yet. */
+  pendingParams(): Record<string, string> | undefined;
+  /** The scene the URL names (known before its code arrives). */
+  shown(): SceneEntry | undefined;
+  /** Undoes or redoes in the scene shown; false when it has nothing to undo. */
+  undo(action: 'undo' | 'redo'): boolean;
+  readonly memory: ReturnType<typeof createTabMemory>;
+  destroy(): void;
+}
+
+function createSceneSwitcher(options: SwitcherOptions): SceneSwitcher {
+  const { host, header, exportMenu, notify, go } = options;
   // The scene the URL names: known at once; `current` only once its code has arrived and mounted.
   let shown: SceneEntry | undefined;
-  let current: { scene: Scene | undefined; instance: SceneInstance } | undefined;
+  let current: { entry: SceneEntry | undefined; instance: SceneInstance } | undefined;
   let opening = 0;
   let pendingParams: Record<string, string> | undefined;
   let urlTimer = 0;
+  let notifiedSettings = false;
   // Each scene's last state in this tab: going back to a scene finds it as it was left.
   const memory = createTabMemory(() => window.sessionStorage);
   const answers: AnswerMemory = {
@@ -148,29 +282,58 @@ export function createApp(root: HTMLElement): App {
 
   function writeUrl(): void {
     urlTimer = 0;
-    if (!current?.scene || !pendingParams) return;
-    memory.rememberScene(current.scene.id, pendingParams);
-    const query = new URLSearchParams({ scene: current.scene.id, ...pendingParams });
+    if (!current?.entry || !pendingParams) return;
+    memory.rememberScene(current.entry.id, pendingParams);
+    const query = new URLSearchParams({ scene: current.entry.id, ...pendingParams });
     const nextUrl = `${location.pathname}?${query.toString()}${location.hash}`;
     if (nextUrl !== `${location.pathname}${location.search}${location.hash}`) {
       history.replaceState(history.state, '', nextUrl);
     }
   }
-  disposer.add(() => window.clearTimeout(urlTimer));
 
-  function open(params: URLSearchParams): void {
-    // A write still pending belongs to the scene being left: by now the URL is the new one,
-    // but the scene's memory still takes it.
-    if (urlTimer && current?.scene && pendingParams) {
-      memory.rememberScene(current.scene.id, pendingParams);
+  /** The scene being left: a write still pending is its memory's; then it goes. */
+  function leave(): void {
+    // By now the URL is the new one, but the scene's memory still takes the pending write.
+    if (urlTimer && current?.entry && pendingParams) {
+      memory.rememberScene(current.entry.id, pendingParams);
     }
     window.clearTimeout(urlTimer);
     urlTimer = 0;
     current?.instance.destroy();
     current = undefined;
     host.replaceChildren();
-    notices.replaceChildren();
     pendingParams = undefined;
+  }
+
+  /** The header and the title for the scene the URL names, before its code arrives. */
+  function announce(entry: SceneEntry | undefined): void {
+    shown = entry;
+    const index = entry ? SCENE_CATALOG.indexOf(entry) : -1;
+    header.sceneSelect.value = entry?.id ?? '';
+    header.prev.disabled = index <= 0 && !entry;
+    header.next.disabled = index === SCENE_CATALOG.length - 1;
+    document.title = entry
+      ? `${entry.title} · Curves Lab`
+      : 'Curves Lab — parametric cubic curves, live';
+    exportMenu.show('loading');
+  }
+
+  /** The URL as the scene names it, with its state now (the URL itself is written a little later). */
+  const sceneUrl = (id: string): string => {
+    const query = new URLSearchParams({ scene: id });
+    const params = {
+      ...Object.fromEntries(new URLSearchParams(location.search)),
+      ...pendingParams,
+    };
+    for (const [key, value] of Object.entries(params)) if (key !== 'scene') query.set(key, value);
+    // "," and ";" need no escape in a query: g stays as readable as the app's own URL.
+    const q = query.toString().replace(/%2C/gi, ',').replace(/%3B/gi, ';');
+    // (Not location.origin: a page opened from a file has none.)
+    return `${location.href.replace(/[?#].*$/, '')}?${q}`;
+  };
+
+  function open(params: URLSearchParams): void {
+    leave();
     const ticket = sceneOpening();
     opening = ticket;
     const requested = params.get('scene');
@@ -182,15 +345,7 @@ export function createApp(root: HTMLElement): App {
     notify(repeated);
     // Whether the scene found anything in its URL to refuse while it mounted.
     let refused = repeated.length > 0;
-    shown = entry;
-    const index = entry ? SCENE_CATALOG.indexOf(entry) : -1;
-    sceneSelect.value = entry?.id ?? '';
-    prev.disabled = index <= 0 && !entry;
-    next.disabled = index === SCENE_CATALOG.length - 1;
-    document.title = entry
-      ? `${entry.title} · Curves Lab`
-      : 'Curves Lab — parametric cubic curves, live';
-    exportMenu.show('loading');
+    announce(entry);
     const context: SceneContext = {
       params,
       notify: (messages) => {
@@ -203,25 +358,21 @@ export function createApp(root: HTMLElement): App {
         pendingParams = { ...p };
         if (!urlTimer) urlTimer = window.setTimeout(writeUrl, URL_THROTTLE_MS);
       },
+      theme: APP_THEME,
       answers,
     };
-    const mount = (scene: Scene | undefined): void => {
+    const mount = (definition: SceneDefinition | undefined): void => {
       // A chunk that arrives after the user moved on must not mount over the newer scene.
       if (opening !== ticket) return;
       host.removeAttribute('aria-busy');
-      host.dataset.scene = scene?.id ?? 'contents';
-      const instance = scene ? scene.mount(host, context) : createContents(host, go);
-      current = { scene, instance };
-      // What the URL shows is the scene's state until it records another; a URL it refused in
-      // part is not kept (coming back opens the scene as new rather than repeating the notice).
-      if (scene && !pendingParams) {
-        const own = new URLSearchParams(params);
-        own.delete('scene');
-        memory.rememberScene(scene.id, refused ? undefined : Object.fromEntries(own));
-      }
+      host.dataset.scene = entry?.id ?? 'contents';
+      const instance =
+        entry && definition ? definition.mount(host, context, entry) : createContents(host, go);
+      current = { entry, instance };
+      if (entry) remember(entry, params, refused);
       exportMenu.show(
-        scene
-          ? { id: scene.id, title: scene.title, root: host, url: () => sceneUrl(scene.id) }
+        entry
+          ? { id: entry.id, title: entry.title, root: host, url: () => sceneUrl(entry.id) }
           : 'contents',
       );
       if (settingsProblem && !notifiedSettings) {
@@ -234,6 +385,25 @@ export function createApp(root: HTMLElement): App {
       mount(undefined);
       return;
     }
+    load(entry, ticket, mount);
+  }
+
+  /**
+   * What the URL shows is the scene's state until it records another; a URL it refused in
+   * part is not kept (coming back opens the scene as new rather than repeating the notice).
+   */
+  function remember(entry: SceneEntry, params: URLSearchParams, refused: boolean): void {
+    if (pendingParams) return;
+    const own = new URLSearchParams(params);
+    own.delete('scene');
+    memory.rememberScene(entry.id, refused ? undefined : Object.fromEntries(own));
+  }
+
+  function load(
+    entry: SceneEntry,
+    ticket: number,
+    mount: (definition: SceneDefinition) => void,
+  ): void {
     // Every scene typesets with KaTeX: fetch its faces beside the scene's code, not after it.
     loadKatexFonts();
     // The scene's code is its own chunk; until it arrives the host is empty and busy.
@@ -250,114 +420,28 @@ export function createApp(root: HTMLElement): App {
       sceneMounted(ticket);
     });
   }
-  let notifiedSettings = false;
-
-  function go(id: string | undefined): void {
-    // Settle the scene being left in its own history entry first, then push the new one.
-    if (urlTimer) {
-      window.clearTimeout(urlTimer);
-      writeUrl();
-    }
-    const entry = id === undefined ? undefined : sceneEntry(id);
-    const recalled = entry ? memory.recallScene(entry.id, entry.title) : {};
-    const params = new URLSearchParams(id ? { scene: id, ...recalled.params } : {});
-    history.pushState(
-      null,
-      '',
-      id ? `${location.pathname}?${params.toString()}` : location.pathname,
-    );
-    open(params);
-    if (recalled.problem) notify([recalled.problem]);
-    window.scrollTo(0, 0);
-  }
-
-  /** A plain link to a scene (`?scene=id`, the summary's and the answers'), as an app step. */
-  function sceneLinkOf(e: MouseEvent): string | undefined {
-    if (e.defaultPrevented || e.button !== 0 || e.ctrlKey || e.metaKey || e.shiftKey || e.altKey)
-      return undefined;
-    const link = e.target instanceof Element ? e.target.closest('a[href]') : null;
-    if (!(link instanceof HTMLAnchorElement) || (link.target && link.target !== '_self'))
-      return undefined;
-    const url = new URL(link.href);
-    if (url.origin !== location.origin || url.pathname !== location.pathname) return undefined;
-    const keys = [...url.searchParams.keys()];
-    const id = url.searchParams.get('scene');
-    // A link with a state of its own (practice's, an author's) opens as it says.
-    return keys.length === 1 && id !== null && sceneEntry(id) ? id : undefined;
-  }
-
-  /** Steps through the lecture: contents → scenes in order → lab. */
-  function step(delta: 1 | -1): void {
-    const id = shown?.id;
-    const order = [undefined, ...SCENE_CATALOG.map((s) => s.id)];
-    const at = order.indexOf(id);
-    const to = at + delta;
-    if (to < 0 || to >= order.length) return;
-    go(order[to]);
-  }
-
-  const currentParams = (): Record<string, string> => ({
-    ...Object.fromEntries(new URLSearchParams(location.search)),
-    ...pendingParams,
-  });
-  /** The scene's address with its state now (the URL itself is written a little later). */
-  const sceneUrl = (id: string): string => {
-    const query = new URLSearchParams({ scene: id });
-    for (const [key, value] of Object.entries(currentParams()))
-      if (key !== 'scene') query.set(key, value);
-    // "," and ";" need no escape in a query: g stays as readable as the app's own URL.
-    const q = query.toString().replace(/%2C/gi, ',').replace(/%3B/gi, ';');
-    // (Not location.origin: a page opened from a file has none.)
-    return `${location.href.replace(/[?#].*$/, '')}?${q}`;
-  };
-  disposer.listen(prev, 'click', () => step(-1));
-  disposer.listen(next, 'click', () => step(1));
-  disposer.listen(sceneSelect, 'change', () => go(sceneSelect.value || undefined));
-  disposer.listen(window, 'popstate', () => open(new URLSearchParams(location.search)));
-  disposer.listen(document, 'click', (e) => {
-    const id = sceneLinkOf(e);
-    if (id === undefined) return;
-    e.preventDefault();
-    go(id);
-  });
-  disposer.listen(document, 'keydown', (e) => {
-    const ev = e as KeyboardEvent;
-    const undo = undoShortcut(ev);
-    if (undo && current?.instance.history) {
-      ev.preventDefault();
-      current.instance.history[undo]();
-      return;
-    }
-    if (ev.ctrlKey || ev.metaKey || ev.altKey || ev.defaultPrevented) return;
-    // Presentation clickers send PageUp/PageDown: honour them but on a control that uses them.
-    if ((ev.key === 'PageDown' || ev.key === 'PageUp') && !pageKeysBelongToControl(ev.target)) {
-      ev.preventDefault();
-      step(ev.key === 'PageDown' ? 1 : -1);
-      return;
-    }
-    if (keyBelongsToControl(ev.target)) return;
-    if (ev.key === 'ArrowRight' || ev.key === 'ArrowLeft') {
-      ev.preventDefault();
-      step(ev.key === 'ArrowRight' ? 1 : -1);
-    } else if (ev.key === 'f' || ev.key === 'F') {
-      ev.preventDefault();
-      toggleFullscreen();
-    } else if (ev.key === '?') {
-      ev.preventDefault();
-      help.open();
-    } else if (ev.key === 'p' || ev.key === 'P') {
-      setProjector(!settings().projector);
-    }
-  });
-
-  open(new URLSearchParams(location.search));
 
   return {
-    go,
+    open,
+    flushUrl() {
+      if (!urlTimer) return;
+      window.clearTimeout(urlTimer);
+      writeUrl();
+    },
+    pendingParams: () => pendingParams,
+    shown: () => shown,
+    undo(action) {
+      const history = current?.instance.history;
+      if (!history) return false;
+      history[action]();
+      return true;
+    },
+    memory,
     destroy() {
       opening = -1;
+      window.clearTimeout(urlTimer);
       current?.instance.destroy();
-      disposer.dispose();
+      current = undefined;
     },
   };
 }

@@ -11,8 +11,8 @@ import { createSurface } from '../../../render/surface';
 import { haloText } from '../../../render/shapes';
 import { Disposer, h } from '../../kit/dom';
 import { registerFigurePart } from '../../kit/exportSources';
-import { onSettingsChange, settings, theme } from '../../kit/settings';
-import { moveValue, sliderMove } from '../../kit/sliderKeys';
+import type { FigureTheme } from '../../kit/figureTheme';
+import { scrubT } from '../../parts/plotScrub';
 import type { Store } from '../../kit/store';
 import type { BernsteinState } from './state';
 import { functionColor, functionDash, maximumAt, subscriptLabel } from './state';
@@ -40,7 +40,10 @@ function samplesOf(n: number): Float64Array[] {
   return v;
 }
 
-export function createBernsteinPlot(store: Store<BernsteinState>): BernsteinPlot {
+export function createBernsteinPlot(
+  store: Store<BernsteinState>,
+  figureTheme: FigureTheme,
+): BernsteinPlot {
   const disposer = new Disposer();
   const canvas = h('canvas', { class: 'plot-canvas', 'aria-hidden': 'true' });
   const cursor = h('div', {
@@ -57,7 +60,7 @@ export function createBernsteinPlot(store: Store<BernsteinState>): BernsteinPlot
   // Drawn at the canvas's own size: the layout below reads it from the surface.
   registerFigurePart(canvas, {
     size: () => ({ width: surface.width, height: surface.height }),
-    draw: (pen) => draw(pen, theme(), store.get()),
+    draw: (pen) => draw(pen, figureTheme.current(), store.get()),
   });
 
   function layout(th: Theme): { x0: number; x1: number; y0: number; y1: number } {
@@ -72,7 +75,7 @@ export function createBernsteinPlot(store: Store<BernsteinState>): BernsteinPlot
   function render(): void {
     if (surface.width < 2) return;
     const s = store.get();
-    const th = theme();
+    const th = figureTheme.current();
     const pen = surface.begin();
     pen.clearRect(0, 0, surface.width, surface.height);
     draw(pen, th, s);
@@ -83,7 +86,7 @@ export function createBernsteinPlot(store: Store<BernsteinState>): BernsteinPlot
 
   function draw(pen: Pen, th: Theme, s: BernsteinState): void {
     const k = th.strokeScale;
-    const dark = settings().dark;
+    const dark = th.dark;
     const { x0, x1, y0, y1 } = layout(th);
     const X = (t: number): number => x0 + t * (x1 - x0);
     const Y = (v: number): number => y0 - v * (y0 - y1);
@@ -285,7 +288,7 @@ export function createBernsteinPlot(store: Store<BernsteinState>): BernsteinPlot
   ): void {
     const k = th.strokeScale;
     const n = s.n;
-    const dark = settings().dark;
+    const dark = th.dark;
     const below = new Float64Array(SAMPLES);
     const above = new Float64Array(SAMPLES);
     for (let i = 0; i <= n; i++) {
@@ -360,22 +363,23 @@ export function createBernsteinPlot(store: Store<BernsteinState>): BernsteinPlot
     }
   }
 
-  // Pointer: drag sets t; hovering picks the function under the pointer.
-  let dragging = -1;
+  // Pointer: a drag sets t (the one scrubber of every plot); hovering picks the function under it.
   let rect = { left: 0, top: 0 };
-  const tAt = (clientX: number): number => {
-    const { x0, x1 } = layout(theme());
-    return Math.min(1, Math.max(0, (clientX - rect.left - x0) / (x1 - x0)));
-  };
-  const setT = (clientX: number): void => {
-    const t = Math.round(tAt(clientX) * 1000) / 1000;
-    store.set((s) => ({ ...s, t }));
-  };
+  const scrub = scrubT(disposer, {
+    stage: element,
+    cursor,
+    tAt(x) {
+      const { x0, x1 } = layout(figureTheme.current());
+      return (x - x0) / (x1 - x0);
+    },
+    tMax: () => 1,
+    setT: (next) => store.set((s) => ({ ...s, t: next(s.t) })),
+  });
   function pick(clientX: number, clientY: number): number | undefined {
     const s = store.get();
-    const th = theme();
-    const { y0, y1 } = layout(th);
-    const t = tAt(clientX);
+    const th = figureTheme.current();
+    const { x0, x1, y0, y1 } = layout(th);
+    const t = Math.min(1, Math.max(0, (clientX - rect.left - x0) / (x1 - x0)));
     const y = clientY - rect.top;
     const Y = (v: number): number => y0 - v * (y0 - y1);
     if (s.stacked) {
@@ -398,44 +402,18 @@ export function createBernsteinPlot(store: Store<BernsteinState>): BernsteinPlot
     }
     return best;
   }
-  disposer.listen(element, 'pointerdown', (e) => {
-    const ev = e as PointerEvent;
-    if (ev.button !== 0) return;
-    dragging = ev.pointerId;
-    element.setPointerCapture(ev.pointerId);
-    const r = element.getBoundingClientRect();
-    rect = { left: r.left, top: r.top };
-    cursor.focus({ preventScroll: true });
-    setT(ev.clientX);
-  });
   disposer.listen(element, 'pointermove', (e) => {
     const ev = e as PointerEvent;
-    if (ev.pointerId === dragging) {
-      setT(ev.clientX);
-      return;
-    }
-    if (ev.pointerType === 'touch') return;
+    if (scrub.dragging() || ev.pointerType === 'touch') return;
     const r = element.getBoundingClientRect();
     rect = { left: r.left, top: r.top };
     const hover = pick(ev.clientX, ev.clientY);
     if (hover !== store.get().hover) store.set((s) => ({ ...s, hover }));
   });
-  const stop = (e: Event): void => {
-    if ((e as PointerEvent).pointerId === dragging) dragging = -1;
-  };
-  disposer.listen(element, 'pointerup', stop);
-  disposer.listen(element, 'pointercancel', stop);
-  disposer.listen(element, 'lostpointercapture', stop);
   disposer.listen(element, 'pointerleave', () => {
     if (store.get().hover !== undefined) store.set((s) => ({ ...s, hover: undefined }));
   });
-  disposer.listen(cursor, 'keydown', (e) => {
-    const move = sliderMove(e as KeyboardEvent);
-    if (!move) return;
-    e.preventDefault();
-    store.set((s) => ({ ...s, t: moveValue(move, s.t, 0, 1) }));
-  });
-  disposer.add(onSettingsChange(() => render()));
+  disposer.add(figureTheme.onChange(() => render()));
 
   return {
     element,

@@ -5,7 +5,7 @@
 import { Rational, bernstein, binomial } from '../../../math';
 import { GEOMETRY_COLORS, GEOMETRY_DASHES } from '../../../render/palette';
 import type { Parsed } from '../../kit/urlState';
-import { quote, readUrlNumber, urlText } from '../../kit/urlState';
+import { quote, readParameter, urlText } from '../../kit/urlState';
 
 export const MIN_DEGREE = 1;
 export const MAX_DEGREE = 16;
@@ -47,12 +47,7 @@ export function parseBernsteinParams(params: URLSearchParams): Parsed<BernsteinS
         `n=${quote(nRaw)} was ignored: the degree is a whole number from ${MIN_DEGREE} to ${MAX_DEGREE}.`,
       );
   }
-  const tRaw = params.get('t');
-  if (tRaw !== null) {
-    const v = readUrlNumber(tRaw);
-    if (v >= 0 && v <= 1) t = v || 0;
-    else messages.push(`t=${quote(tRaw)} was ignored: t is a number from 0 to 1.`);
-  }
+  t = readParameter(params, 't', 1, messages) ?? t;
   focus = Math.min(focus, n);
   const iRaw = params.get('i');
   if (iRaw !== null) {

@@ -10,7 +10,7 @@ import { GEOMETRY_DASHES } from '../../../render/palette';
 import { drawArrow, haloText, strokeSamples } from '../../../render/shapes';
 import { Disposer, h } from '../../kit/dom';
 import { createPlane, fmtPoint } from '../../parts/plane';
-import { theme } from '../../kit/settings';
+import type { FigureTheme } from '../../kit/figureTheme';
 import type { Store } from '../../kit/store';
 import { hasSlideRow, slotDerivative, slotHandleLabel, slotLabel, slotT } from './constraintSet';
 import type { ConstraintsState } from './state';
@@ -33,12 +33,13 @@ export function describeBasisCurve(s: ConstraintsState): string {
   return `The curve of your basis with ${rows}. Q(0) = ${q(0)}, Q(1/2) = ${q(0.5)}, Q(1) = ${q(1)}.`;
 }
 
-export function createBasisCurve(store: Store<ConstraintsState>): BasisCurve {
+export function createBasisCurve(store: Store<ConstraintsState>, theme: FigureTheme): BasisCurve {
   const disposer = new Disposer();
   const legend = h('p', { class: 'curve-legend' });
   let dragAnchor: Vec2 | undefined;
 
   const plane = createPlane({
+    theme,
     label: 'The curve of your basis: drag the geometry rows, or focus one and use the arrow keys',
     handles() {
       const s = store.get();
@@ -49,7 +50,7 @@ export function createBasisCurve(store: Store<ConstraintsState>): BasisCurve {
         return {
           label,
           position: hd.position,
-          color: theme().geometry[hd.row] ?? '#333',
+          color: theme.current().geometry[hd.row] ?? '#333',
           shape: hd.kind === 'vector' ? 'tangent' : 'point',
           description:
             hd.kind === 'vector'

@@ -16,7 +16,7 @@ import { Disposer, h } from '../../kit/dom';
 import { registerFigurePart } from '../../kit/exportSources';
 import { renderTex } from '../../kit/katexView';
 import { lineSwatch } from '../../parts/lineSwatch';
-import { onSettingsChange, theme } from '../../kit/settings';
+import type { FigureTheme } from '../../kit/figureTheme';
 import type { Store } from '../../kit/store';
 import { slotLabel, slotT } from './constraintSet';
 import type { ConstraintsState } from './state';
@@ -30,7 +30,7 @@ export interface BasisPlot {
 const SAMPLES = 121;
 const TITLE = 'Your blending functions B(t) = T(t)·M';
 
-export function createBasisPlot(store: Store<ConstraintsState>): BasisPlot {
+export function createBasisPlot(store: Store<ConstraintsState>, theme: FigureTheme): BasisPlot {
   const disposer = new Disposer();
   const canvas = h('canvas', { class: 'plot-canvas', 'aria-hidden': 'true' });
   const stage = h('div', { class: 'plot-stage cs-plot-stage' }, canvas);
@@ -72,7 +72,7 @@ export function createBasisPlot(store: Store<ConstraintsState>): BasisPlot {
     if (!m) return;
     blendingPolynomials(m).forEach((p, j) => {
       // The scheme's own colours, as the curves have: the legend is built again when it changes.
-      const color = theme().geometry[j]!;
+      const color = theme.current().geometry[j]!;
       const formula = h('span', { class: 'legend-formula' });
       renderTex(formula, `${colorTex(`B_{${j + 1}}`, color)}(t) = ${polynomialTex(p)}`);
       const what = h('span', {
@@ -115,7 +115,7 @@ export function createBasisPlot(store: Store<ConstraintsState>): BasisPlot {
     inverse: RationalMatrix,
   ): void {
     const m = toNumbers(inverse);
-    const th = theme();
+    const th = theme.current();
     const k = th.strokeScale;
     pen.fillStyle = th.background;
     pen.fillRect(0, 0, width, height);
@@ -175,7 +175,7 @@ export function createBasisPlot(store: Store<ConstraintsState>): BasisPlot {
     }),
   );
   disposer.add(
-    onSettingsChange(() => {
+    theme.onChange(() => {
       // The legend's TeX carries the colours of the scheme: build it again.
       shownInverse = undefined;
       draw();

@@ -9,11 +9,9 @@
  * slots' order, `step=k` the Gauss-Jordan step shown.
  */
 import './constraints.css';
-import { Disposer, h } from '../../kit/dom';
-import type { Scene } from '../../kit/scene';
-import { addControl, createSceneFrame } from '../../kit/sceneFrame';
-import { createStore } from '../../kit/store';
-import { storeHistory } from '../../kit/undo';
+import { h } from '../../kit/dom';
+import { defineScene } from '../../kit/scene';
+import type { Store } from '../../kit/store';
 import { curveParams } from '../../kit/urlState';
 import { createBasisCurve } from './basisCurve';
 import { createBasisPlot } from './basisPlot';
@@ -25,69 +23,39 @@ import { createSlotPicker } from './slotPicker';
 import { createStepsView } from './stepsView';
 import type { ConstraintsState } from './state';
 import { defaultState, withSlots } from './state';
+import type { Disposer } from '../../kit/dom';
 
-export const constraintsScene: Scene = {
-  id: 'constraints',
-  title: 'From constraints to a basis matrix',
-  summary:
-    'Pick four constraints; see each as a row of A, and M = A⁻¹ computed exactly in fractions.',
-  mount(host, context) {
-    const disposer = new Disposer();
-    const { state, messages } = parseConstraintsParams(context.params);
-    context.notify(messages);
-    const store = createStore(state);
-    disposer.add(() => store.destroy());
-    // Undo tracks the constraints and G (with the curve they last made); the Gauss-Jordan
-    // step shown is how one reads them, and starts again at 0 for other constraints.
-    const history = storeHistory(store, {
-      pick: (s) => ({ slots: s.slots, geometry: s.geometry, curve: s.curve }),
-      put: (s, v) => ({ ...s, ...v, step: sameSlots(s.slots, v.slots) ? s.step : 0 }),
-      describe: (a, b) => (sameSlots(a.slots, b.slots) ? 'change' : 'change the constraints'),
-    });
-    disposer.add(() => history.destroy());
-
-    const frame = createSceneFrame({
-      title: this.title,
-      history,
-      intro: [
-        "Each constraint is a row — $\\mathbf{T}(t)$, $\\mathbf{T}'(t)$ or $\\mathbf{T}''(t)$ at its $t$ — times $\\mathbf{M}\\mathbf{G}$. Stack four: $\\mathbf{A}\\mathbf{M}\\mathbf{G} = \\mathbf{G}$, so $\\mathbf{M} = \\mathbf{A}^{-1}$, computed here in exact fractions.",
-        'Change one and the curve keeps its shape while $\\mathbf{G}$ takes on the new meaning; four that repeat each other determine no cubic.',
-      ],
-      onReset: () => {
-        store.set(defaultState());
-        requestAnimationFrame(() => curve.fit());
-      },
-    });
+export const scene = defineScene({
+  intro: [
+    "Each constraint is a row — $\\mathbf{T}(t)$, $\\mathbf{T}'(t)$ or $\\mathbf{T}''(t)$ at its $t$ — times $\\mathbf{M}\\mathbf{G}$. Stack four: $\\mathbf{A}\\mathbf{M}\\mathbf{G} = \\mathbf{G}$, so $\\mathbf{M} = \\mathbf{A}^{-1}$, computed here in exact fractions.",
+    'Change one and the curve keeps its shape while $\\mathbf{G}$ takes on the new meaning; four that repeat each other determine no cubic.',
+  ],
+  parse: parseConstraintsParams,
+  defaults: defaultState,
+  params(s) {
+    const params: Record<string, string> = {
+      c: slotsParam(s.slots),
+      g: curveParams('hermite', s.geometry, 0).g ?? '',
+    };
+    if (s.step > 0) params.step = String(s.step);
+    return params;
+  },
+  // Undo tracks the constraints and G (with the curve they last made); the Gauss-Jordan
+  // step shown is how one reads them, and starts again at 0 for other constraints.
+  history: {
+    pick: (s: ConstraintsState) => ({ slots: s.slots, geometry: s.geometry, curve: s.curve }),
+    put: (s, v) => ({ ...s, ...v, step: sameSlots(s.slots, v.slots) ? s.step : 0 }),
+    describe: (a, b) => (sameSlots(a.slots, b.slots) ? 'change' : 'change the constraints'),
+  },
+  build({ store, frame, theme, disposer, controls, own }) {
     frame.element.classList.add('cs-scene');
-
-    const presets = PRESETS.map((p) => {
-      const button = h('button', {
-        type: 'button',
-        class: 'chip cs-preset',
-        'aria-pressed': 'false',
-        'data-preset': p.id,
-        text: p.label,
-      });
-      disposer.listen(button, 'click', () => store.set((s) => withSlots(s, p.slots)));
-      return { p, button };
-    });
-    addControl(
-      frame,
-      h(
-        'div',
-        { class: 'control cs-presets', role: 'group', 'aria-label': 'Constraint sets to try' },
-        h('span', { class: 'control-label', text: 'Try' }),
-        ...presets.map((x) => x.button),
-      ),
-    );
-
-    const picker = createSlotPicker(store);
-    const inversion = createInversionView(store);
-    const curve = createBasisCurve(store);
-    const steps = createStepsView(store);
-    const plot = createBasisPlot(store);
-    const geometry = createGeometryRows(store);
-
+    controls(presetButtons(store, disposer));
+    const picker = own(createSlotPicker(store));
+    const inversion = own(createInversionView(store));
+    const curve = own(createBasisCurve(store, theme));
+    const steps = own(createStepsView(store));
+    const plot = own(createBasisPlot(store, theme));
+    const geometry = own(createGeometryRows(store));
     frame.body.append(
       h(
         'div',
@@ -99,33 +67,33 @@ export const constraintsScene: Scene = {
         h('div', { class: 'cs-area-side' }, plot.element, geometry.element),
       ),
     );
-    host.append(frame.element);
-
-    const sync = (s: ConstraintsState): void => {
-      for (const { p, button } of presets)
-        button.setAttribute('aria-pressed', String(sameSlots(s.slots, p.slots)));
-      const params: Record<string, string> = {
-        c: slotsParam(s.slots),
-        g: curveParams('hermite', s.geometry, 0).g ?? '',
-      };
-      if (s.step > 0) params.step = String(s.step);
-      context.setParams(params);
-    };
-    sync(state);
-    disposer.add(store.subscribe(sync));
-
-    return {
-      history,
-      destroy() {
-        picker.destroy();
-        inversion.destroy();
-        curve.destroy();
-        steps.destroy();
-        plot.destroy();
-        geometry.destroy();
-        disposer.dispose();
-        host.replaceChildren();
-      },
-    };
+    return { fit: () => curve.fit() };
   },
-};
+});
+
+/** The constraint sets to try, one button each, pressed while it is the set shown. */
+function presetButtons(store: Store<ConstraintsState>, disposer: Disposer): HTMLElement {
+  const presets = PRESETS.map((p) => {
+    const button = h('button', {
+      type: 'button',
+      class: 'chip cs-preset',
+      'aria-pressed': 'false',
+      'data-preset': p.id,
+      text: p.label,
+    });
+    disposer.listen(button, 'click', () => store.set((s) => withSlots(s, p.slots)));
+    return { p, button };
+  });
+  const sync = (s: ConstraintsState): void => {
+    for (const { p, button } of presets)
+      button.setAttribute('aria-pressed', String(sameSlots(s.slots, p.slots)));
+  };
+  sync(store.get());
+  disposer.add(store.subscribe(sync));
+  return h(
+    'div',
+    { class: 'control cs-presets', role: 'group', 'aria-label': 'Constraint sets to try' },
+    h('span', { class: 'control-label', text: 'Try' }),
+    ...presets.map((x) => x.button),
+  );
+}

@@ -3,15 +3,13 @@
  * `g=x1,y1;…;x4,y4` (G in the slots' order) and `step=k` (the Gauss-Jordan step shown).
  * Parsing never throws: a malformed part keeps its default with a polite message. Pure.
  */
+import type { Parsed } from '../../kit/urlState';
 import { parseCurveParams, quote } from '../../kit/urlState';
 import { HERMITE_SLOTS, parseSlotsParam } from './constraintSet';
 import type { ConstraintsState } from './state';
 import { defaultState, derive, withGeometry, withSlots } from './state';
 
-export function parseConstraintsParams(params: URLSearchParams): {
-  state: ConstraintsState;
-  messages: string[];
-} {
+export function parseConstraintsParams(params: URLSearchParams): Parsed<ConstraintsState> {
   const messages: string[] = [];
   let slots = HERMITE_SLOTS;
   const raw = params.get('c');
@@ -38,5 +36,5 @@ export function parseConstraintsParams(params: URLSearchParams): {
     else
       messages.push(`step=${quote(stepRaw)} was ignored: this inversion has steps 0 to ${total}.`);
   }
-  return { state, messages };
+  return { value: state, messages };
 }

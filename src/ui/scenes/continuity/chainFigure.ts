@@ -14,7 +14,7 @@ import { drawArrow, drawMovingPoint, haloText } from '../../../render/shapes';
 import { h } from '../../kit/dom';
 import type { Plane, PlaneHandle } from '../../parts/plane';
 import { createPlane, fmtPoint } from '../../parts/plane';
-import { theme } from '../../kit/settings';
+import type { FigureTheme } from '../../kit/figureTheme';
 import type { Store } from '../../kit/store';
 import type { ChainCurves } from './chainCurves';
 import type { ChainState, HandleRef } from './chainState';
@@ -34,7 +34,7 @@ const SEGMENT_COLORS_LIGHT = ['#0072B2', '#D55E00'] as const;
 const SEGMENT_COLORS_DARK = ['#56B4E9', '#E69F00'] as const;
 export const JOINT_COLOR = '#009E73';
 
-export function segmentColor(k: number, th: Theme = theme()): string {
+export function segmentColor(k: number, th: Theme): string {
   const dark = th.background === DARK_THEME.background;
   return (dark ? SEGMENT_COLORS_DARK : SEGMENT_COLORS_LIGHT)[k % 2]!;
 }
@@ -59,6 +59,8 @@ export interface ChainFigure {
 export interface ChainFigureOptions {
   /** What the live region adds after "P3 moved to (x, y).": the joint's levels. */
   describeJoint(): string;
+  /** The scheme the figure draws in (the scene's). */
+  readonly theme: FigureTheme;
 }
 
 const LEGENDS: Record<ChainState['basis'], string> = {
@@ -151,7 +153,7 @@ export function createChainFigure(
   function syncHandles(s: ChainState): void {
     const n = s.segments.length;
     const joined = s.level !== 'none';
-    const th = theme();
+    const th = options.theme.current();
     const key = `${s.basis}/${n}/${joined}/${th.background}`;
     let rebuild = false;
     if (key !== layoutKey) {
@@ -188,6 +190,7 @@ export function createChainFigure(
   }
 
   const plane = createPlane({
+    theme: options.theme,
     label:
       'Joined segments: drag any control point, or focus one with Tab and move it with the arrow keys',
     handles() {

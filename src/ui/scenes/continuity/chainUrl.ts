@@ -7,7 +7,8 @@
 import type { GeometryVector, Vec2 } from '../../../math';
 import { CONTINUITY_LEVELS } from '../../../math';
 import { MAX_MAGNITUDE } from '../../kit/numberInput';
-import { quote, readUrlNumber, urlText } from '../../kit/urlState';
+import type { Parsed } from '../../kit/urlState';
+import { quote, readParameter, readUrlNumber, urlText } from '../../kit/urlState';
 import type { ChainBasis, ChainState, LevelChoice } from './chainState';
 import {
   CHAIN_BASES,
@@ -84,10 +85,7 @@ export function parseSegments(raw: string): Result<GeometryVector[]> {
  * level is then made to hold (segment 1 the reference): a hand-written `g` may not obey it,
  * and our own URLs round to 6 decimals, which a G1 direction or a C2 row can notice.
  */
-export function parseChainParams(params: URLSearchParams): {
-  state: ChainState;
-  messages: string[];
-} {
+export function parseChainParams(params: URLSearchParams): Parsed<ChainState> {
   const messages: string[] = [];
   const defaults = defaultChainState();
 
@@ -122,13 +120,7 @@ export function parseChainParams(params: URLSearchParams): {
   }
 
   const n = segments.length;
-  let t = Math.min(defaults.t, n);
-  const tRaw = params.get('t');
-  if (tRaw !== null) {
-    const value = readUrlNumber(tRaw);
-    if (Number.isFinite(value) && value >= 0 && value <= n) t = value;
-    else messages.push(`t=${quote(tRaw)} was ignored: t is a number from 0 to ${n}.`);
-  }
+  const t = readParameter(params, 't', n, messages) ?? Math.min(defaults.t, n);
 
   // The strongest level the chain can hold without running off the map (see withinBounds).
   for (const candidate of levelFallbacks(level)) {
@@ -140,11 +132,11 @@ export function parseChainParams(params: URLSearchParams): {
       );
     }
     return {
-      state: { basis, level: candidate, segments: held, t, playing: false, joint: 0 },
+      value: { basis, level: candidate, segments: held, t, playing: false, joint: 0 },
       messages,
     };
   }
-  return { state: { ...defaults, t: Math.min(t, defaults.segments.length) }, messages };
+  return { value: { ...defaults, t: Math.min(t, defaults.segments.length) }, messages };
 }
 
 export function segmentsParam(segments: readonly GeometryVector[]): string {

@@ -15,7 +15,7 @@ import { createSurface } from '../../../render/surface';
 import { Disposer, h } from '../../kit/dom';
 import { registerFigurePart } from '../../kit/exportSources';
 import { scrubT } from '../../parts/plotScrub';
-import { onSettingsChange, theme } from '../../kit/settings';
+import type { FigureTheme } from '../../kit/figureTheme';
 import type { Store } from '../../kit/store';
 import type { ChainCurves } from './chainCurves';
 import { JOINT_COLOR, segmentColor } from './chainFigure';
@@ -56,6 +56,7 @@ const other = new Float64Array(2);
 export function createDerivativePlots(
   store: Store<ChainState>,
   curves: ChainCurves,
+  figureTheme: FigureTheme,
 ): DerivativePlots {
   const disposer = new Disposer();
   const canvas = h('canvas', { class: 'plot-canvas', 'aria-hidden': 'true' });
@@ -121,7 +122,7 @@ export function createDerivativePlots(
     const s = store.get();
     const n = curves.count;
     if (n === 0) return;
-    const th = theme();
+    const th = figureTheme.current();
     const k = th.strokeScale;
     pen.fillStyle = th.background;
     pen.fillRect(0, 0, surface.width, surface.height);
@@ -342,13 +343,13 @@ export function createDerivativePlots(
     stage,
     cursor,
     tAt(x) {
-      const { left, right } = layout(theme());
+      const { left, right } = layout(figureTheme.current());
       return ((x - left) / (surface.width - left - right)) * store.get().segments.length;
     },
     tMax: () => store.get().segments.length,
     setT: (next) => store.set((s) => ({ ...s, playing: false, t: next(s.t) })),
   });
-  disposer.add(onSettingsChange(() => draw()));
+  disposer.add(figureTheme.onChange(() => draw()));
 
   show(store.get());
   return {

@@ -7,7 +7,7 @@
 import './continuity.css';
 import { basis, continuityAt, jointValues } from '../../../math';
 import { jointReports } from './jointReports';
-import type { JointReport } from '../../../math';
+import type { JointReport, JointValues } from '../../../math';
 import { ChainCurves } from './chainCurves';
 import { createChainFigure } from './chainFigure';
 import type { ChainBasis, ChainState, LevelChoice } from './chainState';
@@ -33,11 +33,10 @@ import {
   heldSentences,
 } from './jointReport';
 import { createPathTControl } from './pathTControl';
-import { Disposer, h } from '../../kit/dom';
-import type { Scene } from '../../kit/scene';
-import { addControl, createSceneFrame } from '../../kit/sceneFrame';
-import { createStore } from '../../kit/store';
-import { storeHistory } from '../../kit/undo';
+import type { Disposer } from '../../kit/dom';
+import { h } from '../../kit/dom';
+import { defineScene } from '../../kit/scene';
+import type { Store } from '../../kit/store';
 import { MAX_MAGNITUDE } from '../../kit/numberInput';
 import { appendTexText, texParagraph } from '../../kit/texText';
 
@@ -65,122 +64,32 @@ function describeChainStep(
   return 'change';
 }
 
-export const continuityScene: Scene = {
-  id: 'continuity',
-  title: 'Continuity across segments',
-  summary: 'Join two segments; enforce C0, G1, C1 or C2 and see the jumps in the derivatives.',
-  mount(host, context) {
-    const disposer = new Disposer();
-    const parsed = parseChainParams(context.params);
-    context.notify(parsed.messages);
-    const store = createStore<ChainState>(parsed.state);
-    disposer.add(() => store.destroy());
-    // Undo tracks the segments, their basis and the level held; t and the joint in view
-    // are how one looks at them (kept, within the path the step puts back).
-    const history = storeHistory(store, {
-      pick: (s) => ({ basis: s.basis, level: s.level, segments: s.segments }),
-      put: (s, v) => ({
-        ...s,
-        ...v,
-        t: Math.min(s.t, v.segments.length),
-        joint: Math.min(s.joint, v.segments.length - 2),
-      }),
-      describe: describeChainStep,
-    });
-    disposer.add(() => history.destroy());
-    const curves = new ChainCurves();
-    curves.update(parsed.state.basis, parsed.state.segments);
-
-    const frame = createSceneFrame({
-      title: 'Continuity across segments',
-      history,
-      intro: [
-        'A long curve is made of cubic segments, and how smoothly they meet is a choice. $C^0$: the points coincide. $G^1$: the velocities also share a direction. $C^1$: the points and the velocities coincide.',
-        'Pick a level and drag any point: the level holds as you move, and the plots show every jump left at the joint. Play rides the path at constant $dt$ — feel the speed change.',
-      ],
-      onReset: () => {
-        message.textContent = '';
-        store.set((s) => defaultChainState(s.basis));
-        requestAnimationFrame(() => figure.plane.fit());
-      },
-    });
+export const scene = defineScene({
+  intro: [
+    'A long curve is made of cubic segments, and how smoothly they meet is a choice. $C^0$: the points coincide. $G^1$: the velocities also share a direction. $C^1$: the points and the velocities coincide.',
+    'Pick a level and drag any point: the level holds as you move, and the plots show every jump left at the joint. Play rides the path at constant $dt$ — feel the speed change.',
+  ],
+  parse: parseChainParams,
+  defaults: (s: ChainState) => defaultChainState(s.basis),
+  params: chainParams,
+  paramsDelayMs: URL_DELAY_MS,
+  // Undo tracks the segments, their basis and the level held; t and the joint in view
+  // are how one looks at them (kept, within the path the step puts back).
+  history: {
+    pick: (s: ChainState) => ({ basis: s.basis, level: s.level, segments: s.segments }),
+    put: (s, v) => ({
+      ...s,
+      ...v,
+      t: Math.min(s.t, v.segments.length),
+      joint: Math.min(s.joint, v.segments.length - 2),
+    }),
+    describe: describeChainStep,
+  },
+  build(kit) {
+    const { store, frame, theme, own } = kit;
     frame.element.classList.add('continuity-scene');
-
-    // The level: a radio group, so arrow keys pick a level and Tab leaves it.
-    const levelInputs = LEVEL_CHOICES.map((level) => {
-      const input = h('input', {
-        type: 'radio',
-        name: 'continuity-level',
-        value: level,
-        class: 'segmented-input',
-      });
-      const label = h(
-        'label',
-        {
-          class: 'segmented-option',
-          title: level === 'none' ? 'Hold nothing' : `${level}: ${LEVEL_MEANING[level]}`,
-        },
-        input,
-        h('span', { text: LEVEL_TEXT[level] }),
-      );
-      disposer.listen(input, 'change', () => {
-        if (input.checked) chooseLevel(level);
-      });
-      return { level, input, label };
-    });
-    const levelGroup = h(
-      'div',
-      {
-        class: 'control continuity-level',
-        role: 'radiogroup',
-        'aria-labelledby': 'continuity-level-label',
-      },
-      h('span', { class: 'control-label', id: 'continuity-level-label', text: 'Continuity' }),
-      h('span', { class: 'segmented' }, ...levelInputs.map((l) => l.label)),
-    );
-
-    const basisSelect = h(
-      'select',
-      { id: 'continuity-basis', class: 'select' },
-      ...CHAIN_BASES.map((id) => h('option', { value: id, text: basis(id).name })),
-    );
-    disposer.listen(basisSelect, 'change', () => {
-      const id = CHAIN_BASES.find((b) => b === basisSelect.value);
-      if (id) store.set((s) => withBasis(s, id as ChainBasis));
-    });
-    const basisControl = h(
-      'div',
-      { class: 'control' },
-      h('label', { for: 'continuity-basis', class: 'control-label', text: 'Basis' }),
-      basisSelect,
-    );
-    const addButton = h('button', { type: 'button', class: 'chip', text: '+ Add segment' });
-    const removeButton = h('button', { type: 'button', class: 'chip', text: '− Remove segment' });
-    disposer.listen(addButton, 'click', () => {
-      store.set(withSegmentAdded);
-      requestAnimationFrame(() => figure.plane.fit());
-    });
-    disposer.listen(removeButton, 'click', () => {
-      store.set(withSegmentRemoved);
-      requestAnimationFrame(() => figure.plane.fit());
-    });
-    addControl(frame, levelGroup, basisControl, addButton, removeButton);
-
-    /** Holds a new level; one that would throw points off the map is declined, politely. */
-    function chooseLevel(level: LevelChoice): void {
-      const current = store.get();
-      const next = tryLevel(current, level);
-      if (!next) {
-        message.textContent = `Holding ${level} across these ${current.segments.length} segments would push points beyond ±${MAX_MAGNITUDE.toLocaleString('en')}, so ${current.level === 'none' ? 'nothing' : current.level} is still held.`;
-        for (const l of levelInputs) l.input.checked = l.level === current.level;
-        return;
-      }
-      message.textContent = '';
-      store.set(next);
-      // Enforcing can move the later segments a long way: keep them in the picture.
-      requestAnimationFrame(() => figure.fitIfOutside());
-    }
-
+    const curves = new ChainCurves();
+    curves.update(store.get().basis, store.get().segments);
     // What is held, and the badges for the joint in view.
     const message = h('p', { class: 'continuity-message', role: 'status' });
     const held = h('div', { class: 'held' });
@@ -189,82 +98,46 @@ export const continuityScene: Scene = {
 
     let report: JointReport | undefined;
     let reportJoint = 0;
-    const figure = createChainFigure(store, curves, {
-      describeJoint: () => (report ? describeHolds(report, reportJoint) : ''),
-    });
-    disposer.add(() => figure.destroy());
-
-    const tControl = createPathTControl(store, curves);
-    disposer.add(() => tControl.destroy());
-    const plots = createDerivativePlots(store, curves);
-    disposer.add(() => plots.destroy());
-    const plotsPart = h(
-      'section',
-      { class: 'part continuity-plots' },
-      h('h2', { class: 'part-title', text: 'Across the joint: position, velocity, acceleration' }),
-      tControl.element,
-      plots.element,
+    const figure = own(
+      createChainFigure(store, curves, {
+        describeJoint: () => (report ? describeHolds(report, reportJoint) : ''),
+        theme,
+      }),
     );
+    const fit = (): void => figure.plane.fit();
+    const level = levelControl(store, kit.disposer, message, () => figure.fitIfOutside());
+    const toolbar = chainControls(store, kit.disposer, fit);
+    kit.controls(level.element, toolbar.basis, toolbar.add, toolbar.remove);
 
-    const table = createJointTable();
-    const jointSelect = h('select', { id: 'continuity-joint', class: 'select' });
-    const jointControl = h(
-      'div',
-      { class: 'control joint-control' },
-      h('label', { for: 'continuity-joint', class: 'control-label', text: 'Joint' }),
-      jointSelect,
-    );
-    table.head.append(jointControl);
-    disposer.listen(jointSelect, 'change', () => {
-      const j = Number(jointSelect.value);
-      if (Number.isInteger(j)) store.set((s) => ({ ...s, joint: j }));
-    });
-
-    // "What's C2?" — the slide's question, answered on request.
-    const tryC2 = h('button', { type: 'button', class: 'chip', text: 'Hold C2 and see' });
-    disposer.listen(tryC2, 'click', () => chooseLevel('C2'));
-    const check = h(
-      'section',
-      { class: 'part check-yourself' },
-      h('h2', { class: 'part-title', text: 'Check yourself' }),
-      h(
-        'details',
-        { class: 'question' },
-        appendTexText(h('summary'), 'The slide asks: what’s $C^2$?'),
-        texParagraph(
-          "$C^2$: the points, the velocities and the second derivatives — the accelerations — all coincide: $Q_1(1) = Q_2(0)$, $Q_1'(1) = Q_2'(0)$ and $Q_1''(1) = Q_2''(0)$. For Bezier segments the last is $P_7 - 2P_6 + P_5 = P_4 - 2P_3 + P_2$. The loftsman’s spline is $C^2$ at every duck: the bottom plot then has no jump at all.",
-          'answer',
-        ),
-        h(
-          'p',
-          { class: 'answer-actions' },
-          tryC2,
-          ' ',
-          h('a', { href: '?scene=spline', text: 'The loftsman’s spline →' }),
-        ),
-      ),
-    );
-
+    const tControl = own(createPathTControl(store, curves));
+    const plots = own(createDerivativePlots(store, curves, theme));
+    const joints = jointPart(store, kit.disposer);
     const grid = h(
       'div',
       { class: 'continuity-grid' },
       h('div', { class: 'area-figure' }, figure.element),
-      h('div', { class: 'area-plots' }, plotsPart),
-      h('div', { class: 'area-joint' }, table.element),
-      h('div', { class: 'area-check' }, check),
+      h(
+        'div',
+        { class: 'area-plots' },
+        h(
+          'section',
+          { class: 'part continuity-plots' },
+          h('h2', {
+            class: 'part-title',
+            text: 'Across the joint: position, velocity, acceleration',
+          }),
+          tControl.element,
+          plots.element,
+        ),
+      ),
+      h('div', { class: 'area-joint' }, joints.element),
+      h(
+        'div',
+        { class: 'area-check' },
+        checkYourself(kit.disposer, () => level.choose('C2')),
+      ),
     );
     frame.body.append(status, grid);
-    host.append(frame.element);
-
-    let urlTimer = 0;
-    disposer.add(() => window.clearTimeout(urlTimer));
-    const scheduleUrl = (): void => {
-      if (urlTimer) return;
-      urlTimer = window.setTimeout(() => {
-        urlTimer = 0;
-        context.setParams(chainParams(store.get()));
-      }, URL_DELAY_MS);
-    };
 
     let shown = { level: '', basis: '', joint: -1, n: 0, several: false };
     const sync = (s: ChainState): void => {
@@ -281,8 +154,7 @@ export const continuityScene: Scene = {
       plots.draw();
       tControl.show(s);
       badges.update(report, j);
-      table.update(j, jointValues(a, 1), jointValues(b, 0), report);
-
+      joints.show(j, n, jointValues(a, 1), jointValues(b, 0), report);
       if (
         s.level !== shown.level ||
         s.basis !== shown.basis ||
@@ -295,33 +167,199 @@ export const continuityScene: Scene = {
         appendTexText(figure.rule, sentences.rule);
       }
       if (s.level !== shown.level) {
-        for (const l of levelInputs) l.input.checked = l.level === s.level;
+        level.show(s.level);
         status.dataset.level = s.level;
       }
-      if (s.basis !== shown.basis) basisSelect.value = s.basis;
-      if (n !== shown.n) {
-        addButton.disabled = n >= MAX_ADDED_SEGMENTS;
-        removeButton.disabled = n <= MIN_SEGMENTS;
-        jointSelect.replaceChildren(
-          ...Array.from({ length: n - 1 }, (_, i) =>
-            h('option', { value: String(i), text: `${i + 1} (t = ${i + 1})` }),
-          ),
-        );
-        jointControl.hidden = n <= 2;
-      }
-      if (jointSelect.value !== String(j)) jointSelect.value = String(j);
+      if (s.basis !== shown.basis) toolbar.showBasis(s.basis);
+      if (n !== shown.n) toolbar.showCount(n);
       shown = { level: s.level, basis: s.basis, joint: j, n, several };
-      scheduleUrl();
     };
     sync(store.get());
-    disposer.add(store.subscribe((s) => sync(s)));
-
+    kit.disposer.add(store.subscribe((s) => sync(s)));
     return {
-      history,
-      destroy() {
-        disposer.dispose();
-        frame.element.remove();
+      fit,
+      onReset: () => {
+        message.textContent = '';
       },
     };
   },
-};
+});
+
+/** The level: a radio group, so arrow keys pick a level and Tab leaves it. */
+function levelControl(
+  store: Store<ChainState>,
+  disposer: Disposer,
+  message: HTMLElement,
+  keepInView: () => void,
+): { element: HTMLElement; choose(level: LevelChoice): void; show(level: LevelChoice): void } {
+  const inputs = LEVEL_CHOICES.map((level) => {
+    const input = h('input', {
+      type: 'radio',
+      name: 'continuity-level',
+      value: level,
+      class: 'segmented-input',
+    });
+    const label = h(
+      'label',
+      {
+        class: 'segmented-option',
+        title: level === 'none' ? 'Hold nothing' : `${level}: ${LEVEL_MEANING[level]}`,
+      },
+      input,
+      h('span', { text: LEVEL_TEXT[level] }),
+    );
+    disposer.listen(input, 'change', () => {
+      if (input.checked) choose(level);
+    });
+    return { level, input, label };
+  });
+  const show = (level: LevelChoice): void => {
+    for (const l of inputs) l.input.checked = l.level === level;
+  };
+  /** Holds a new level; one that would throw points off the map is declined, politely. */
+  function choose(level: LevelChoice): void {
+    const current = store.get();
+    const next = tryLevel(current, level);
+    if (!next) {
+      message.textContent = `Holding ${level} across these ${current.segments.length} segments would push points beyond ±${MAX_MAGNITUDE.toLocaleString('en')}, so ${current.level === 'none' ? 'nothing' : current.level} is still held.`;
+      show(current.level);
+      return;
+    }
+    message.textContent = '';
+    store.set(next);
+    // Enforcing can move the later segments a long way: keep them in the picture.
+    requestAnimationFrame(keepInView);
+  }
+  const element = h(
+    'div',
+    {
+      class: 'control continuity-level',
+      role: 'radiogroup',
+      'aria-labelledby': 'continuity-level-label',
+    },
+    h('span', { class: 'control-label', id: 'continuity-level-label', text: 'Continuity' }),
+    h('span', { class: 'segmented' }, ...inputs.map((l) => l.label)),
+  );
+  return { element, choose, show };
+}
+
+/** The basis of every segment, and a segment more or less. */
+function chainControls(
+  store: Store<ChainState>,
+  disposer: Disposer,
+  fit: () => void,
+): {
+  basis: HTMLElement;
+  add: HTMLButtonElement;
+  remove: HTMLButtonElement;
+  showBasis(id: ChainBasis): void;
+  showCount(n: number): void;
+} {
+  const basisSelect = h(
+    'select',
+    { id: 'continuity-basis', class: 'select' },
+    ...CHAIN_BASES.map((id) => h('option', { value: id, text: basis(id).name })),
+  );
+  disposer.listen(basisSelect, 'change', () => {
+    const id = CHAIN_BASES.find((b) => b === basisSelect.value);
+    if (id) store.set((s) => withBasis(s, id as ChainBasis));
+  });
+  const add = h('button', { type: 'button', class: 'chip', text: '+ Add segment' });
+  const remove = h('button', { type: 'button', class: 'chip', text: '− Remove segment' });
+  disposer.listen(add, 'click', () => {
+    store.set(withSegmentAdded);
+    requestAnimationFrame(fit);
+  });
+  disposer.listen(remove, 'click', () => {
+    store.set(withSegmentRemoved);
+    requestAnimationFrame(fit);
+  });
+  return {
+    basis: h(
+      'div',
+      { class: 'control' },
+      h('label', { for: 'continuity-basis', class: 'control-label', text: 'Basis' }),
+      basisSelect,
+    ),
+    add,
+    remove,
+    showBasis(id) {
+      basisSelect.value = id;
+    },
+    showCount(n) {
+      add.disabled = n >= MAX_ADDED_SEGMENTS;
+      remove.disabled = n <= MIN_SEGMENTS;
+    },
+  };
+}
+
+/** The table of the joint in view, with its picker once there are several joints. */
+function jointPart(
+  store: Store<ChainState>,
+  disposer: Disposer,
+): { element: HTMLElement; show: JointShow } {
+  const table = createJointTable();
+  const jointSelect = h('select', { id: 'continuity-joint', class: 'select' });
+  const jointControl = h(
+    'div',
+    { class: 'control joint-control' },
+    h('label', { for: 'continuity-joint', class: 'control-label', text: 'Joint' }),
+    jointSelect,
+  );
+  table.head.append(jointControl);
+  disposer.listen(jointSelect, 'change', () => {
+    const j = Number(jointSelect.value);
+    if (Number.isInteger(j)) store.set((s) => ({ ...s, joint: j }));
+  });
+  let count = 0;
+  const show: JointShow = (j, n, end, start, report) => {
+    table.update(j, end, start, report);
+    if (n !== count) {
+      count = n;
+      jointSelect.replaceChildren(
+        ...Array.from({ length: n - 1 }, (_, i) =>
+          h('option', { value: String(i), text: `${i + 1} (t = ${i + 1})` }),
+        ),
+      );
+      jointControl.hidden = n <= 2;
+    }
+    if (jointSelect.value !== String(j)) jointSelect.value = String(j);
+  };
+  return { element: table.element, show };
+}
+
+/** Shows joint `j` of a chain of `n` segments: the values either side, the report. */
+type JointShow = (
+  j: number,
+  n: number,
+  end: JointValues,
+  start: JointValues,
+  report: JointReport,
+) => void;
+
+/** "What's C2?" — the slide's question, answered on request. */
+function checkYourself(disposer: Disposer, tryC2: () => void): HTMLElement {
+  const button = h('button', { type: 'button', class: 'chip', text: 'Hold C2 and see' });
+  disposer.listen(button, 'click', tryC2);
+  return h(
+    'section',
+    { class: 'part check-yourself' },
+    h('h2', { class: 'part-title', text: 'Check yourself' }),
+    h(
+      'details',
+      { class: 'question' },
+      appendTexText(h('summary'), 'The slide asks: what’s $C^2$?'),
+      texParagraph(
+        "$C^2$: the points, the velocities and the second derivatives — the accelerations — all coincide: $Q_1(1) = Q_2(0)$, $Q_1'(1) = Q_2'(0)$ and $Q_1''(1) = Q_2''(0)$. For Bezier segments the last is $P_7 - 2P_6 + P_5 = P_4 - 2P_3 + P_2$. The loftsman’s spline is $C^2$ at every duck: the bottom plot then has no jump at all.",
+        'answer',
+      ),
+      h(
+        'p',
+        { class: 'answer-actions' },
+        button,
+        ' ',
+        h('a', { href: '?scene=spline', text: 'The loftsman’s spline →' }),
+      ),
+    ),
+  );
+}

@@ -10,7 +10,7 @@ import { GEOMETRY_DASHES } from '../../../render/palette';
 import { drawArrow, drawMovingPoint, haloText, strokeSamples } from '../../../render/shapes';
 import { Disposer, h } from '../../kit/dom';
 import { createPlane, fmtPoint } from '../../parts/plane';
-import { theme } from '../../kit/settings';
+import type { FigureTheme } from '../../kit/figureTheme';
 import type { Store } from '../../kit/store';
 import type { CubicState } from './state';
 import { CHAIN, ROW_NAMES, chainTips, moveTip, weightedTips } from './state';
@@ -26,7 +26,7 @@ export const TIP_LABELS = ['d', '+c', '+b', '+a'] as const;
 
 const SAMPLES = 201;
 
-export function createCubicFigure(store: Store<CubicState>): CubicFigure {
+export function createCubicFigure(store: Store<CubicState>, theme: FigureTheme): CubicFigure {
   const disposer = new Disposer();
   const samples = new Float64Array(SAMPLES * 2);
   let sampled: CubicState['c'] | undefined;
@@ -39,6 +39,7 @@ export function createCubicFigure(store: Store<CubicState>): CubicFigure {
   };
 
   const plane = createPlane({
+    theme,
     label:
       'The cubic Q(t) = T·C: drag the tips of the rows d, c, b, a, or focus one and use the arrow keys',
     handles() {
@@ -50,7 +51,7 @@ export function createCubicFigure(store: Store<CubicState>): CubicFigure {
         return {
           label: TIP_LABELS[link]!,
           position,
-          color: theme().geometry[i] ?? '#333',
+          color: theme.current().geometry[i] ?? '#333',
           shape: link === 0 ? 'point' : 'tangent',
           description:
             link === 0

@@ -11,56 +11,35 @@ import { createConstraintPrompt, createCoefficientTable, createCubicMatrices } f
 import { createCubicFigure } from './cubicFigure';
 import type { CubicState } from './state';
 import { cubicParams, defaultCubicState, parseCubicParams } from './state';
-import { Disposer, h } from '../../kit/dom';
-import type { Scene } from '../../kit/scene';
+import { h } from '../../kit/dom';
+import { defineScene } from '../../kit/scene';
 import { createTControl } from '../../parts/tControl';
-import { addControl, createSceneFrame } from '../../kit/sceneFrame';
-import { createStore } from '../../kit/store';
-import { storeHistory } from '../../kit/undo';
 
-export const cubicScene: Scene = {
-  id: 'cubic',
-  title: 'The cubic in the power basis',
-  summary:
-    'Edit the coefficients C (rows a, b, c, d); watch Q(t) = T·C and its velocity Q′(t) = T′·C.',
-  mount(host, context) {
-    const disposer = new Disposer();
-    const { state, messages } = parseCubicParams(context.params);
-    context.notify(messages);
-    const store = createStore(state);
-    disposer.add(() => store.destroy());
-    // Undo tracks C; t, play and the sum's drawing are how one looks at it.
-    const history = storeHistory(store, {
-      pick: (s) => s.c,
-      put: (s, c) => ({ ...s, c }),
-    });
-    disposer.add(() => history.destroy());
-
-    const frame = createSceneFrame({
-      title: this.title,
-      history,
-      intro: [
-        'Each coordinate is a cubic, $x(t) = a_x t^3 + b_x t^2 + c_x t + d_x$; with the coefficients as the rows of $\\mathbf{C}$, the curve is $\\mathbf{Q}(t) = \\mathbf{T}\\,\\mathbf{C}$.',
-        "Its velocity is $\\mathbf{Q}'(t) = [3t^2\\;2t\\;1\\;0]\\,\\mathbf{C}$: at $t = 0$ that is the row $c$, just as $Q(0)$ is $d$. Drag a row's tip or type a number.",
-      ],
-      onReset: () => {
-        store.set(defaultCubicState());
-        requestAnimationFrame(() => figure.fit());
-      },
-    });
-
-    const tControl = createTControl(store);
+export const scene = defineScene({
+  intro: [
+    'Each coordinate is a cubic, $x(t) = a_x t^3 + b_x t^2 + c_x t + d_x$; with the coefficients as the rows of $\\mathbf{C}$, the curve is $\\mathbf{Q}(t) = \\mathbf{T}\\,\\mathbf{C}$.',
+    "Its velocity is $\\mathbf{Q}'(t) = [3t^2\\;2t\\;1\\;0]\\,\\mathbf{C}$: at $t = 0$ that is the row $c$, just as $Q(0)$ is $d$. Drag a row's tip or type a number.",
+  ],
+  parse: parseCubicParams,
+  defaults: defaultCubicState,
+  params: cubicParams,
+  // Undo tracks C; t, play and the sum's drawing are how one looks at it.
+  history: {
+    pick: (s: CubicState) => s.c,
+    put: (s, c) => ({ ...s, c }),
+  },
+  build({ store, frame, theme, context, disposer, controls, own }) {
+    const tControl = own(createTControl(store));
     const sum = h('input', { type: 'checkbox', id: 'cubic-sum' });
-    addControl(
-      frame,
+    controls(
       tControl.element,
       h('label', { class: 'check' }, sum, ' Show T·C as a sum, tip to tail'),
     );
 
-    const figure = createCubicFigure(store);
-    const matrices = createCubicMatrices(store);
-    const table = createCoefficientTable(store);
-    const prompt = createConstraintPrompt(context.answers);
+    const figure = own(createCubicFigure(store, theme));
+    const matrices = own(createCubicMatrices(store));
+    const table = own(createCoefficientTable(store));
+    const prompt = own(createConstraintPrompt(context.answers));
     frame.body.append(
       h(
         'div',
@@ -70,27 +49,12 @@ export const cubicScene: Scene = {
         h('div', { class: 'cubic-area-matrices' }, matrices.element),
       ),
     );
-    host.append(frame.element);
-
     const sync = (s: CubicState): void => {
       sum.checked = s.showSum;
-      context.setParams(cubicParams(s));
     };
-    sync(state);
+    sync(store.get());
     disposer.add(store.subscribe(sync));
     disposer.listen(sum, 'change', () => store.set((s) => ({ ...s, showSum: sum.checked })));
-
-    return {
-      history,
-      destroy() {
-        figure.destroy();
-        matrices.destroy();
-        table.destroy();
-        prompt.destroy();
-        tControl.destroy();
-        disposer.dispose();
-        host.replaceChildren();
-      },
-    };
+    return { fit: () => figure.fit() };
   },
-};
+});

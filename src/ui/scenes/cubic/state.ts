@@ -6,7 +6,8 @@
  */
 import type { Matrix, Vec2 } from '../../../math';
 import { MAX_MAGNITUDE } from '../../kit/numberInput';
-import { quote, readUrlNumber, urlText } from '../../kit/urlState';
+import type { Parsed } from '../../kit/urlState';
+import { quote, readParameter, readUrlNumber, urlText } from '../../kit/urlState';
 
 export interface CubicState {
   /** Rows a, b, c, d; columns x, y. */
@@ -117,10 +118,7 @@ export function cubicParams(s: CubicState): Record<string, string> {
 }
 
 /** The state a URL asks for, and polite messages about what was ignored. */
-export function parseCubicParams(params: URLSearchParams): {
-  state: CubicState;
-  messages: string[];
-} {
+export function parseCubicParams(params: URLSearchParams): Parsed<CubicState> {
   const messages: string[] = [];
   let state = defaultCubicState();
   const cRaw = params.get('C');
@@ -129,11 +127,7 @@ export function parseCubicParams(params: URLSearchParams): {
     if (parsed.ok) state = { ...state, c: parsed.value };
     else messages.push(`The coefficients C=${quote(cRaw)} were ignored: ${parsed.why}`);
   }
-  const tRaw = params.get('t');
-  if (tRaw !== null) {
-    const t = readUrlNumber(tRaw);
-    if (Number.isFinite(t) && t >= 0 && t <= 1) state = { ...state, t };
-    else messages.push(`t=${quote(tRaw)} was ignored: t is a number from 0 to 1.`);
-  }
-  return { state, messages };
+  const t = readParameter(params, 't', 1, messages);
+  if (t !== undefined) state = { ...state, t };
+  return { value: state, messages };
 }

@@ -7,48 +7,30 @@ import type { BasisId } from '../../../math';
 import { createCurveWorkbench } from '../../parts/curveWorkbench';
 import type { CurveFigureState } from '../../parts/curveState';
 import { CURVE_HISTORY, defaultCurveState, withBasis } from '../../parts/curveState';
-import { Disposer, h } from '../../kit/dom';
-import type { Scene } from '../../kit/scene';
-import { createStore } from '../../kit/store';
+import { h } from '../../kit/dom';
+import { defineScene } from '../../kit/scene';
 import { createTControl } from '../../parts/tControl';
-import { createHistoryControls, storeHistory, watchGestures } from '../../kit/undo';
 import { curveParams } from '../../kit/urlState';
-import { initialCurveState, stateCheckbox } from '../../parts/curveScene';
+import { parseCurveScene, stateCheckbox } from '../../parts/curveScene';
 
-export const labScene: Scene = {
-  id: 'lab',
-  title: 'Lab',
-  summary:
-    'Free play: one curve in any basis; switch bases and the shape stays while G is converted.',
-  mount(host, context) {
-    const disposer = new Disposer();
-    const { state, messages } = initialCurveState(context.params, 'bezier');
-    context.notify(messages);
-    const store = createStore(state);
-    disposer.add(() => store.destroy());
-    const history = storeHistory(store, CURVE_HISTORY);
-    disposer.add(() => history.destroy());
-
+export const scene = defineScene<CurveFigureState>({
+  parse: (params) => parseCurveScene('lab', params),
+  // Reset keeps the basis.
+  defaults: (s) => defaultCurveState(s.basis),
+  params: (s) => curveParams(s.basis, s.geometry, s.t),
+  history: CURVE_HISTORY,
+  build({ store, frame, theme, disposer, controls, own }) {
     const basisSelect = h(
       'select',
       { id: 'lab-basis', class: 'select' },
       ...BASIS_IDS.map((id) => h('option', { value: id, text: basis(id).name })),
     );
-    basisSelect.value = state.basis;
+    basisSelect.value = store.get().basis;
     const velocity = stateCheckbox(store, disposer, 'Velocity', 'showVelocity');
     const hull = stateCheckbox(store, disposer, 'Convex hull', 'showHull');
     const compare = h('input', { type: 'checkbox' });
-    const historyControls = createHistoryControls(history, {
-      onReset: () => {
-        store.set((s) => defaultCurveState(s.basis));
-        requestAnimationFrame(() => bench.curve.fit());
-      },
-    });
-    const tControl = createTControl(store);
-    disposer.add(() => tControl.destroy());
-    const toolbar = h(
-      'div',
-      { class: 'toolbar', role: 'toolbar', 'aria-label': 'Lab controls' },
+    const tControl = own(createTControl(store));
+    controls(
       h(
         'div',
         { class: 'control' },
@@ -59,35 +41,23 @@ export const labScene: Scene = {
       velocity.label,
       hull.label,
       h('label', { class: 'check' }, compare, ' Compare families'),
-      historyControls.element,
     );
-    const bench = createCurveWorkbench(store);
-    disposer.add(() => bench.destroy());
-    host.append(toolbar, bench.element);
-    disposer.add(watchGestures(bench.element, history));
+    const bench = own(createCurveWorkbench(store, theme));
+    frame.body.append(bench.element);
 
     const sync = (s: CurveFigureState): void => {
       if (basisSelect.value !== s.basis) basisSelect.value = s.basis;
       // The hull property belongs to bases whose geometry is all points.
       hull.input.disabled = s.basis === 'hermite';
       hull.label.classList.toggle('disabled', s.basis === 'hermite');
-      context.setParams(curveParams(s.basis, s.geometry, s.t));
     };
-    sync(state);
+    sync(store.get());
     disposer.add(store.subscribe(sync));
-
     disposer.listen(basisSelect, 'change', () => {
       const id = basisSelect.value;
       if (BASIS_IDS.includes(id as BasisId)) store.set((s) => withBasis(s, id as BasisId));
     });
     disposer.listen(compare, 'change', () => bench.setCompare(compare.checked));
-
-    return {
-      history,
-      destroy() {
-        disposer.dispose();
-        toolbar.remove();
-      },
-    };
+    return { fit: () => bench.curve.fit() };
   },
-};
+});

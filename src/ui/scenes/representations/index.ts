@@ -13,7 +13,7 @@ import type { Theme } from '../../../render/palette';
 import type { Pen } from '../../../render/pen';
 import { drawHandle, haloText } from '../../../render/shapes';
 import { colorTex } from '../../../tex/matrixTex';
-import { Disposer, h } from '../../kit/dom';
+import { h } from '../../kit/dom';
 import { renderTex } from '../../kit/katexView';
 import { bindNumberField } from '../../parts/numberField';
 import type { Plane, PlaneHandle } from '../../parts/plane';
@@ -31,14 +31,12 @@ import {
   parseRepresentationsParams,
   representationsParams,
 } from './circle';
-import type { Scene } from '../../kit/scene';
-import { addControl, createSceneFrame } from '../../kit/sceneFrame';
-import { onSettingsChange, settings, theme } from '../../kit/settings';
-import { bindSliderKeys } from '../../kit/sliderKeys';
-import { createStore } from '../../kit/store';
-import { storeHistory } from '../../kit/undo';
+import type { Disposer } from '../../kit/dom';
+import type { SceneKit } from '../../kit/scene';
+import { defineScene } from '../../kit/scene';
 import { texParagraph } from '../../kit/texText';
 import { keyboardScrollable } from '../../kit/scrollable';
+import { createPlayControl } from '../../parts/tControl';
 
 /** The explicit halves differ in colour and line style (solid, dashed), so colour is never the only cue. */
 const LOWER_DASH = [9, 5];
@@ -63,7 +61,7 @@ const DARK_COLORS: typeof LIGHT_COLORS = {
   point: '#2fc89a',
   line: '#CC79A7',
 };
-const colors = (): typeof LIGHT_COLORS => (settings().dark ? DARK_COLORS : LIGHT_COLORS);
+const colors = (th: Theme): typeof LIGHT_COLORS => (th.dark ? DARK_COLORS : LIGHT_COLORS);
 
 /** Seconds for u to run once round the circle while playing. */
 const SWEEP_SECONDS = 6;
@@ -109,15 +107,15 @@ function drawExplicit(pen: Pen, cam: Camera, th: Theme, s: RepresentationsState)
   pen.save();
   pen.lineWidth = 3 * k;
   pen.lineCap = 'round';
-  pen.strokeStyle = colors().upper;
+  pen.strokeStyle = colors(th).upper;
   strokePolyline(pen, cam, UPPER_HALF);
-  pen.strokeStyle = colors().lower;
+  pen.strokeStyle = colors(th).lower;
   pen.setLineDash(LOWER_DASH.map((d) => d * k));
   strokePolyline(pen, cam, LOWER_HALF);
   pen.setLineDash([]);
   // The vertical line x = c across the whole view.
   const [sx] = worldToScreen(cam, s.c, 0);
-  pen.strokeStyle = colors().line;
+  pen.strokeStyle = colors(th).line;
   pen.lineWidth = 2 * k;
   pen.beginPath();
   pen.moveTo(sx, 0);
@@ -130,7 +128,7 @@ function drawExplicit(pen: Pen, cam: Camera, th: Theme, s: RepresentationsState)
     const at = worldToScreen(cam, s.c, y);
     const lower = y < 0 || (ys.length === 2 && i === 1);
     drawHandle(pen, at, {
-      color: lower ? colors().lower : colors().upper,
+      color: lower ? colors(th).lower : colors(th).upper,
       ring: th.handleRing,
       radius: 6 * Math.sqrt(k),
       shape: lower ? 'tangent' : 'point',
@@ -145,7 +143,7 @@ function drawExplicit(pen: Pen, cam: Camera, th: Theme, s: RepresentationsState)
       text,
       right ? at[0] + 10 * k : at[0] - 10 * k - w,
       at[1] - 6 * k,
-      lower ? colors().lower : colors().upper,
+      lower ? colors(th).lower : colors(th).upper,
       th.background,
       font,
     );
@@ -159,7 +157,7 @@ function drawExplicit(pen: Pen, cam: Camera, th: Theme, s: RepresentationsState)
     label,
     sx + 10 * k + w < cam.width - 4 ? sx + 10 * k : sx - 10 * k - w,
     handleY + th.fontSize + 12 * k,
-    colors().line,
+    colors(th).line,
     th.background,
     font,
   );
@@ -178,7 +176,7 @@ function drawImplicit(pen: Pen, cam: Camera, th: Theme, s: RepresentationsState)
   const px = cell * cam.scale;
   pen.save();
   for (let pass = 0; pass < 2; pass++) {
-    pen.fillStyle = pass === 0 ? colors().insideFill : colors().outsideFill;
+    pen.fillStyle = pass === 0 ? colors(th).insideFill : colors(th).outsideFill;
     pen.beginPath();
     for (let i = i0; i < i1; i++) {
       for (let j = j0; j < j1; j++) {
@@ -199,7 +197,7 @@ function drawImplicit(pen: Pen, cam: Camera, th: Theme, s: RepresentationsState)
       if (((i + j) & 1) !== 0) continue;
       const v = implicitValue((i + 0.5) * cell, (j + 0.5) * cell);
       const [x, y] = worldToScreen(cam, (i + 0.5) * cell, (j + 0.5) * cell);
-      pen.fillStyle = v < 0 ? colors().insideInk : colors().outsideInk;
+      pen.fillStyle = v < 0 ? colors(th).insideInk : colors(th).outsideInk;
       pen.globalAlpha = 0.55;
       pen.fillText(v < 0 ? '−' : '+', x, y);
     }
@@ -246,7 +244,7 @@ function drawImplicit(pen: Pen, cam: Camera, th: Theme, s: RepresentationsState)
     `f = ${signed(v)}`,
     at[0] + 10 * k,
     at[1] + 20 * k,
-    v < 0 ? colors().insideInk : v > 0 ? colors().outsideInk : th.curve,
+    v < 0 ? colors(th).insideInk : v > 0 ? colors(th).outsideInk : th.curve,
     th.background,
     `600 ${th.fontSize + 1}px ${th.fontFamily}`,
   );
@@ -287,7 +285,7 @@ function drawParametric(pen: Pen, cam: Camera, th: Theme, s: RepresentationsStat
   const q = parametricPoint(s.u);
   const qs = worldToScreen(cam, q[0], q[1]);
   const r = 0.55 * cam.scale;
-  pen.strokeStyle = colors().point;
+  pen.strokeStyle = colors(th).point;
   pen.lineWidth = 2 * k;
   pen.beginPath();
   pen.arc(o[0], o[1], r, 0, -s.u, true);
@@ -299,7 +297,7 @@ function drawParametric(pen: Pen, cam: Camera, th: Theme, s: RepresentationsStat
   pen.lineTo(qs[0], qs[1]);
   pen.stroke();
   pen.setLineDash([5 * k, 4 * k]);
-  pen.strokeStyle = colors().point;
+  pen.strokeStyle = colors(th).point;
   pen.beginPath();
   pen.moveTo(qs[0], qs[1]);
   pen.lineTo(qs[0], o[1]);
@@ -314,7 +312,7 @@ function drawParametric(pen: Pen, cam: Camera, th: Theme, s: RepresentationsStat
     'u',
     o[0] + Math.cos(mid) * (r + 6 * k),
     o[1] - Math.sin(mid) * (r + 6 * k) + th.fontSize / 2,
-    colors().point,
+    colors(th).point,
     th.background,
     `italic ${font}`,
   );
@@ -323,7 +321,7 @@ function drawParametric(pen: Pen, cam: Camera, th: Theme, s: RepresentationsStat
     'f(u)',
     qs[0] - 14 * k,
     o[1] + (q[1] >= 0 ? th.fontSize + 10 : -6),
-    colors().point,
+    colors(th).point,
     th.background,
     font,
   );
@@ -332,68 +330,135 @@ function drawParametric(pen: Pen, cam: Camera, th: Theme, s: RepresentationsStat
     'g(u)',
     o[0] + (q[0] >= 0 ? -42 * k : 6),
     qs[1] + 6,
-    colors().point,
+    colors(th).point,
     th.background,
     font,
   );
 }
 
 /** The explicit form, its halves coloured as drawn. */
-const explicitTex = (): string =>
-  `y = ${colorTex('+\\sqrt{4 - x^2}', colors().upper)} \\;\\text{or}\\; y = ${colorTex('-\\sqrt{4 - x^2}', colors().lower)}`;
+const explicitTex = (th: Theme): string =>
+  `y = ${colorTex('+\\sqrt{4 - x^2}', colors(th).upper)} \\;\\text{or}\\; y = ${colorTex('-\\sqrt{4 - x^2}', colors(th).lower)}`;
 
-export const representationsScene: Scene = {
-  id: 'representations',
-  title: 'Three ways to write a curve',
-  summary:
-    'A curve that is not a function: explicit y = f(x) fails, implicit f(x, y) = 0 is a level set, parametric (f(u), g(u)) traces it.',
-  mount(host, context) {
-    const disposer = new Disposer();
-    const parsed = parseRepresentationsParams(context.params);
-    context.notify(parsed.messages);
-    const store = createStore<RepresentationsState>(parsed.value);
-    disposer.add(() => store.destroy());
-    // Undo tracks the line x = c and the probe; u, like t, is where one looks along the curve.
-    const history = storeHistory(store, {
-      pick: (s) => ({ c: s.c, probe: s.probe }),
-      put: (s, v) => ({ ...s, ...v }),
-    });
-    disposer.add(() => history.destroy());
+export const scene = defineScene({
+  intro: [
+    'The slide asks: what if the curve isn’t a function? Here one circle of radius 2 is written the slide’s three ways.',
+    'Explicitly, one $x$ may need two values of $y$, so $y = f(x)$ breaks into two halves; implicitly, $f(x, y) = 0$ holds the whole curve but hands you no points; parametrically, each $u$ gives one point, and $u$ sweeps the whole curve.',
+  ],
+  parse: parseRepresentationsParams,
+  defaults: defaultRepresentationsState,
+  params: representationsParams,
+  // Undo tracks the line x = c and the probe; u, like t, is where one looks along the curve.
+  history: {
+    pick: (s: RepresentationsState) => ({ c: s.c, probe: s.probe }),
+    put: (s, v) => ({ ...s, ...v }),
+  },
+  build(kit) {
+    const views = [explicitView(kit), implicitView(kit), parametricView(kit)];
+    kit.controls(...views.flatMap((v) => (v.control ? [v.control] : [])));
+    kit.frame.body.append(h('div', { class: 'repr-grid' }, ...views.map((v) => v.element)));
+    kit.disposer.add(
+      kit.store.subscribe((s, previous) => views.forEach((v) => v.show(s, previous))),
+    );
+    // A change of colour scheme recolours the handles and the explicit formula.
+    kit.disposer.add(kit.theme.onChange(() => views.forEach((v) => v.recolor())));
+    views.forEach((v) => v.show(kit.store.get()));
+  },
+});
 
-    const frame = createSceneFrame({
-      title: this.title,
-      history,
-      intro: [
-        'The slide asks: what if the curve isn’t a function? Here one circle of radius 2 is written the slide’s three ways.',
-        'Explicitly, one $x$ may need two values of $y$, so $y = f(x)$ breaks into two halves; implicitly, $f(x, y) = 0$ holds the whole curve but hands you no points; parametrically, each $u$ gives one point, and $u$ sweeps the whole curve.',
-      ],
-      onReset: () => store.set(defaultRepresentationsState()),
-    });
+/** One of the three forms: its panel, a control in the toolbar, and how it shows a state. */
+interface FormView {
+  readonly element: HTMLElement;
+  readonly control?: HTMLElement;
+  show(s: RepresentationsState, previous?: RepresentationsState): void;
+  recolor(): void;
+}
 
-    // Explicit: the vertical-line test.
-    const cInput = h('input', {
-      id: 'repr-c',
-      'data-history-name': 'c',
-      type: 'text',
-      inputmode: 'decimal',
-      class: 'repr-number',
-    });
-    // The app's one field rule (numberField): refused or clamped, said politely beside it.
-    const cMessage = h('span', {
-      id: 'repr-c-message',
-      class: 'field-message',
-      role: 'status',
-      'aria-live': 'polite',
-    });
-    const countOut = h('strong', { 'data-explicit': 'count' });
-    const countUnit = h('span');
-    const yList = h('span', { class: 'y-list' });
-    const explicitVerdict = h('p', { class: 'repr-verdict' });
-    const explicitPlane = createPlane({
+/** A view's handles, made again only for a new state (or a new scheme, after `reset`). */
+function memoHandles(make: (s: RepresentationsState) => PlaneHandle[]): {
+  get(s: RepresentationsState): PlaneHandle[];
+  reset(): void;
+} {
+  let madeFor: RepresentationsState | undefined;
+  let made: PlaneHandle[] = [];
+  return {
+    get(s) {
+      if (s !== madeFor) {
+        madeFor = s;
+        made = make(s);
+      }
+      return made;
+    },
+    reset: () => (madeFor = undefined),
+  };
+}
+
+/** A form's panel: its name, its formula (typeset), its plane and its readout. */
+function panel(
+  disposer: Disposer,
+  view: string,
+  name: string,
+  tex: string,
+  plane: Plane,
+  readout: HTMLElement,
+): HTMLElement {
+  const formula = h('div', { class: 'repr-formula', 'data-formula': view });
+  renderTex(formula, tex, true);
+  disposer.add(keyboardScrollable(formula, `${name} formula`));
+  return h(
+    'section',
+    { class: 'part repr-panel', 'data-view': view, 'aria-label': `${name} form` },
+    h('h2', { class: 'part-title', text: name }),
+    formula,
+    h('figure', { class: 'repr-figure' }, plane.element, plane.live),
+    readout,
+  );
+}
+
+function explicitSentence(s: RepresentationsState): string {
+  const ys = explicitValues(s.c);
+  return ys.length === 0
+    ? `x = ${exact(s.c)} misses the circle: no value of y.`
+    : `x = ${exact(s.c)} meets the circle at ${ys.length === 1 ? '1 point' : '2 points'}: y = ${ys.map(fmt).join(' and y = ')}.`;
+}
+
+/** Explicit: the vertical-line test, with x = c typed or dragged. */
+function explicitView({ store, theme, disposer, own }: SceneKit<RepresentationsState>): FormView {
+  const cInput = h('input', {
+    id: 'repr-c',
+    'data-history-name': 'c',
+    type: 'text',
+    inputmode: 'decimal',
+    class: 'repr-number',
+  });
+  // The app's one field rule (numberField): refused or clamped, said politely beside it.
+  const cMessage = h('span', {
+    id: 'repr-c-message',
+    class: 'field-message',
+    role: 'status',
+    'aria-live': 'polite',
+  });
+  const countOut = h('strong', { 'data-explicit': 'count' });
+  const countUnit = h('span');
+  const yList = h('span', { class: 'y-list' });
+  const verdict = h('p', { class: 'repr-verdict' });
+  const cValue = h('span', { 'data-explicit': 'c' });
+  const handles = memoHandles((s) => [
+    {
+      label: 'x = c',
+      position: [s.c, LINE_HANDLE_Y],
+      color: colors(theme.current()).line,
+      shape: 'tangent',
+      description: `Vertical line x = ${exact(s.c)}`,
+    },
+  ]);
+  const plane = own(
+    createPlane({
       caption: 'Explicit: y = f(x)',
       label:
         'Explicit view: the halves y = +√(4 − x²) and y = −√(4 − x²) and the vertical line x = c. Focus the line’s handle and use the left and right arrow keys.',
-      handles: () => explicitHandles(store.get()),
+      theme,
+      handles: () => handles.get(store.get()),
       moveHandle(_i, to) {
         store.set((s) => ({ ...s, c: Math.max(-C_LIMIT, Math.min(C_LIMIT, to[0])) }));
       },
@@ -406,64 +471,121 @@ export const representationsScene: Scene = {
       describe: () =>
         `The circle x² + y² = 4 written as two halves, y = +√(4 − x²) and y = −√(4 − x²). ${explicitSentence(store.get())}`,
       announce: () => explicitSentence(store.get()),
-    });
-    let explicitFor: RepresentationsState | undefined;
-    let explicitList: PlaneHandle[] = [];
-    function explicitHandles(s: RepresentationsState): PlaneHandle[] {
-      if (s !== explicitFor) {
-        explicitFor = s;
-        explicitList = [
-          {
-            label: 'x = c',
-            position: [s.c, LINE_HANDLE_Y],
-            color: colors().line,
-            shape: 'tangent',
-            description: `Vertical line x = ${exact(s.c)}`,
-          },
-        ];
-      }
-      return explicitList;
-    }
-    function explicitSentence(s: RepresentationsState): string {
-      const ys = explicitValues(s.c);
-      return ys.length === 0
-        ? `x = ${exact(s.c)} misses the circle: no value of y.`
-        : `x = ${exact(s.c)} meets the circle at ${ys.length === 1 ? '1 point' : '2 points'}: y = ${ys.map(fmt).join(' and y = ')}.`;
-    }
-
-    const cValue = h('span', { 'data-explicit': 'c' });
-    const explicitPanel = panel(
-      'explicit',
-      'Explicit',
-      explicitTex(),
-      explicitPlane,
+    }),
+  );
+  const element = panel(
+    disposer,
+    'explicit',
+    'Explicit',
+    explicitTex(theme.current()),
+    plane,
+    h(
+      'div',
+      { class: 'repr-readout' },
       h(
-        'div',
-        { class: 'repr-readout' },
-        h(
-          'p',
-          { class: 'repr-line' },
-          'x = ',
-          cValue,
-          ' meets the circle at ',
-          countOut,
-          countUnit,
-          ':',
-        ),
-        h('p', { class: 'repr-line' }, yList),
-        explicitVerdict,
+        'p',
+        { class: 'repr-line' },
+        'x = ',
+        cValue,
+        ' meets the circle at ',
+        countOut,
+        countUnit,
+        ':',
       ),
-    );
+      h('p', { class: 'repr-line' }, yList),
+      verdict,
+    ),
+  );
+  bindNumberField(
+    cInput,
+    {
+      label: () => 'c',
+      current: () => store.get().c,
+      commit: (c) => store.set((s) => ({ ...s, c })),
+      message: cMessage,
+      restore: () => {
+        cInput.value = exact(store.get().c);
+      },
+      max: C_LIMIT,
+      format: exact,
+      on: 'change',
+    },
+    disposer,
+  );
+  const control = h(
+    'div',
+    { class: 'control' },
+    h('label', { for: 'repr-c', class: 'control-label' }, h('i', { text: 'x' }), ' = c'),
+    cInput,
+    cMessage,
+  );
+  return {
+    element,
+    control,
+    show(s, previous) {
+      if (previous && previous.c === s.c) return;
+      plane.render();
+      const ys = explicitValues(s.c);
+      if (!cInput.matches(':focus')) {
+        cInput.value = exact(s.c);
+        cInput.removeAttribute('aria-invalid');
+        cMessage.textContent = '';
+      }
+      countOut.textContent = String(ys.length);
+      cValue.textContent = exact(s.c);
+      countUnit.textContent = ys.length === 1 ? ' point' : ' points';
+      yList.replaceChildren(...yValues(s.c, ys));
+      verdict.textContent =
+        ys.length === 2
+          ? 'One x, two values of y: the vertical-line test fails, so no single function y = f(x) draws the circle — it takes two, one per half.'
+          : ys.length === 1
+            ? 'The line just touches the circle, where its two halves meet.'
+            : 'Here neither half is defined at all: x is outside the circle’s shadow on the x axis.';
+    },
+    recolor() {
+      handles.reset();
+      const formula = element.querySelector<HTMLElement>('[data-formula="explicit"]');
+      if (formula) renderTex(formula, explicitTex(theme.current()), true);
+      plane.requestRender();
+    },
+  };
+}
 
-    // Implicit: the level set.
-    const probeValue = h('strong', { 'data-implicit': 'value' });
-    const probeAt = h('span', { 'data-implicit': 'at' });
-    const probeSide = h('span', { 'data-implicit': 'side' });
-    const implicitPlane = createPlane({
+/** The values of y on the line x = c, each in its half's colour; or why there are none. */
+function yValues(c: number, ys: readonly number[]): (HTMLElement | string)[] {
+  if (ys.length === 0)
+    return [h('span', { text: `no real y: 4 − x² = ${signed(4 - c * c)} is negative` })];
+  return ys.flatMap((y, i) => [
+    ...(i > 0 ? [' and '] : []),
+    h(
+      'span',
+      { class: `y-value ${y < 0 || i === 1 ? 'lower' : 'upper'}` },
+      'y = ',
+      h('strong', { 'data-explicit': 'y', text: fmt(y) }),
+    ),
+  ]);
+}
+
+/** Implicit: the level set, and a probe P that reads the sign of f where it stands. */
+function implicitView({ store, theme, disposer, own }: SceneKit<RepresentationsState>): FormView {
+  const probeValue = h('strong', { 'data-implicit': 'value' });
+  const probeAt = h('span', { 'data-implicit': 'at' });
+  const probeSide = h('span', { 'data-implicit': 'side' });
+  const handles = memoHandles((s) => [
+    {
+      label: 'P',
+      position: s.probe,
+      color: theme.current().curve,
+      description: `Probe P at ${exactPair(s.probe)}`,
+    },
+  ]);
+  const plane = own(
+    createPlane({
       caption: 'Implicit: f(x, y) = 0',
       label:
         'Implicit view: the sign of f(x, y) on a grid of cells and the curve f = 0. Focus the probe P and use the arrow keys.',
-      handles: () => implicitHandles(store.get()),
+      theme,
+      handles: () => handles.get(store.get()),
       moveHandle(_i, to) {
         store.set((s) => ({ ...s, probe: to }));
       },
@@ -483,69 +605,75 @@ export const representationsScene: Scene = {
         const s = store.get();
         return `P at ${exactPair(s.probe)}: f = ${signed(implicitValue(s.probe[0], s.probe[1]))}`;
       },
-    });
-    let implicitFor: RepresentationsState | undefined;
-    let implicitList: PlaneHandle[] = [];
-    function implicitHandles(s: RepresentationsState): PlaneHandle[] {
-      if (s !== implicitFor) {
-        implicitFor = s;
-        implicitList = [
-          {
-            label: 'P',
-            position: s.probe,
-            color: theme().curve,
-            description: `Probe P at ${exactPair(s.probe)}`,
-          },
-        ];
-      }
-      return implicitList;
-    }
-    const implicitPanel = panel(
-      'implicit',
-      'Implicit',
-      'f(x, y) = x^2 + y^2 - 4 = 0',
-      implicitPlane,
+    }),
+  );
+  const element = panel(
+    disposer,
+    'implicit',
+    'Implicit',
+    'f(x, y) = x^2 + y^2 - 4 = 0',
+    plane,
+    h(
+      'div',
+      { class: 'repr-readout' },
+      h('p', { class: 'repr-line' }, 'f', probeAt, ' = ', probeValue, probeSide),
       h(
-        'div',
-        { class: 'repr-readout' },
-        h('p', { class: 'repr-line' }, 'f', probeAt, ' = ', probeValue, probeSide),
-        h(
-          'p',
-          { class: 'repr-key' },
-          h('span', { class: 'key-cell key-inside', text: '−' }),
-          ' f < 0 inside ',
-          h('span', { class: 'key-cell key-outside', text: '+' }),
-          ' f > 0 outside ',
-          h('span', { class: 'key-line' }),
-          ' f = 0, the curve',
-        ),
-        texParagraph(
-          'Hard to work with: no formula hands you a point of the curve; it has to be searched for where $f$ changes sign, cell by cell, as drawn here.',
-          'repr-verdict',
-        ),
+        'p',
+        { class: 'repr-key' },
+        h('span', { class: 'key-cell key-inside', text: '−' }),
+        ' f < 0 inside ',
+        h('span', { class: 'key-cell key-outside', text: '+' }),
+        ' f > 0 outside ',
+        h('span', { class: 'key-line' }),
+        ' f = 0, the curve',
       ),
-    );
+      texParagraph(
+        'Hard to work with: no formula hands you a point of the curve; it has to be searched for where $f$ changes sign, cell by cell, as drawn here.',
+        'repr-verdict',
+      ),
+    ),
+  );
+  return {
+    element,
+    show(s, previous) {
+      if (previous && previous.probe === s.probe) return;
+      plane.render();
+      const v = implicitValue(s.probe[0], s.probe[1]);
+      probeAt.textContent = exactPair(s.probe);
+      probeValue.textContent = signed(v);
+      probeSide.textContent =
+        v < 0 ? ' < 0: P is inside' : v > 0 ? ' > 0: P is outside' : ': P is on the curve';
+    },
+    recolor() {
+      handles.reset();
+      plane.requestRender();
+    },
+  };
+}
 
-    // Parametric: the moving point.
-    const uSlider = h('input', {
-      id: 'repr-u',
-      type: 'range',
-      min: 0,
-      max: TAU,
-      // The grid of every t control's keys (sliderKeys.ts): Alt+arrow steps 0.001.
-      step: 0.001,
-      class: 't-slider',
-    });
-    const uOut = h('output', { for: 'repr-u', class: 't-value', 'data-param': 'u' });
-    const play = h('button', { type: 'button', class: 'chip play', 'aria-pressed': 'false' });
-    const uAt = h('span');
-    const qx = h('strong', { 'data-param': 'x' });
-    const qy = h('strong', { 'data-param': 'y' });
-    const parametricPlane = createPlane({
+/** Parametric: the moving point, with u on a slider and Play round the circle. */
+function parametricView({ store, theme, disposer, own }: SceneKit<RepresentationsState>): FormView {
+  const uAt = h('span');
+  const qx = h('strong', { 'data-param': 'x' });
+  const qy = h('strong', { 'data-param': 'y' });
+  const handles = memoHandles((s) => {
+    const q = parametricPoint(s.u);
+    return [
+      {
+        label: '(f(u), g(u))',
+        position: q,
+        color: colors(theme.current()).point,
+        description: `Point (f(u), g(u)) = ${fmtPair(q)} at u = ${fmt(s.u)}`,
+      },
+    ];
+  });
+  const plane = own(
+    createPlane({
       caption: 'Parametric: (f(u), g(u))',
       label:
         'Parametric view: the point (f(u), g(u)) and the part of the circle traced so far. Drag the point round the circle, or use the u slider.',
-      handles: () => parametricHandles(store.get()),
+      theme,
+      handles: () => handles.get(store.get()),
       moveHandle(_i, to) {
         if (Math.hypot(to[0], to[1]) < 1e-9) return;
         store.set((s) => ({ ...s, u: round3(parameterOf(to)), playing: false }));
@@ -564,209 +692,54 @@ export const representationsScene: Scene = {
         const s = store.get();
         return `u = ${fmt(s.u)}: the point is ${fmtPair(parametricPoint(s.u))}`;
       },
-    });
-    let parametricFor: RepresentationsState | undefined;
-    let parametricList: PlaneHandle[] = [];
-    function parametricHandles(s: RepresentationsState): PlaneHandle[] {
-      if (s !== parametricFor) {
-        parametricFor = s;
-        const q = parametricPoint(s.u);
-        parametricList = [
-          {
-            label: '(f(u), g(u))',
-            position: q,
-            color: colors().point,
-            description: `Point (f(u), g(u)) = ${fmtPair(q)} at u = ${fmt(s.u)}`,
-          },
-        ];
-      }
-      return parametricList;
-    }
-    const parametricPanel = panel(
-      'parametric',
-      'Parametric',
-      '(f(u),\\, g(u)) = (2\\cos u,\\; 2\\sin u),\\quad 0 \\le u \\le 2\\pi',
-      parametricPlane,
-      h(
-        'div',
-        { class: 'repr-readout' },
-        h('p', { class: 'repr-line' }, 'At u = ', uAt, ': (f(u), g(u)) = (', qx, ', ', qy, ')'),
-        texParagraph(
-          'Easy to compute: each $u$ gives its point at once, and one formula covers both halves that $y = f(x)$ needed two for.',
-          'repr-verdict',
-        ),
+    }),
+  );
+  const element = panel(
+    disposer,
+    'parametric',
+    'Parametric',
+    '(f(u),\\, g(u)) = (2\\cos u,\\; 2\\sin u),\\quad 0 \\le u \\le 2\\pi',
+    plane,
+    h(
+      'div',
+      { class: 'repr-readout' },
+      h('p', { class: 'repr-line' }, 'At u = ', uAt, ': (f(u), g(u)) = (', qx, ', ', qy, ')'),
+      texParagraph(
+        'Easy to compute: each $u$ gives its point at once, and one formula covers both halves that $y = f(x)$ needed two for.',
+        'repr-verdict',
       ),
-    );
-
-    addControl(
-      frame,
-      h(
-        'div',
-        { class: 'control' },
-        h('label', { for: 'repr-c', class: 'control-label' }, h('i', { text: 'x' }), ' = c'),
-        cInput,
-        cMessage,
-      ),
-      h(
-        'div',
-        { class: 'control u-control' },
-        h('label', { for: 'repr-u', class: 'control-label' }, h('i', { text: 'u' })),
-        uSlider,
-        uOut,
-        play,
-      ),
-    );
-    frame.body.append(
-      h('div', { class: 'repr-grid' }, explicitPanel, implicitPanel, parametricPanel),
-    );
-    host.append(frame.element);
-
-    function panel(
-      view: string,
-      name: string,
-      tex: string,
-      plane: Plane,
-      readout: HTMLElement,
-    ): HTMLElement {
-      const formula = h('div', { class: 'repr-formula', 'data-formula': view });
-      renderTex(formula, tex, true);
-      disposer.add(keyboardScrollable(formula, `${name} formula`));
-      return h(
-        'section',
-        { class: 'part repr-panel', 'data-view': view, 'aria-label': `${name} form` },
-        h('h2', { class: 'part-title', text: name }),
-        formula,
-        h('figure', { class: 'repr-figure' }, plane.element, plane.live),
-        readout,
-      );
-    }
-
-    // Inputs.
-    bindNumberField(
-      cInput,
-      {
-        label: () => 'c',
-        current: () => store.get().c,
-        commit: (c) => store.set((s) => ({ ...s, c })),
-        message: cMessage,
-        restore: () => {
-          cInput.value = exact(store.get().c);
-        },
-        max: C_LIMIT,
-        format: exact,
-        on: 'change',
-      },
-      disposer,
-    );
-    disposer.listen(uSlider, 'input', () => {
-      const u = Number(uSlider.value);
-      if (Number.isFinite(u)) store.set((s) => ({ ...s, u, playing: false }));
-    });
-    bindSliderKeys(uSlider, disposer);
-    disposer.listen(play, 'click', () =>
-      store.set((s) => ({ ...s, playing: !s.playing, u: !s.playing && s.u >= TAU ? 0 : s.u })),
-    );
-    let playFrame = 0;
-    let last = 0;
-    const tick = (now: number): void => {
-      playFrame = 0;
-      const s = store.get();
-      if (!s.playing) return;
-      const dt = last ? Math.min(0.1, (now - last) / 1000) : 0;
-      last = now;
-      const u = s.u + (dt / SWEEP_SECONDS) * TAU;
-      store.set({ ...s, u: u >= TAU ? u - TAU : Math.round(u * 1e4) / 1e4 });
-      playFrame = requestAnimationFrame(tick);
-    };
-    disposer.add(() => cancelAnimationFrame(playFrame));
-    disposer.listen(document, 'visibilitychange', () => {
-      if (document.hidden && store.get().playing) store.set((s) => ({ ...s, playing: false }));
-    });
-
-    function sync(s: RepresentationsState, previous?: RepresentationsState): void {
-      if (!previous || previous.c !== s.c) {
-        explicitPlane.render();
-        const ys = explicitValues(s.c);
-        if (!cInput.matches(':focus')) {
-          cInput.value = exact(s.c);
-          cInput.removeAttribute('aria-invalid');
-          cMessage.textContent = '';
-        }
-        countOut.textContent = String(ys.length);
-        cValue.textContent = exact(s.c);
-        countUnit.textContent = ys.length === 1 ? ' point' : ' points';
-        yList.replaceChildren(
-          ...(ys.length === 0
-            ? [h('span', { text: `no real y: 4 − x² = ${signed(4 - s.c * s.c)} is negative` })]
-            : ys.flatMap((y, i) => [
-                ...(i > 0 ? [' and '] : []),
-                h(
-                  'span',
-                  { class: `y-value ${y < 0 || i === 1 ? 'lower' : 'upper'}` },
-                  'y = ',
-                  h('strong', { 'data-explicit': 'y', text: fmt(y) }),
-                ),
-              ])),
-        );
-        explicitVerdict.textContent =
-          ys.length === 2
-            ? 'One x, two values of y: the vertical-line test fails, so no single function y = f(x) draws the circle — it takes two, one per half.'
-            : ys.length === 1
-              ? 'The line just touches the circle, where its two halves meet.'
-              : 'Here neither half is defined at all: x is outside the circle’s shadow on the x axis.';
-      }
-      if (!previous || previous.probe !== s.probe) {
-        implicitPlane.render();
-        const v = implicitValue(s.probe[0], s.probe[1]);
-        probeAt.textContent = exactPair(s.probe);
-        probeValue.textContent = signed(v);
-        probeSide.textContent =
-          v < 0 ? ' < 0: P is inside' : v > 0 ? ' > 0: P is outside' : ': P is on the curve';
-      }
-      if (!previous || previous.u !== s.u || previous.playing !== s.playing) {
-        parametricPlane.render();
-        const q = parametricPoint(s.u);
-        qx.textContent = fmt(q[0]);
-        qy.textContent = fmt(q[1]);
-        uAt.textContent = fmt(s.u);
-        if (Number(uSlider.value) !== s.u) uSlider.value = String(s.u);
-        uOut.textContent = `${fmt(s.u)} (${fmt((s.u * 180) / Math.PI)}°)`;
-        play.textContent = s.playing ? 'Pause' : 'Play';
-        play.setAttribute('aria-pressed', String(s.playing));
-        play.setAttribute(
-          'aria-label',
-          s.playing ? 'Pause the moving point' : 'Play: move the point round the circle',
-        );
-        if (s.playing && !playFrame) {
-          last = 0;
-          playFrame = requestAnimationFrame(tick);
-        }
-      }
-      context.setParams(representationsParams(s));
-    }
-    disposer.add(store.subscribe((s, previous) => sync(s, previous)));
-    // A change of colour scheme recolours the handles and the explicit formula.
-    disposer.add(
-      onSettingsChange(() => {
-        explicitFor = implicitFor = parametricFor = undefined;
-        const formula = explicitPanel.querySelector<HTMLElement>('[data-formula="explicit"]');
-        if (formula) renderTex(formula, explicitTex(), true);
-        explicitPlane.requestRender();
-        implicitPlane.requestRender();
-        parametricPlane.requestRender();
-      }),
-    );
-    sync(store.get());
-
-    return {
-      history,
-      destroy() {
-        disposer.dispose();
-        explicitPlane.destroy();
-        implicitPlane.destroy();
-        parametricPlane.destroy();
-        frame.element.remove();
-      },
-    };
-  },
-};
+    ),
+  );
+  // The grid of every t control's keys (sliderKeys.ts): Alt+arrow steps 0.001.
+  const u = own(
+    createPlayControl(store, {
+      id: 'repr-u',
+      symbol: 'u',
+      className: 'control u-control',
+      read: (s) => s.u,
+      write: (s, value) => ({ ...s, u: value }),
+      max: () => TAU,
+      format: (value) => `${fmt(value)} (${fmt((value * 180) / Math.PI)}°)`,
+      seconds: SWEEP_SECONDS,
+      unit: TAU,
+      playLabel: 'Play: move the point round the circle',
+    }),
+  );
+  u.output.dataset.param = 'u';
+  return {
+    element,
+    control: u.element,
+    show(s, previous) {
+      if (previous && previous.u === s.u && previous.playing === s.playing) return;
+      plane.render();
+      const q = parametricPoint(s.u);
+      qx.textContent = fmt(q[0]);
+      qy.textContent = fmt(q[1]);
+      uAt.textContent = fmt(s.u);
+    },
+    recolor() {
+      handles.reset();
+      plane.requestRender();
+    },
+  };
+}

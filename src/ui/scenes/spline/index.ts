@@ -5,19 +5,14 @@
  */
 import './spline.css';
 import type { Matrix, Vec2 } from '../../../math';
-import { evaluate, naturalSpline, velocity } from '../../../math';
-import { boundsOf, worldToScreen } from '../../../render/camera';
-import { drawArrow } from '../../../render/shapes';
-import { Disposer, h } from '../../kit/dom';
-import { bindNumberField } from '../../parts/numberField';
-import { createPlane, fmtPoint } from '../../parts/plane';
-import type { PlaneHandle } from '../../parts/plane';
-import type { Scene } from '../../kit/scene';
-import { addControl, createSceneFrame } from '../../kit/sceneFrame';
-import { onSettingsChange, settings } from '../../kit/settings';
-import { createStore } from '../../kit/store';
-import { storeHistory } from '../../kit/undo';
+import { naturalSpline } from '../../../math';
+import { h } from '../../kit/dom';
+import type { SceneKit } from '../../kit/scene';
+import { defineScene } from '../../kit/scene';
 import { texParagraph } from '../../kit/texText';
+import type { Plane } from '../../parts/plane';
+import { createBench } from './bench';
+import { createDuckTable } from './duckTable';
 import type { SplineState } from './ducks';
 import {
   MAX_DUCKS,
@@ -29,336 +24,49 @@ import {
   removeDuck,
   splineParams,
 } from './ducks';
-import { createReadout, duckSides, fmtVector } from './readout';
-import { COMB_COLOR, createStripPainter } from './strip';
+import { createReadout } from './readout';
+import { COMB_COLOR } from './strip';
 
-/** Okabe–Ito blue and vermilion; their lighter kin on a dark page. */
-const duckColor = (): string => (settings().dark ? '#56B4E9' : '#0072B2');
-const selectedColor = (): string => (settings().dark ? '#E69F00' : '#D55E00');
-
-/** Up to this many ducks, the text alternative names each one. */
-const DESCRIBED_DUCKS = 12;
-
-/** The bench in words: the ducks, and Q, Q′, Q″ of the strip at the chosen duck. */
-function describeSpline(s: SplineState, pieces: readonly Matrix[]): string {
-  const n = s.ducks.length;
-  const list =
-    n <= DESCRIBED_DUCKS
-      ? `: ${s.ducks.map((d, i) => `${duckLabel(i)} at ${fmtPoint(d)}`).join(', ')}`
-      : '';
-  const sides = duckSides(pieces, s.selected);
-  const at = sides.left ?? sides.right;
-  if (!at) return `Natural cubic spline through ${n} ducks${list}.`;
-  const [q, v, a] = at.map(fmtVector);
-  const where = sides.left && sides.right ? 'the same on both sides' : 'a free end, where Q″ = 0';
-  return `Natural cubic spline through ${n} ducks${list}. At duck ${duckLabel(s.selected)}, ${where}: Q = ${q}, Q′ = ${v}, Q″ = ${a}.`;
-}
-
-export const splineScene: Scene = {
-  id: 'spline',
-  title: 'The loftsman’s spline',
-  summary:
-    'Drag the ducks: a strip of wood through them is a natural cubic spline, C2 at every duck.',
-  mount(host, context) {
-    const disposer = new Disposer();
-    const parsed = parseSplineParams(context.params);
-    context.notify(parsed.messages);
-    const store = createStore<SplineState>(parsed.value);
-    disposer.add(() => store.destroy());
-    // Undo tracks the ducks; the duck the readout describes and the comb are how one looks.
-    const history = storeHistory(store, {
-      pick: (s) => s.ducks,
-      put: (s, ducks) => ({ ...s, ducks, selected: Math.min(s.selected, ducks.length - 1) }),
-      describe: (a, b) =>
-        b.length > a.length ? 'add a duck' : b.length < a.length ? 'remove a duck' : 'change',
-    });
-    disposer.add(() => history.destroy());
-
-    // Derived once per change of the ducks: the pieces Q_1 … Q_{n-1} (power-basis C each).
-    let piecesOf: readonly Vec2[] | undefined;
-    let pieces: Matrix[] = [];
-    const piecesFor = (ducks: readonly Vec2[]): Matrix[] => {
-      if (ducks !== piecesOf) {
-        pieces = naturalSpline(ducks);
-        piecesOf = ducks;
-      }
-      return pieces;
-    };
-
-    const frame = createSceneFrame({
-      title: this.title,
-      history,
-      intro: [
-        'Before computers, a loftsman bent a thin strip of wood through lead weights called “ducks”, and it took a smooth shape, usually with second-order continuity.',
-        "Here the strip is the natural cubic spline: one cubic between neighbouring ducks, equal position, velocity $Q'$ and acceleration $Q''$ where two pieces meet (C2), and $Q'' = 0$ at the free ends.",
-        'Drag a duck (or Tab to one and use the arrow keys): the two sides of the readout stay equal.',
-      ],
-      onReset: () => {
-        store.set(defaultSplineState());
-        requestAnimationFrame(() => plane.fit());
-      },
-    });
-
-    // Controls.
-    const addButton = h('button', { type: 'button', class: 'chip', text: '+ Add duck' });
-    const removeButton = h('button', { type: 'button', class: 'chip', text: '− Remove duck' });
-    const count = h('output', { class: 'duck-count', 'aria-live': 'polite' });
+export const scene = defineScene({
+  intro: [
+    'Before computers, a loftsman bent a thin strip of wood through lead weights called “ducks”, and it took a smooth shape, usually with second-order continuity.',
+    "Here the strip is the natural cubic spline: one cubic between neighbouring ducks, equal position, velocity $Q'$ and acceleration $Q''$ where two pieces meet (C2), and $Q'' = 0$ at the free ends.",
+    'Drag a duck (or Tab to one and use the arrow keys): the two sides of the readout stay equal.',
+  ],
+  parse: parseSplineParams,
+  defaults: defaultSplineState,
+  params: splineParams,
+  // Undo tracks the ducks; the duck the readout describes and the comb are how one looks.
+  history: {
+    pick: (s: SplineState) => s.ducks,
+    put: (s, ducks) => ({ ...s, ducks, selected: Math.min(s.selected, ducks.length - 1) }),
+    describe: (a, b) =>
+      b.length > a.length ? 'add a duck' : b.length < a.length ? 'remove a duck' : 'change',
+  },
+  build(kit) {
+    const { store, frame, theme, disposer } = kit;
+    const piecesFor = piecesCache();
+    const bench = createBench(store, theme, piecesFor);
+    const plane = kit.own(bench.plane);
+    const buttons = duckButtons(kit, plane, piecesFor);
     const combInput = h('input', { type: 'checkbox' });
-    const combLabel = h('label', { class: 'check' }, combInput, ' Curvature comb');
-    addControl(
-      frame,
-      h('div', { class: 'control duck-buttons' }, addButton, removeButton, count),
-      combLabel,
+    disposer.listen(combInput, 'change', () =>
+      store.set((s) => ({ ...s, comb: combInput.checked })),
     );
+    kit.controls(buttons.element, h('label', { class: 'check' }, combInput, ' Curvature comb'));
 
-    // The bench.
-    const painter = createStripPainter();
-    let handlesOf: SplineState | undefined;
-    let handles: PlaneHandle[] = [];
-    // A drag replaces one duck; the others keep their tuples, so their handles are reused.
-    let handleCache = new WeakMap<Vec2, PlaneHandle>();
-    const plane = createPlane({
-      label:
-        'Lofting bench: the strip and its ducks. Focus a duck and use the arrow keys to move it.',
-      handles() {
-        const s = store.get();
-        if (s !== handlesOf) {
-          handlesOf = s;
-          handles = s.ducks.map((d, i) => {
-            const label = duckLabel(i);
-            const color = i === s.selected ? selectedColor() : duckColor();
-            const cached = handleCache.get(d);
-            if (cached && cached.label === label && cached.color === color) return cached;
-            const fresh = {
-              label,
-              position: d,
-              color,
-              description: `Duck ${label} at ${fmtPoint(d)}`,
-            };
-            handleCache.set(d, fresh);
-            return fresh;
-          });
-        }
-        return handles;
-      },
-      moveHandle(index, to) {
-        store.set((s) => ({
-          ...s,
-          selected: index,
-          ducks: s.ducks.map((d, i) => (i === index ? to : d)),
-        }));
-      },
-      beginDrag() {
-        const before = store.get().ducks;
-        return () => store.set((s) => ({ ...s, ducks: before }));
-      },
-      draw(pen, cam, th) {
-        const s = store.get();
-        const ps = piecesFor(s.ducks);
-        painter.draw(pen, cam, th, ps, s.ducks, s.comb);
-        const duck = s.ducks[s.selected];
-        if (!duck) return;
-        const k = th.strokeScale;
-        const [x, y] = worldToScreen(cam, duck[0], duck[1]);
-        pen.save();
-        pen.strokeStyle = selectedColor();
-        pen.lineWidth = 2.5 * k;
-        pen.beginPath();
-        pen.arc(x, y, 13 * Math.sqrt(k) + 3, 0, Math.PI * 2);
-        pen.stroke();
-        pen.restore();
-        // The strip's velocity at the chosen duck (a third of it, as the curve view draws R).
-        const c = ps[s.selected] ?? ps[s.selected - 1];
-        if (c) {
-          const v = velocity(c, ps[s.selected] ? 0 : 1);
-          const tip = worldToScreen(cam, duck[0] + (v[0] ?? 0) / 3, duck[1] + (v[1] ?? 0) / 3);
-          // A halo keeps the arrow readable where it lies along the wood.
-          drawArrow(pen, [x, y], tip, th.background, 5 * k);
-          drawArrow(pen, [x, y], tip, th.velocity, 2.5 * k);
-        }
-      },
-      describe: () => describeSpline(store.get(), piecesFor(store.get().ducks)),
-      fitPoints() {
-        const s = store.get();
-        const pts: Vec2[] = [...s.ducks];
-        for (const c of piecesFor(s.ducks)) pts.push(evaluate(c, 0.5) as unknown as Vec2);
-        // Room around the strip for the ducks' bodies, which rest beside it.
-        const b = boundsOf(pts);
-        const m = 0.07 * Math.max(b.maxX - b.minX, b.maxY - b.minY);
-        pts.push([b.minX - m, b.minY - m], [b.maxX + m, b.maxY + m]);
-        return pts;
-      },
-    });
     const legend = h('p', { class: 'curve-legend' });
+    legend.style.setProperty('--comb-color', COMB_COLOR);
     const figure = h('figure', { class: 'part spline-figure' }, plane.element, legend, plane.live);
-
     // The readout and its duck picker.
     const picker = h('select', {
       class: 'select duck-picker',
       'aria-label': 'Duck for the readout',
     });
     const readout = createReadout(picker);
-
-    const definition = h(
-      'section',
-      { class: 'part spline-definition' },
-      h('h2', { class: 'part-title', text: 'One exact definition' }),
-      texParagraph(
-        'A wooden strip bends its own way, and no drawing says exactly what its curve is. The spline is a definition instead, the same on every machine:',
-      ),
-      h(
-        'ul',
-        { class: 'definition-list' },
-        h(
-          'li',
-          {},
-          texParagraph(
-            '$Q_i(t) = T\\,M_h\\,[D_i;\\ D_{i+1};\\ R_i;\\ R_{i+1}]$ between neighbours;',
-          ),
-        ),
-        h('li', {}, texParagraph('C2 inside: $R_{i-1} + 4R_i + R_{i+1} = 3(D_{i+1} - D_{i-1})$;')),
-        h(
-          'li',
-          {},
-          texParagraph(
-            "free ends, $Q'' = 0$: $2R_1 + R_2 = 3(D_2 - D_1)$, and so at the last duck.",
-          ),
-        ),
-      ),
-      texParagraph('$n$ equations for the $n$ tangents $R_i$, and exactly one solution.'),
-    );
-
-    // Every duck, with the strip's position on both sides: it passes through each one.
-    const duckRows = h('tbody');
-    const details = h(
-      'details',
-      { class: 'part all-ducks' },
-      h('summary', { text: 'All ducks: type positions, see the strip pass through each' }),
-      h(
-        'div',
-        { class: 'all-ducks-scroll' },
-        h(
-          'table',
-          { class: 'readout-table ducks-table' },
-          h(
-            'thead',
-            {},
-            h(
-              'tr',
-              {},
-              h('th', { scope: 'col', text: 'Duck' }),
-              h('th', { scope: 'col', text: 'x' }),
-              h('th', { scope: 'col', text: 'y' }),
-              h('th', { scope: 'col', text: 'strip arrives' }),
-              h('th', { scope: 'col', text: 'strip leaves' }),
-            ),
-          ),
-          duckRows,
-        ),
-      ),
-      h('p', { class: 'field-message', role: 'status', 'aria-live': 'polite' }),
-    );
-    const fieldMessage = details.querySelector('.field-message') as HTMLElement;
-
-    const side = h('div', { class: 'spline-side' }, readout.element, definition, details);
+    const table = kit.own(createDuckTable(store, piecesFor));
+    const side = h('div', { class: 'spline-side' }, readout.element, definition(), table.element);
     frame.body.append(h('div', { class: 'spline-grid' }, figure, side));
-    host.append(frame.element);
-
-    interface DuckRow {
-      readonly x: HTMLInputElement;
-      readonly y: HTMLInputElement;
-      readonly arrives: HTMLElement;
-      readonly leaves: HTMLElement;
-    }
-    let rows: DuckRow[] = [];
-    // The fields' listeners, released when the rows are built again for another count.
-    let rowDisposer = new Disposer();
-    disposer.add(() => rowDisposer.dispose());
-
-    /** Duck i's coordinate typed in: the one refusal rule of every number field (numberField). */
-    const moveDuck = (i: number, axis: 0 | 1, value: number): void =>
-      store.set((s) => ({
-        ...s,
-        selected: i,
-        ducks: s.ducks.map((d, j) =>
-          j === i ? ((axis === 0 ? [value, d[1]] : [d[0], value]) as Vec2) : d,
-        ),
-      }));
-
-    function buildRows(n: number): void {
-      if (rows.length === n) return;
-      rowDisposer.dispose();
-      rowDisposer = new Disposer();
-      rows = Array.from({ length: n }, (_, i) => {
-        const name = duckLabel(i);
-        const input = (axis: 'x' | 'y'): HTMLInputElement => {
-          const col = axis === 'x' ? 0 : 1;
-          const field = h('input', {
-            type: 'text',
-            inputmode: 'decimal',
-            'aria-label': `${name} ${axis}`,
-            'data-duck': String(i),
-            'data-axis': axis,
-          });
-          bindNumberField(
-            field,
-            {
-              label: () => `${name} ${axis}`,
-              current: () => store.get().ducks[i]?.[col] ?? 0,
-              commit: (value) => moveDuck(i, col, value),
-              message: fieldMessage,
-              restore: () => (field.value = String(store.get().ducks[i]?.[col] ?? 0)),
-              on: 'change',
-            },
-            rowDisposer,
-          );
-          return field;
-        };
-        return {
-          x: input('x'),
-          y: input('y'),
-          arrives: h('td', { class: 'num', 'data-strip': `${name}-arrives` }),
-          leaves: h('td', { class: 'num', 'data-strip': `${name}-leaves` }),
-        };
-      });
-      duckRows.replaceChildren(
-        ...rows.map((r, i) =>
-          h(
-            'tr',
-            { 'data-duck-row': duckLabel(i) },
-            h('th', { scope: 'row', text: duckLabel(i) }),
-            h('td', {}, r.x),
-            h('td', {}, r.y),
-            r.arrives,
-            r.leaves,
-          ),
-        ),
-      );
-    }
-
-    function fillRows(s: SplineState): void {
-      buildRows(s.ducks.length);
-      const ps = piecesFor(s.ducks);
-      rows.forEach((r, i) => {
-        const d = s.ducks[i]!;
-        for (const [input, v] of [
-          [r.x, d[0]],
-          [r.y, d[1]],
-        ] as const) {
-          // Never overwrite what the student is typing.
-          if (!input.matches(':focus') && input.getAttribute('aria-invalid') !== 'true')
-            input.value = String(v);
-        }
-        const before = ps[i - 1];
-        const after = ps[i];
-        r.arrives.textContent = before ? fmtVector(evaluate(before, 1)) : 'free end';
-        r.leaves.textContent = after ? fmtVector(evaluate(after, 0)) : 'free end';
-      });
-    }
-
-    disposer.listen(details, 'toggle', () => {
-      if (details.open) fillRows(store.get());
-    });
 
     // Focusing a duck (Tab, click, drag) makes it the readout's duck.
     disposer.listen(plane.element, 'focusin', (e) => {
@@ -371,79 +79,121 @@ export const splineScene: Scene = {
       const index = Number(picker.value);
       if (Number.isInteger(index)) store.set((s) => ({ ...s, selected: index }));
     });
-    disposer.listen(addButton, 'click', () => {
-      const s = store.get();
-      if (s.ducks.length >= MAX_DUCKS) return;
-      const { state, index } = insertDuck(s, piecesFor(s.ducks));
-      store.set(state);
-      plane.live.textContent = `Duck ${duckLabel(index)} added on the strip between ${duckLabel(index - 1)} and ${duckLabel(index + 1)}.`;
-    });
-    disposer.listen(removeButton, 'click', () => {
-      const s = store.get();
-      if (s.ducks.length <= MIN_DUCKS) return;
-      store.set(removeDuck(s));
-      plane.live.textContent = `Duck ${duckLabel(s.selected)} removed; the ducks after it are renumbered.`;
-    });
-    disposer.listen(combInput, 'change', () =>
-      store.set((s) => ({ ...s, comb: combInput.checked })),
-    );
 
     function sync(s: SplineState, previous?: SplineState): void {
       const n = s.ducks.length;
-      const ps = piecesFor(s.ducks);
       plane.render();
-      readout.update(ps, s.selected, n);
+      readout.update(piecesFor(s.ducks), s.selected, n);
       if (!previous || previous.ducks.length !== n) {
         picker.replaceChildren(
           ...s.ducks.map((_, i) => h('option', { value: String(i), text: duckLabel(i) })),
         );
-        count.textContent = `${n} ducks`;
-        addButton.disabled = n >= MAX_DUCKS;
-        removeButton.disabled = n <= MIN_DUCKS;
-        addButton.title =
-          n >= MAX_DUCKS
-            ? `At most ${MAX_DUCKS} ducks by hand`
-            : 'Add a duck on the strip after the chosen duck';
-        removeButton.title =
-          n <= MIN_DUCKS ? `The bench keeps at least ${MIN_DUCKS} ducks` : 'Remove the chosen duck';
+        buttons.showCount(n);
       }
       if (picker.value !== String(s.selected)) picker.value = String(s.selected);
-      removeButton.setAttribute('aria-label', `Remove duck ${duckLabel(s.selected)}`);
+      buttons.showSelected(s.selected);
       combInput.checked = s.comb;
-      if (!previous || previous.comb !== s.comb) showLegend(s);
-      if (details.open) fillRows(s);
-      context.setParams(splineParams(s));
-    }
-    function showLegend(s: SplineState): void {
-      legend.replaceChildren(
-        'Brown strip: the natural cubic spline. Grey weights: the ducks — drag one by its blue point. Orange ring: the duck the readout describes; purple arrow: the strip’s velocity Q′ there, at a third of its length.',
-        ...(s.comb
-          ? [
-              ' ',
-              h('span', { class: 'comb-key', text: 'Green comb' }),
-              ': curvature along the strip, drawn outward — it changes without a jump at every duck (C2) and falls to zero at both free ends.',
-            ]
-          : []),
-      );
+      if (!previous || previous.comb !== s.comb) showLegend(legend, s);
+      table.show(s);
     }
     disposer.add(store.subscribe((s, previous) => sync(s, previous)));
-    disposer.add(
-      onSettingsChange(() => {
-        handlesOf = undefined;
-        handleCache = new WeakMap();
-        plane.requestRender();
-      }),
-    );
+    disposer.add(theme.onChange(() => bench.recolor()));
     sync(store.get());
-    legend.style.setProperty('--comb-color', COMB_COLOR);
-
-    return {
-      history,
-      destroy() {
-        disposer.dispose();
-        plane.destroy();
-        frame.element.remove();
-      },
-    };
+    return { fit: () => plane.fit() };
   },
-};
+});
+
+/** The pieces Q_1 … Q_{n-1} (power-basis C each), derived once per change of the ducks. */
+function piecesCache(): (ducks: readonly Vec2[]) => Matrix[] {
+  let piecesOf: readonly Vec2[] | undefined;
+  let pieces: Matrix[] = [];
+  return (ducks) => {
+    if (ducks !== piecesOf) {
+      pieces = naturalSpline(ducks);
+      piecesOf = ducks;
+    }
+    return pieces;
+  };
+}
+
+/** + Add duck (on the strip, after the chosen one), − Remove duck, and the count. */
+function duckButtons(
+  { store, disposer }: SceneKit<SplineState>,
+  plane: Plane,
+  piecesFor: (ducks: readonly Vec2[]) => Matrix[],
+): { element: HTMLElement; showCount(n: number): void; showSelected(i: number): void } {
+  const add = h('button', { type: 'button', class: 'chip', text: '+ Add duck' });
+  const remove = h('button', { type: 'button', class: 'chip', text: '− Remove duck' });
+  const count = h('output', { class: 'duck-count', 'aria-live': 'polite' });
+  disposer.listen(add, 'click', () => {
+    const s = store.get();
+    if (s.ducks.length >= MAX_DUCKS) return;
+    const { state, index } = insertDuck(s, piecesFor(s.ducks));
+    store.set(state);
+    plane.live.textContent = `Duck ${duckLabel(index)} added on the strip between ${duckLabel(index - 1)} and ${duckLabel(index + 1)}.`;
+  });
+  disposer.listen(remove, 'click', () => {
+    const s = store.get();
+    if (s.ducks.length <= MIN_DUCKS) return;
+    store.set(removeDuck(s));
+    plane.live.textContent = `Duck ${duckLabel(s.selected)} removed; the ducks after it are renumbered.`;
+  });
+  return {
+    element: h('div', { class: 'control duck-buttons' }, add, remove, count),
+    showCount(n) {
+      count.textContent = `${n} ducks`;
+      add.disabled = n >= MAX_DUCKS;
+      remove.disabled = n <= MIN_DUCKS;
+      add.title =
+        n >= MAX_DUCKS
+          ? `At most ${MAX_DUCKS} ducks by hand`
+          : 'Add a duck on the strip after the chosen duck';
+      remove.title =
+        n <= MIN_DUCKS ? `The bench keeps at least ${MIN_DUCKS} ducks` : 'Remove the chosen duck';
+    },
+    showSelected(i) {
+      remove.setAttribute('aria-label', `Remove duck ${duckLabel(i)}`);
+    },
+  };
+}
+
+function showLegend(legend: HTMLElement, s: SplineState): void {
+  legend.replaceChildren(
+    'Brown strip: the natural cubic spline. Grey weights: the ducks — drag one by its blue point. Orange ring: the duck the readout describes; purple arrow: the strip’s velocity Q′ there, at a third of its length.',
+    ...(s.comb
+      ? [
+          ' ',
+          h('span', { class: 'comb-key', text: 'Green comb' }),
+          ': curvature along the strip, drawn outward — it changes without a jump at every duck (C2) and falls to zero at both free ends.',
+        ]
+      : []),
+  );
+}
+
+/** The spline as one exact definition, where the wood had none. */
+function definition(): HTMLElement {
+  return h(
+    'section',
+    { class: 'part spline-definition' },
+    h('h2', { class: 'part-title', text: 'One exact definition' }),
+    texParagraph(
+      'A wooden strip bends its own way, and no drawing says exactly what its curve is. The spline is a definition instead, the same on every machine:',
+    ),
+    h(
+      'ul',
+      { class: 'definition-list' },
+      h(
+        'li',
+        {},
+        texParagraph('$Q_i(t) = T\\,M_h\\,[D_i;\\ D_{i+1};\\ R_i;\\ R_{i+1}]$ between neighbours;'),
+      ),
+      h('li', {}, texParagraph('C2 inside: $R_{i-1} + 4R_i + R_{i+1} = 3(D_{i+1} - D_{i-1})$;')),
+      h(
+        'li',
+        {},
+        texParagraph("free ends, $Q'' = 0$: $2R_1 + R_2 = 3(D_2 - D_1)$, and so at the last duck."),
+      ),
+    ),
+    texParagraph('$n$ equations for the $n$ tangents $R_i$, and exactly one solution.'),
+  );
+}

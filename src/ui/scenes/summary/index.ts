@@ -3,8 +3,7 @@
  * lets you see it, and the lecture's questions as check-yourself prompts.
  */
 import { h } from '../../kit/dom';
-import type { Scene } from '../../kit/scene';
-import { createSceneFrame } from '../../kit/sceneFrame';
+import { defineScene } from '../../kit/scene';
 import { appendTexText } from '../../kit/texText';
 
 /** The lecture's summary points, in its words, and where each lives in the app. */
@@ -52,42 +51,40 @@ const QUESTIONS: readonly (readonly [string, string, string])[] = [
   ],
 ];
 
-export const summaryScene: Scene = {
-  id: 'summary',
-  title: 'Summary',
-  summary: 'The lecture’s points, each linked to its scene, with check-yourself questions.',
-  mount(host, context) {
-    void context;
-    const frame = createSceneFrame({
-      title: 'Summary',
-      intro: [
-        'What this lecture covered, each point one click from the scene that shows it. Then check yourself: answer each question before you reveal ours.',
-      ],
-    });
-    frame.toolbar.remove();
-    const link = (id: string, text: string): HTMLAnchorElement =>
-      h('a', { href: `?scene=${id}`, class: 'scene-link', text });
+const link = (id: string, text: string): HTMLAnchorElement =>
+  h('a', { href: `?scene=${id}`, class: 'scene-link', text });
+
+function questionList(): HTMLElement {
+  return h(
+    'ol',
+    { class: 'questions' },
+    ...QUESTIONS.map(([q, a, id]) =>
+      h(
+        'li',
+        {},
+        h(
+          'details',
+          { class: 'question' },
+          appendTexText(h('summary'), q),
+          appendTexText(h('p', { class: 'answer' }), `${a} `),
+          h('p', { class: 'answer-link' }, link(id, 'See it in the scene →')),
+        ),
+      ),
+    ),
+  );
+}
+
+export const scene = defineScene({
+  intro: [
+    'What this lecture covered, each point one click from the scene that shows it. Then check yourself: answer each question before you reveal ours.',
+  ],
+  // The summary keeps no state: its URL names the scene and nothing else.
+  parse: () => ({ value: null, messages: [] }),
+  build({ frame }) {
     const points = h(
       'ol',
       { class: 'summary-points' },
       ...POINTS.map(([text, id]) => h('li', {}, link(id, text))),
-    );
-    const questions = h(
-      'ol',
-      { class: 'questions' },
-      ...QUESTIONS.map(([q, a, id]) =>
-        h(
-          'li',
-          {},
-          h(
-            'details',
-            { class: 'question' },
-            appendTexText(h('summary'), q),
-            appendTexText(h('p', { class: 'answer' }), `${a} `),
-            h('p', { class: 'answer-link' }, link(id, 'See it in the scene →')),
-          ),
-        ),
-      ),
     );
     frame.body.append(
       h(
@@ -103,11 +100,9 @@ export const summaryScene: Scene = {
           'section',
           { class: 'part' },
           h('h2', { class: 'part-title', text: 'Check yourself' }),
-          questions,
+          questionList(),
         ),
       ),
     );
-    host.append(frame.element);
-    return { destroy: () => frame.element.remove() };
   },
-};
+});
