@@ -7,6 +7,7 @@ import { createServer, type Server } from 'node:http';
 import type { AddressInfo } from 'node:net';
 import type { Page } from '@playwright/test';
 import { expect, test } from './fixtures';
+import { SCENE_ORDER } from './sceneOrder';
 
 let server: Server | undefined;
 let hostOrigin = '';
@@ -142,16 +143,10 @@ test('embed.html passes theme= to its figure', async ({ page }) => {
   expect(r + g + b).toBeLessThan(3 * 60);
 });
 
-/** The whole scenes that draw on canvases (the single-curve ones are tested above). */
-const WHOLE_SCENES = [
-  'spline',
-  'representations',
-  'cubic',
-  'constraints',
-  'blending',
-  'continuity',
-  'bernstein',
-];
+/** The whole scenes that draw on canvases (the single-curve figures are tested above). */
+const WHOLE_SCENES = SCENE_ORDER.filter(
+  (s) => !['lab', 'hermite', 'bezier', 'summary'].includes(s),
+);
 
 /** The mean brightness (0 to 255) of every canvas shown in figure `id`. */
 async function canvasBrightness(page: Page, id: string): Promise<number[]> {

@@ -77,21 +77,58 @@ function attributeTable(): HTMLElement {
   );
 }
 
-export function showDocs(): void {
-  applyToDocument();
-  const style = document.createElement('style');
-  style.textContent = [appCss, dialogCss, docsCss].join('\n');
-  document.head.append(style);
-  document.documentElement.classList.add('cf-docs-page');
-
-  const { script, page } = embedUrls(location.href);
+/** 1. The web component: the snippet, two live figures, the event and the attributes. */
+function componentSection(script: string): HTMLElement {
   const changeLog = h('output', { class: 'docs-log', text: 'Drag a point of the Bezier figure.' });
   const bezier = figureFor(BEZIER);
   bezier.addEventListener('change', (e) => {
     const d = (e as CustomEvent<{ g?: string; t?: number }>).detail;
     changeLog.textContent = `change: g = ${d.g ?? ''}, t = ${d.t ?? ''}`;
   });
+  return h(
+    'section',
+    {},
+    h('h2', { text: '1. The web component' }),
+    h('p', {
+      text: 'For pages you can put a script in. Load the script once, then place as many figures as you like; each is independent, and the page’s styles cannot disturb it.',
+    }),
+    snippetBlock('Web component snippet', componentSnippet(HERMITE, script)).element,
+    h('div', { class: 'docs-example' }, figureFor(HERMITE)),
+    h(
+      'p',
+      {},
+      'Authors who script get a ',
+      code('change'),
+      ' event, and the attributes read back:',
+    ),
+    snippetBlock(
+      'Event snippet',
+      `document.querySelector('curves-figure').addEventListener('change', (e) => {\n  console.log(e.detail.scene, e.detail.basis, e.detail.g, e.detail.t);\n});`,
+    ).element,
+    snippetBlock('Bezier snippet', componentSnippet(BEZIER, script)).element,
+    h('div', { class: 'docs-example' }, bezier, changeLog),
+    h('h3', { text: 'Attributes' }),
+    attributeTable(),
+    h(
+      'p',
+      {},
+      'Methods for scripts: ',
+      code('toPNG()'),
+      ' (a 2× PNG Blob), ',
+      code('toSVG()'),
+      ', ',
+      code('toTeX()'),
+      ' (the live matrices as LaTeX, for amsmath and xcolor; ',
+      code("toTeX({ colors: 'plain' })"),
+      ' without colour), and the promise ',
+      code('ready'),
+      '.',
+    ),
+  );
+}
 
+/** 2. The iframe, sandboxed, with the host script that fits its height. */
+function iframeSection(page: string): HTMLElement {
   const frame = h('iframe', {
     src: iframeUrl(IFRAME, page),
     title: 'Lab figure, Catmull-Rom basis — Curves Lab',
@@ -105,7 +142,49 @@ export function showDocs(): void {
       frame.style.height = `${Number(e.data.height)}px`;
     }
   });
+  return h(
+    'section',
+    {},
+    h('h2', { text: '2. The iframe, for an LMS' }),
+    h('p', {
+      text: 'Moodle, Canvas and most LMSs take an iframe where they refuse scripts. The frame runs sandboxed (scripts only, no storage, no access to your page) and reports its height; the five-line script below lets your page fit it. Where scripts are not allowed at all, leave the script out: the frame keeps its fixed height.',
+    }),
+    snippetBlock('Iframe snippet', iframeSnippet(IFRAME, page, 'Lab figure — Curves Lab')).element,
+    h('div', { class: 'docs-example' }, frame),
+    h('p', {}, 'The host script on its own, once per page:'),
+    snippetBlock('Host resize script', HOST_RESIZE_SCRIPT).element,
+  );
+}
 
+/** 3. The single file, for a lecture hall without network. */
+function offlineSection(): HTMLElement {
+  return h(
+    'section',
+    {},
+    h('h2', { text: '3. No network in the lecture hall' }),
+    h(
+      'p',
+      {},
+      'Download ',
+      h('a', { href: './curves-lab.html', download: 'curves-lab.html', text: 'curves-lab.html' }),
+      ' — the whole app in one file — put it on a USB stick and double-click it. The hosted app also keeps working offline after a first visit.',
+    ),
+    h(
+      'p',
+      { class: 'docs-small' },
+      'LMS notes, CSP and hosting: see EMBEDDING.md in the Curves Lab repository.',
+    ),
+  );
+}
+
+export function showDocs(): void {
+  applyToDocument();
+  const style = document.createElement('style');
+  style.textContent = [appCss, dialogCss, docsCss].join('\n');
+  document.head.append(style);
+  document.documentElement.classList.add('cf-docs-page');
+
+  const { script, page } = embedUrls(location.href);
   const main = h(
     'main',
     { class: 'docs' },
@@ -118,76 +197,9 @@ export function showDocs(): void {
         text: 'Any figure of the lecture — with its matrices alive — in a course site, lecture notes or an LMS, from one snippet. Readers drag, the numbers follow; nothing to install.',
       }),
     ),
-    h(
-      'section',
-      {},
-      h('h2', { text: '1. The web component' }),
-      h('p', {
-        text: 'For pages you can put a script in. Load the script once, then place as many figures as you like; each is independent, and the page’s styles cannot disturb it.',
-      }),
-      snippetBlock('Web component snippet', componentSnippet(HERMITE, script)).element,
-      h('div', { class: 'docs-example' }, figureFor(HERMITE)),
-      h(
-        'p',
-        {},
-        'Authors who script get a ',
-        code('change'),
-        ' event, and the attributes read back:',
-      ),
-      snippetBlock(
-        'Event snippet',
-        `document.querySelector('curves-figure').addEventListener('change', (e) => {\n  console.log(e.detail.scene, e.detail.basis, e.detail.g, e.detail.t);\n});`,
-      ).element,
-      snippetBlock('Bezier snippet', componentSnippet(BEZIER, script)).element,
-      h('div', { class: 'docs-example' }, bezier, changeLog),
-      h('h3', { text: 'Attributes' }),
-      attributeTable(),
-      h(
-        'p',
-        {},
-        'Methods for scripts: ',
-        code('toPNG()'),
-        ' (a 2× PNG Blob), ',
-        code('toSVG()'),
-        ', ',
-        code('toTeX()'),
-        ' (the live matrices as LaTeX, for amsmath and xcolor; ',
-        code("toTeX({ colors: 'plain' })"),
-        ' without colour), and the promise ',
-        code('ready'),
-        '.',
-      ),
-    ),
-    h(
-      'section',
-      {},
-      h('h2', { text: '2. The iframe, for an LMS' }),
-      h('p', {
-        text: 'Moodle, Canvas and most LMSs take an iframe where they refuse scripts. The frame runs sandboxed (scripts only, no storage, no access to your page) and reports its height; the five-line script below lets your page fit it. Where scripts are not allowed at all, leave the script out: the frame keeps its fixed height.',
-      }),
-      snippetBlock('Iframe snippet', iframeSnippet(IFRAME, page, 'Lab figure — Curves Lab'))
-        .element,
-      h('div', { class: 'docs-example' }, frame),
-      h('p', {}, 'The host script on its own, once per page:'),
-      snippetBlock('Host resize script', HOST_RESIZE_SCRIPT).element,
-    ),
-    h(
-      'section',
-      {},
-      h('h2', { text: '3. No network in the lecture hall' }),
-      h(
-        'p',
-        {},
-        'Download ',
-        h('a', { href: './curves-lab.html', download: 'curves-lab.html', text: 'curves-lab.html' }),
-        ' — the whole app in one file — put it on a USB stick and double-click it. The hosted app also keeps working offline after a first visit.',
-      ),
-      h(
-        'p',
-        { class: 'docs-small' },
-        'LMS notes, CSP and hosting: see EMBEDDING.md in the Curves Lab repository.',
-      ),
-    ),
+    componentSection(script),
+    iframeSection(page),
+    offlineSection(),
   );
   document.body.append(main);
   document.title = 'Embed a live figure · Curves Lab';

@@ -78,31 +78,60 @@ interface Entry<T> {
   readonly value: T;
 }
 
-export function createUndoHistory<T>(options: HistoryOptions<T>): UndoHistory {
+/** The steps themselves: the states before each, the present, and travel between them. */
+interface Timeline<T> {
+  /** Makes a step of whatever changed since the last one, named `label`. */
+  commit(label: string | ((before: T, after: T) => string)): void;
+  travel(kind: 'undo' | 'redo'): string | undefined;
+  undoLabel(): string | undefined;
+  redoLabel(): string | undefined;
+}
+
+function createTimeline<T>(
+  options: HistoryOptions<T>,
+  emit: (event: HistoryEvent) => void,
+): Timeline<T> {
   const same = options.same ?? sameValue;
   const limit = Math.max(1, options.limit ?? HISTORY_LIMIT);
-  const pauseMs = options.pauseMs ?? BURST_PAUSE_MS;
   const past: Entry<T>[] = [];
   let future: Entry<T>[] = [];
   /** The state after the last step: the `before` of the next one. */
   let present = options.read();
+  return {
+    commit(label) {
+      const now = options.read();
+      if (same(now, present)) {
+        present = now;
+        return;
+      }
+      past.push({ label: typeof label === 'string' ? label : label(present, now), value: present });
+      if (past.length > limit) past.splice(0, past.length - limit);
+      future = [];
+      present = now;
+      emit({ kind: 'change' });
+    },
+    travel(kind) {
+      const [from, to] = kind === 'undo' ? [past, future] : [future, past];
+      const entry = from.pop();
+      if (!entry) return undefined;
+      to.push({ label: entry.label, value: options.read() });
+      options.write(entry.value);
+      // What the state holds now (a write may adjust what depends on it, a selection say).
+      present = options.read();
+      emit({ kind, label: entry.label });
+      return entry.label;
+    },
+    undoLabel: () => past.at(-1)?.label,
+    redoLabel: () => future.at(-1)?.label,
+  };
+}
+
+export function createUndoHistory<T>(options: HistoryOptions<T>): UndoHistory {
+  const pauseMs = options.pauseMs ?? BURST_PAUSE_MS;
+  const listeners = new Set<(event: HistoryEvent) => void>();
+  const timeline = createTimeline(options, (event) => listeners.forEach((l) => l(event)));
   let open: { label: string; key: string } | undefined;
   let timer: ReturnType<typeof setTimeout> | undefined;
-  const listeners = new Set<(event: HistoryEvent) => void>();
-  const emit = (event: HistoryEvent): void => listeners.forEach((l) => l(event));
-
-  function commit(label: string | ((before: T, after: T) => string)): void {
-    const now = options.read();
-    if (same(now, present)) {
-      present = now;
-      return;
-    }
-    past.push({ label: typeof label === 'string' ? label : label(present, now), value: present });
-    if (past.length > limit) past.splice(0, past.length - limit);
-    future = [];
-    present = now;
-    emit({ kind: 'change' });
-  }
 
   function stopTimer(): void {
     if (timer !== undefined) clearTimeout(timer);
@@ -114,11 +143,11 @@ export function createUndoHistory<T>(options: HistoryOptions<T>): UndoHistory {
     stopTimer();
     const name = label ?? open.label;
     open = undefined;
-    commit(name);
+    timeline.commit(name);
   }
 
   const settle = (): void => {
-    if (!open) commit((a, b) => options.describe?.(a, b) ?? 'change');
+    if (!open) timeline.commit((a, b) => options.describe?.(a, b) ?? 'change');
   };
 
   /** Ends any gesture and names any stray change, so the lists match the state. */
@@ -139,15 +168,7 @@ export function createUndoHistory<T>(options: HistoryOptions<T>): UndoHistory {
   function travel(kind: 'undo' | 'redo'): string | undefined {
     // First, so a change still open is a step of its own (and clears the redo list).
     closeAll();
-    const [from, to] = kind === 'undo' ? [past, future] : [future, past];
-    const entry = from.pop();
-    if (!entry) return undefined;
-    to.push({ label: entry.label, value: options.read() });
-    options.write(entry.value);
-    // What the state holds now (a write may adjust what depends on it, a selection say).
-    present = options.read();
-    emit({ kind, label: entry.label });
-    return entry.label;
+    return timeline.travel(kind);
   }
 
   return {
@@ -161,13 +182,13 @@ export function createUndoHistory<T>(options: HistoryOptions<T>): UndoHistory {
     record(label, change) {
       closeAll();
       change();
-      commit(label);
+      timeline.commit(label);
     },
     settle,
     undo: () => travel('undo'),
     redo: () => travel('redo'),
-    undoLabel: () => past.at(-1)?.label,
-    redoLabel: () => future.at(-1)?.label,
+    undoLabel: timeline.undoLabel,
+    redoLabel: timeline.redoLabel,
     subscribe(listener) {
       listeners.add(listener);
       return () => listeners.delete(listener);

@@ -9,6 +9,7 @@ import { basis, continuityAt, jointValues } from '../../../math';
 import { jointReports } from './jointReports';
 import type { JointReport, JointValues } from '../../../math';
 import { ChainCurves } from './chainCurves';
+import type { ChainFigure } from './chainFigure';
 import { createChainFigure } from './chainFigure';
 import type { ChainBasis, ChainState, LevelChoice } from './chainState';
 import {
@@ -24,7 +25,9 @@ import {
   withSegmentRemoved,
 } from './chainState';
 import { chainParams, parseChainParams } from './chainUrl';
+import type { DerivativePlots } from './derivativePlots';
 import { createDerivativePlots } from './derivativePlots';
+import type { Badges } from './jointReport';
 import {
   LEVEL_MEANING,
   createBadges,
@@ -32,6 +35,7 @@ import {
   describeHolds,
   heldSentences,
 } from './jointReport';
+import type { PathTControl } from './pathTControl';
 import { createPathTControl } from './pathTControl';
 import type { Disposer } from '../../kit/dom';
 import { h } from '../../kit/dom';
@@ -96,11 +100,11 @@ export const scene = defineScene({
     const badges = createBadges();
     const status = h('div', { class: 'part continuity-status' }, held, badges.element, message);
 
-    let report: JointReport | undefined;
-    let reportJoint = 0;
+    // The joint in view and what holds there, for the badges and the live region.
+    const joint: JointInView = { index: 0, report: undefined };
     const figure = own(
       createChainFigure(store, curves, {
-        describeJoint: () => (report ? describeHolds(report, reportJoint) : ''),
+        describeJoint: () => (joint.report ? describeHolds(joint.report, joint.index) : ''),
         theme,
       }),
     );
@@ -139,41 +143,19 @@ export const scene = defineScene({
     );
     frame.body.append(status, grid);
 
-    let shown = { level: '', basis: '', joint: -1, n: 0, several: false };
-    const sync = (s: ChainState): void => {
-      curves.update(s.basis, s.segments);
-      const n = s.segments.length;
-      // With several joints the rule under the figure adds a word on C2's ripple.
-      const several = n > 2;
-      const j = Math.max(0, Math.min(n - 2, s.joint));
-      const a = segmentOf(s.basis, s.segments[j]!);
-      const b = segmentOf(s.basis, s.segments[j + 1]!);
-      report = jointReports(s.basis, s.segments)[j] ?? continuityAt(a, b);
-      reportJoint = j;
-      figure.render();
-      plots.draw();
-      tControl.show(s);
-      badges.update(report, j);
-      joints.show(j, n, jointValues(a, 1), jointValues(b, 0), report);
-      if (
-        s.level !== shown.level ||
-        s.basis !== shown.basis ||
-        j !== shown.joint ||
-        several !== shown.several
-      ) {
-        const sentences = heldSentences(s.level, s.basis, j, n);
-        held.replaceChildren(texParagraph(sentences.held, 'held-sentence'));
-        figure.rule.replaceChildren();
-        appendTexText(figure.rule, sentences.rule);
-      }
-      if (s.level !== shown.level) {
-        level.show(s.level);
-        status.dataset.level = s.level;
-      }
-      if (s.basis !== shown.basis) toolbar.showBasis(s.basis);
-      if (n !== shown.n) toolbar.showCount(n);
-      shown = { level: s.level, basis: s.basis, joint: j, n, several };
-    };
+    const sync = chainSync({
+      curves,
+      joint,
+      figure,
+      plots,
+      tControl,
+      badges,
+      joints,
+      held,
+      status,
+      level,
+      toolbar,
+    });
     sync(store.get());
     kit.disposer.add(store.subscribe((s) => sync(s)));
     return {
@@ -184,6 +166,67 @@ export const scene = defineScene({
     };
   },
 });
+
+interface JointInView {
+  index: number;
+  report: JointReport | undefined;
+}
+
+/** The parts a change of the chain updates. */
+interface ChainParts {
+  readonly curves: ChainCurves;
+  readonly joint: JointInView;
+  readonly figure: ChainFigure;
+  readonly plots: DerivativePlots;
+  readonly tControl: PathTControl;
+  readonly badges: Badges;
+  readonly joints: { show: JointShow };
+  readonly held: HTMLElement;
+  readonly status: HTMLElement;
+  readonly level: { show(level: LevelChoice): void };
+  readonly toolbar: { showBasis(id: ChainBasis): void; showCount(n: number): void };
+}
+
+/** Shows a state of the chain: every part, and the sentences only when what they say changed. */
+function chainSync(parts: ChainParts): (s: ChainState) => void {
+  const { curves, joint, figure, plots, tControl, badges, joints, held, status } = parts;
+  let shown = { level: '', basis: '', joint: -1, n: 0, several: false };
+  return (s) => {
+    curves.update(s.basis, s.segments);
+    const n = s.segments.length;
+    // With several joints the rule under the figure adds a word on C2's ripple.
+    const several = n > 2;
+    const j = Math.max(0, Math.min(n - 2, s.joint));
+    const a = segmentOf(s.basis, s.segments[j]!);
+    const b = segmentOf(s.basis, s.segments[j + 1]!);
+    const report = jointReports(s.basis, s.segments)[j] ?? continuityAt(a, b);
+    joint.report = report;
+    joint.index = j;
+    figure.render();
+    plots.draw();
+    tControl.show(s);
+    badges.update(report, j);
+    joints.show(j, n, jointValues(a, 1), jointValues(b, 0), report);
+    if (
+      s.level !== shown.level ||
+      s.basis !== shown.basis ||
+      j !== shown.joint ||
+      several !== shown.several
+    ) {
+      const sentences = heldSentences(s.level, s.basis, j, n);
+      held.replaceChildren(texParagraph(sentences.held, 'held-sentence'));
+      figure.rule.replaceChildren();
+      appendTexText(figure.rule, sentences.rule);
+    }
+    if (s.level !== shown.level) {
+      parts.level.show(s.level);
+      status.dataset.level = s.level;
+    }
+    if (s.basis !== shown.basis) parts.toolbar.showBasis(s.basis);
+    if (n !== shown.n) parts.toolbar.showCount(n);
+    shown = { level: s.level, basis: s.basis, joint: j, n, several };
+  };
+}
 
 /** The level: a radio group, so arrow keys pick a level and Tab leaves it. */
 function levelControl(

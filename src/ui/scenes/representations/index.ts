@@ -16,7 +16,9 @@ import { colorTex } from '../../../tex/matrixTex';
 import { h } from '../../kit/dom';
 import { renderTex } from '../../kit/katexView';
 import { bindNumberField } from '../../parts/numberField';
-import type { Plane, PlaneHandle } from '../../parts/plane';
+import type { Plane, PlaneHandle, PlaneOptions } from '../../parts/plane';
+import type { FigureTheme } from '../../kit/figureTheme';
+import type { Store } from '../../kit/store';
 import { createPlane } from '../../parts/plane';
 import type { RepresentationsState } from './circle';
 import {
@@ -374,11 +376,24 @@ interface FormView {
   recolor(): void;
 }
 
+/** A drag's beginning: Escape puts `key` back as it was then. */
+function keepForEscape(
+  store: Store<RepresentationsState>,
+  key: 'c' | 'probe' | 'u',
+): () => () => void {
+  return () => {
+    const before = store.get()[key];
+    return () => store.set((s) => ({ ...s, [key]: before }));
+  };
+}
+
 /** A view's handles, made again only for a new state (or a new scheme, after `reset`). */
-function memoHandles(make: (s: RepresentationsState) => PlaneHandle[]): {
+interface Handles {
   get(s: RepresentationsState): PlaneHandle[];
   reset(): void;
-} {
+}
+
+function memoHandles(make: (s: RepresentationsState) => PlaneHandle[]): Handles {
   let madeFor: RepresentationsState | undefined;
   let made: PlaneHandle[] = [];
   return {
@@ -395,17 +410,18 @@ function memoHandles(make: (s: RepresentationsState) => PlaneHandle[]): {
 
 /** A form's panel: its name, its formula (typeset), its plane and its readout. */
 function panel(
-  disposer: Disposer,
+  { disposer, own }: SceneKit<RepresentationsState>,
   view: string,
-  name: string,
   tex: string,
-  plane: Plane,
+  planeOptions: PlaneOptions,
   readout: HTMLElement,
-): HTMLElement {
+): { element: HTMLElement; plane: Plane } {
+  const name = view[0]!.toUpperCase() + view.slice(1);
+  const plane = own(createPlane(planeOptions));
   const formula = h('div', { class: 'repr-formula', 'data-formula': view });
   renderTex(formula, tex, true);
   disposer.add(keyboardScrollable(formula, `${name} formula`));
-  return h(
+  const element = h(
     'section',
     { class: 'part repr-panel', 'data-view': view, 'aria-label': `${name} form` },
     h('h2', { class: 'part-title', text: name }),
@@ -413,6 +429,7 @@ function panel(
     h('figure', { class: 'repr-figure' }, plane.element, plane.live),
     readout,
   );
+  return { element, plane };
 }
 
 function explicitSentence(s: RepresentationsState): string {
@@ -423,21 +440,9 @@ function explicitSentence(s: RepresentationsState): string {
 }
 
 /** Explicit: the vertical-line test, with x = c typed or dragged. */
-function explicitView({ store, theme, disposer, own }: SceneKit<RepresentationsState>): FormView {
-  const cInput = h('input', {
-    id: 'repr-c',
-    'data-history-name': 'c',
-    type: 'text',
-    inputmode: 'decimal',
-    class: 'repr-number',
-  });
-  // The app's one field rule (numberField): refused or clamped, said politely beside it.
-  const cMessage = h('span', {
-    id: 'repr-c-message',
-    class: 'field-message',
-    role: 'status',
-    'aria-live': 'polite',
-  });
+function explicitView(kit: SceneKit<RepresentationsState>): FormView {
+  const { store, theme } = kit;
+  const field = cField(store, kit.disposer);
   const countOut = h('strong', { 'data-explicit': 'count' });
   const countUnit = h('span');
   const yList = h('span', { class: 'y-list' });
@@ -452,33 +457,11 @@ function explicitView({ store, theme, disposer, own }: SceneKit<RepresentationsS
       description: `Vertical line x = ${exact(s.c)}`,
     },
   ]);
-  const plane = own(
-    createPlane({
-      caption: 'Explicit: y = f(x)',
-      label:
-        'Explicit view: the halves y = +√(4 − x²) and y = −√(4 − x²) and the vertical line x = c. Focus the line’s handle and use the left and right arrow keys.',
-      theme,
-      handles: () => handles.get(store.get()),
-      moveHandle(_i, to) {
-        store.set((s) => ({ ...s, c: Math.max(-C_LIMIT, Math.min(C_LIMIT, to[0])) }));
-      },
-      beginDrag() {
-        const before = store.get().c;
-        return () => store.set((s) => ({ ...s, c: before }));
-      },
-      draw: (pen, cam, th) => drawExplicit(pen, cam, th, store.get()),
-      fitPoints: () => FRAME,
-      describe: () =>
-        `The circle x² + y² = 4 written as two halves, y = +√(4 − x²) and y = −√(4 − x²). ${explicitSentence(store.get())}`,
-      announce: () => explicitSentence(store.get()),
-    }),
-  );
-  const element = panel(
-    disposer,
+  const { element, plane } = panel(
+    kit,
     'explicit',
-    'Explicit',
     explicitTex(theme.current()),
-    plane,
+    explicitPlane(store, theme, handles),
     h(
       'div',
       { class: 'repr-readout' },
@@ -496,40 +479,17 @@ function explicitView({ store, theme, disposer, own }: SceneKit<RepresentationsS
       verdict,
     ),
   );
-  bindNumberField(
-    cInput,
-    {
-      label: () => 'c',
-      current: () => store.get().c,
-      commit: (c) => store.set((s) => ({ ...s, c })),
-      message: cMessage,
-      restore: () => {
-        cInput.value = exact(store.get().c);
-      },
-      max: C_LIMIT,
-      format: exact,
-      on: 'change',
-    },
-    disposer,
-  );
-  const control = h(
-    'div',
-    { class: 'control' },
-    h('label', { for: 'repr-c', class: 'control-label' }, h('i', { text: 'x' }), ' = c'),
-    cInput,
-    cMessage,
-  );
   return {
     element,
-    control,
+    control: field.control,
     show(s, previous) {
       if (previous && previous.c === s.c) return;
       plane.render();
       const ys = explicitValues(s.c);
-      if (!cInput.matches(':focus')) {
-        cInput.value = exact(s.c);
-        cInput.removeAttribute('aria-invalid');
-        cMessage.textContent = '';
+      if (!field.input.matches(':focus')) {
+        field.input.value = exact(s.c);
+        field.input.removeAttribute('aria-invalid');
+        field.message.textContent = '';
       }
       countOut.textContent = String(ys.length);
       cValue.textContent = exact(s.c);
@@ -567,7 +527,8 @@ function yValues(c: number, ys: readonly number[]): (HTMLElement | string)[] {
 }
 
 /** Implicit: the level set, and a probe P that reads the sign of f where it stands. */
-function implicitView({ store, theme, disposer, own }: SceneKit<RepresentationsState>): FormView {
+function implicitView(kit: SceneKit<RepresentationsState>): FormView {
+  const { store, theme } = kit;
   const probeValue = h('strong', { 'data-implicit': 'value' });
   const probeAt = h('span', { 'data-implicit': 'at' });
   const probeSide = h('span', { 'data-implicit': 'side' });
@@ -579,40 +540,11 @@ function implicitView({ store, theme, disposer, own }: SceneKit<RepresentationsS
       description: `Probe P at ${exactPair(s.probe)}`,
     },
   ]);
-  const plane = own(
-    createPlane({
-      caption: 'Implicit: f(x, y) = 0',
-      label:
-        'Implicit view: the sign of f(x, y) on a grid of cells and the curve f = 0. Focus the probe P and use the arrow keys.',
-      theme,
-      handles: () => handles.get(store.get()),
-      moveHandle(_i, to) {
-        store.set((s) => ({ ...s, probe: to }));
-      },
-      beginDrag() {
-        const before = store.get().probe;
-        return () => store.set((s) => ({ ...s, probe: before }));
-      },
-      draw: (pen, cam, th) => drawImplicit(pen, cam, th, store.get()),
-      fitPoints: () => FRAME,
-      describe: () => {
-        const [x, y] = store.get().probe;
-        const f = implicitValue(x, y);
-        const side = f < 0 ? 'inside the circle' : f > 0 ? 'outside the circle' : 'on the curve';
-        return `The circle as the level set f(x, y) = x² + y² − 4 = 0, with f < 0 inside and f > 0 outside. The probe P at ${exactPair([x, y])}: f = ${signed(f)}, ${side}.`;
-      },
-      announce: () => {
-        const s = store.get();
-        return `P at ${exactPair(s.probe)}: f = ${signed(implicitValue(s.probe[0], s.probe[1]))}`;
-      },
-    }),
-  );
-  const element = panel(
-    disposer,
+  const { element, plane } = panel(
+    kit,
     'implicit',
-    'Implicit',
     'f(x, y) = x^2 + y^2 - 4 = 0',
-    plane,
+    implicitPlane(store, theme, handles),
     h(
       'div',
       { class: 'repr-readout' },
@@ -652,7 +584,8 @@ function implicitView({ store, theme, disposer, own }: SceneKit<RepresentationsS
 }
 
 /** Parametric: the moving point, with u on a slider and Play round the circle. */
-function parametricView({ store, theme, disposer, own }: SceneKit<RepresentationsState>): FormView {
+function parametricView(kit: SceneKit<RepresentationsState>): FormView {
+  const { store, theme } = kit;
   const uAt = h('span');
   const qx = h('strong', { 'data-param': 'x' });
   const qy = h('strong', { 'data-param': 'y' });
@@ -667,39 +600,11 @@ function parametricView({ store, theme, disposer, own }: SceneKit<Representation
       },
     ];
   });
-  const plane = own(
-    createPlane({
-      caption: 'Parametric: (f(u), g(u))',
-      label:
-        'Parametric view: the point (f(u), g(u)) and the part of the circle traced so far. Drag the point round the circle, or use the u slider.',
-      theme,
-      handles: () => handles.get(store.get()),
-      moveHandle(_i, to) {
-        if (Math.hypot(to[0], to[1]) < 1e-9) return;
-        store.set((s) => ({ ...s, u: round3(parameterOf(to)), playing: false }));
-      },
-      beginDrag() {
-        const before = store.get().u;
-        return () => store.set((s) => ({ ...s, u: before }));
-      },
-      draw: (pen, cam, th) => drawParametric(pen, cam, th, store.get()),
-      fitPoints: () => FRAME,
-      describe: () => {
-        const s = store.get();
-        return `The circle traced by (f(u), g(u)) = (2 cos u, 2 sin u) for 0 ≤ u ≤ 2π. At u = ${fmt(s.u)} the point is ${fmtPair(parametricPoint(s.u))}.`;
-      },
-      announce: () => {
-        const s = store.get();
-        return `u = ${fmt(s.u)}: the point is ${fmtPair(parametricPoint(s.u))}`;
-      },
-    }),
-  );
-  const element = panel(
-    disposer,
+  const { element, plane } = panel(
+    kit,
     'parametric',
-    'Parametric',
     '(f(u),\\, g(u)) = (2\\cos u,\\; 2\\sin u),\\quad 0 \\le u \\le 2\\pi',
-    plane,
+    parametricPlane(store, theme, handles),
     h(
       'div',
       { class: 'repr-readout' },
@@ -711,7 +616,7 @@ function parametricView({ store, theme, disposer, own }: SceneKit<Representation
     ),
   );
   // The grid of every t control's keys (sliderKeys.ts): Alt+arrow steps 0.001.
-  const u = own(
+  const u = kit.own(
     createPlayControl(store, {
       id: 'repr-u',
       symbol: 'u',
@@ -740,6 +645,136 @@ function parametricView({ store, theme, disposer, own }: SceneKit<Representation
     recolor() {
       handles.reset();
       plane.requestRender();
+    },
+  };
+}
+
+/** The field for c, x = c typed: refused or clamped with the app's one field rule (numberField). */
+function cField(
+  store: Store<RepresentationsState>,
+  disposer: Disposer,
+): { control: HTMLElement; input: HTMLInputElement; message: HTMLElement } {
+  const cInput = h('input', {
+    id: 'repr-c',
+    'data-history-name': 'c',
+    type: 'text',
+    inputmode: 'decimal',
+    class: 'repr-number',
+  });
+  // The app's one field rule (numberField): refused or clamped, said politely beside it.
+  const cMessage = h('span', {
+    id: 'repr-c-message',
+    class: 'field-message',
+    role: 'status',
+    'aria-live': 'polite',
+  });
+  bindNumberField(
+    cInput,
+    {
+      label: () => 'c',
+      current: () => store.get().c,
+      commit: (c) => store.set((s) => ({ ...s, c })),
+      message: cMessage,
+      restore: () => {
+        cInput.value = exact(store.get().c);
+      },
+      max: C_LIMIT,
+      format: exact,
+      on: 'change',
+    },
+    disposer,
+  );
+  const control = h(
+    'div',
+    { class: 'control' },
+    h('label', { for: 'repr-c', class: 'control-label' }, h('i', { text: 'x' }), ' = c'),
+    cInput,
+    cMessage,
+  );
+  return { control, input: cInput, message: cMessage };
+}
+
+/** The explicit view's plane: the halves, the line x = c and its handle. */
+function explicitPlane(
+  store: Store<RepresentationsState>,
+  theme: FigureTheme,
+  handles: Handles,
+): PlaneOptions {
+  return {
+    caption: 'Explicit: y = f(x)',
+    label:
+      'Explicit view: the halves y = +√(4 − x²) and y = −√(4 − x²) and the vertical line x = c. Focus the line’s handle and use the left and right arrow keys.',
+    theme,
+    handles: () => handles.get(store.get()),
+    moveHandle(_i, to) {
+      store.set((s) => ({ ...s, c: Math.max(-C_LIMIT, Math.min(C_LIMIT, to[0])) }));
+    },
+    beginDrag: keepForEscape(store, 'c'),
+    draw: (pen, cam, th) => drawExplicit(pen, cam, th, store.get()),
+    fitPoints: () => FRAME,
+    describe: () =>
+      `The circle x² + y² = 4 written as two halves, y = +√(4 − x²) and y = −√(4 − x²). ${explicitSentence(store.get())}`,
+    announce: () => explicitSentence(store.get()),
+  };
+}
+
+/** The implicit view's plane: the signs of f on a grid, the curve f = 0 and the probe P. */
+function implicitPlane(
+  store: Store<RepresentationsState>,
+  theme: FigureTheme,
+  handles: Handles,
+): PlaneOptions {
+  return {
+    caption: 'Implicit: f(x, y) = 0',
+    label:
+      'Implicit view: the sign of f(x, y) on a grid of cells and the curve f = 0. Focus the probe P and use the arrow keys.',
+    theme,
+    handles: () => handles.get(store.get()),
+    moveHandle(_i, to) {
+      store.set((s) => ({ ...s, probe: to }));
+    },
+    beginDrag: keepForEscape(store, 'probe'),
+    draw: (pen, cam, th) => drawImplicit(pen, cam, th, store.get()),
+    fitPoints: () => FRAME,
+    describe: () => {
+      const [x, y] = store.get().probe;
+      const f = implicitValue(x, y);
+      const side = f < 0 ? 'inside the circle' : f > 0 ? 'outside the circle' : 'on the curve';
+      return `The circle as the level set f(x, y) = x² + y² − 4 = 0, with f < 0 inside and f > 0 outside. The probe P at ${exactPair([x, y])}: f = ${signed(f)}, ${side}.`;
+    },
+    announce: () => {
+      const s = store.get();
+      return `P at ${exactPair(s.probe)}: f = ${signed(implicitValue(s.probe[0], s.probe[1]))}`;
+    },
+  };
+}
+
+/** The parametric view's plane: the circle traced so far and the moving point. */
+function parametricPlane(
+  store: Store<RepresentationsState>,
+  theme: FigureTheme,
+  handles: Handles,
+): PlaneOptions {
+  return {
+    caption: 'Parametric: (f(u), g(u))',
+    label:
+      'Parametric view: the point (f(u), g(u)) and the part of the circle traced so far. Drag the point round the circle, or use the u slider.',
+    theme,
+    handles: () => handles.get(store.get()),
+    moveHandle(_i, to) {
+      if (Math.hypot(to[0], to[1]) < 1e-9) return;
+      store.set((s) => ({ ...s, u: round3(parameterOf(to)), playing: false }));
+    },
+    beginDrag: keepForEscape(store, 'u'),
+    draw: (pen, cam, th) => drawParametric(pen, cam, th, store.get()),
+    fitPoints: () => FRAME,
+    describe: () => {
+      const s = store.get();
+      return `The circle traced by (f(u), g(u)) = (2 cos u, 2 sin u) for 0 ≤ u ≤ 2π. At u = ${fmt(s.u)} the point is ${fmtPair(parametricPoint(s.u))}.`;
+    },
+    announce: () => {
+      const s = store.get();
+      return `u = ${fmt(s.u)}: the point is ${fmtPair(parametricPoint(s.u))}`;
     },
   };
 }

@@ -4,7 +4,10 @@
  */
 import type { Matrix, Vec2 } from '../../../math';
 import { evaluate, velocity } from '../../../math';
+import type { Camera } from '../../../render/camera';
 import { boundsOf, worldToScreen } from '../../../render/camera';
+import type { Theme } from '../../../render/palette';
+import type { Pen } from '../../../render/pen';
 import { drawArrow } from '../../../render/shapes';
 import type { FigureTheme } from '../../kit/figureTheme';
 import type { Store } from '../../kit/store';
@@ -35,6 +38,36 @@ function describeSpline(s: SplineState, pieces: readonly Matrix[]): string {
   const [q, v, a] = at.map(fmtVector);
   const where = sides.left && sides.right ? 'the same on both sides' : 'a free end, where Q″ = 0';
   return `Natural cubic spline through ${n} ducks${list}. At duck ${duckLabel(s.selected)}, ${where}: Q = ${q}, Q′ = ${v}, Q″ = ${a}.`;
+}
+
+/** The chosen duck's ring, and the strip's velocity there. */
+function drawChosenDuck(
+  pen: Pen,
+  cam: Camera,
+  th: Theme,
+  s: SplineState,
+  ps: readonly Matrix[],
+): void {
+  const duck = s.ducks[s.selected];
+  if (!duck) return;
+  const k = th.strokeScale;
+  const [x, y] = worldToScreen(cam, duck[0], duck[1]);
+  pen.save();
+  pen.strokeStyle = selectedColor(th.dark);
+  pen.lineWidth = 2.5 * k;
+  pen.beginPath();
+  pen.arc(x, y, 13 * Math.sqrt(k) + 3, 0, Math.PI * 2);
+  pen.stroke();
+  pen.restore();
+  // The strip's velocity at the chosen duck (a third of it, as the curve view draws R).
+  const c = ps[s.selected] ?? ps[s.selected - 1];
+  if (c) {
+    const v = velocity(c, ps[s.selected] ? 0 : 1);
+    const tip = worldToScreen(cam, duck[0] + (v[0] ?? 0) / 3, duck[1] + (v[1] ?? 0) / 3);
+    // A halo keeps the arrow readable where it lies along the wood.
+    drawArrow(pen, [x, y], tip, th.background, 5 * k);
+    drawArrow(pen, [x, y], tip, th.velocity, 2.5 * k);
+  }
 }
 
 export interface Bench {
@@ -94,26 +127,7 @@ export function createBench(
       const s = store.get();
       const ps = piecesFor(s.ducks);
       painter.draw(pen, cam, th, ps, s.ducks, s.comb);
-      const duck = s.ducks[s.selected];
-      if (!duck) return;
-      const k = th.strokeScale;
-      const [x, y] = worldToScreen(cam, duck[0], duck[1]);
-      pen.save();
-      pen.strokeStyle = selectedColor(th.dark);
-      pen.lineWidth = 2.5 * k;
-      pen.beginPath();
-      pen.arc(x, y, 13 * Math.sqrt(k) + 3, 0, Math.PI * 2);
-      pen.stroke();
-      pen.restore();
-      // The strip's velocity at the chosen duck (a third of it, as the curve view draws R).
-      const c = ps[s.selected] ?? ps[s.selected - 1];
-      if (c) {
-        const v = velocity(c, ps[s.selected] ? 0 : 1);
-        const tip = worldToScreen(cam, duck[0] + (v[0] ?? 0) / 3, duck[1] + (v[1] ?? 0) / 3);
-        // A halo keeps the arrow readable where it lies along the wood.
-        drawArrow(pen, [x, y], tip, th.background, 5 * k);
-        drawArrow(pen, [x, y], tip, th.velocity, 2.5 * k);
-      }
+      drawChosenDuck(pen, cam, th, s, ps);
     },
     describe: () => describeSpline(store.get(), piecesFor(store.get().ducks)),
     fitPoints() {

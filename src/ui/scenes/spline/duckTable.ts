@@ -27,14 +27,10 @@ interface DuckRow {
   readonly leaves: HTMLElement;
 }
 
-export function createDuckTable(
-  store: Store<SplineState>,
-  piecesFor: (ducks: readonly Vec2[]) => Matrix[],
-): DuckTable {
-  const disposer = new Disposer();
-  const duckRows = h('tbody');
+/** The folding table around the rows, with the fields' message under it. */
+function tableDetails(duckRows: HTMLElement, fieldMessage: HTMLElement): HTMLDetailsElement {
   const col = (text: string): HTMLElement => h('th', { scope: 'col', text });
-  const details = h(
+  return h(
     'details',
     { class: 'part all-ducks' },
     h('summary', { text: 'All ducks: type positions, see the strip pass through each' }),
@@ -52,61 +48,79 @@ export function createDuckTable(
         duckRows,
       ),
     ),
-    h('p', { class: 'field-message', role: 'status', 'aria-live': 'polite' }),
+    fieldMessage,
   );
-  const fieldMessage = details.querySelector('.field-message') as HTMLElement;
+}
+
+/** Duck i's coordinate typed in: the one refusal rule of every number field (numberField). */
+function moveDuck(store: Store<SplineState>, i: number, axis: 0 | 1, value: number): void {
+  store.set((s) => ({
+    ...s,
+    selected: i,
+    ducks: s.ducks.map((d, j) =>
+      j === i ? ((axis === 0 ? [value, d[1]] : [d[0], value]) as Vec2) : d,
+    ),
+  }));
+}
+
+/** Duck i's row: its x and y fields and the strip's position either side. */
+function duckRow(
+  store: Store<SplineState>,
+  i: number,
+  fieldMessage: HTMLElement,
+  rowDisposer: Disposer,
+): DuckRow {
+  const name = duckLabel(i);
+  const input = (axis: 'x' | 'y'): HTMLInputElement => {
+    const col = axis === 'x' ? 0 : 1;
+    const field = h('input', {
+      type: 'text',
+      inputmode: 'decimal',
+      'aria-label': `${name} ${axis}`,
+      'data-duck': String(i),
+      'data-axis': axis,
+    });
+    bindNumberField(
+      field,
+      {
+        label: () => `${name} ${axis}`,
+        current: () => store.get().ducks[i]?.[col] ?? 0,
+        commit: (value) => moveDuck(store, i, col, value),
+        message: fieldMessage,
+        restore: () => (field.value = String(store.get().ducks[i]?.[col] ?? 0)),
+        on: 'change',
+      },
+      rowDisposer,
+    );
+    return field;
+  };
+  return {
+    x: input('x'),
+    y: input('y'),
+    arrives: h('td', { class: 'num', 'data-strip': `${name}-arrives` }),
+    leaves: h('td', { class: 'num', 'data-strip': `${name}-leaves` }),
+  };
+}
+
+export function createDuckTable(
+  store: Store<SplineState>,
+  piecesFor: (ducks: readonly Vec2[]) => Matrix[],
+): DuckTable {
+  const disposer = new Disposer();
+  const duckRows = h('tbody');
+  const fieldMessage = h('p', { class: 'field-message', role: 'status', 'aria-live': 'polite' });
+  const details = tableDetails(duckRows, fieldMessage);
 
   let rows: DuckRow[] = [];
   // The fields' listeners, released when the rows are built again for another count.
   let rowDisposer = new Disposer();
   disposer.add(() => rowDisposer.dispose());
 
-  /** Duck i's coordinate typed in: the one refusal rule of every number field (numberField). */
-  const moveDuck = (i: number, axis: 0 | 1, value: number): void =>
-    store.set((s) => ({
-      ...s,
-      selected: i,
-      ducks: s.ducks.map((d, j) =>
-        j === i ? ((axis === 0 ? [value, d[1]] : [d[0], value]) as Vec2) : d,
-      ),
-    }));
-
   function buildRows(n: number): void {
     if (rows.length === n) return;
     rowDisposer.dispose();
     rowDisposer = new Disposer();
-    rows = Array.from({ length: n }, (_, i) => {
-      const name = duckLabel(i);
-      const input = (axis: 'x' | 'y'): HTMLInputElement => {
-        const col = axis === 'x' ? 0 : 1;
-        const field = h('input', {
-          type: 'text',
-          inputmode: 'decimal',
-          'aria-label': `${name} ${axis}`,
-          'data-duck': String(i),
-          'data-axis': axis,
-        });
-        bindNumberField(
-          field,
-          {
-            label: () => `${name} ${axis}`,
-            current: () => store.get().ducks[i]?.[col] ?? 0,
-            commit: (value) => moveDuck(i, col, value),
-            message: fieldMessage,
-            restore: () => (field.value = String(store.get().ducks[i]?.[col] ?? 0)),
-            on: 'change',
-          },
-          rowDisposer,
-        );
-        return field;
-      };
-      return {
-        x: input('x'),
-        y: input('y'),
-        arrives: h('td', { class: 'num', 'data-strip': `${name}-arrives` }),
-        leaves: h('td', { class: 'num', 'data-strip': `${name}-leaves` }),
-      };
-    });
+    rows = Array.from({ length: n }, (_, i) => duckRow(store, i, fieldMessage, rowDisposer));
     duckRows.replaceChildren(
       ...rows.map((r, i) =>
         h(

@@ -1,0 +1,247 @@
+/**
+ * The scene shown in the app's host: opening the one the URL names (or the contents), its
+ * code fetched as its own chunk, a chunk that comes too late dropped; the URL the scene
+ * records, written a little later (one write per URL_THROTTLE_MS); and each scene's last
+ * state in this tab, so going back to a scene finds it as it was left.
+ */
+import { APP_THEME } from '../kit/figureTheme';
+import { loadKatexFonts } from '../kit/katexFonts';
+import { sceneMounted, sceneOpening } from '../kit/readiness';
+import type { AnswerMemory, SceneContext, SceneDefinition, SceneInstance } from '../kit/scene';
+import { settingsProblem } from '../kit/settings';
+import { quote, repeatedKeyMessages } from '../kit/urlState';
+import { SCENE_CATALOG, sceneEntry } from '../scenes/catalog';
+import type { SceneEntry } from '../scenes/catalog';
+import { createContents } from './contents';
+import type { ExportMenu } from './exportMenu';
+import { createTabMemory } from './tabMemory';
+
+const URL_THROTTLE_MS = 250;
+
+export interface SwitcherOptions {
+  readonly host: HTMLElement;
+  /** The header's navigation, set for the scene the URL names. */
+  readonly nav: {
+    readonly prev: HTMLButtonElement;
+    readonly next: HTMLButtonElement;
+    readonly sceneSelect: HTMLSelectElement;
+  };
+  readonly exportMenu: ExportMenu;
+  notify(messages: readonly string[]): void;
+  /** Opens a scene as a step of the lecture (the contents' links). */
+  go(id: string): void;
+}
+
+/** One opening of a scene: its ticket, and whether it refused anything in its URL. */
+interface Opening {
+  readonly ticket: number;
+  refused: boolean;
+}
+
+export class SceneSwitcher {
+  /** Each scene's last state in this tab, and the answers typed into its prompts. */
+  readonly memory = createTabMemory(() => window.sessionStorage);
+  readonly #options: SwitcherOptions;
+  readonly #answers: AnswerMemory = {
+    recall: (key) => this.memory.recallAnswer(key),
+    remember: (key, text) => this.memory.rememberAnswer(key, text),
+  };
+  /** The scene the URL names: known at once; `#current` only once its code has arrived. */
+  #shown: SceneEntry | undefined;
+  #current: { entry: SceneEntry | undefined; instance: SceneInstance } | undefined;
+  #opening = 0;
+  #pending: Record<string, string> | undefined;
+  #urlTimer = 0;
+  #notifiedSettings = false;
+
+  constructor(options: SwitcherOptions) {
+    this.#options = options;
+  }
+
+  /** The scene the URL names (known before its code arrives). */
+  shown(): SceneEntry | undefined {
+    return this.#shown;
+  }
+
+  /** What the scene recorded and the URL does not show yet. */
+  pendingParams(): Record<string, string> | undefined {
+    return this.#pending;
+  }
+
+  /** Writes the URL now if a write is pending (before a new history entry). */
+  flushUrl(): void {
+    if (!this.#urlTimer) return;
+    window.clearTimeout(this.#urlTimer);
+    this.#writeUrl();
+  }
+
+  /** Undoes or redoes in the scene shown; false when it has nothing to undo. */
+  undo(action: 'undo' | 'redo'): boolean {
+    const history = this.#current?.instance.history;
+    if (!history) return false;
+    history[action]();
+    return true;
+  }
+
+  /** Opens the scene `params` names, or the contents. */
+  open(params: URLSearchParams): void {
+    this.#leave();
+    const opening: Opening = { ticket: sceneOpening(), refused: false };
+    this.#opening = opening.ticket;
+    const requested = params.get('scene');
+    const entry = requested === null ? undefined : sceneEntry(requested);
+    if (!entry && requested !== null) {
+      this.#options.notify([
+        `There is no scene ${quote(requested)}; here are the contents instead.`,
+      ]);
+    }
+    const repeated = repeatedKeyMessages(params);
+    this.#options.notify(repeated);
+    // Whether the scene found anything in its URL to refuse while it mounted.
+    opening.refused = repeated.length > 0;
+    this.#announce(entry);
+    const mount = (definition?: SceneDefinition): void =>
+      this.#mount(opening, entry, definition, params);
+    if (entry) this.#load(entry, opening.ticket, mount);
+    else mount();
+  }
+
+  destroy(): void {
+    this.#opening = -1;
+    window.clearTimeout(this.#urlTimer);
+    this.#current?.instance.destroy();
+    this.#current = undefined;
+  }
+
+  #writeUrl(): void {
+    this.#urlTimer = 0;
+    const id = this.#current?.entry?.id;
+    if (!id || !this.#pending) return;
+    this.memory.rememberScene(id, this.#pending);
+    const query = new URLSearchParams({ scene: id, ...this.#pending });
+    const nextUrl = `${location.pathname}?${query.toString()}${location.hash}`;
+    if (nextUrl !== `${location.pathname}${location.search}${location.hash}`) {
+      history.replaceState(history.state, '', nextUrl);
+    }
+  }
+
+  /** The scene being left: a write still pending is its memory's; then it goes. */
+  #leave(): void {
+    // By now the URL is the new one, but the scene's memory still takes the pending write.
+    const id = this.#current?.entry?.id;
+    if (this.#urlTimer && id && this.#pending) this.memory.rememberScene(id, this.#pending);
+    window.clearTimeout(this.#urlTimer);
+    this.#urlTimer = 0;
+    this.#current?.instance.destroy();
+    this.#current = undefined;
+    this.#options.host.replaceChildren();
+    this.#pending = undefined;
+  }
+
+  /** The header and the title for the scene the URL names, before its code arrives. */
+  #announce(entry: SceneEntry | undefined): void {
+    const { nav, exportMenu } = this.#options;
+    this.#shown = entry;
+    const index = entry ? SCENE_CATALOG.indexOf(entry) : -1;
+    nav.sceneSelect.value = entry?.id ?? '';
+    nav.prev.disabled = index <= 0 && !entry;
+    nav.next.disabled = index === SCENE_CATALOG.length - 1;
+    document.title = entry
+      ? `${entry.title} · Curves Lab`
+      : 'Curves Lab — parametric cubic curves, live';
+    exportMenu.show('loading');
+  }
+
+  /** What the app gives a scene: its URL, the notices, the URL it records, the app's theme. */
+  #context(opening: Opening, params: URLSearchParams): SceneContext {
+    return {
+      params,
+      notify: (messages) => {
+        if (this.#opening !== opening.ticket) return;
+        if (messages.length) opening.refused = true;
+        this.#options.notify(messages);
+      },
+      setParams: (p) => {
+        if (this.#opening !== opening.ticket) return;
+        this.#pending = { ...p };
+        if (!this.#urlTimer)
+          this.#urlTimer = window.setTimeout(() => this.#writeUrl(), URL_THROTTLE_MS);
+      },
+      theme: APP_THEME,
+      answers: this.#answers,
+    };
+  }
+
+  #mount(
+    opening: Opening,
+    entry: SceneEntry | undefined,
+    definition: SceneDefinition | undefined,
+    params: URLSearchParams,
+  ): void {
+    // A chunk that arrives after the user moved on must not mount over the newer scene.
+    if (this.#opening !== opening.ticket) return;
+    const { host, exportMenu, notify, go } = this.#options;
+    host.removeAttribute('aria-busy');
+    host.dataset.scene = entry?.id ?? 'contents';
+    const instance =
+      entry && definition
+        ? definition.mount(host, this.#context(opening, params), entry)
+        : createContents(host, go);
+    this.#current = { entry, instance };
+    if (entry) this.#remember(entry, params, opening.refused);
+    exportMenu.show(
+      entry
+        ? { id: entry.id, title: entry.title, root: host, url: () => this.#sceneUrl(entry.id) }
+        : 'contents',
+    );
+    if (settingsProblem && !this.#notifiedSettings) {
+      this.#notifiedSettings = true;
+      notify([settingsProblem]);
+    }
+    sceneMounted(opening.ticket);
+  }
+
+  /**
+   * What the URL shows is the scene's state until it records another; a URL it refused in
+   * part is not kept (coming back opens the scene as new rather than repeating the notice).
+   */
+  #remember(entry: SceneEntry, params: URLSearchParams, refused: boolean): void {
+    if (this.#pending) return;
+    const own = new URLSearchParams(params);
+    own.delete('scene');
+    this.memory.rememberScene(entry.id, refused ? undefined : Object.fromEntries(own));
+  }
+
+  #load(entry: SceneEntry, ticket: number, mount: (definition: SceneDefinition) => void): void {
+    const { host, exportMenu, notify } = this.#options;
+    // Every scene typesets with KaTeX: fetch its faces beside the scene's code, not after it.
+    loadKatexFonts();
+    // The scene's code is its own chunk; until it arrives the host is empty and busy.
+    host.setAttribute('aria-busy', 'true');
+    delete host.dataset.scene;
+    entry.load().then(mount, () => {
+      if (this.#opening !== ticket) return;
+      host.removeAttribute('aria-busy');
+      host.dataset.scene = entry.id;
+      exportMenu.show('failed');
+      notify([
+        `The ${entry.title} scene could not be loaded (is the network down?). Reload the page to try again.`,
+      ]);
+      sceneMounted(ticket);
+    });
+  }
+
+  /** The scene's address with its state now (the URL itself is written a little later). */
+  #sceneUrl(id: string): string {
+    const query = new URLSearchParams({ scene: id });
+    const params = {
+      ...Object.fromEntries(new URLSearchParams(location.search)),
+      ...this.#pending,
+    };
+    for (const [key, value] of Object.entries(params)) if (key !== 'scene') query.set(key, value);
+    // "," and ";" need no escape in a query: g stays as readable as the app's own URL.
+    const q = query.toString().replace(/%2C/gi, ',').replace(/%3B/gi, ';');
+    // (Not location.origin: a page opened from a file has none.)
+    return `${location.href.replace(/[?#].*$/, '')}?${q}`;
+  }
+}
