@@ -78,7 +78,7 @@ async function sceneReady(page: Page, id: string): Promise<void> {
   await settled(page);
 }
 
-/** The scene ids, in order, as the app's scene menu lists them (src/ui/scenes/all.ts). */
+/** The scene ids, in order, as the app’s scene menu lists them (src/ui/scenes/catalog.ts). */
 async function sceneIds(page: Page): Promise<string[]> {
   const ids = await page
     .locator('.scene-select option')
