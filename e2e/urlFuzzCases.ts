@@ -10,7 +10,7 @@
 import fc from 'fast-check';
 import { BASIS_IDS } from '../src/math';
 import { parseBernsteinParams } from '../src/ui/scenes/bernstein/state';
-import { parseBezierDisplay } from '../src/ui/scenes/bezier/options';
+import { parseBezierDisplay, parseBezierParams } from '../src/ui/scenes/bezier/options';
 import { parseBlendingParams } from '../src/ui/scenes/blending/state';
 import { derive } from '../src/ui/scenes/constraints/state';
 import { parseConstraintsParams } from '../src/ui/scenes/constraints/urlParams';
@@ -239,9 +239,23 @@ export const SCENE_KEYS: Readonly<Record<string, readonly string[]>> = {
 
 /** The state a scene reads from a query, and what it says about it (the app adds no more). */
 /** Each scene's own parser (the one its definition names), one shape for all. */
+export const SCENE_PARSERS: Readonly<Record<string, (params: URLSearchParams) => Parsed<unknown>>> =
+  {
+    lab: (params) => parseCurveScene('lab', params),
+    hermite: (params) => parseCurveScene('hermite', params),
+    bezier: parseBezierParams,
+    blending: parseBlendingParams,
+    spline: parseSplineParams,
+    representations: parseRepresentationsParams,
+    cubic: parseCubicParams,
+    constraints: parseConstraintsParams,
+    continuity: parseChainParams,
+    bernstein: parseBernsteinParams,
+  };
+
+/** What the fuzz compares: the scenes' parsers, where two show more than the URL set. */
 const PARSERS: Readonly<Record<string, (params: URLSearchParams) => Parsed<unknown>>> = {
-  lab: (params) => parseCurveScene('lab', params),
-  hermite: (params) => parseCurveScene('hermite', params),
+  ...SCENE_PARSERS,
   // The scene's messages, and the curve as read: the scene shows it in both bases, where a
   // converted G may leave the map (the scene's drawing, not what the URL set).
   blending: (params) => ({
@@ -257,12 +271,6 @@ const PARSERS: Readonly<Record<string, (params: URLSearchParams) => Parsed<unkno
       messages: [...curve.messages, ...display.messages],
     };
   },
-  spline: parseSplineParams,
-  representations: parseRepresentationsParams,
-  cubic: parseCubicParams,
-  constraints: parseConstraintsParams,
-  continuity: parseChainParams,
-  bernstein: parseBernsteinParams,
 };
 
 export function parseScene(

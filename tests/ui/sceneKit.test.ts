@@ -11,34 +11,19 @@ import { parseCurveScene } from '../../src/ui/parts/curveScene';
 import { advance } from '../../src/ui/parts/player';
 import { parseBernsteinParams } from '../../src/ui/scenes/bernstein/state';
 import { parseBezierParams } from '../../src/ui/scenes/bezier/options';
+import { SCENE_PARSERS } from '../../e2e/urlFuzzCases';
 import { figureStore } from '../../src/ui/scenes/blending/linkedStores';
 import type { BlendingState } from '../../src/ui/scenes/blending/state';
 import { parseBlendingParams } from '../../src/ui/scenes/blending/state';
-import { parseConstraintsParams } from '../../src/ui/scenes/constraints/urlParams';
 import { parseChainParams } from '../../src/ui/scenes/continuity/chainUrl';
 import { parseCubicParams } from '../../src/ui/scenes/cubic/state';
-import { parseRepresentationsParams } from '../../src/ui/scenes/representations/circle';
-import { parseSplineParams } from '../../src/ui/scenes/spline/ducks';
 
 const q = (s: string): URLSearchParams => new URLSearchParams(s);
 
-const PARSERS: Record<string, (p: URLSearchParams) => unknown> = {
-  lab: (p) => parseCurveScene('lab', p),
-  hermite: (p) => parseCurveScene('hermite', p),
-  bezier: parseBezierParams,
-  blending: parseBlendingParams,
-  spline: parseSplineParams,
-  representations: parseRepresentationsParams,
-  cubic: parseCubicParams,
-  constraints: parseConstraintsParams,
-  continuity: parseChainParams,
-  bernstein: parseBernsteinParams,
-};
-
 describe("every scene's URL", () => {
   it('reads into one shape, { value, messages }, silent for an empty URL', () => {
-    for (const [scene, parse] of Object.entries(PARSERS)) {
-      const parsed = parse(q('')) as Record<string, unknown>;
+    for (const [scene, parse] of Object.entries(SCENE_PARSERS)) {
+      const parsed = parse(q(''));
       expect(Object.keys(parsed).sort(), scene).toEqual(['messages', 'value']);
       expect(parsed.messages, scene).toEqual([]);
     }
