@@ -35,6 +35,27 @@ export function worldToScreen(cam: Camera, x: number, y: number): Vec2 {
   ];
 }
 
+/**
+ * worldToScreen for a buffer of world points x0,y0,x1,y1,… (a curve's samples), written into
+ * `out` in the same layout and returned: one pass with no array per point, for the thousands of
+ * points a frame draws. The same map, written as an offset and a scale.
+ */
+export function worldToScreenMany(
+  cam: Camera,
+  points: ArrayLike<number>,
+  count: number,
+  out: Float64Array,
+): Float64Array {
+  const { width, height, scale, centerX, centerY } = cam;
+  const ox = width / 2 - centerX * scale;
+  const oy = height / 2 + centerY * scale;
+  for (let i = 0; i < count; i++) {
+    out[2 * i] = ox + points[2 * i]! * scale;
+    out[2 * i + 1] = oy - points[2 * i + 1]! * scale;
+  }
+  return out;
+}
+
 export function screenToWorld(cam: Camera, sx: number, sy: number): Vec2 {
   return [
     cam.centerX + (sx - cam.width / 2) / cam.scale,
@@ -113,11 +134,22 @@ export function resizeCamera(cam: Camera, width: number, height: number): Camera
   };
 }
 
-/** A "nice" grid step (1, 2 or 5 × 10^k world units) about `targetPx` pixels apart. */
-export function gridStep(scale: number, targetPx = 64): number {
-  const raw = targetPx / scale;
+/**
+ * A "nice" step, 1, 2 or 5 × 10^k, near `span / count`: `count` steps cover about `span`.
+ * The one rounding of every grid and axis step (the plane's grid, the plots' value axes);
+ * 1 where `span / count` is no positive finite number.
+ */
+export function niceStep(span: number, count: number): number {
+  const raw = span / count;
+  if (!(raw > 0) || !Number.isFinite(raw)) return 1;
   const power = Math.pow(10, Math.floor(Math.log10(raw)));
   const mantissa = raw / power;
   const nice = mantissa < 1.5 ? 1 : mantissa < 3.5 ? 2 : mantissa < 7.5 ? 5 : 10;
   return nice * power;
+}
+
+/** A "nice" grid step (1, 2 or 5 × 10^k world units) about `targetPx` pixels apart. */
+export function gridStep(scale: number, targetPx = 64): number {
+  // A step of targetPx / scale world units is targetPx px on screen.
+  return niceStep(targetPx, scale);
 }

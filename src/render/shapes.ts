@@ -1,8 +1,12 @@
 /** Primitive marks of the curve view, in canvas CSS px: polylines, arrows, handles. */
 import type { Vec2 } from '../math/vector';
 import type { Camera } from './camera';
+import { worldToScreenMany } from './camera';
 import type { Theme } from './palette';
 import type { Pen } from './pen';
+
+/** Screen points of the last polyline of world points, reused from frame to frame. */
+let screenSamples = new Float64Array(0);
 
 /** A polyline through world points stored as x0,y0,x1,y1,… (the curve's sample buffer). */
 export function strokeSamples(
@@ -11,15 +15,12 @@ export function strokeSamples(
   samples: Float64Array,
   count = samples.length / 2,
 ): void {
-  const { width, height, scale, centerX, centerY } = cam;
-  const ox = width / 2 - centerX * scale;
-  const oy = height / 2 + centerY * scale;
+  if (screenSamples.length < 2 * count) screenSamples = new Float64Array(2 * count);
+  const at = worldToScreenMany(cam, samples, count, screenSamples);
   pen.beginPath();
   for (let i = 0; i < count; i++) {
-    const sx = ox + samples[2 * i]! * scale;
-    const sy = oy - samples[2 * i + 1]! * scale;
-    if (i === 0) pen.moveTo(sx, sy);
-    else pen.lineTo(sx, sy);
+    if (i === 0) pen.moveTo(at[0]!, at[1]!);
+    else pen.lineTo(at[2 * i]!, at[2 * i + 1]!);
   }
   pen.stroke();
 }

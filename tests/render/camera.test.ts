@@ -4,9 +4,11 @@ import {
   boundsOf,
   fitCamera,
   gridStep,
+  niceStep,
   panBy,
   screenToWorld,
   worldToScreen,
+  worldToScreenMany,
   zoomAt,
 } from '../../src/render/camera';
 
@@ -72,6 +74,51 @@ describe('camera', () => {
     expect(gridStep(32)).toBe(2);
     expect(gridStep(640)).toBe(0.1);
     expect(gridStep(12.8)).toBe(5);
+  });
+  it('rounds any step to 1, 2 or 5 × 10^k with one rule (niceStep), the grid’s included', () => {
+    expect(niceStep(10, 3)).toBe(2); // 3.33…
+    expect(niceStep(12, 3)).toBe(5); // 4
+    expect(niceStep(1, 3)).toBe(0.2); // 0.33…
+    expect(niceStep(0.04, 3)).toBe(0.01); // 0.0133…
+    expect(niceStep(70, 10)).toBe(5);
+    expect(niceStep(80, 10)).toBe(10);
+    expect(niceStep(7, 2)).toBe(5); // 3.5 is past the 2 band
+    // No positive finite span per step: a unit step, never NaN or 0.
+    for (const [span, count] of [
+      [0, 3],
+      [-4, 2],
+      [NaN, 3],
+      [Infinity, 3],
+      [5, 0],
+    ])
+      expect(niceStep(span!, count!)).toBe(1);
+    fc.assert(
+      fc.property(
+        fc.double({ min: 1e-4, max: 1e6, noNaN: true }),
+        fc.double({ min: 8, max: 400, noNaN: true }),
+        (scale, px) => {
+          expect(gridStep(scale, px)).toBe(niceStep(px, scale));
+          const step = niceStep(px, scale);
+          const raw = px / scale;
+          // Within the bands 1 · 2 · 5 · 10 of the raw step: never below 2/3.5, never over 5/3.5.
+          expect(step / raw).toBeGreaterThan(2 / 3.5 - 1e-9);
+          expect(step / raw).toBeLessThanOrEqual(5 / 3.5 + 1e-9);
+        },
+      ),
+      { numRuns: 1000 },
+    );
+  });
+  it('maps a buffer of world points as worldToScreen maps each (worldToScreenMany)', () => {
+    const pts = new Float64Array([1, 2, 3, -4, -0.5, 7.25]);
+    const out = worldToScreenMany(cam, pts, 3, new Float64Array(6));
+    for (let i = 0; i < 3; i++) {
+      const [sx, sy] = worldToScreen(cam, pts[2 * i]!, pts[2 * i + 1]!);
+      expect(out[2 * i]).toBeCloseTo(sx, 9);
+      expect(out[2 * i + 1]).toBeCloseTo(sy, 9);
+    }
+    // Only `count` points are written.
+    const partial = worldToScreenMany(cam, pts, 1, new Float64Array(6));
+    expect([...partial.slice(2)]).toEqual([0, 0, 0, 0]);
   });
 });
 
