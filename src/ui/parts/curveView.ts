@@ -4,13 +4,12 @@
  * moving point Q(t) and, on request, its velocity and the convex hull.
  */
 import type { Vec2 } from '../../math';
-import { basis, evaluate, formatDecimal, velocity } from '../../math';
-import { convexHull } from '../../math/convexHull';
+import { basis, evaluate, formatDecimal } from '../../math';
 import type { Camera } from '../../render/camera';
-import { worldToScreen } from '../../render/camera';
+import type { CurveMarks } from '../../render/curveFigure';
+import { drawCurveFigure } from '../../render/curveFigure';
 import type { Theme } from '../../render/palette';
 import type { Pen } from '../../render/pen';
-import { drawArrow, drawMovingPoint, pathThrough, strokeSamples } from '../../render/shapes';
 import type { CurveFigureState } from './curveState';
 import { derive, handlesOf, moveHandle } from './curveState';
 import { Disposer, h } from '../kit/dom';
@@ -60,58 +59,33 @@ const LEGENDS: Record<CurveFigureState['basis'], string> = {
     'Discs: the control points P1…P4. The uniform B-spline segment touches none of them but stays inside their convex hull.',
 };
 
-/** Draws one curve figure: polygon or tangent arrows, the curve, Q(t) and its velocity. */
-export function drawCurveFigure(pen: Pen, cam: Camera, th: Theme, s: CurveFigureState): void {
-  const k = th.strokeScale;
-  const scr = (p: Vec2): Vec2 => worldToScreen(cam, p[0], p[1]);
+/**
+ * What the picture shows of a state: Hermite's tangents as arrows a third of their length (see
+ * handlesOf: R1 leaves P1, R4 arrives at P4), or the control polygon; C, the samples and t.
+ */
+export function curveMarks(s: CurveFigureState): CurveMarks {
   const { c, samples } = derive(s);
-
-  if (s.basis === 'hermite') {
-    // Tangents as arrows a third of their length (see handlesOf): R1 leaves P1, R4 arrives at P4.
-    for (const hd of handlesOf(s.basis, s.geometry)) {
-      if (hd.role !== 'tangent' || !hd.anchor) continue;
-      const color = th.geometry[hd.row] ?? th.curve;
-      if (hd.row === 2) drawArrow(pen, scr(hd.anchor), scr(hd.position), color, 2 * k);
-      else drawArrow(pen, scr(hd.position), scr(hd.anchor), color, 2 * k);
-    }
-  } else {
-    if (s.showHull) {
-      pen.save();
-      pen.fillStyle = th.hull;
-      pathThrough(pen, convexHull(s.geometry).map(scr), true);
-      pen.fill();
-      pen.restore();
-    }
-    pen.save();
-    pen.strokeStyle = th.polygon;
-    pen.lineWidth = 1.25 * k;
-    pen.setLineDash([6, 5]);
-    pathThrough(pen, s.geometry.map(scr));
-    pen.stroke();
-    pen.restore();
-  }
-
-  pen.save();
-  pen.strokeStyle = th.curve;
-  pen.lineWidth = 3 * k;
-  pen.lineJoin = 'round';
-  pen.lineCap = 'round';
-  strokeSamples(pen, cam, samples);
-  pen.restore();
-
-  const q = evaluate(c, s.t) as unknown as Vec2;
-  if (s.showVelocity) {
-    const v = velocity(c, s.t);
-    drawArrow(
-      pen,
-      scr(q),
-      scr([q[0] + (v[0] ?? 0) / 3, q[1] + (v[1] ?? 0) / 3]),
-      th.velocity,
-      2.25 * k,
-      [7, 4],
-    );
-  }
-  drawMovingPoint(pen, scr(q), `Q(${formatDecimal(s.t)})`, th, k, 6, -8);
+  const tangents =
+    s.basis === 'hermite'
+      ? handlesOf(s.basis, s.geometry).flatMap(({ row, role, position, anchor }) =>
+          role !== 'tangent' || !anchor
+            ? []
+            : [
+                row === 2
+                  ? { row, from: anchor, to: position }
+                  : { row, from: position, to: anchor },
+              ],
+        )
+      : undefined;
+  return {
+    tangents,
+    polygon: s.geometry,
+    hull: s.showHull,
+    c,
+    samples,
+    t: s.t,
+    velocity: s.showVelocity,
+  };
 }
 
 /** The figure in words: the basis, each row of G, and Q(t) — what the picture shows. */
@@ -158,7 +132,7 @@ export function createCurveView(
     draw(pen, cam, th) {
       const s = store.get();
       options.underlay?.(pen, cam, th, s);
-      drawCurveFigure(pen, cam, th, s);
+      drawCurveFigure(pen, cam, th, curveMarks(s));
       options.overlay?.(pen, cam, th, s);
     },
     fitPoints() {
