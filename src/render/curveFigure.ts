@@ -12,7 +12,7 @@ import type { Camera } from './camera';
 import { worldToScreen } from './camera';
 import type { Theme } from './palette';
 import type { Pen } from './pen';
-import { drawArrow, drawMovingPoint, pathThrough, strokeSamples } from './shapes';
+import { drawArrow, drawMovingPoint, drawVelocity, pathThrough, strokeCurve } from './shapes';
 
 /** A tangent drawn as an arrow from `from` to `to` (world), in the colour of its row of G. */
 export interface TangentArrow {
@@ -47,26 +47,10 @@ export function drawCurveFigure(pen: Pen, cam: Camera, th: Theme, m: CurveMarks)
       drawArrow(pen, scr(a.from), scr(a.to), th.geometry[a.row] ?? th.curve, 2 * k);
   } else drawControlPolygon(pen, th, m, scr);
 
-  pen.save();
-  pen.strokeStyle = th.curve;
-  pen.lineWidth = 3 * k;
-  pen.lineJoin = 'round';
-  pen.lineCap = 'round';
-  strokeSamples(pen, cam, m.samples);
-  pen.restore();
+  strokeCurve(pen, cam, th, m.samples);
 
   const q = evaluate(m.c, m.t) as unknown as Vec2;
-  if (m.velocity) {
-    const v = velocity(m.c, m.t);
-    drawArrow(
-      pen,
-      scr(q),
-      scr([q[0] + (v[0] ?? 0) / 3, q[1] + (v[1] ?? 0) / 3]),
-      th.velocity,
-      2.25 * k,
-      [7, 4],
-    );
-  }
+  if (m.velocity) drawVelocity(pen, cam, th, q, velocity(m.c, m.t), 2.25 * k);
   drawMovingPoint(pen, scr(q), `Q(${formatDecimal(m.t)})`, th, k, 6, -8);
 }
 

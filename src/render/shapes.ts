@@ -1,7 +1,7 @@
 /** Primitive marks of the curve view, in canvas CSS px: polylines, arrows, handles. */
 import type { Vec2 } from '../math/vector';
 import type { Camera } from './camera';
-import { worldToScreenMany } from './camera';
+import { worldToScreen, worldToScreenMany } from './camera';
 import type { Theme } from './palette';
 import type { Pen } from './pen';
 
@@ -23,6 +23,30 @@ export function strokeSamples(
     else pen.lineTo(at[2 * i]!, at[2 * i + 1]!);
   }
   pen.stroke();
+}
+
+/** The curve Q(t) itself: its samples in the curve colour, three strokes wide, rounded. */
+export function strokeCurve(pen: Pen, cam: Camera, th: Theme, samples: Float64Array): void {
+  pen.save();
+  pen.strokeStyle = th.curve;
+  pen.lineWidth = 3 * th.strokeScale;
+  pen.lineJoin = 'round';
+  pen.lineCap = 'round';
+  strokeSamples(pen, cam, samples);
+  pen.restore();
+}
+
+/** The velocity Q′(t) at world point Q(t) = `q`: a dashed arrow a third of its length. */
+export function drawVelocity(
+  pen: Pen,
+  cam: Camera,
+  th: Theme,
+  q: Vec2,
+  v: readonly number[],
+  width: number,
+): void {
+  const tip = worldToScreen(cam, q[0] + (v[0] ?? 0) / 3, q[1] + (v[1] ?? 0) / 3);
+  drawArrow(pen, worldToScreen(cam, q[0], q[1]), tip, th.velocity, width, [7, 4]);
 }
 
 /** A polyline or polygon through screen points. */

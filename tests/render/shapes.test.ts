@@ -1,7 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import type { Camera } from '../../src/render/camera';
 import { worldToScreen } from '../../src/render/camera';
-import { strokeSamples } from '../../src/render/shapes';
+import { LIGHT_THEME, projectorTheme } from '../../src/render/palette';
+import { strokeCurve, strokeSamples } from '../../src/render/shapes';
 import { recordingPen } from './recordingPen';
 
 const cam: Camera = { centerX: 1, centerY: 2, scale: 50, width: 400, height: 300 };
@@ -29,5 +30,23 @@ describe('strokeSamples', () => {
     const again = recordingPen();
     strokeSamples(again, cam, new Float64Array(1000), 500);
     expect(again.calls('lineTo')).toHaveLength(499);
+  });
+});
+
+describe('strokeCurve', () => {
+  it('strokes the samples in the curve colour, 3 × the stroke scale wide, rounded, and restores the pen', () => {
+    const th = projectorTheme(LIGHT_THEME);
+    const pen = recordingPen();
+    pen.strokeStyle = '#abcdef';
+    strokeCurve(pen, cam, th, new Float64Array([0, 0, 1, 1, 2, 0]));
+    const [stroke] = pen.calls('stroke');
+    expect(stroke!.style).toMatchObject({
+      strokeStyle: th.curve,
+      lineWidth: 3 * th.strokeScale,
+      lineJoin: 'round',
+      lineCap: 'round',
+    });
+    expect(pen.calls('lineTo')).toHaveLength(2);
+    expect(pen.strokeStyle).toBe('#abcdef');
   });
 });
