@@ -1,7 +1,7 @@
 /** Numbers for display, as PRODUCT.md fixes them: exact fractions for bases, short decimals for geometry. */
 
-import type { Rational } from './rational';
-import type { Polynomial } from './polynomial';
+import type { Rational } from './rational.js';
+import type { Polynomial } from './polynomial.js';
 
 /** At most 3 decimals, trailing zeros dropped, -0 as "0" ("2", "-0.5", "1.333"); "—" if not finite. */
 export function formatDecimal(x: number): string {
@@ -41,6 +41,19 @@ export function formatPrecise(x: number, max = 6): string {
     .replace(/(\.\d*?)0+$/, '$1')
     .replace(/\.$/, '');
   return /^-0$/.test(text) ? '0' : text;
+}
+
+/**
+ * A point or vector as the page writes it, "(2, 3)": its first two coordinates, each by
+ * `format` (formatDecimal unless told; formatPrecise where a sentence compares what it holds),
+ * joined by `comma` (TeX puts a thin space there). A missing coordinate reads "—".
+ */
+export function formatPoint(
+  p: ArrayLike<number>,
+  format: (x: number) => string = formatDecimal,
+  comma = ', ',
+): string {
+  return `(${format(p[0] ?? NaN)}${comma}${format(p[1] ?? NaN)})`;
 }
 
 /** "3/2", "-1", "0". */

@@ -32,10 +32,10 @@
  * curve's own size, keeps the verdicts unchanged by translation, rotation and uniform scaling.
  */
 
-import type { Jet2, Jet3, ParametricCurve2, ParametricCurve3 } from './parametricCurve';
-import type { Vec2 } from './vector';
-import type { Vec3 } from './vector3';
-import { cross3, dot3, length3, unit3 } from './vector3';
+import type { Jet2, Jet3, ParametricCurve2, ParametricCurve3 } from './parametricCurve.js';
+import type { Vec2 } from './vector.js';
+import type { Vec3 } from './vector3.js';
+import { cross3, dot3, length3, unit3 } from './vector3.js';
 
 /** Relative to the curve's scale: below it a speed is zero, or a curve straight. */
 export const FRENET_TOLERANCE = 1e-9;

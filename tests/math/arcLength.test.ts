@@ -1,7 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import {
-  ARC_LENGTH_TOLERANCE,
   arcLength,
   arcLengthTable,
   cross3,
@@ -17,6 +16,7 @@ import {
 import type { GeometryVector3, ParametricCurve3, Vec3 } from '../../src/math';
 import { RUNS, geometry, geometry3, parameter, point3, sizeOf } from './support';
 import { helix, moveBezier, rotation, translation } from './space';
+import { ARC_LENGTH_TOLERANCE } from '../../src/math/arcLength.js';
 
 const TOL = ARC_LENGTH_TOLERANCE;
 

@@ -4,19 +4,17 @@
  * moving point Q(t) and, on request, its velocity and the convex hull.
  */
 import type { Vec2 } from '../../math';
-import { basis, evaluate, formatDecimal, velocity } from '../../math';
-import { convexHull } from '../../math/convexHull';
+import { basis, evaluate, formatDecimal, formatPoint } from '../../math';
 import type { Camera } from '../../render/camera';
-import { worldToScreen } from '../../render/camera';
+import type { CurveMarks } from '../../render/curveFigure';
+import { drawCurveFigure } from '../../render/curveFigure';
 import type { Theme } from '../../render/palette';
 import type { Pen } from '../../render/pen';
-import { drawArrow, drawMovingPoint, pathThrough, strokeSamples } from '../../render/shapes';
 import type { CurveFigureState } from './curveState';
 import { derive, handlesOf, moveHandle } from './curveState';
 import { Disposer, h } from '../kit/dom';
-import { createPlane, fmtPoint } from './plane';
+import { createPlane } from './plane';
 import type { FigureTheme } from '../kit/figureTheme';
-import { APP_THEME } from '../kit/figureTheme';
 import type { Store } from '../kit/store';
 
 /** A scene's own marks, drawn with the view's camera and theme. */
@@ -25,8 +23,8 @@ export type CurveLayer = (pen: Pen, cam: Camera, th: Theme, s: CurveFigureState)
 export interface CurveViewOptions {
   /** Accessible name of the figure. */
   readonly label: string;
-  /** The theme to draw with (default: the app's settings). */
-  readonly theme?: FigureTheme;
+  /** The theme to draw with: the scene's (SceneContext.theme). */
+  readonly theme: FigureTheme;
   /** Drawn after the grid, before the curve figure (de Casteljau's levels, tangent arrows). */
   readonly underlay?: CurveLayer;
   /** Drawn after the curve figure, before the handles (labels, a tip-to-tail sum). */
@@ -62,82 +60,48 @@ const LEGENDS: Record<CurveFigureState['basis'], string> = {
     'Discs: the control points P1…P4. The uniform B-spline segment touches none of them but stays inside their convex hull.',
 };
 
-/** Draws one curve figure: polygon or tangent arrows, the curve, Q(t) and its velocity. */
-export function drawCurveFigure(
-  pen: Pen,
-  cam: Camera,
-  th: Theme,
-  s: CurveFigureState,
-  movingPoint = true,
-): void {
-  const k = th.strokeScale;
-  const scr = (p: Vec2): Vec2 => worldToScreen(cam, p[0], p[1]);
+/**
+ * What the picture shows of a state: Hermite's tangents as arrows a third of their length (see
+ * handlesOf: R1 leaves P1, R4 arrives at P4), or the control polygon; C, the samples and t.
+ */
+export function curveMarks(s: CurveFigureState): CurveMarks {
   const { c, samples } = derive(s);
-
-  if (s.basis === 'hermite') {
-    // Tangents as arrows a third of their length (see handlesOf): R1 leaves P1, R4 arrives at P4.
-    for (const hd of handlesOf(s.basis, s.geometry)) {
-      if (hd.role !== 'tangent' || !hd.anchor) continue;
-      const color = th.geometry[hd.row] ?? th.curve;
-      if (hd.row === 2) drawArrow(pen, scr(hd.anchor), scr(hd.position), color, 2 * k);
-      else drawArrow(pen, scr(hd.position), scr(hd.anchor), color, 2 * k);
-    }
-  } else {
-    if (s.showHull) {
-      pen.save();
-      pen.fillStyle = th.hull;
-      pathThrough(pen, convexHull(s.geometry).map(scr), true);
-      pen.fill();
-      pen.restore();
-    }
-    pen.save();
-    pen.strokeStyle = th.polygon;
-    pen.lineWidth = 1.25 * k;
-    pen.setLineDash([6, 5]);
-    pathThrough(pen, s.geometry.map(scr));
-    pen.stroke();
-    pen.restore();
-  }
-
-  pen.save();
-  pen.strokeStyle = th.curve;
-  pen.lineWidth = 3 * k;
-  pen.lineJoin = 'round';
-  pen.lineCap = 'round';
-  strokeSamples(pen, cam, samples);
-  pen.restore();
-  if (!movingPoint) return;
-
-  const q = evaluate(c, s.t) as unknown as Vec2;
-  if (s.showVelocity) {
-    const v = velocity(c, s.t);
-    drawArrow(
-      pen,
-      scr(q),
-      scr([q[0] + (v[0] ?? 0) / 3, q[1] + (v[1] ?? 0) / 3]),
-      th.velocity,
-      2.25 * k,
-      [7, 4],
-    );
-  }
-  drawMovingPoint(pen, scr(q), `Q(${formatDecimal(s.t)})`, th, k, 6, -8);
+  const tangents =
+    s.basis === 'hermite'
+      ? handlesOf(s.basis, s.geometry).flatMap(({ row, role, position, anchor }) =>
+          role !== 'tangent' || !anchor
+            ? []
+            : [
+                row === 2
+                  ? { row, from: anchor, to: position }
+                  : { row, from: position, to: anchor },
+              ],
+        )
+      : undefined;
+  return {
+    tangents,
+    polygon: s.geometry,
+    hull: s.showHull,
+    c,
+    samples,
+    t: s.t,
+    velocity: s.showVelocity,
+  };
 }
 
 /** The figure in words: the basis, each row of G, and Q(t) — what the picture shows. */
 export function describeCurve(s: CurveFigureState): string {
   const b = basis(s.basis);
-  const rows = s.geometry.map((g, i) => `${b.labels[i as 0]} = ${fmtPoint(g)}`).join(', ');
+  const rows = s.geometry.map((g, i) => `${b.labels[i as 0]} = ${formatPoint(g)}`).join(', ');
   const q = evaluate(derive(s).c, s.t) as unknown as Vec2;
-  return `${b.name} curve with ${rows}. Q(${formatDecimal(s.t)}) = ${fmtPoint(q)}.`;
+  return `${b.name} curve with ${rows}. Q(${formatDecimal(s.t)}) = ${formatPoint(q)}.`;
 }
 
 export function createCurveView(
   store: Store<CurveFigureState>,
-  labelOrOptions: string | CurveViewOptions = 'Curve',
+  options: CurveViewOptions,
 ): CurveView {
-  const options: CurveViewOptions =
-    typeof labelOrOptions === 'string' ? { label: labelOrOptions } : labelOrOptions;
-  const figureTheme = options.theme ?? APP_THEME;
+  const figureTheme = options.theme;
   const disposer = new Disposer();
   const legend = h('p', { class: 'curve-legend' });
 
@@ -153,8 +117,8 @@ export function createCurveView(
         shape: hd.role === 'tangent' ? 'tangent' : 'point',
         description:
           hd.role === 'tangent'
-            ? `Tangent ${hd.label} = ${fmtPoint(s.geometry[hd.row as 0])}, handle`
-            : `${hd.label} at ${fmtPoint(hd.position)}`,
+            ? `Tangent ${hd.label} = ${formatPoint(s.geometry[hd.row as 0])}, handle`
+            : `${hd.label} at ${formatPoint(hd.position)}`,
       }));
     },
     moveHandle(index, to) {
@@ -167,7 +131,10 @@ export function createCurveView(
     draw(pen, cam, th) {
       const s = store.get();
       options.underlay?.(pen, cam, th, s);
-      drawCurveFigure(pen, cam, th, s, options.movingPoint);
+      drawCurveFigure(pen, cam, th, {
+        ...curveMarks(s),
+        movingPoint: options.movingPoint ?? true,
+      });
       options.overlay?.(pen, cam, th, s);
     },
     fitPoints() {
@@ -180,7 +147,7 @@ export function createCurveView(
     },
     announce(index) {
       const s = store.get();
-      return `${basis(s.basis).labels[index as 0]} moved to ${fmtPoint(s.geometry[index as 0])}`;
+      return `${basis(s.basis).labels[index as 0]} moved to ${formatPoint(s.geometry[index as 0])}`;
     },
     describe: () => describeCurve(store.get()),
   });

@@ -6,7 +6,7 @@
  * arrow keys) to move t.
  */
 import type { JointReport } from '../../../math';
-import { formatDecimal } from '../../../math';
+import { formatDecimal, formatPoint } from '../../../math';
 import { tickLabel } from '../../../render/drawGrid';
 import type { Theme } from '../../../render/palette';
 import type { Pen } from '../../../render/pen';
@@ -15,7 +15,7 @@ import { createSurface } from '../../../render/surface';
 import { Disposer, h } from '../../kit/dom';
 import { registerFigurePart } from '../../kit/exportSources';
 import { scrubT } from '../../parts/plotScrub';
-import { onSettingsChange, theme } from '../../kit/settings';
+import type { FigureTheme } from '../../kit/figureTheme';
 import type { Store } from '../../kit/store';
 import { textWidth } from '../../kit/textWidth';
 import type { ChainCurves } from './chainCurves';
@@ -58,6 +58,7 @@ const other = new Float64Array(2);
 export function createDerivativePlots(
   store: Store<ChainState>,
   curves: ChainCurves,
+  figureTheme: FigureTheme,
 ): DerivativePlots {
   const disposer = new Disposer();
   const canvas = h('canvas', { class: 'plot-canvas', 'aria-hidden': 'true' });
@@ -123,7 +124,7 @@ export function createDerivativePlots(
     const s = store.get();
     const n = curves.count;
     if (n === 0) return;
-    const th = theme();
+    const th = figureTheme.current();
     const k = th.strokeScale;
     pen.fillStyle = th.background;
     pen.fillRect(0, 0, surface.width, surface.height);
@@ -336,12 +337,12 @@ export function createDerivativePlots(
     );
     if (curves.count === 0) return;
     curves.at(segment, u, 0, value);
-    const q = `(${formatDecimal(value[0]!)}, ${formatDecimal(value[1]!)})`;
+    const q = formatPoint(value);
     curves.at(segment, u, 1, value);
-    const v = `(${formatDecimal(value[0]!)}, ${formatDecimal(value[1]!)})`;
+    const v = formatPoint(value);
     const speed = formatDecimal(Math.hypot(value[0]!, value[1]!));
     curves.at(segment, u, 2, value);
-    const a = `(${formatDecimal(value[0]!)}, ${formatDecimal(value[1]!)})`;
+    const a = formatPoint(value);
     readout.textContent = `At t = ${formatDecimal(s.t)} (segment ${segment + 1}, u = ${formatDecimal(u)}): Q = ${q}, Q′ = ${v}, |Q′| = ${speed}, Q″ = ${a}.`;
   }
 
@@ -350,13 +351,13 @@ export function createDerivativePlots(
     stage,
     cursor,
     tAt(x) {
-      const { left, right } = layout(theme());
+      const { left, right } = layout(figureTheme.current());
       return ((x - left) / (surface.width - left - right)) * store.get().segments.length;
     },
     tMax: () => store.get().segments.length,
     setT: (next) => store.set((s) => ({ ...s, playing: false, t: next(s.t) })),
   });
-  disposer.add(onSettingsChange(() => draw()));
+  disposer.add(figureTheme.onChange(() => draw()));
 
   show(store.get());
   return {

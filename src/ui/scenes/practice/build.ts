@@ -1,21 +1,18 @@
 /**
- * The practice scene on the page: the toolbar's pickers, the exercise at the current location
+ * The practice scene on the page: the toolbar's pickers, the exercise at the store's location
  * with its worked solution beside it, and the progress panel. Moving on (Next, a picker, a
- * kind in the progress table) builds the new exercise in place and writes its location into
- * the URL, so the address bar always names the exercise on the screen.
+ * kind in the progress table) sets the location: the exercise is built anew in place and the
+ * kit writes the location into the URL, so the address bar names the exercise on the screen.
  */
 import type { KindId, PracticeLocation } from '../../../practice';
-import { exerciseAt, nextLocation, practiceParams, practiceSet, SETS } from '../../../practice';
-import { Disposer, h } from '../../kit/dom';
-import type { SceneContext, SceneInstance } from '../../kit/scene';
-import { addControl, createSceneFrame } from '../../kit/sceneFrame';
+import { exerciseAt, nextLocation, practiceSet, SETS } from '../../../practice';
+import { h } from '../../kit/dom';
+import type { SceneBuilt, SceneKit } from '../../kit/scene';
 import type { ExerciseView } from './exerciseView';
 import { createExerciseView } from './exerciseView';
 import { createPickers } from './pickers';
 import { createProgressPanel } from './progressPanel';
 import { createProgressStore } from './progressStore';
-
-export const PRACTICE_TITLE = 'Practice';
 
 /** Where the exercise stands, in a line above its title. */
 function whereText(location: PracticeLocation): string {
@@ -25,76 +22,56 @@ function whereText(location: PracticeLocation): string {
   return `${title}, exercise ${location.item + 1} of ${size} (set seed ${location.seed})`;
 }
 
-/** The URL's parameters of a location, without `scene` (the app adds it). */
-function ownParams(location: PracticeLocation): Record<string, string> {
-  const params = practiceParams(location);
-  delete params.scene;
-  return params;
-}
-
-export function buildPractice(
-  host: HTMLElement,
-  context: SceneContext,
-  first: PracticeLocation,
-): SceneInstance {
-  const disposer = new Disposer();
+export function buildPractice(kit: SceneKit<PracticeLocation>): SceneBuilt {
+  const { store, frame, context, disposer, own } = kit;
   // The app gives a memory (typed answers per tab; progress in localStorage); an embedded
   // figure gives none, and keeps nothing in its host page's storage.
-  const progress = createProgressStore(
-    context.answers ? () => window.localStorage : undefined,
-    window,
+  const progress = own(
+    createProgressStore(context.answers ? () => window.localStorage : undefined, window),
   );
-  disposer.add(() => progress.destroy());
-  const frame = createSceneFrame({
-    title: PRACTICE_TITLE,
-    intro: [
-      'Compute it by hand, type your answer and check it: integers, fractions ($3/8$) and decimals ($0.375$) are read exactly. Each exercise comes from its seed, so the same link shows the same numbers on every screen.',
-    ],
-  });
-  let location = first;
   let view: ExerciseView | undefined;
-  const pickers = createPickers((to) => show(to, true));
-  disposer.add(() => pickers.destroy());
-  addControl(frame, ...pickers.controls);
+  disposer.add(() => view?.destroy());
+  const go = (to: PracticeLocation): void => {
+    focusNext = true;
+    store.set(to);
+    // At once, not a frame later: the next exercise is there when the click's handler returns.
+    store.flush();
+  };
+  const pickers = own(createPickers(go));
+  kit.controls(...pickers.controls);
   const main = h('div', { class: 'practice-area-main' });
   const aside = h('div', { class: 'practice-area-aside' });
-  const panel = createProgressPanel(progress, (kind: KindId) =>
-    show({ mode: 'single', kind, seed: location.seed }, true),
+  const panel = own(
+    createProgressPanel(progress, (kind: KindId) =>
+      go({ mode: 'single', kind, seed: store.get().seed }),
+    ),
   );
-  disposer.add(() => panel.destroy());
   aside.append(panel.element);
   frame.body.append(h('div', { class: 'practice-grid' }, main, aside));
-  host.append(frame.element);
 
-  function show(to: PracticeLocation, focus: boolean): void {
+  // Moving on (Next, a picker, the progress table) focuses the new exercise; opening does not.
+  let focusNext = false;
+  function show(to: PracticeLocation): void {
     view?.destroy();
-    location = to;
     const exercise = exerciseAt(to);
     view = createExerciseView({
       exercise,
       where: whereText(to),
       progress,
       answers: context.answers,
-      onNext: () => show(nextLocation(location), true),
+      theme: kit.theme,
+      onNext: () => go(nextLocation(store.get())),
     });
     main.append(view.element);
     aside.prepend(view.solution);
     pickers.show(to);
     panel.current(exercise.kind);
-    context.setParams(ownParams(to));
-    if (focus) view.focus();
+    if (focusNext) view.focus();
+    focusNext = false;
   }
-  show(first, false);
+  show(store.get());
+  disposer.add(store.subscribe(show));
 
-  return {
-    // The matching exercise's drags can be undone (Ctrl+Z); the typed fields have their own.
-    get history() {
-      return view?.history;
-    },
-    destroy() {
-      view?.destroy();
-      disposer.dispose();
-      frame.element.remove();
-    },
-  };
+  // The matching exercise's drags can be undone (Ctrl+Z); the typed fields have their own.
+  return { history: () => view?.history };
 }

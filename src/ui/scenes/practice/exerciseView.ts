@@ -23,6 +23,7 @@ import {
 import type { TexEquation } from '../../../tex/latex';
 import { Disposer, h } from '../../kit/dom';
 import { registerTexSource } from '../../kit/exportSources';
+import type { FigureTheme } from '../../kit/figureTheme';
 import type { AnswerMemory } from '../../kit/scene';
 import { appendTexText } from '../../kit/texText';
 import type { UndoHistory } from '../../kit/undoHistory';
@@ -46,6 +47,8 @@ export interface ExerciseViewOptions {
   readonly progress: ProgressStore;
   /** The tab's memory of typed answers (absent in the embed: nothing is kept). */
   readonly answers: AnswerMemory | undefined;
+  /** The scheme the matching figure draws in (the scene's). */
+  readonly theme: FigureTheme;
   onNext(): void;
 }
 
@@ -134,10 +137,11 @@ function partView(
   saved: SavedAnswers,
   callbacks: PartCallbacks,
   onPass: () => void,
+  theme: FigureTheme,
 ): PartView | MatchView {
   if (part.kind === 'grid') return createGridPart(part, saved.cells[part.id], callbacks);
   if (part.kind === 'choice') return createChoicePart(part, saved.chosen[part.id], callbacks);
-  return createMatchPart(part, saved.geometry, { ...callbacks, onPass });
+  return createMatchPart(part, saved.geometry, { ...callbacks, onPass }, theme);
 }
 
 interface ExerciseDom {
@@ -230,7 +234,7 @@ export function createExerciseView(options: ExerciseViewOptions): ExerciseView {
   const dom = exerciseDom(exercise, options.where, solution.id);
   let verdict: ExerciseVerdict | undefined;
   const parts = createPartViews(exercise, dom.partsArea, (part) =>
-    partView(part, kept.get(), callbacks, () => runCheck(true)),
+    partView(part, kept.get(), callbacks, () => runCheck(true), options.theme),
   );
   const remember = (): void => kept.keep(parts.responses());
   const showLive = (): void => {

@@ -3,22 +3,30 @@
  * answers checked exactly, worked solutions, "See it live" in the scene of the exercise.
  *
  * URL: `kind=<kind>&seed=<n>`, or `set=<set>&seed=<n>&item=<k>` (src/practice/location.ts).
- * The entry is the scene's parse and build, nothing else, so it moves onto the kit's scene
- * definition as it stands.
+ * The store holds the location; what a student types, and the matching drags, are the
+ * exercise's own (exerciseView.ts), so undo is theirs, not the store's.
  */
 import './practice.css';
-import { readPracticeLocation } from '../../../practice';
-import type { Scene } from '../../kit/scene';
-import { PRACTICE_TITLE, buildPractice } from './build';
+import type { PracticeLocation } from '../../../practice';
+import { practiceParams, readPracticeLocation } from '../../../practice';
+import { defineScene } from '../../kit/scene';
+import { buildPractice } from './build';
 
-export const practiceScene: Scene = {
-  id: 'practice',
-  title: PRACTICE_TITLE,
-  summary:
-    'Generated exercises on every idea of the lecture, checked exactly, with worked solutions and the scene in the same state.',
-  mount(host, context) {
-    const { location, messages } = readPracticeLocation(context.params);
-    context.notify(messages);
-    return buildPractice(host, context, location);
+/** The URL's parameters of a location, without `scene` (the app adds it). */
+function ownParams(location: PracticeLocation): Record<string, string> {
+  const params = practiceParams(location);
+  delete params.scene;
+  return params;
+}
+
+export const scene = defineScene<PracticeLocation>({
+  intro: [
+    'Compute it by hand, type your answer and check it: integers, fractions ($3/8$) and decimals ($0.375$) are read exactly. Each exercise comes from its seed, so the same link shows the same numbers on every screen.',
+  ],
+  parse(params) {
+    const { location, messages } = readPracticeLocation(params);
+    return { value: location, messages };
   },
-};
+  params: ownParams,
+  build: buildPractice,
+});

@@ -14,6 +14,7 @@ import type { Pen } from '../../../render/pen';
 import type { Theme } from '../../../render/palette';
 import { strokeSamples } from '../../../render/shapes';
 import { Disposer, h } from '../../kit/dom';
+import type { FigureTheme } from '../../kit/figureTheme';
 import type { Store } from '../../kit/store';
 import { createStore } from '../../kit/store';
 import { createHistoryControls, storeHistory, watchGestures } from '../../kit/undo';
@@ -56,11 +57,16 @@ function scoreWords(score: MatchScore): string {
 }
 
 /** The student's curve on the plane with the target under it, framed to show both. */
-function matchFigure(part: MatchPart, store: Store<CurveFigureState>): CurveView {
+function matchFigure(
+  part: MatchPart,
+  store: Store<CurveFigureState>,
+  theme: FigureTheme,
+): CurveView {
   const name = basis(part.basis).name;
   const target = sampleMatchCurve(part.basis, part.target);
   return createCurveView(store, {
     label: `Your ${name} curve and the target`,
+    theme,
     underlay: (pen, cam, th) => drawTarget(pen, cam, th, target),
     fitPoints: () => {
       const pts: [number, number][] = [];
@@ -77,6 +83,7 @@ export function createMatchPart(
   part: MatchPart,
   saved: GeometryVector | undefined,
   callbacks: MatchCallbacks,
+  theme: FigureTheme,
 ): MatchView {
   const disposer = new Disposer();
   const store = createStore<CurveFigureState>({
@@ -90,7 +97,7 @@ export function createMatchPart(
   disposer.add(() => store.destroy());
   const history = storeHistory(store, CURVE_HISTORY);
   disposer.add(() => history.destroy());
-  const view = matchFigure(part, store);
+  const view = matchFigure(part, store, theme);
   disposer.add(() => view.destroy());
 
   const score = h('p', { class: 'match-score' });
