@@ -452,6 +452,61 @@ test.describe('every kind: answered, checked, solved, and seen live', () => {
   }
 });
 
+sharedPageTest(
+  'decimals, unreduced fractions and a typographic minus are read exactly; a near miss gets a hint',
+  async ({ page }) => {
+    // t = 1/3: the weights 20/27, 7/27, 4/27, -2/27 repeat for ever in decimals.
+    const exercise = generateExercise('hermite-weights', 7);
+    const [weights] = grids(exercise);
+    expect(answers(weights!)).toEqual([['20/27', '7/27', '4/27', '-2/27']]);
+    await openApp(page, 'scene=practice&kind=hermite-weights&seed=7');
+    const labels = ['weight of P1', 'weight of P4', 'weight of R1', 'weight of R4'];
+    // Two decimals are not enough for a value that does not terminate: a hint, not the answer.
+    await fill(page, weights!, [['0.74', '14/54', '0.148', '−2/27']]);
+    await check(page);
+    await expect(cell(page, labels[0]!)).toHaveAttribute('aria-invalid', 'true');
+    await expect(page.locator(`${EXERCISE} .cell-message:visible`)).toHaveText([
+      'weight of P1: not right. Close: a decimal needs at least 3 decimals here, or type the exact fraction.',
+    ]);
+    for (const label of labels.slice(1))
+      await expect(cell(page, label)).toHaveAccessibleDescription(/^right/);
+    // Rounded to the places typed, it is right; so are 14/54 (not reduced), 0.148 and −2/27.
+    await cell(page, labels[0]!).fill('0.741');
+    await check(page);
+    for (const label of labels) {
+      await expect(cell(page, label)).not.toHaveAttribute('aria-invalid', /.*/);
+      await expect(cell(page, label)).toHaveAccessibleDescription(/^right/);
+    }
+    await expect(status(page)).toHaveText(/^Right, all of it\./);
+    // Nothing typed was changed: the student's forms stay as typed.
+    for (const [i, text] of ['0.741', '14/54', '0.148', '−2/27'].entries())
+      await expect(cell(page, labels[i]!)).toHaveValue(text);
+  },
+);
+
+sharedPageTest(
+  'the fields are labelled by matrix, row and column, and Tab follows the rows',
+  async ({ page }) => {
+    const exercise = generateExercise('basis-matrix', 7);
+    const [a] = grids(exercise);
+    await openApp(page, 'scene=practice&kind=basis-matrix&seed=7');
+    const order = a!.cells.flat().map((c) => c.label);
+    expect(order.slice(0, 5)).toEqual([
+      'A row 1 column 1',
+      'A row 1 column 2',
+      'A row 1 column 3',
+      'A row 1 column 4',
+      'A row 2 column 1',
+    ]);
+    // Each field is found by its accessible name (cell() asks for it), and Tab goes along the rows.
+    await cell(page, order[0]!).focus();
+    for (const label of order) {
+      await expect(cell(page, label)).toBeFocused();
+      await page.keyboard.press('Tab');
+    }
+  },
+);
+
 /** A handle's page position and a world → page map, from two point handles a known distance apart. */
 async function worldToPage(
   page: Page,
