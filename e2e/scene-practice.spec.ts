@@ -226,7 +226,9 @@ const CASES: readonly KindCase[] = [
       await expect(page.locator('[data-part="M"]')).toHaveCount(0);
       await page.getByRole('radio', { name: /Yes:/ }).check();
       await check(page);
-      await expect(status(page)).toHaveText('Right so far: the next part is open below.');
+      await expect(status(page)).toHaveText(
+        'Right so far: the next part is open; answer it and check again.',
+      );
       await expect(page.locator('[data-part="M"]')).toBeVisible();
     },
     live: async (page, e) => {
@@ -498,6 +500,13 @@ sharedPageTest(
       'A row 1 column 4',
       'A row 2 column 1',
     ]);
+    // Each row is named by its constraint, primes as the lecture writes them (not apostrophes).
+    await expect(page.locator(`${EXERCISE} [data-part="A"] .answer-row-label`)).toHaveText([
+      'Q(3/4)',
+      'Q′(0)',
+      'Q″(0)',
+      'Q″(1/2)',
+    ]);
     // Each field is found by its accessible name (cell() asks for it), and Tab goes along the rows.
     await cell(page, order[0]!).focus();
     for (const label of order) {
@@ -506,6 +515,48 @@ sharedPageTest(
     }
   },
 );
+
+for (const view of [
+  { name: 'beside the exercise at 1280×800', width: 1280, height: 800, mobile: false },
+  { name: 'on a phone', width: 390, height: 844, mobile: true },
+]) {
+  test.describe(`the worked solution ${view.name}`, () => {
+    test.use({
+      viewport: { width: view.width, height: view.height },
+      isMobile: view.mobile,
+      hasTouch: view.mobile,
+    });
+    test('every step is in view: a wide one wraps after its = rather than scroll its result away', async ({
+      page,
+    }) => {
+      await openApp(page, 'scene=practice&kind=hermite-point&seed=7');
+      await button(page, 'Show the worked solution').click();
+      await settled(page);
+      const solution = page.locator('.practice-solution');
+      const shown = solution.locator('.step-formula .tex-scroll:visible');
+      // Step 2, T(3/4)·M_h = [row][M_h] = [weights], is wider than the column in both.
+      await expect(solution.locator('.step-lines:visible')).not.toHaveCount(0);
+      const overflow = await shown.evaluateAll((els) =>
+        els.map((el) => el.scrollWidth - el.clientWidth),
+      );
+      expect(overflow.length).toBeGreaterThanOrEqual(3);
+      for (const over of overflow) expect(over).toBeLessThanOrEqual(1);
+      // The weights, step 2's result, are typeset where they can be read: every piece of its
+      // lines ends inside the solution's box.
+      const step2 = solution.locator('.solution-steps > li').nth(1);
+      const outside = await step2.evaluate((li) => {
+        const right = li.closest('.practice-solution')!.getBoundingClientRect().right;
+        return [...li.querySelectorAll('.step-lines .katex-html > .base')].filter(
+          (b) => b.getBoundingClientRect().right > right,
+        ).length;
+      });
+      expect(outside).toBe(0);
+      await expect(step2.locator('.step-lines:visible annotation').last()).toContainText(
+        '\\frac{5}{32} & \\frac{27}{32} & \\frac{3}{64} & -\\frac{9}{64}',
+      );
+    });
+  });
+}
 
 /** A handle's page position and a world → page map, from two point handles a known distance apart. */
 async function worldToPage(

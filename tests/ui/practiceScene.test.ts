@@ -20,7 +20,7 @@ import {
   parseAnswers,
   serializeAnswers,
 } from '../../src/ui/scenes/practice/savedAnswers';
-import { wrappableTex } from '../../src/ui/scenes/practice/wrapTex';
+import { wrappableTex, wrappingLines } from '../../src/ui/scenes/practice/wrapTex';
 
 /** A Storage in memory; `fail` makes reading, writing or reaching it throw. */
 function fakeStorage(
@@ -229,5 +229,32 @@ describe('TeX lists that wrap between their items', () => {
     expect(wrappableTex('x \\rightarrow y,\\quad z')).toBe(
       '\\displaystyle {x \\rightarrow y},\\quad\\allowbreak {z}',
     );
+  });
+});
+
+describe('a wide step of a worked solution as lines that wrap', () => {
+  it('makes each row of an aligned block a line, without its alignment marks', () => {
+    const tex =
+      '\\begin{aligned}\\mathbf{Q}(\\tfrac{1}{2}) &= \\tfrac{1}{2}\\,P_1 + \\tfrac{1}{8}\\,R_1 \\\\ &= (\\tfrac{5}{2},\\ \\tfrac{21}{8})\\end{aligned}';
+    expect(wrappingLines(tex)).toEqual([
+      '\\displaystyle \\mathbf{Q}(\\tfrac{1}{2}) = \\tfrac{1}{2}\\,P_1 + \\tfrac{1}{8}\\,R_1',
+      '\\displaystyle = (\\tfrac{5}{2},\\ \\tfrac{21}{8})',
+    ]);
+  });
+  it('keeps a matrix’s & and \\\\ inside its environment, and one formula as one line', () => {
+    const product =
+      '\\mathbf{T}\\cdot\\mathbf{M}_h = \\begin{bmatrix}1 & 0 \\\\ 0 & 1\\end{bmatrix} = \\begin{bmatrix}a & b\\end{bmatrix}';
+    expect(wrappingLines(product)).toEqual([`\\displaystyle ${product}`]);
+    const rows =
+      '\\begin{aligned}x &= \\begin{bmatrix}1 & 2 \\\\ 3 & 4\\end{bmatrix} \\\\ y &= 0\\end{aligned}';
+    expect(wrappingLines(rows)).toEqual([
+      '\\displaystyle x = \\begin{bmatrix}1 & 2 \\\\ 3 & 4\\end{bmatrix}',
+      '\\displaystyle y = 0',
+    ]);
+  });
+  it('lets a list in a row wrap between its items too', () => {
+    expect(wrappingLines('P_4 = (6,\\ 3),\\quad P_5 = (7,\\ 2)')).toEqual([
+      '\\displaystyle {P_4 = (6,\\ 3)},\\quad\\allowbreak {P_5 = (7,\\ 2)}',
+    ]);
   });
 });

@@ -13,9 +13,10 @@ import { answerTexOf, gridPart, row } from '../parts';
 import { curveName, numTex, powerRowName, rowTex, smallTex } from '../tex';
 import { bmatrix } from '../../tex/matrixTex';
 
-const PRIMES = ['', "'", "''"] as const;
+/** Typographic primes: a screen reader says "prime", not "apostrophe"; they match the TeX. */
+const PRIMES = ['', '′', '″'] as const;
 
-/** "Q''(1/3)" as plain text (labels). */
+/** "Q″(1/3)" as plain text (labels). */
 export function constraintText(c: Constraint): string {
   return `Q${PRIMES[c.derivative]}(${c.t.toString()})`;
 }

@@ -94,7 +94,7 @@ export function powerBasisExercise(random: Random, seed: number): Exercise {
       lhsTex: `${curveName(1, t)} =`,
       columnLabels: ['x', 'y'],
       answers: row(v),
-      label: xyLabel("Q'(t)"),
+      label: xyLabel('Q′(t)'),
     }),
   ];
   return {

@@ -108,10 +108,11 @@ function checkWords(
     (id) => !(before?.open ?? initiallyOpen(exercise)).includes(id),
   );
   const rest = restWords(exercise, verdict);
+  // The part opens above this line (between the parts and Check), so no "below".
   if (opened.length)
     return verdict.anyWrong || verdict.anyMalformed
-      ? `The next part is open below. ${rest}`
-      : 'Right so far: the next part is open below.';
+      ? `The next part is open. ${rest}`
+      : 'Right so far: the next part is open; answer it and check again.';
   return rest;
 }
 

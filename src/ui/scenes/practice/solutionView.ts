@@ -9,7 +9,7 @@ import { h } from '../../kit/dom';
 import { renderTex } from '../../kit/katexView';
 import { appendTexText } from '../../kit/texText';
 import { freshId } from './partView';
-import { typesetWrapping } from './wrapTex';
+import { typesetWrapping, wrappingLines } from './wrapTex';
 
 export interface SolutionView {
   readonly element: HTMLElement;
@@ -21,17 +21,45 @@ export interface SolutionView {
   destroy(): void;
 }
 
-/** A formula that may be wider than its column scrolls sideways, alone (never the page). */
-function displayTex(tex: string, cls: string): HTMLElement {
-  const el = h('div', { class: `${cls} tex-scroll` });
-  renderTex(el, tex, true);
-  return el;
+/**
+ * A step's formula: in display math as the lecture writes it; where that is wider than its
+ * column (a product and its result, on a phone or beside the exercise), as lines that wrap
+ * after a top-level = or + instead (wrapTex.ts), so the result is in view, not scrolled away.
+ * Any piece still wider than the column (one matrix) scrolls sideways, alone.
+ */
+function stepFormula(tex: string): HTMLElement {
+  const wide = h('div', { class: 'step-tex tex-scroll' });
+  renderTex(wide, tex, true);
+  return h('div', { class: 'step-formula', 'data-tex': tex }, wide);
+}
+
+/** Shows each step's display form if it fits, else its wrapping lines (typeset once, then kept). */
+function fitFormulas(root: HTMLElement): void {
+  for (const formula of root.querySelectorAll<HTMLElement>('.step-formula')) {
+    const wide = formula.firstElementChild as HTMLElement;
+    let lines = formula.querySelector<HTMLElement>('.step-lines');
+    wide.hidden = false;
+    if (lines) lines.hidden = true;
+    if (wide.scrollWidth <= wide.clientWidth + 1) continue;
+    if (!lines) {
+      lines = h('div', { class: 'step-lines' });
+      for (const line of wrappingLines(formula.dataset.tex ?? '')) {
+        const el = h('div', { class: 'step-line tex-scroll' });
+        renderTex(el, line);
+        lines.append(el);
+      }
+      formula.append(lines);
+    }
+    wide.hidden = true;
+    lines.hidden = false;
+  }
+  markScrollable(root);
 }
 
 /** A formula that does scroll can be reached by keyboard to scroll it; the others are no stop. */
 function markScrollable(root: HTMLElement): void {
   for (const el of root.querySelectorAll<HTMLElement>('.tex-scroll')) {
-    if (el.scrollWidth > el.clientWidth + 1) el.tabIndex = 0;
+    if (!el.hidden && el.scrollWidth > el.clientWidth + 1) el.tabIndex = 0;
     else el.removeAttribute('tabindex');
   }
 }
@@ -51,7 +79,17 @@ export function createSolutionView(exercise: Exercise): SolutionView {
     hidden: true,
   });
   let typeset = false;
-  const resize = new ResizeObserver(() => markScrollable(element));
+  // Refit when the column's width changes; a frame later, so that showing the other form (a
+  // new height) is not a size change inside the observer's own notification.
+  let width = -1;
+  let frame = 0;
+  const resize = new ResizeObserver(([entry]) => {
+    const now = entry?.contentRect.width ?? 0;
+    if (now === width) return;
+    width = now;
+    cancelAnimationFrame(frame);
+    frame = requestAnimationFrame(() => fitFormulas(element));
+  });
   const view: SolutionView = {
     element,
     id,
@@ -64,7 +102,7 @@ export function createSolutionView(exercise: Exercise): SolutionView {
             'li',
             {},
             appendTexText(h('p', { class: 'step-text' }), step.text),
-            ...(step.tex ? [displayTex(step.tex, 'step-tex')] : []),
+            ...(step.tex ? [stepFormula(step.tex)] : []),
           ),
         );
         // The answers side by side, wrapping between parts on a narrow screen.
@@ -79,9 +117,11 @@ export function createSolutionView(exercise: Exercise): SolutionView {
         resize.observe(element);
       }
       element.hidden = false;
+      fitFormulas(element);
     },
     destroy() {
       resize.disconnect();
+      cancelAnimationFrame(frame);
       element.remove();
     },
     get isOpen() {

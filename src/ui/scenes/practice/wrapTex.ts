@@ -11,7 +11,7 @@ import { renderTex } from '../../kit/katexView';
 const SEPARATORS = [',\\quad ', ' \\qquad '] as const;
 
 /** Splits `tex` at top-level separators: [item, separator, item, …]. */
-function splitTopLevel(tex: string): string[] {
+function splitTopLevel(tex: string, separators: readonly string[] = SEPARATORS): string[] {
   const out: string[] = [];
   let depth = 0;
   let start = 0;
@@ -26,7 +26,7 @@ function splitTopLevel(tex: string): string[] {
     if (ch === '{') depth++;
     else if (ch === '}') depth--;
     if (depth !== 0) continue;
-    const sep = SEPARATORS.find((s) => tex.startsWith(s, i));
+    const sep = separators.find((s) => tex.startsWith(s, i));
     if (sep) {
       out.push(tex.slice(start, i), sep);
       start = i + sep.length;
@@ -51,4 +51,28 @@ export function typesetWrapping(el: HTMLElement, tex: string): void {
   const list = wrappableTex(tex);
   if (list === undefined) renderTex(el, tex, true);
   else renderTex(el, list);
+}
+
+/** The rows of an `aligned` block that is the whole of `tex`, without their `&`; else undefined. */
+function alignedRows(tex: string): string[] | undefined {
+  const body = /^\s*\\begin\{aligned\}([\s\S]*)\\end\{aligned\}\s*$/.exec(tex)?.[1];
+  if (body === undefined) return undefined;
+  const rows = splitTopLevel(body, ['\\\\']).filter((_, i) => i % 2 === 0);
+  // Only the top level's `&` align; a matrix's inside its environment stay.
+  return rows.map((row) =>
+    splitTopLevel(row, ['&'])
+      .filter((_, i) => i % 2 === 0)
+      .join('')
+      .trim(),
+  );
+}
+
+/**
+ * A display formula as lines that wrap: each row of an `aligned` block a line of its own, each
+ * line inline math in display style, which breaks after a top-level `=` or `+` like words (a
+ * list also between its items). For a step wider than its column: one that scrolls hides its
+ * result.
+ */
+export function wrappingLines(tex: string): string[] {
+  return (alignedRows(tex) ?? [tex]).map((row) => wrappableTex(row) ?? `\\displaystyle ${row}`);
 }
