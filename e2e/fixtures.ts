@@ -64,6 +64,21 @@ export const sharedPageTest = test.extend<object, { sharedPage: Page }>({
 export { expect };
 
 /** Opens a URL of the app and waits for the first complete render (fonts included). */
+/** Storage that throws on every touch, as in a sandboxed frame or with cookies blocked. */
+export async function storageThrows(
+  page: Page,
+  which: 'localStorage' | 'sessionStorage',
+): Promise<void> {
+  await page.addInitScript((name) => {
+    Object.defineProperty(window, name, {
+      configurable: true,
+      get() {
+        throw new DOMException('The operation is insecure.', 'SecurityError');
+      },
+    });
+  }, which);
+}
+
 export async function openApp(page: Page, query = ''): Promise<void> {
   await page.goto(query ? `./?${query}` : './');
   await page.waitForSelector('html[data-ready="true"]');

@@ -5,7 +5,7 @@
  * starts afresh; what the memory holds is checked like a URL; the embed never reads it.
  */
 import type { Page } from '@playwright/test';
-import { expect, openApp, readNumbers, sharedPageTest, test } from './fixtures';
+import { expect, openApp, readNumbers, sharedPageTest, storageThrows, test } from './fixtures';
 
 const HERMITE_G = [
   [0, 0],
@@ -208,14 +208,7 @@ test('what the memory holds is read like a URL: garbage is dropped politely, bad
 test('storage that throws, as in a sandboxed frame: the lecture steps on, without a memory', async ({
   page,
 }) => {
-  await page.addInitScript(() => {
-    Object.defineProperty(window, 'sessionStorage', {
-      configurable: true,
-      get() {
-        throw new DOMException('The operation is insecure.', 'SecurityError');
-      },
-    });
-  });
+  await storageThrows(page, 'sessionStorage');
   await openApp(page, 'scene=hermite');
   await dragP4(page);
   await press(page, 'ArrowRight');

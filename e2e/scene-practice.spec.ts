@@ -20,6 +20,7 @@ import {
   readNumbers,
   settled,
   sharedPageTest,
+  storageThrows,
   test,
   texNumber,
 } from './fixtures';
@@ -773,14 +774,7 @@ test('progress in storage that holds garbage or throws: a polite note, nothing l
 test('progress where storage throws (a sandboxed frame): counted for the visit, said so', async ({
   page,
 }) => {
-  await page.addInitScript(() => {
-    Object.defineProperty(window, 'localStorage', {
-      configurable: true,
-      get() {
-        throw new DOMException('The operation is insecure.', 'SecurityError');
-      },
-    });
-  });
+  await storageThrows(page, 'localStorage');
   const e = generateExercise('bernstein', 7);
   await openApp(page, 'scene=practice&kind=bernstein&seed=7');
   await expect(page.locator('.progress-note')).toHaveText(

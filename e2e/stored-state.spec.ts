@@ -2,7 +2,7 @@
  * Corrupt saved settings are discarded with a polite message and the app opens normally;
  * storage that throws (a sandboxed frame) costs only the remembering, never an error.
  */
-import { expect, openApp, test } from './fixtures';
+import { expect, openApp, storageThrows, test } from './fixtures';
 
 const KEY = 'curves-lab:settings';
 const RESET = 'Saved display settings were unreadable and have been reset.';
@@ -54,14 +54,7 @@ test('garbage in localStorage: discarded with a message, defaults used, nothing 
 test('storage that throws, as in a sandboxed iframe: a polite note, and projector mode still works', async ({
   page,
 }) => {
-  await page.addInitScript(() => {
-    Object.defineProperty(window, 'localStorage', {
-      configurable: true,
-      get() {
-        throw new DOMException('The operation is insecure.', 'SecurityError');
-      },
-    });
-  });
+  await storageThrows(page, 'localStorage');
   await openApp(page, 'scene=lab');
   const notices = page.locator('.notices[role="status"] .notice');
   await expect(notices).toHaveCount(1);

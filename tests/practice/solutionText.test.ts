@@ -155,28 +155,16 @@ const READERS: Readonly<Record<KindId, (e: Exercise) => void>> = {
     if (e.data.kind !== 'bezier-hermite') throw new Error(e.kind);
     const [p1, p2, p3, p4] = e.data.g as [Row, Row, Row, Row];
     if (e.data.direction === 'to-hermite') {
-      same(stepResults(e, 0), [
-        combine([
-          [3, p2],
-          [-3, p1],
-        ]),
-        combine([
-          [3, p4],
-          [-3, p3],
-        ]),
+      const r1 = combine([
+        [3, p2],
+        [-3, p1],
       ]);
-      same(lastMatrix(stepTex(e, 1)), [
-        p1,
-        p4,
-        combine([
-          [3, p2],
-          [-3, p1],
-        ]),
-        combine([
-          [3, p4],
-          [-3, p3],
-        ]),
+      const r4 = combine([
+        [3, p4],
+        [-3, p3],
       ]);
+      same(stepResults(e, 0), [r1, r4]);
+      same(lastMatrix(stepTex(e, 1)), [p1, p4, r1, r4]);
     } else {
       // G_h = [P1; P4; R1; R4]: P2 = P1 + R1/3, P3 = P4 - R4/3.
       const third = (p: Row, q: Row, s: 1 | -1): Row => p.map((x, i) => x.add(q[i]!.mul(r(s, 3))));
