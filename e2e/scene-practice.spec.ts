@@ -559,6 +559,35 @@ for (const view of [
   });
 }
 
+test.describe('projected at 1920×1080', () => {
+  test.use({ viewport: { width: 1920, height: 1080 } });
+  test('the exercise, its small print and its worked solution are all in the larger type', async ({
+    page,
+  }) => {
+    await page.addInitScript(() =>
+      localStorage.setItem('curves-lab:settings', JSON.stringify({ projector: true })),
+    );
+    await openApp(page, 'scene=practice&kind=basis-matrix&seed=7');
+    await cell(page, 'A row 1 column 1').fill('1//');
+    await check(page);
+    await button(page, 'Show the worked solution').click();
+    await settled(page);
+    const px = (selector: string) =>
+      page
+        .locator(selector)
+        .first()
+        .evaluate((el) => parseFloat(getComputedStyle(el).fontSize));
+    const rem = await px('html');
+    // 1.15rem for the exercise and the solution alike; the row names and messages 0.85 of it.
+    const big = 1.15 * rem;
+    expect(await px(EXERCISE)).toBeCloseTo(big, 1);
+    expect(await px('.practice-solution .step-text')).toBeCloseTo(big, 1);
+    expect(await px('.practice-solution > .part-title')).toBeCloseTo(0.95 * big, 1);
+    expect(await px(`${EXERCISE} .answer-row-label`)).toBeCloseTo(0.85 * big, 1);
+    expect(await px(`${EXERCISE} .cell-message:not(:empty)`)).toBeCloseTo(0.88 * big, 1);
+  });
+});
+
 /** A handle's page position and a world → page map, from two point handles a known distance apart. */
 async function worldToPage(
   page: Page,
