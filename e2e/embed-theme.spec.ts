@@ -148,6 +148,9 @@ const WHOLE_SCENES = SCENE_ORDER.filter(
   (s) => !['lab', 'hermite', 'bezier', 'summary'].includes(s),
 );
 
+/** Where a scene draws a canvas only in some states: the practice scene's matching exercise. */
+const CANVAS_STATE: Readonly<Record<string, string>> = { practice: ' kind="matching" seed="7"' };
+
 /** The mean brightness (0 to 255) of every canvas shown in figure `id`. */
 async function canvasBrightness(page: Page, id: string): Promise<number[]> {
   return page.evaluate((figureId) => {
@@ -178,8 +181,8 @@ test('a whole scene embedded with theme="dark" on a light page draws every canva
   const script = new URL('embed/curves-figure.js', test.info().project.use.baseURL).href;
   for (const scene of WHOLE_SCENES) {
     pageHtml = `<!doctype html><html lang="en"><head><meta charset="utf-8"><title>Course</title></head>
-<body><curves-figure id="dark" scene="${scene}" theme="dark"></curves-figure>
-<curves-figure id="light" scene="${scene}" theme="light"></curves-figure>
+<body><curves-figure id="dark" scene="${scene}" theme="dark"${CANVAS_STATE[scene] ?? ''}></curves-figure>
+<curves-figure id="light" scene="${scene}" theme="light"${CANVAS_STATE[scene] ?? ''}></curves-figure>
 <script type="module" src="${script}"></script></body></html>`;
     await page.goto(`${hostOrigin}/course.html?${scene}`);
     await page.waitForFunction(() => customElements.get('curves-figure') !== undefined);
