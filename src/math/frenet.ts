@@ -112,6 +112,18 @@ const stopped = (point: Vec3, speed: number): FrenetFrame3 => {
   };
 };
 
+/**
+ * B = (Q' × Q'')/|Q' × Q''|, with what rounding left of T taken out again: near a straight
+ * stretch the cross product cancels, and its few wrong bits would tilt B off T by up to about
+ * 1e-12; the frame is then orthonormal to rounding wherever it is defined.
+ */
+function binormalAcross(cross: Vec3, tangent: Vec3): Vec3 | undefined {
+  const b = unit3(cross);
+  if (b === undefined) return undefined;
+  const along = dot3(b, tangent);
+  return unit3([b[0] - along * tangent[0], b[1] - along * tangent[1], b[2] - along * tangent[2]]);
+}
+
 /** The frame from a jet; `scale` is the curve's scale S (see the top of this file). */
 export function frenetFromJet3(jet: Jet3, scale: number): FrenetFrame3 {
   const speed = length3(jet.velocity);
@@ -131,7 +143,7 @@ export function frenetFromJet3(jet: Jet3, scale: number): FrenetFrame3 {
   // A curve so small that its curvature exceeds every number is, to floats, a point.
   if (!Number.isFinite(kappa)) return stopped(jet.point, speed);
   const curvature = value(kappa);
-  const binormal = unit3(b);
+  const binormal = binormalAcross(b, tangent);
   if (!(across > FRENET_TOLERANCE) || binormal === undefined) {
     const none = missing<never>('zero-curvature');
     const t = value(tangent);

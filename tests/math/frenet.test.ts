@@ -240,6 +240,22 @@ describe('rigid motions', () => {
 });
 
 describe('the frame', () => {
+  it('stays orthonormal beside a straight stretch, where Q′ × Q″ cancels', () => {
+    // Found by a search over 600,000 random cases: B straight from the cross product was
+    // 1.6e-10 off T here (the property below asks for 1e-12 and met such cases by chance).
+    const g: GeometryVector3 = [
+      [-999.999999999999, -5.276521290126943e-123, 3.346820695787246e-195],
+      [-1.6059860048786175e-305, -999.9999999999993, -999.9999999999986],
+      [-999.9999999999991, 0.0007632463915310777, -4.0161409829981673e-150],
+      [7.231438812670271e-241, 1.8407320084229712e-237, -1.2159014087638897e-256],
+    ];
+    const f = frenetFrame3(segmentCurve3('bezier', g), 6.690926734513279e-196);
+    const [tt, n, b] = [valueOf(f.tangent), valueOf(f.normal), valueOf(f.binormal)];
+    expect(Math.abs(dot3(tt, b))).toBeLessThan(1e-15);
+    expect(Math.abs(dot3(tt, n))).toBeLessThan(1e-15);
+    expect(Math.abs(dot3(n, b))).toBeLessThan(1e-15);
+  });
+
   it('is orthonormal and right-handed (T × N = B) wherever it is defined', () => {
     fc.assert(
       fc.property(geometry3, parameter, (g, t) => {
