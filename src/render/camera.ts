@@ -29,10 +29,19 @@ export const MAX_SCALE = 1e6;
 const clampScale = (s: number): number => Math.min(MAX_SCALE, Math.max(MIN_SCALE, s));
 
 export function worldToScreen(cam: Camera, x: number, y: number): Vec2 {
-  return [
-    cam.width / 2 + (x - cam.centerX) * cam.scale,
-    cam.height / 2 - (y - cam.centerY) * cam.scale,
-  ];
+  return [screenX(cam, x), screenY(cam, y)];
+}
+
+/**
+ * worldToScreen one coordinate at a time, for loops over thousands of samples (a long chain,
+ * a spline of 1000 ducks) that must allocate nothing per point.
+ */
+export function screenX(cam: Camera, x: number): number {
+  return cam.width / 2 + (x - cam.centerX) * cam.scale;
+}
+
+export function screenY(cam: Camera, y: number): number {
+  return cam.height / 2 - (y - cam.centerY) * cam.scale;
 }
 
 export function screenToWorld(cam: Camera, sx: number, sy: number): Vec2 {
@@ -115,7 +124,17 @@ export function resizeCamera(cam: Camera, width: number, height: number): Camera
 
 /** A "nice" grid step (1, 2 or 5 × 10^k world units) about `targetPx` pixels apart. */
 export function gridStep(scale: number, targetPx = 64): number {
-  const raw = targetPx / scale;
+  return nearestNice(targetPx / scale);
+}
+
+/** A nice step (the same 1-2-5 rule) near span / count; 1 when that is no positive number. */
+export function niceStep(span: number, count: number): number {
+  const raw = span / count;
+  return raw > 0 && Number.isFinite(raw) ? nearestNice(raw) : 1;
+}
+
+/** The 1-2-5 rule: the 1, 2 or 5 × 10^k nearest `raw`. */
+function nearestNice(raw: number): number {
   const power = Math.pow(10, Math.floor(Math.log10(raw)));
   const mantissa = raw / power;
   const nice = mantissa < 1.5 ? 1 : mantissa < 3.5 ? 2 : mantissa < 7.5 ? 5 : 10;

@@ -77,6 +77,14 @@ export const DARK_THEME: Theme = {
   handleRing: '#15191f',
 };
 
+/**
+ * Whether a theme is the dark scheme (projected or not): pictures with colours of their own
+ * (the chain's segments, the wood, the circle's halves) pick their dark set by it.
+ */
+export function isDark(th: Theme): boolean {
+  return th.background === DARK_THEME.background;
+}
+
 /** Projector: thicker strokes, larger labels, stronger grid. */
 export function projectorTheme(base: Theme): Theme {
   return {

@@ -2,8 +2,8 @@
  * The blending plot: B(t) = T(t)·M, the four weights of the geometry rows,
  * over t ∈ [0, 1], with a draggable t cursor and the weights at t as bars.
  */
-import { drawBlendingCurves } from '../../render/blendingCurves';
-import { drawPlotFrame } from '../../render/plotFrame';
+import { drawBlendingCurves } from '../../render/plots/blendingCurves';
+import { drawPlotFrame } from '../../render/plots/plotFrame';
 import type { BasisId, BlendingSamples } from '../../math';
 import {
   basis,

@@ -3,7 +3,7 @@
  * stacked areas filling the unit square (Σ B_i = 1), with a t cursor to drag or move by
  * keyboard, and the chosen function's mirror pair B_{n−i,n} drawn against it.
  */
-import { drawPlotFrame } from '../../../render/plotFrame';
+import { drawPlotFrame } from '../../../render/plots/plotFrame';
 import { bernstein, formatDecimal } from '../../../math';
 import type { Theme } from '../../../render/palette';
 import type { Pen } from '../../../render/pen';

@@ -3,8 +3,8 @@
  * geometry row, plotted over 0 ≤ t ≤ 1 with the constraints' t marked, and written
  * exactly in the legend. At a value constraint's t its own function is 1, the others 0.
  */
-import { drawBlendingCurves } from '../../../render/blendingCurves';
-import { drawPlotFrame } from '../../../render/plotFrame';
+import { drawBlendingCurves } from '../../../render/plots/blendingCurves';
+import { drawPlotFrame } from '../../../render/plots/plotFrame';
 import type { RationalMatrix } from '../../../math';
 import { blendingPolynomials, formatDecimal, sampleBlending, toNumbers } from '../../../math';
 import { GEOMETRY_DASH_NAMES } from '../../../render/palette';

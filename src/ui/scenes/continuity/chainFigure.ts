@@ -6,11 +6,16 @@
 import type { GeometryVector, Vec2 } from '../../../math';
 import { formatDecimal } from '../../../math';
 import type { Camera } from '../../../render/camera';
-import { screenToWorld, worldToScreen } from '../../../render/camera';
+import { screenToWorld } from '../../../render/camera';
 import type { Theme } from '../../../render/palette';
-import { DARK_THEME } from '../../../render/palette';
-import type { Pen } from '../../../render/pen';
-import { drawArrow, drawMovingPoint, haloText } from '../../../render/shapes';
+import type { ChainPicture } from '../../../render/pictures/chain';
+import {
+  BEAD_STEP,
+  JOINT_COLOR,
+  drawChain,
+  drawZoomHint,
+  segmentColor,
+} from '../../../render/pictures/chain';
 import { h } from '../../kit/dom';
 import type { Plane, PlaneHandle } from '../../parts/plane';
 import { createPlane, fmtPoint } from '../../parts/plane';
@@ -29,19 +34,6 @@ import {
   rowLabel,
 } from './chainState';
 
-/** Okabe–Ito pairs that alternate along the path, for light and dark backgrounds. */
-const SEGMENT_COLORS_LIGHT = ['#0072B2', '#D55E00'] as const;
-const SEGMENT_COLORS_DARK = ['#56B4E9', '#E69F00'] as const;
-export const JOINT_COLOR = '#009E73';
-
-export function segmentColor(k: number, th: Theme = theme()): string {
-  const dark = th.background === DARK_THEME.background;
-  return (dark ? SEGMENT_COLORS_DARK : SEGMENT_COLORS_LIGHT)[k % 2]!;
-}
-
-/** Beads every BEAD_STEP of t; drawn while the path has few enough segments to read them. */
-const BEAD_STEP = 0.1;
-const MAX_BEADED_SEGMENTS = 24;
 /** Handles are offered for at most this many segments in view at once. */
 export const MAX_EDITABLE_SEGMENTS = 24;
 
@@ -203,18 +195,8 @@ export function createChainFigure(
       return () => store.set((s) => ({ ...s, segments: before }));
     },
     draw(pen, cam, th) {
-      drawChain(pen, cam, th, store.get(), curves);
-      if (dense) {
-        haloText(
-          pen,
-          `Zoom in to move points: they show when at most ${MAX_EDITABLE_SEGMENTS} segments are in view.`,
-          36,
-          th.fontSize * 2 + 16,
-          th.label,
-          th.background,
-          `600 ${th.fontSize + 1}px ${th.fontFamily}`,
-        );
-      }
+      drawChain(pen, cam, th, chainPicture(store.get(), curves), curves);
+      if (dense) drawZoomHint(pen, th, MAX_EDITABLE_SEGMENTS);
     },
     fitPoints() {
       const s = store.get();
@@ -311,131 +293,18 @@ export function describeChain(s: ChainState, curves: ChainCurves, joint: string)
   return text;
 }
 
-const POLYGON_DASH = [6, 5];
-const point = new Float64Array(2);
-const speedVector = new Float64Array(2);
-
-/** The chain's picture; reads the curve buffers, allocating nothing per segment. */
-export function drawChain(
-  pen: Pen,
-  cam: Camera,
-  th: Theme,
-  s: ChainState,
-  curves: ChainCurves,
-): void {
-  const k = th.strokeScale;
-  const { scale, centerX, centerY, width, height } = cam;
-  const ox = width / 2 - centerX * scale;
-  const oy = height / 2 + centerY * scale;
+/** What the picture shows of the state: Q(t)'s place, and the ring round the joint looked at. */
+export function chainPicture(s: ChainState, curves: ChainCurves): ChainPicture {
   const n = Math.min(curves.count, s.segments.length);
-
-  // Control polygons (Bezier) or tangent arrows (Hermite), under the curve. Segments of one
-  // colour share one path: a stroke per colour, not per segment, keeps long chains cheap.
-  pen.save();
-  pen.lineWidth = 1.25 * k;
-  if (s.basis === 'bezier') {
-    pen.globalAlpha = 0.6;
-    pen.setLineDash(POLYGON_DASH);
-    for (let parity = 0; parity < 2; parity++) {
-      pen.strokeStyle = segmentColor(parity, th);
-      pen.beginPath();
-      for (let seg = parity; seg < n; seg += 2) {
-        const g = s.segments[seg]!;
-        for (let r = 0; r < 4; r++) {
-          const sx = ox + g[r as 0][0] * scale;
-          const sy = oy - g[r as 0][1] * scale;
-          if (r === 0) pen.moveTo(sx, sy);
-          else pen.lineTo(sx, sy);
-        }
-      }
-      pen.stroke();
-    }
-  } else {
-    for (let seg = 0; seg < n; seg++) {
-      // R1 leaves P1; R4 arrives at P4. Drawn at a third of their length, as in the lab.
-      const [p1, p4, r1, r4] = s.segments[seg]!;
-      const color = segmentColor(seg, th);
-      const a: Vec2 = [ox + p1[0] * scale, oy - p1[1] * scale];
-      const b: Vec2 = [a[0] + (r1[0] / 3) * scale, a[1] - (r1[1] / 3) * scale];
-      const d: Vec2 = [ox + p4[0] * scale, oy - p4[1] * scale];
-      const c: Vec2 = [d[0] - (r4[0] / 3) * scale, d[1] + (r4[1] / 3) * scale];
-      drawArrow(pen, a, b, color, 2 * k);
-      drawArrow(pen, c, d, color, 2 * k);
-    }
-  }
-  pen.restore();
-
-  // The segments, each colour in one path.
-  const samples = curves.samples;
-  const per = curves.perSegment;
-  pen.save();
-  pen.lineWidth = 3.25 * k;
-  pen.lineJoin = 'round';
-  pen.lineCap = 'round';
-  for (let parity = 0; parity < 2; parity++) {
-    pen.strokeStyle = segmentColor(parity, th);
-    pen.beginPath();
-    for (let seg = parity; seg < n; seg += 2) {
-      const base = 2 * per * seg;
-      for (let i = 0; i < per; i++) {
-        const sx = ox + samples[base + 2 * i]! * scale;
-        const sy = oy - samples[base + 2 * i + 1]! * scale;
-        if (i === 0) pen.moveTo(sx, sy);
-        else pen.lineTo(sx, sy);
-      }
-    }
-    pen.stroke();
-  }
-  pen.restore();
-
-  // Beads at equal steps of t: the distance between two is the speed times Δt.
-  if (n <= MAX_BEADED_SEGMENTS) {
-    pen.save();
-    pen.fillStyle = th.curve;
-    pen.strokeStyle = th.background;
-    pen.lineWidth = 1.25;
-    const steps = Math.round(1 / BEAD_STEP);
-    for (let seg = 0; seg < n; seg++) {
-      for (let i = seg === 0 ? 0 : 1; i <= steps; i++) {
-        curves.at(seg, i / steps, 0, point);
-        pen.beginPath();
-        pen.arc(ox + point[0]! * scale, oy - point[1]! * scale, 2.6 * Math.sqrt(k), 0, Math.PI * 2);
-        pen.fill();
-        pen.stroke();
-      }
-    }
-    pen.restore();
-  }
-
-  // The joint the report looks at: a ring around the shared point.
-  if (s.segments.length > 2 || s.level === 'none') {
-    const g = s.segments[Math.min(s.joint, n - 1)];
-    if (g) {
-      const p = g[END_ROW[s.basis] as 0];
-      pen.save();
-      pen.strokeStyle = JOINT_COLOR;
-      pen.lineWidth = 2 * k;
-      pen.setLineDash([3, 3]);
-      pen.beginPath();
-      pen.arc(ox + p[0] * scale, oy - p[1] * scale, 15 * Math.sqrt(k), 0, Math.PI * 2);
-      pen.stroke();
-      pen.restore();
-    }
-  }
-
-  // Q(t) and its velocity, at a third of its length (for Bezier, Q'(0)/3 reaches P2).
-  if (n === 0) return;
-  const { segment, u } = locate(s.t, n);
-  curves.at(segment, u, 0, point);
-  curves.at(segment, u, 1, speedVector);
-  const q = worldToScreen(cam, point[0]!, point[1]!);
-  drawArrow(
-    pen,
-    q,
-    [q[0] + (speedVector[0]! / 3) * scale, q[1] - (speedVector[1]! / 3) * scale],
-    th.velocity,
-    2.25 * k,
-    [7, 4],
-  );
-  drawMovingPoint(pen, q, `Q(${formatDecimal(s.t)})`, th, k, 6.5, 22);
+  // The ring marks the joint the report reads (two segments held at a level have one joint,
+  // its green handle).
+  const ringed = s.segments.length > 2 || s.level === 'none';
+  const g = ringed ? s.segments[Math.min(s.joint, n - 1)] : undefined;
+  return {
+    basis: s.basis,
+    segments: s.segments,
+    t: s.t,
+    at: n > 0 ? locate(s.t, n) : { segment: 0, u: 0 },
+    ring: g ? g[END_ROW[s.basis] as 0] : undefined,
+  };
 }

@@ -3,9 +3,9 @@
  * and its dash pattern (a cue besides colour). Shared by the blending plot and the constraint
  * scene's plot of the student's own basis.
  */
-import { GEOMETRY_DASHES } from './palette';
-import type { Theme } from './palette';
-import type { Pen } from './pen';
+import { GEOMETRY_DASHES } from '../palette';
+import type { Theme } from '../palette';
+import type { Pen } from '../pen';
 import type { PlotFrame } from './plotFrame';
 
 /** values[j][i] = B_j(i / (n − 1)), drawn through the frame's X and Y. */

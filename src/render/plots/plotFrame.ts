@@ -3,8 +3,8 @@
  * values every `valueStep`) and the two axes t = 0 and value 0. Shared by the
  * blending, constraint-basis and Bernstein plots so they read as one family.
  */
-import type { Pen } from './pen';
-import type { Theme } from './palette';
+import type { Pen } from '../pen';
+import type { Theme } from '../palette';
 
 export interface PlotFrame {
   /** Left and right ends of the t axis, in CSS px. */

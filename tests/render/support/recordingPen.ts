@@ -1,0 +1,243 @@
+/**
+ * A Pen that remembers what was drawn, for testing drawing functions in Node: every stroke and
+ * fill with the path it painted (subpaths of points, arcs, rectangles) and the style it was
+ * painted in, every text with its place, font and colour. Canvas semantics as SvgPen keeps
+ * them: one current path per beginPath, style saved and restored as a stack.
+ */
+import type { Pen } from '../../../src/render/pen';
+
+type Point = readonly [number, number];
+
+export interface Style {
+  readonly fillStyle: string;
+  readonly strokeStyle: string;
+  readonly lineWidth: number;
+  readonly font: string;
+  readonly textAlign: CanvasTextAlign;
+  readonly textBaseline: CanvasTextBaseline;
+  readonly lineCap: CanvasLineCap;
+  readonly lineJoin: CanvasLineJoin;
+  readonly globalAlpha: number;
+  readonly dash: readonly number[];
+}
+
+export interface Arc {
+  readonly x: number;
+  readonly y: number;
+  readonly r: number;
+  readonly start: number;
+  readonly end: number;
+}
+
+export interface Rect {
+  readonly x: number;
+  readonly y: number;
+  readonly w: number;
+  readonly h: number;
+}
+
+/** One stroke or fill: the path as it was when painted, and the pen's style then. */
+export interface Mark {
+  readonly kind: 'stroke' | 'fill' | 'fillRect';
+  /** Polylines, one per moveTo (an arc or a rect is listed apart, not as points). */
+  readonly subpaths: readonly (readonly Point[])[];
+  readonly arcs: readonly Arc[];
+  readonly rects: readonly Rect[];
+  readonly style: Style;
+}
+
+export interface Text {
+  readonly text: string;
+  readonly x: number;
+  readonly y: number;
+  readonly style: Style;
+}
+
+const paint = (style: unknown): string => (typeof style === 'string' ? style : '#000');
+
+export class RecordingPen implements Pen {
+  fillStyle: string | CanvasGradient | CanvasPattern = '#000000';
+  strokeStyle: string | CanvasGradient | CanvasPattern = '#000000';
+  lineWidth = 1;
+  font = '10px sans-serif';
+  textAlign: CanvasTextAlign = 'start';
+  textBaseline: CanvasTextBaseline = 'alphabetic';
+  lineCap: CanvasLineCap = 'butt';
+  lineJoin: CanvasLineJoin = 'miter';
+  globalAlpha = 1;
+
+  readonly marks: Mark[] = [];
+  readonly texts: Text[] = [];
+  /** save() calls not yet restored: a drawing function should leave this at 0. */
+  depth = 0;
+
+  private dash: number[] = [];
+  private readonly stack: Style[] = [];
+  private subpaths: Point[][] = [];
+  private arcs: Arc[] = [];
+  private rects: Rect[] = [];
+
+  style(): Style {
+    return {
+      fillStyle: paint(this.fillStyle),
+      strokeStyle: paint(this.strokeStyle),
+      lineWidth: this.lineWidth,
+      font: this.font,
+      textAlign: this.textAlign,
+      textBaseline: this.textBaseline,
+      lineCap: this.lineCap,
+      lineJoin: this.lineJoin,
+      globalAlpha: this.globalAlpha,
+      dash: [...this.dash],
+    };
+  }
+
+  save(): void {
+    this.depth++;
+    this.stack.push(this.style());
+  }
+
+  restore(): void {
+    const s = this.stack.pop();
+    if (!s) return;
+    this.depth--;
+    const { dash, ...rest } = s;
+    Object.assign(this, rest);
+    this.dash = [...dash];
+  }
+
+  beginPath(): void {
+    this.subpaths = [];
+    this.arcs = [];
+    this.rects = [];
+  }
+
+  closePath(): void {
+    const last = this.subpaths[this.subpaths.length - 1];
+    if (last && last.length > 0) last.push(last[0]!);
+  }
+
+  moveTo(x: number, y: number): void {
+    this.subpaths.push([[x, y]]);
+  }
+
+  lineTo(x: number, y: number): void {
+    const last = this.subpaths[this.subpaths.length - 1];
+    if (last) last.push([x, y]);
+    else this.moveTo(x, y);
+  }
+
+  arc(x: number, y: number, r: number, start: number, end: number): void {
+    this.arcs.push({ x, y, r, start, end });
+  }
+
+  rect(x: number, y: number, w: number, h: number): void {
+    this.rects.push({ x, y, w, h });
+  }
+
+  fill(): void {
+    this.mark('fill');
+  }
+
+  stroke(): void {
+    this.mark('stroke');
+  }
+
+  fillRect(x: number, y: number, w: number, h: number): void {
+    this.marks.push({
+      kind: 'fillRect',
+      subpaths: [],
+      arcs: [],
+      rects: [{ x, y, w, h }],
+      style: this.style(),
+    });
+  }
+
+  fillText(text: string, x: number, y: number): void {
+    this.texts.push({ text, x, y, style: this.style() });
+  }
+
+  setLineDash(segments: number[]): void {
+    this.dash = [...segments];
+  }
+
+  private mark(kind: 'stroke' | 'fill'): void {
+    this.marks.push({
+      kind,
+      subpaths: this.subpaths.map((s) => [...s]),
+      arcs: [...this.arcs],
+      rects: [...this.rects],
+      style: this.style(),
+    });
+  }
+
+  // ---- Questions tests ask ----
+
+  strokes(color?: string): Mark[] {
+    return this.marks.filter(
+      (m) => m.kind === 'stroke' && (!color || m.style.strokeStyle === color),
+    );
+  }
+
+  fills(color?: string): Mark[] {
+    return this.marks.filter((m) => m.kind !== 'stroke' && (!color || m.style.fillStyle === color));
+  }
+
+  /**
+   * The texts as a reader sees them: haloText writes each label nine times (eight halo copies
+   * in the background colour, then the label), so only the last of a run of equal words at
+   * nearly one place is kept.
+   */
+  labels(): Text[] {
+    const out: Text[] = [];
+    for (const t of this.texts) {
+      const prev = out[out.length - 1];
+      if (prev && prev.text === t.text && Math.hypot(prev.x - t.x, prev.y - t.y) < 3) out.pop();
+      out.push(t);
+    }
+    return out;
+  }
+
+  /** The label reading exactly `text` (the last one, if several). */
+  label(text: string): Text | undefined {
+    return this.labels()
+      .filter((t) => t.text === text)
+      .pop();
+  }
+
+  /** Every arc painted (each full circle once per paint: a fill and a stroke count twice). */
+  arcsOf(kind?: Mark['kind'], color?: string): Arc[] {
+    return this.marks
+      .filter((m) => !kind || m.kind === kind)
+      .filter(
+        (m) => !color || (kind === 'stroke' ? m.style.strokeStyle : m.style.fillStyle) === color,
+      )
+      .flatMap((m) => m.arcs);
+  }
+}
+
+/** Distance from `p` to the nearest point of a polyline. */
+export function distanceToPolyline(p: Point, line: readonly Point[]): number {
+  let best = Infinity;
+  for (let i = 0; i < line.length; i++) {
+    const a = line[i]!;
+    const b = line[i + 1] ?? a;
+    const dx = b[0] - a[0];
+    const dy = b[1] - a[1];
+    const len2 = dx * dx + dy * dy;
+    const u =
+      len2 > 0 ? Math.max(0, Math.min(1, ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / len2)) : 0;
+    best = Math.min(best, Math.hypot(p[0] - (a[0] + u * dx), p[1] - (a[1] + u * dy)));
+  }
+  return best;
+}
+
+/** Whether some subpath of the mark passes within `tolerance` px of `p`. */
+export function passesThrough(mark: Mark, p: Point, tolerance = 0.5): boolean {
+  return mark.subpaths.some((s) => distanceToPolyline(p, s) <= tolerance);
+}
+
+/** Whether some arc of the mark is centred within `tolerance` px of `p`. */
+export function hasArcAt(arcs: readonly Arc[], p: Point, tolerance = 0.5): boolean {
+  return arcs.some((a) => Math.hypot(a.x - p[0], a.y - p[1]) <= tolerance);
+}
