@@ -6,15 +6,20 @@
 import './spline.css';
 import type { Matrix, Vec2 } from '../../../math';
 import { evaluate, naturalSpline, velocity } from '../../../math';
-import { boundsOf, worldToScreen } from '../../../render/camera';
-import { drawArrow } from '../../../render/shapes';
+import { boundsOf } from '../../../render/camera';
+import {
+  COMB_COLOR,
+  createStripPainter,
+  drawChosenDuck,
+  duckColors,
+} from '../../../render/pictures/splineStrip';
 import { Disposer, h } from '../../kit/dom';
 import { bindNumberField } from '../../parts/numberField';
 import { createPlane, fmtPoint } from '../../parts/plane';
 import type { PlaneHandle } from '../../parts/plane';
 import type { Scene } from '../../kit/scene';
 import { addControl, createSceneFrame } from '../../kit/sceneFrame';
-import { onSettingsChange, settings } from '../../kit/settings';
+import { onSettingsChange, theme } from '../../kit/settings';
 import { createStore } from '../../kit/store';
 import { storeHistory } from '../../kit/undo';
 import { texParagraph } from '../../kit/texText';
@@ -30,11 +35,14 @@ import {
   splineParams,
 } from './ducks';
 import { createReadout, duckSides, fmtVector } from './readout';
-import { COMB_COLOR, createStripPainter } from './strip';
 
-/** Okabe–Ito blue and vermilion; their lighter kin on a dark page. */
-const duckColor = (): string => (settings().dark ? '#56B4E9' : '#0072B2');
-const selectedColor = (): string => (settings().dark ? '#E69F00' : '#D55E00');
+/** The strip's velocity Q′ at duck i: where piece i starts, or the last piece ends. */
+function velocityAt(pieces: readonly Matrix[], i: number): Vec2 | undefined {
+  const c = pieces[i] ?? pieces[i - 1];
+  if (!c) return undefined;
+  const v = velocity(c, pieces[i] ? 0 : 1);
+  return [v[0] ?? 0, v[1] ?? 0];
+}
 
 /** Up to this many ducks, the text alternative names each one. */
 const DESCRIBED_DUCKS = 12;
@@ -126,7 +134,8 @@ export const splineScene: Scene = {
           handlesOf = s;
           handles = s.ducks.map((d, i) => {
             const label = duckLabel(i);
-            const color = i === s.selected ? selectedColor() : duckColor();
+            const colors = duckColors(theme());
+            const color = i === s.selected ? colors.chosen : colors.duck;
             const cached = handleCache.get(d);
             if (cached && cached.label === label && cached.color === color) return cached;
             const fresh = {
@@ -157,25 +166,7 @@ export const splineScene: Scene = {
         const ps = piecesFor(s.ducks);
         painter.draw(pen, cam, th, ps, s.ducks, s.comb);
         const duck = s.ducks[s.selected];
-        if (!duck) return;
-        const k = th.strokeScale;
-        const [x, y] = worldToScreen(cam, duck[0], duck[1]);
-        pen.save();
-        pen.strokeStyle = selectedColor();
-        pen.lineWidth = 2.5 * k;
-        pen.beginPath();
-        pen.arc(x, y, 13 * Math.sqrt(k) + 3, 0, Math.PI * 2);
-        pen.stroke();
-        pen.restore();
-        // The strip's velocity at the chosen duck (a third of it, as the curve view draws R).
-        const c = ps[s.selected] ?? ps[s.selected - 1];
-        if (c) {
-          const v = velocity(c, ps[s.selected] ? 0 : 1);
-          const tip = worldToScreen(cam, duck[0] + (v[0] ?? 0) / 3, duck[1] + (v[1] ?? 0) / 3);
-          // A halo keeps the arrow readable where it lies along the wood.
-          drawArrow(pen, [x, y], tip, th.background, 5 * k);
-          drawArrow(pen, [x, y], tip, th.velocity, 2.5 * k);
-        }
+        if (duck) drawChosenDuck(pen, cam, th, duck, velocityAt(ps, s.selected));
       },
       describe: () => describeSpline(store.get(), piecesFor(store.get().ducks)),
       fitPoints() {
