@@ -5,11 +5,9 @@ import { bernstein, naturalSpline } from '../../src/math';
 import type { Vec2 } from '../../src/math';
 import {
   bernsteinParams,
-  functionColor,
   maximumAt,
   maximumValue,
   parseBernsteinParams,
-  subscriptLabel,
   sumAt,
 } from '../../src/ui/scenes/bernstein/state';
 import {
@@ -160,13 +158,5 @@ describe('Bernstein scene helpers', () => {
     const r = parseBernsteinParams(q('n=0&t=2&i=9&stack=on'));
     expect(r.messages).toHaveLength(4);
     expect(r.value).toEqual({ n: 4, t: 0.3, focus: 1, hover: undefined, stacked: false });
-  });
-  it('gives distinct colours and readable labels', () => {
-    for (const n of [3, 4, 12, 16]) {
-      const colors = Array.from({ length: n + 1 }, (_, i) => functionColor(n, i, false));
-      expect(new Set(colors).size).toBe(n + 1);
-      for (const c of colors) expect(c).toMatch(/^#[0-9a-fA-F]{6}$/);
-    }
-    expect(subscriptLabel(12)).toBe('B₁₂');
   });
 });

@@ -9,6 +9,7 @@ import { polynomialTex, bernsteinTex } from '../../../tex/polynomialTex';
 import { rationalTex } from '../../../tex/number';
 import { colorTex } from '../../../tex/matrixTex';
 import { GEOMETRY_DASH_NAMES } from '../../../render/palette';
+import { functionColor } from '../../../render/plots/bernsteinPlot';
 import { createBernsteinPlot } from './plot';
 import type { BernsteinState } from './state';
 import {
@@ -16,7 +17,6 @@ import {
   MIN_DEGREE,
   bernsteinParams,
   defaultBernsteinState,
-  functionColor,
   maximumAt,
   maximumValue,
   parseBernsteinParams,

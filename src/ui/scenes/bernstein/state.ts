@@ -1,9 +1,9 @@
 /**
- * The Bernstein scene's state, its URL form (`?scene=bernstein&n=5&t=0.3&i=1&stack=1`), the
- * exact maxima B_{i,n}(i/n), and the colours of n + 1 functions. Pure: no DOM.
+ * The Bernstein scene's state, its URL form (`?scene=bernstein&n=5&t=0.3&i=1&stack=1`) and the
+ * exact maxima B_{i,n}(i/n). Pure: no DOM. (The functions' colours are the plot's:
+ * render/plots/bernsteinPlot.ts.)
  */
 import { Rational, bernstein, binomial } from '../../../math';
-import { GEOMETRY_COLORS, GEOMETRY_DASHES } from '../../../render/palette';
 import type { Parsed } from '../../kit/urlState';
 import { quote, readUrlNumber, urlText } from '../../kit/urlState';
 
@@ -85,55 +85,4 @@ export function sumAt(n: number, t: number): number {
   let sum = 0;
   for (let i = 0; i <= n; i++) sum += bernstein(n, i, t);
   return sum;
-}
-
-// Viridis, a perceptually uniform sequential map readable with the common colour-vision
-// deficiencies; its darkest end is dropped on dark pages and its palest on light ones.
-const VIRIDIS = [
-  '#440154',
-  '#482475',
-  '#414487',
-  '#355f8d',
-  '#2a788e',
-  '#21918c',
-  '#22a884',
-  '#44bf70',
-  '#7ad151',
-  '#bddf26',
-  '#fde725',
-].map((hex) => [1, 3, 5].map((k) => parseInt(hex.slice(k, k + 2), 16)) as [number, number, number]);
-
-function viridis(x: number): string {
-  const at = Math.max(0, Math.min(1, x)) * (VIRIDIS.length - 1);
-  const k = Math.min(VIRIDIS.length - 2, Math.floor(at));
-  const f = at - k;
-  const a = VIRIDIS[k]!;
-  const b = VIRIDIS[k + 1]!;
-  const hex = (j: 0 | 1 | 2): string =>
-    Math.round(a[j] + (b[j] - a[j]) * f)
-      .toString(16)
-      .padStart(2, '0');
-  return `#${hex(0)}${hex(1)}${hex(2)}`;
-}
-
-/**
- * The colour of B_{i,n}: for n ≤ 3 the Okabe–Ito colours of the lecture's P1…P4 (so the cubic
- * case matches the Bezier views), beyond that evenly spaced steps of viridis.
- */
-export function functionColor(n: number, i: number, dark: boolean): string {
-  if (n <= 3) return GEOMETRY_COLORS[i] ?? GEOMETRY_COLORS[0];
-  const [lo, hi] = dark ? [0.3, 1] : [0, 0.84];
-  return viridis(lo + ((hi - lo) * i) / n);
-}
-
-/** Dash pattern of B_{i,n}, cycling solid, dashed, dotted, dash-dot: a cue besides colour. */
-export const functionDash = (i: number): readonly number[] => GEOMETRY_DASHES[i % 4] ?? [];
-
-/** B₀, B₁₂: a short canvas label with Unicode subscripts. */
-export function subscriptLabel(i: number): string {
-  const SUB = '₀₁₂₃₄₅₆₇₈₉';
-  return `B${String(i)
-    .split('')
-    .map((d) => SUB[Number(d)])
-    .join('')}`;
 }

@@ -28,6 +28,17 @@ export const implicitValue = (x: number, y: number): number => x * x + y * y - R
 /** (f(u), g(u)) = (2 cos u, 2 sin u). */
 export const parametricPoint = (u: number): Vec2 => [RADIUS * Math.cos(u), RADIUS * Math.sin(u)];
 
+/** The explicit halves as polylines, sampled densely near x = ±2 where they turn vertical. */
+const HALF_SAMPLES = 120;
+const UPPER_HALF: readonly Vec2[] = Array.from({ length: HALF_SAMPLES + 1 }, (_, i) => {
+  const x = RADIUS * Math.cos((Math.PI * i) / HALF_SAMPLES);
+  return [x, Math.sqrt(Math.max(0, RADIUS * RADIUS - x * x))];
+});
+export const EXPLICIT_HALVES: readonly [readonly Vec2[], readonly Vec2[]] = [
+  UPPER_HALF,
+  UPPER_HALF.map(([x, y]): Vec2 => [x, -y]),
+];
+
 /** The u of the curve point nearest `p` (the angle of p), in [0, 2π). */
 export function parameterOf(p: Vec2): number {
   const u = Math.atan2(p[1], p[0]);

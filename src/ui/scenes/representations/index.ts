@@ -7,11 +7,13 @@
 import './representations.css';
 import type { Vec2 } from '../../../math';
 import { formatDecimal, formatPrecise, formatShowingSign } from '../../../math';
-import type { Camera } from '../../../render/camera';
-import { gridStep, screenToWorld, worldToScreen } from '../../../render/camera';
-import type { Theme } from '../../../render/palette';
-import type { Pen } from '../../../render/pen';
-import { drawHandle, haloText } from '../../../render/shapes';
+import {
+  drawExplicitView,
+  drawImplicitView,
+  drawParametricView,
+  formColors,
+} from '../../../render/pictures/curveForms';
+import type { FormColors } from '../../../render/pictures/curveForms';
 import { colorTex } from '../../../tex/matrixTex';
 import { Disposer, h } from '../../kit/dom';
 import { renderTex } from '../../kit/katexView';
@@ -21,7 +23,7 @@ import { createPlane } from '../../parts/plane';
 import type { RepresentationsState } from './circle';
 import {
   C_LIMIT,
-  RADIUS,
+  EXPLICIT_HALVES,
   TAU,
   defaultRepresentationsState,
   explicitValues,
@@ -33,37 +35,14 @@ import {
 } from './circle';
 import type { Scene } from '../../kit/scene';
 import { addControl, createSceneFrame } from '../../kit/sceneFrame';
-import { onSettingsChange, settings, theme } from '../../kit/settings';
+import { onSettingsChange, theme } from '../../kit/settings';
 import { bindSliderKeys } from '../../kit/sliderKeys';
 import { createStore } from '../../kit/store';
 import { storeHistory } from '../../kit/undo';
 import { texParagraph } from '../../kit/texText';
 import { keyboardScrollable } from '../../kit/scrollable';
 
-/** The explicit halves differ in colour and line style (solid, dashed), so colour is never the only cue. */
-const LOWER_DASH = [9, 5];
-const LIGHT_COLORS = {
-  upper: '#0072B2',
-  lower: '#D55E00',
-  insideFill: 'rgba(0, 114, 178, 0.14)',
-  outsideFill: 'rgba(230, 159, 0, 0.14)',
-  insideInk: '#0072B2',
-  outsideInk: '#a66a00',
-  point: '#009E73',
-  line: '#7a2e8e',
-};
-/** The same Okabe–Ito roles, in the lighter members of the set that read on a dark page. */
-const DARK_COLORS: typeof LIGHT_COLORS = {
-  upper: '#56B4E9',
-  lower: '#E69F00',
-  insideFill: 'rgba(86, 180, 233, 0.2)',
-  outsideFill: 'rgba(230, 159, 0, 0.16)',
-  insideInk: '#56B4E9',
-  outsideInk: '#E69F00',
-  point: '#2fc89a',
-  line: '#CC79A7',
-};
-const colors = (): typeof LIGHT_COLORS => (settings().dark ? DARK_COLORS : LIGHT_COLORS);
+const colors = (): FormColors => formColors(theme());
 
 /** Seconds for u to run once round the circle while playing. */
 const SWEEP_SECONDS = 6;
@@ -85,258 +64,6 @@ const exact = (x: number): string => formatPrecise(x);
 const exactPair = (p: Vec2): string => `(${exact(p[0])}, ${exact(p[1])})`;
 const signed = formatShowingSign;
 const round3 = (x: number): number => Math.round(x * 1000) / 1000 || 0;
-
-function strokePolyline(pen: Pen, cam: Camera, pts: readonly Vec2[]): void {
-  pen.beginPath();
-  pts.forEach((p, i) => {
-    const [x, y] = worldToScreen(cam, p[0], p[1]);
-    if (i === 0) pen.moveTo(x, y);
-    else pen.lineTo(x, y);
-  });
-  pen.stroke();
-}
-
-/** The explicit halves, sampled densely near x = ±2 where they turn vertical. */
-const HALF_SAMPLES = 120;
-const UPPER_HALF: readonly Vec2[] = Array.from({ length: HALF_SAMPLES + 1 }, (_, i) => {
-  const x = RADIUS * Math.cos((Math.PI * i) / HALF_SAMPLES);
-  return [x, Math.sqrt(Math.max(0, RADIUS * RADIUS - x * x))];
-});
-const LOWER_HALF: readonly Vec2[] = UPPER_HALF.map(([x, y]) => [x, -y]);
-
-function drawExplicit(pen: Pen, cam: Camera, th: Theme, s: RepresentationsState): void {
-  const k = th.strokeScale;
-  pen.save();
-  pen.lineWidth = 3 * k;
-  pen.lineCap = 'round';
-  pen.strokeStyle = colors().upper;
-  strokePolyline(pen, cam, UPPER_HALF);
-  pen.strokeStyle = colors().lower;
-  pen.setLineDash(LOWER_DASH.map((d) => d * k));
-  strokePolyline(pen, cam, LOWER_HALF);
-  pen.setLineDash([]);
-  // The vertical line x = c across the whole view.
-  const [sx] = worldToScreen(cam, s.c, 0);
-  pen.strokeStyle = colors().line;
-  pen.lineWidth = 2 * k;
-  pen.beginPath();
-  pen.moveTo(sx, 0);
-  pen.lineTo(sx, cam.height);
-  pen.stroke();
-  pen.restore();
-  const font = `600 ${th.fontSize + 1}px ${th.fontFamily}`;
-  const ys = explicitValues(s.c);
-  ys.forEach((y, i) => {
-    const at = worldToScreen(cam, s.c, y);
-    const lower = y < 0 || (ys.length === 2 && i === 1);
-    drawHandle(pen, at, {
-      color: lower ? colors().lower : colors().upper,
-      ring: th.handleRing,
-      radius: 6 * Math.sqrt(k),
-      shape: lower ? 'tangent' : 'point',
-      emphasis: 'none',
-    });
-    const text = `y = ${fmt(y)}`;
-    // Labels go right of the line unless that runs off the view (a rough width suffices).
-    const w = text.length * (th.fontSize + 1) * 0.62;
-    const right = at[0] + 10 * k + w < cam.width - 4;
-    haloText(
-      pen,
-      text,
-      right ? at[0] + 10 * k : at[0] - 10 * k - w,
-      at[1] - 6 * k,
-      lower ? colors().lower : colors().upper,
-      th.background,
-      font,
-    );
-  });
-  // The count under the line's handle, on whichever side has room.
-  const label = `${ys.length} ${ys.length === 1 ? 'value' : 'values'} of y`;
-  const w = label.length * (th.fontSize + 1) * 0.62;
-  const handleY = worldToScreen(cam, s.c, LINE_HANDLE_Y)[1];
-  haloText(
-    pen,
-    label,
-    sx + 10 * k + w < cam.width - 4 ? sx + 10 * k : sx - 10 * k - w,
-    handleY + th.fontSize + 12 * k,
-    colors().line,
-    th.background,
-    font,
-  );
-}
-
-function drawImplicit(pen: Pen, cam: Camera, th: Theme, s: RepresentationsState): void {
-  const k = th.strokeScale;
-  // Cells a nice step wide (about 25 px, larger when projected), lined up with the grid.
-  const cell = gridStep(cam.scale, 14 + 12 * k);
-  const [left, top] = screenToWorld(cam, 0, 0);
-  const [right, bottom] = screenToWorld(cam, cam.width, cam.height);
-  const i0 = Math.floor(left / cell);
-  const i1 = Math.ceil(right / cell);
-  const j0 = Math.floor(bottom / cell);
-  const j1 = Math.ceil(top / cell);
-  const px = cell * cam.scale;
-  pen.save();
-  for (let pass = 0; pass < 2; pass++) {
-    pen.fillStyle = pass === 0 ? colors().insideFill : colors().outsideFill;
-    pen.beginPath();
-    for (let i = i0; i < i1; i++) {
-      for (let j = j0; j < j1; j++) {
-        const v = implicitValue((i + 0.5) * cell, (j + 0.5) * cell);
-        if ((pass === 0) !== v < 0) continue;
-        const [x, y] = worldToScreen(cam, i * cell, (j + 1) * cell);
-        pen.rect(x + 0.5, y + 0.5, px - 1, px - 1);
-      }
-    }
-    pen.fill();
-  }
-  // Sign glyphs on every other cell, a cue besides the tint.
-  pen.font = `700 ${Math.max(10, Math.min(16, px * 0.7))}px ${th.fontFamily}`;
-  pen.textAlign = 'center';
-  pen.textBaseline = 'middle';
-  for (let i = i0; i < i1; i++) {
-    for (let j = j0; j < j1; j++) {
-      if (((i + j) & 1) !== 0) continue;
-      const v = implicitValue((i + 0.5) * cell, (j + 0.5) * cell);
-      const [x, y] = worldToScreen(cam, (i + 0.5) * cell, (j + 0.5) * cell);
-      pen.fillStyle = v < 0 ? colors().insideInk : colors().outsideInk;
-      pen.globalAlpha = 0.55;
-      pen.fillText(v < 0 ? '−' : '+', x, y);
-    }
-  }
-  pen.globalAlpha = 1;
-  // The zero contour by marching squares on a grid three times finer: where f changes sign.
-  pen.strokeStyle = th.curve;
-  pen.lineWidth = 3 * k;
-  pen.lineCap = 'round';
-  pen.beginPath();
-  const fine = cell / 3;
-  const crossings: Vec2[] = [];
-  const edge = (xa: number, ya: number, fa: number, xb: number, yb: number, fb: number): void => {
-    const t = fa / (fa - fb);
-    crossings.push(worldToScreen(cam, xa + (xb - xa) * t, ya + (yb - ya) * t));
-  };
-  for (let i = i0 * 3; i < i1 * 3; i++) {
-    for (let j = j0 * 3; j < j1 * 3; j++) {
-      const x0 = i * fine;
-      const y0 = j * fine;
-      const x1 = x0 + fine;
-      const y1 = y0 + fine;
-      const f00 = implicitValue(x0, y0);
-      const f10 = implicitValue(x1, y0);
-      const f11 = implicitValue(x1, y1);
-      const f01 = implicitValue(x0, y1);
-      crossings.length = 0;
-      if (f00 < 0 !== f10 < 0) edge(x0, y0, f00, x1, y0, f10);
-      if (f10 < 0 !== f11 < 0) edge(x1, y0, f10, x1, y1, f11);
-      if (f11 < 0 !== f01 < 0) edge(x1, y1, f11, x0, y1, f01);
-      if (f01 < 0 !== f00 < 0) edge(x0, y1, f01, x0, y0, f00);
-      for (let c = 0; c + 1 < crossings.length; c += 2) {
-        pen.moveTo(crossings[c]![0], crossings[c]![1]);
-        pen.lineTo(crossings[c + 1]![0], crossings[c + 1]![1]);
-      }
-    }
-  }
-  pen.stroke();
-  pen.restore();
-  const at = worldToScreen(cam, s.probe[0], s.probe[1]);
-  const v = implicitValue(s.probe[0], s.probe[1]);
-  haloText(
-    pen,
-    `f = ${signed(v)}`,
-    at[0] + 10 * k,
-    at[1] + 20 * k,
-    v < 0 ? colors().insideInk : v > 0 ? colors().outsideInk : th.curve,
-    th.background,
-    `600 ${th.fontSize + 1}px ${th.fontFamily}`,
-  );
-}
-
-function drawParametric(pen: Pen, cam: Camera, th: Theme, s: RepresentationsState): void {
-  const k = th.strokeScale;
-  const steps = 180;
-  pen.save();
-  pen.lineCap = 'round';
-  // The rest of the curve, still to come, faint and dotted.
-  pen.strokeStyle = th.polygon;
-  pen.lineWidth = 1.5 * k;
-  pen.setLineDash([2 * k, 5 * k]);
-  pen.beginPath();
-  for (let i = 0; i <= steps; i++) {
-    const [x, y] = parametricPoint((i / steps) * TAU);
-    const q = worldToScreen(cam, x, y);
-    if (i === 0) pen.moveTo(q[0], q[1]);
-    else pen.lineTo(q[0], q[1]);
-  }
-  pen.stroke();
-  pen.setLineDash([]);
-  // The part traced so far, u from 0 to now.
-  pen.strokeStyle = th.curve;
-  pen.lineWidth = 3.5 * k;
-  pen.beginPath();
-  const n = Math.max(1, Math.ceil((s.u / TAU) * steps));
-  for (let i = 0; i <= n; i++) {
-    const [x, y] = parametricPoint((s.u * i) / n);
-    const q = worldToScreen(cam, x, y);
-    if (i === 0) pen.moveTo(q[0], q[1]);
-    else pen.lineTo(q[0], q[1]);
-  }
-  pen.stroke();
-  // The angle u at the origin, and the point's coordinates f(u), g(u) on the axes.
-  const o = worldToScreen(cam, 0, 0);
-  const q = parametricPoint(s.u);
-  const qs = worldToScreen(cam, q[0], q[1]);
-  const r = 0.55 * cam.scale;
-  pen.strokeStyle = colors().point;
-  pen.lineWidth = 2 * k;
-  pen.beginPath();
-  pen.arc(o[0], o[1], r, 0, -s.u, true);
-  pen.stroke();
-  pen.strokeStyle = th.polygon;
-  pen.lineWidth = 1.25 * k;
-  pen.beginPath();
-  pen.moveTo(o[0], o[1]);
-  pen.lineTo(qs[0], qs[1]);
-  pen.stroke();
-  pen.setLineDash([5 * k, 4 * k]);
-  pen.strokeStyle = colors().point;
-  pen.beginPath();
-  pen.moveTo(qs[0], qs[1]);
-  pen.lineTo(qs[0], o[1]);
-  pen.moveTo(qs[0], qs[1]);
-  pen.lineTo(o[0], qs[1]);
-  pen.stroke();
-  pen.restore();
-  const font = `600 ${th.fontSize + 1}px ${th.fontFamily}`;
-  const mid = s.u / 2;
-  haloText(
-    pen,
-    'u',
-    o[0] + Math.cos(mid) * (r + 6 * k),
-    o[1] - Math.sin(mid) * (r + 6 * k) + th.fontSize / 2,
-    colors().point,
-    th.background,
-    `italic ${font}`,
-  );
-  haloText(
-    pen,
-    'f(u)',
-    qs[0] - 14 * k,
-    o[1] + (q[1] >= 0 ? th.fontSize + 10 : -6),
-    colors().point,
-    th.background,
-    font,
-  );
-  haloText(
-    pen,
-    'g(u)',
-    o[0] + (q[0] >= 0 ? -42 * k : 6),
-    qs[1] + 6,
-    colors().point,
-    th.background,
-    font,
-  );
-}
 
 /** The explicit form, its halves coloured as drawn. */
 const explicitTex = (): string =>
@@ -401,7 +128,11 @@ export const representationsScene: Scene = {
         const before = store.get().c;
         return () => store.set((s) => ({ ...s, c: before }));
       },
-      draw: (pen, cam, th) => drawExplicit(pen, cam, th, store.get()),
+      draw: (pen, cam, th) => {
+        const { c } = store.get();
+        const ys = explicitValues(c);
+        drawExplicitView(pen, cam, th, { halves: EXPLICIT_HALVES, c, ys, handleY: LINE_HANDLE_Y });
+      },
       fitPoints: () => FRAME,
       describe: () =>
         `The circle x² + y² = 4 written as two halves, y = +√(4 − x²) and y = −√(4 − x²). ${explicitSentence(store.get())}`,
@@ -471,7 +202,8 @@ export const representationsScene: Scene = {
         const before = store.get().probe;
         return () => store.set((s) => ({ ...s, probe: before }));
       },
-      draw: (pen, cam, th) => drawImplicit(pen, cam, th, store.get()),
+      draw: (pen, cam, th) =>
+        drawImplicitView(pen, cam, th, { f: implicitValue, probe: store.get().probe }),
       fitPoints: () => FRAME,
       describe: () => {
         const [x, y] = store.get().probe;
@@ -554,7 +286,8 @@ export const representationsScene: Scene = {
         const before = store.get().u;
         return () => store.set((s) => ({ ...s, u: before }));
       },
-      draw: (pen, cam, th) => drawParametric(pen, cam, th, store.get()),
+      draw: (pen, cam, th) =>
+        drawParametricView(pen, cam, th, { point: parametricPoint, period: TAU, u: store.get().u }),
       fitPoints: () => FRAME,
       describe: () => {
         const s = store.get();
