@@ -27,3 +27,9 @@ export type Pen = Pick<
   | 'lineJoin'
   | 'globalAlpha'
 >;
+
+/**
+ * A label's width in CSS px in a CSS font. The Pen does not measure (an SVG writer cannot), so
+ * drawing that fits labels to the view is handed a measurer by the page.
+ */
+export type TextWidth = (text: string, font: string) => number;

@@ -3,11 +3,10 @@
  * geometry rows as handles — a value row is a point the curve passes through at its t,
  * a derivative row is an arrow leaving the curve at Q(t). Singular sets draw no curve.
  */
-import type { Vec2 } from '../../../math';
+import type { Matrix, Vec2 } from '../../../math';
 import { evaluate, velocity } from '../../../math';
-import { worldToScreen } from '../../../render/camera';
-import { GEOMETRY_DASHES } from '../../../render/palette';
-import { drawArrow, haloText, strokeSamples } from '../../../render/shapes';
+import type { RowVector } from '../../../render/pictures/basisCurve';
+import { drawBasisCurve, drawNoCurve } from '../../../render/pictures/basisCurve';
 import { Disposer, h } from '../../kit/dom';
 import { createPlane, fmtPoint } from '../../parts/plane';
 import { theme } from '../../kit/settings';
@@ -31,6 +30,13 @@ export function describeBasisCurve(s: ConstraintsState): string {
   if (!d.c) return `${rows}. No curve: these constraints do not determine one.`;
   const q = (t: number): string => fmtPoint(evaluate(d.c!, t) as unknown as Vec2);
   return `The curve of your basis with ${rows}. Q(0) = ${q(0)}, Q(1/2) = ${q(0.5)}, Q(1) = ${q(1)}.`;
+}
+
+/** The slide's row claims to be Q'(0): the curve's real Q'(0), from Q(0) at a third. */
+function realTangent(c: Matrix): { from: Vec2; to: Vec2 } {
+  const q0 = evaluate(c, 0) as unknown as Vec2;
+  const v0 = velocity(c, 0);
+  return { from: q0, to: [q0[0] + (v0[0] ?? 0) / 3, q0[1] + (v0[1] ?? 0) / 3] };
 }
 
 export function createBasisCurve(store: Store<ConstraintsState>): BasisCurve {
@@ -70,65 +76,19 @@ export function createBasisCurve(store: Store<ConstraintsState>): BasisCurve {
     draw(pen, cam, th) {
       const s = store.get();
       const d = derive(s);
-      const k = th.strokeScale;
-      const scr = (p: Vec2): Vec2 => worldToScreen(cam, p[0], p[1]);
       if (!d.c || !d.samples) {
-        pen.save();
-        pen.fillStyle = th.label;
-        pen.font = `600 ${th.fontSize + 3}px ${th.fontFamily}`;
-        pen.textAlign = 'center';
-        pen.textBaseline = 'middle';
-        pen.fillText(
-          'No curve: these constraints do not determine one.',
-          cam.width / 2,
-          cam.height / 2,
-        );
-        pen.restore();
+        drawNoCurve(pen, cam, th);
         return;
       }
-      pen.save();
-      pen.strokeStyle = th.curve;
-      pen.lineWidth = 3 * k;
-      pen.lineJoin = 'round';
-      pen.lineCap = 'round';
-      strokeSamples(pen, cam, d.samples);
-      pen.restore();
-
-      // The slide's row claims to be Q'(0): show the curve's real Q'(0) beside it.
-      if (hasSlideRow(s.slots)) {
-        const q0 = evaluate(d.c, 0) as unknown as Vec2;
-        const v0 = velocity(d.c, 0);
-        const tip: Vec2 = [q0[0] + (v0[0] ?? 0) / 3, q0[1] + (v0[1] ?? 0) / 3];
-        drawArrow(pen, scr(q0), scr(tip), th.polygon, 2 * k, [3, 4]);
-        haloText(
-          pen,
-          "real Q'(0)",
-          scr(tip)[0] + 8 * k,
-          scr(tip)[1] + 18 * k,
-          th.label,
-          th.background,
-          `italic ${th.fontSize}px ${th.fontFamily}`,
-        );
-      }
-
-      for (const hd of figureHandles(s)) {
-        const color = th.geometry[hd.row] ?? th.curve;
-        if (hd.kind === 'vector' && hd.anchor) {
-          const dash = (GEOMETRY_DASHES[hd.row] ?? []).map((x) => x * k);
-          drawArrow(pen, scr(hd.anchor), scr(hd.position), color, 2.25 * k, dash);
-          // Where on the curve the derivative is taken: a small ring at Q(t).
-          const [ax, ay] = scr(hd.anchor);
-          pen.save();
-          pen.strokeStyle = color;
-          pen.fillStyle = th.background;
-          pen.lineWidth = 2 * k;
-          pen.beginPath();
-          pen.arc(ax, ay, 4.5 * k, 0, Math.PI * 2);
-          pen.fill();
-          pen.stroke();
-          pen.restore();
-        }
-      }
+      const vectors: RowVector[] = [];
+      for (const hd of figureHandles(s))
+        if (hd.kind === 'vector' && hd.anchor)
+          vectors.push({ row: hd.row, anchor: hd.anchor, tip: hd.position });
+      drawBasisCurve(pen, cam, th, {
+        samples: d.samples,
+        vectors,
+        realTangent: hasSlideRow(s.slots) ? realTangent(d.c) : undefined,
+      });
     },
     fitPoints() {
       const s = store.get();

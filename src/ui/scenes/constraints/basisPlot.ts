@@ -3,11 +3,10 @@
  * geometry row, plotted over 0 ≤ t ≤ 1 with the constraints' t marked, and written
  * exactly in the legend. At a value constraint's t its own function is 1, the others 0.
  */
-import { drawBlendingCurves } from '../../../render/plots/blendingCurves';
-import { drawPlotFrame } from '../../../render/plots/plotFrame';
 import type { RationalMatrix } from '../../../math';
-import { blendingPolynomials, formatDecimal, sampleBlending, toNumbers } from '../../../math';
+import { blendingPolynomials, sampleBlending, toNumbers } from '../../../math';
 import { GEOMETRY_DASH_NAMES } from '../../../render/palette';
+import { drawBasisPlot } from '../../../render/plots/basisPlot';
 import type { Pen } from '../../../render/pen';
 import { createSurface } from '../../../render/surface';
 import { colorTex } from '../../../tex/matrixTex';
@@ -114,59 +113,10 @@ export function createBasisPlot(store: Store<ConstraintsState>): BasisPlot {
     s: ConstraintsState,
     inverse: RationalMatrix,
   ): void {
-    const m = toNumbers(inverse);
-    const th = theme();
-    const k = th.strokeScale;
-    pen.fillStyle = th.background;
-    pen.fillRect(0, 0, width, height);
-
-    const { values, min, max } = sampleBlending(m, SAMPLES);
-    const lo = min - 0.05;
-    const hi = max + 0.05;
-    const x0 = th.fontSize * 3.2;
-    const x1 = width - 14;
-    const y0 = height - th.fontSize * 2.2;
-    const y1 = th.fontSize * 1.6;
-    const X = (u: number): number => x0 + u * (x1 - x0);
-    const Y = (v: number): number => y0 - ((v - lo) / (hi - lo)) * (y0 - y1);
-
-    // Grid: t in tenths; weights at every half (quarters when the range is small).
-    const stepV = hi - lo > 4 ? 1 : hi - lo > 2 ? 0.5 : 0.25;
-    drawPlotFrame(pen, { x0, x1, y0, y1, X, Y, lo, hi }, th, stepV);
-
-    pen.fillStyle = th.label;
-    pen.font = `${th.fontSize}px ${th.fontFamily}`;
-    pen.textAlign = 'right';
-    pen.textBaseline = 'middle';
-    for (let v = Math.ceil(lo); v <= hi; v += 1) pen.fillText(formatDecimal(v), x0 - 5, Y(v));
-    pen.textAlign = 'center';
-    pen.textBaseline = 'top';
-    pen.fillText('0', X(0), y0 + 4);
-    pen.fillText('1', X(1), y0 + 4);
-    pen.font = `italic ${th.fontSize + 1}px ${th.fontFamily}`;
-    pen.fillText('t', X(0.5), y0 + 4);
-
-    // The constraints' t: where the basis was told something.
+    // The constraints' t, each once: where the basis was told something.
     const ts = [...new Map(s.slots.map((x) => [slotT(x).toString(), slotT(x)])).values()];
-    pen.save();
-    pen.strokeStyle = th.axis;
-    pen.setLineDash([3, 4]);
-    pen.lineWidth = 1.25 * k;
-    pen.font = `600 ${th.fontSize}px ${th.fontFamily}`;
-    pen.fillStyle = th.label;
-    pen.textBaseline = 'bottom';
-    for (const t of ts) {
-      const x = Math.round(X(t.toNumber())) + 0.5;
-      pen.beginPath();
-      pen.moveTo(x, y1);
-      pen.lineTo(x, y0);
-      pen.stroke();
-      pen.textAlign = t.toNumber() < 0.05 ? 'left' : t.toNumber() > 0.95 ? 'right' : 'center';
-      pen.fillText(`t = ${t.toString()}`, x, y1 - 2);
-    }
-    pen.restore();
-
-    drawBlendingCurves(pen, values, { X, Y }, th);
+    const blending = sampleBlending(toNumbers(inverse), SAMPLES);
+    drawBasisPlot(pen, width, height, theme(), { blending, ts });
   }
 
   disposer.add(

@@ -1,13 +1,10 @@
 /**
- * The cubic's picture: the curve Q(t) = T·C, the rows of C laid tip to tail (d, then c,
- * b, a, ending at Q(1)) with a handle at each tip, the same links weighted by T(t) ending
- * at Q(t), and the velocity Q'(t) = T'·C as an arrow at the moving point.
+ * The cubic's figure: the picture of Q(t) = T·C with the rows of C laid tip to tail
+ * (render/pictures/cubicChain.ts), a handle at each tip, its legend and its words.
  */
 import type { Vec2 } from '../../../math';
 import { evaluate, formatDecimal, sampleCurve, velocity } from '../../../math';
-import { worldToScreen } from '../../../render/camera';
-import { GEOMETRY_DASHES } from '../../../render/palette';
-import { drawArrow, drawMovingPoint, haloText, strokeSamples } from '../../../render/shapes';
+import { drawCubicPicture } from '../../../render/pictures/cubicChain';
 import { Disposer, h } from '../../kit/dom';
 import { createPlane, fmtPoint } from '../../parts/plane';
 import { theme } from '../../kit/settings';
@@ -68,68 +65,17 @@ export function createCubicFigure(store: Store<CubicState>): CubicFigure {
     },
     draw(pen, cam, th) {
       const s = store.get();
-      const k = th.strokeScale;
-      const scr = (p: Vec2): Vec2 => worldToScreen(cam, p[0], p[1]);
-      const tips = chainTips(s.c);
-
-      // d as a position vector from the origin: thin, it is where the chain starts.
-      drawArrow(pen, scr([0, 0]), scr(tips[0]!), th.polygon, 1.25 * k, [4, 4]);
-      // The links c, b, a at full length (t = 1): they end at Q(1).
-      for (let link = 1; link < 4; link++) {
-        const i = CHAIN[link]!;
-        pen.save();
-        pen.globalAlpha = 0.55;
-        drawArrow(
-          pen,
-          scr(tips[link - 1]!),
-          scr(tips[link]!),
-          th.geometry[i]!,
-          2 * k,
-          GEOMETRY_DASHES[i]!.map((x) => x * k),
-        );
-        pen.restore();
-        const mid = scr([
-          (tips[link - 1]![0] + tips[link]![0]) / 2,
-          (tips[link - 1]![1] + tips[link]![1]) / 2,
-        ]);
-        haloText(
-          pen,
-          ROW_NAMES[i]!,
-          mid[0] + 6 * k,
-          mid[1] - 4 * k,
-          th.geometry[i]!,
-          th.background,
-          `italic 600 ${th.fontSize + 2}px ${th.fontFamily}`,
-        );
-      }
-
-      pen.save();
-      pen.strokeStyle = th.curve;
-      pen.lineWidth = 3 * k;
-      pen.lineJoin = 'round';
-      pen.lineCap = 'round';
-      strokeSamples(pen, cam, curveSamples(s.c));
-      pen.restore();
-
-      const q = evaluate(s.c, s.t) as unknown as Vec2;
-      // Q(t) = d + t·c + t²·b + t³·a, the same links scaled by T(t), tip to tail.
-      if (s.showSum) {
-        const w = weightedTips(s.c, s.t);
-        for (let link = 1; link < 4; link++) {
-          const i = CHAIN[link]!;
-          drawArrow(pen, scr(w[link - 1]!), scr(w[link]!), th.geometry[i]!, 2.5 * k);
-        }
-      }
       const v = velocity(s.c, s.t);
-      drawArrow(
-        pen,
-        scr(q),
-        scr([q[0] + (v[0] ?? 0) / 3, q[1] + (v[1] ?? 0) / 3]),
-        th.velocity,
-        2.5 * k,
-        [7, 4],
-      );
-      drawMovingPoint(pen, scr(q), `Q(${formatDecimal(s.t)})`, th, k, 6, 20);
+      drawCubicPicture(pen, cam, th, {
+        tips: chainTips(s.c),
+        rows: CHAIN,
+        names: ROW_NAMES,
+        samples: curveSamples(s.c),
+        t: s.t,
+        q: evaluate(s.c, s.t) as unknown as Vec2,
+        velocity: [v[0] ?? 0, v[1] ?? 0],
+        weighted: s.showSum ? weightedTips(s.c, s.t) : undefined,
+      });
     },
     fitPoints() {
       const s = store.get();
