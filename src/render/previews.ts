@@ -1,8 +1,9 @@
 /**
  * Small honest previews for the table of contents, each drawn from the math
  * core in the manner of its scene (not screenshots, so they never go stale).
+ * Each is drawn in a `w` × `h` box of CSS px; the page scales the canvas for its pixel ratio.
  */
-import type { Vec2 } from '../../math';
+import type { Vec2 } from '../math';
 import {
   basis,
   bernstein,
@@ -13,13 +14,15 @@ import {
   geometryMatrix,
   naturalSpline,
   sampleCurve,
-} from '../../math';
-import { GEOMETRY_COLORS } from '../../render/palette';
+} from '../math';
+import { GEOMETRY_COLORS } from './palette';
+import type { Pen } from './pen';
+import { pathThrough } from './shapes';
 
 const INK = '#1c2330';
 const FAINT = '#b7bec9';
 
-type Draw = (ctx: CanvasRenderingContext2D, w: number, h: number) => void;
+type Draw = (pen: Pen, w: number, h: number) => void;
 
 /** Maps the unit box [0,1]² (y up) into the preview with a margin. */
 const box =
@@ -27,29 +30,28 @@ const box =
   (x: number, y: number): Vec2 => [m + x * (w - 2 * m), h - m - y * (h - 2 * m)];
 
 function polyline(
-  ctx: CanvasRenderingContext2D,
+  pen: Pen,
   pts: readonly Vec2[],
   color: string,
   width: number,
   dash: number[] = [],
 ): void {
-  ctx.save();
-  ctx.strokeStyle = color;
-  ctx.lineWidth = width;
-  ctx.setLineDash(dash);
-  ctx.lineJoin = 'round';
-  ctx.lineCap = 'round';
-  ctx.beginPath();
-  pts.forEach(([x, y], i) => (i === 0 ? ctx.moveTo(x, y) : ctx.lineTo(x, y)));
-  ctx.stroke();
-  ctx.restore();
+  pen.save();
+  pen.strokeStyle = color;
+  pen.lineWidth = width;
+  pen.setLineDash(dash);
+  pen.lineJoin = 'round';
+  pen.lineCap = 'round';
+  pathThrough(pen, pts);
+  pen.stroke();
+  pen.restore();
 }
 
-function dot(ctx: CanvasRenderingContext2D, [x, y]: Vec2, color: string, r = 4): void {
-  ctx.fillStyle = color;
-  ctx.beginPath();
-  ctx.arc(x, y, r, 0, Math.PI * 2);
-  ctx.fill();
+function dot(pen: Pen, [x, y]: Vec2, color: string, r = 4): void {
+  pen.fillStyle = color;
+  pen.beginPath();
+  pen.arc(x, y, r, 0, Math.PI * 2);
+  pen.fill();
 }
 
 /** The samples of a cubic in the given basis, mapped through `to`. */
@@ -73,7 +75,7 @@ const BEZ: readonly Vec2[] = [
 ];
 
 const DRAW: Record<string, Draw> = {
-  spline(ctx, w, h) {
+  spline(pen, w, h) {
     const to = box(w, h);
     const ducks: Vec2[] = [
       [0, 0.3],
@@ -85,44 +87,44 @@ const DRAW: Record<string, Draw> = {
     const pts: Vec2[] = [];
     for (const c of naturalSpline(ducks))
       for (let i = 0; i <= 20; i++) pts.push(to(...(evaluate(c, i / 20) as [number, number])));
-    polyline(ctx, pts, '#8a5a2b', 5);
-    ducks.forEach((d) => dot(ctx, to(...d), INK, 5));
+    polyline(pen, pts, '#8a5a2b', 5);
+    ducks.forEach((d) => dot(pen, to(...d), INK, 5));
   },
-  representations(ctx, w, h) {
+  representations(pen, w, h) {
     const to = box(w, h, 18);
     const pts: Vec2[] = [];
     for (let i = 0; i <= 80; i++) {
       const u = (i / 80) * Math.PI * 2;
       pts.push(to(0.5 + 0.32 * Math.cos(u), 0.5 + 0.42 * Math.sin(u)));
     }
-    polyline(ctx, pts, INK, 2.5);
-    polyline(ctx, [to(0.62, -0.05), to(0.62, 1.05)], GEOMETRY_COLORS[1], 2, [4, 4]);
-    dot(ctx, to(0.5 + 0.32 * Math.cos(1), 0.5 + 0.42 * Math.sin(1)), GEOMETRY_COLORS[0], 5);
+    polyline(pen, pts, INK, 2.5);
+    polyline(pen, [to(0.62, -0.05), to(0.62, 1.05)], GEOMETRY_COLORS[1], 2, [4, 4]);
+    dot(pen, to(0.5 + 0.32 * Math.cos(1), 0.5 + 0.42 * Math.sin(1)), GEOMETRY_COLORS[0], 5);
   },
-  cubic(ctx, w, h) {
+  cubic(pen, w, h) {
     const to = box(w, h);
-    polyline(ctx, cubic('bezier', BEZ, to), INK, 3);
-    polyline(ctx, [to(0.3, 0.62), to(0.55, 0.9)], '#7a2e8e', 2.5, [5, 3]);
-    dot(ctx, to(0.3, 0.62), INK, 4);
+    polyline(pen, cubic('bezier', BEZ, to), INK, 3);
+    polyline(pen, [to(0.3, 0.62), to(0.55, 0.9)], '#7a2e8e', 2.5, [5, 3]);
+    dot(pen, to(0.3, 0.62), INK, 4);
   },
-  constraints(ctx, w, h) {
+  constraints(pen, w, h) {
     const rows = [
       [0, 0, 0, 1],
       [1, 1, 1, 1],
       [0, 0, 1, 0],
       [3, 2, 1, 0],
     ];
-    ctx.font = '600 15px system-ui, sans-serif';
-    ctx.textAlign = 'center';
-    ctx.textBaseline = 'middle';
+    pen.font = '600 15px system-ui, sans-serif';
+    pen.textAlign = 'center';
+    pen.textBaseline = 'middle';
     rows.forEach((r, i) =>
       r.forEach((v, j) => {
-        ctx.fillStyle = GEOMETRY_COLORS[i] ?? INK;
-        ctx.fillText(String(v), w / 2 - 60 + j * 40, 22 + i * 25);
+        pen.fillStyle = GEOMETRY_COLORS[i] ?? INK;
+        pen.fillText(String(v), w / 2 - 60 + j * 40, 22 + i * 25);
       }),
     );
     polyline(
-      ctx,
+      pen,
       [
         [w / 2 - 80, 10],
         [w / 2 - 86, 10],
@@ -133,7 +135,7 @@ const DRAW: Record<string, Draw> = {
       2,
     );
     polyline(
-      ctx,
+      pen,
       [
         [w / 2 + 80, 10],
         [w / 2 + 86, 10],
@@ -144,25 +146,25 @@ const DRAW: Record<string, Draw> = {
       2,
     );
   },
-  hermite(ctx, w, h) {
+  hermite(pen, w, h) {
     const to = box(w, h);
-    polyline(ctx, cubic('bezier', BEZ, to), INK, 3);
-    polyline(ctx, [to(...BEZ[0]!), to(...BEZ[1]!)], GEOMETRY_COLORS[2], 2.5);
-    polyline(ctx, [to(...BEZ[2]!), to(...BEZ[3]!)], GEOMETRY_COLORS[3], 2.5);
-    dot(ctx, to(...BEZ[0]!), GEOMETRY_COLORS[0], 5);
-    dot(ctx, to(...BEZ[3]!), GEOMETRY_COLORS[1], 5);
+    polyline(pen, cubic('bezier', BEZ, to), INK, 3);
+    polyline(pen, [to(...BEZ[0]!), to(...BEZ[1]!)], GEOMETRY_COLORS[2], 2.5);
+    polyline(pen, [to(...BEZ[2]!), to(...BEZ[3]!)], GEOMETRY_COLORS[3], 2.5);
+    dot(pen, to(...BEZ[0]!), GEOMETRY_COLORS[0], 5);
+    dot(pen, to(...BEZ[3]!), GEOMETRY_COLORS[1], 5);
   },
-  blending(ctx, w, h) {
+  blending(pen, w, h) {
     const to = box(w, h);
     const m = basis('hermite').matrix;
     for (let j = 0; j < 4; j++) {
       const pts: Vec2[] = [];
       for (let i = 0; i <= 60; i++)
         pts.push(to(i / 60, 0.15 + 0.8 * (blendingValues(m, i / 60)[j] ?? 0)));
-      polyline(ctx, pts, GEOMETRY_COLORS[j] ?? INK, 2.5, j === 1 ? [6, 4] : j === 2 ? [2, 3] : []);
+      polyline(pen, pts, GEOMETRY_COLORS[j] ?? INK, 2.5, j === 1 ? [6, 4] : j === 2 ? [2, 3] : []);
     }
   },
-  continuity(ctx, w, h) {
+  continuity(pen, w, h) {
     const to = box(w, h);
     const a: Vec2[] = [
       [0, 0.2],
@@ -176,46 +178,28 @@ const DRAW: Record<string, Draw> = {
       [0.85, 0.1],
       [1, 0.8],
     ];
-    polyline(ctx, cubic('bezier', a, to), GEOMETRY_COLORS[0], 3);
-    polyline(ctx, cubic('bezier', b, to), GEOMETRY_COLORS[1], 3, [7, 4]);
-    polyline(ctx, [to(...a[2]!), to(...b[1]!)], FAINT, 1.5);
-    dot(ctx, to(0.5, 0.5), INK, 5);
+    polyline(pen, cubic('bezier', a, to), GEOMETRY_COLORS[0], 3);
+    polyline(pen, cubic('bezier', b, to), GEOMETRY_COLORS[1], 3, [7, 4]);
+    polyline(pen, [to(...a[2]!), to(...b[1]!)], FAINT, 1.5);
+    dot(pen, to(0.5, 0.5), INK, 5);
   },
-  bezier(ctx, w, h) {
-    const to = box(w, h);
-    polyline(
-      ctx,
-      BEZ.map((p) => to(...p)),
-      FAINT,
-      1.5,
-      [5, 4],
-    );
-    const levels = deCasteljau(BEZ, 0.4);
-    levels.slice(1, -1).forEach((lvl, i) =>
-      polyline(
-        ctx,
-        lvl.map((p) => to(...p)),
-        GEOMETRY_COLORS[i + 2] ?? INK,
-        1.5,
-      ),
-    );
-    polyline(ctx, cubic('bezier', BEZ, to), INK, 3);
-    BEZ.forEach((p, i) => dot(ctx, to(...p), GEOMETRY_COLORS[i] ?? INK, 4.5));
+  bezier(pen, w, h) {
+    bezierFigure(pen, box(w, h), deCasteljau(BEZ, 0.4).slice(1, -1));
   },
-  bernstein(ctx, w, h) {
+  bernstein(pen, w, h) {
     const to = box(w, h);
     const n = 5;
     for (let i = 0; i <= n; i++) {
       const pts: Vec2[] = [];
       for (let k = 0; k <= 60; k++) pts.push(to(k / 60, bernstein(n, i, k / 60)));
-      polyline(ctx, pts, GEOMETRY_COLORS[i % 4] ?? INK, 2);
+      polyline(pen, pts, GEOMETRY_COLORS[i % 4] ?? INK, 2);
     }
   },
-  summary(ctx, w, h) {
+  summary(pen, w, h) {
     for (let i = 0; i < 5; i++) {
-      dot(ctx, [24, 22 + i * 19], GEOMETRY_COLORS[i % 4] ?? INK, 3.5);
+      dot(pen, [24, 22 + i * 19], GEOMETRY_COLORS[i % 4] ?? INK, 3.5);
       polyline(
-        ctx,
+        pen,
         [
           [36, 22 + i * 19],
           [w - 30 - (i % 3) * 30, 22 + i * 19],
@@ -226,30 +210,39 @@ const DRAW: Record<string, Draw> = {
     }
     void h;
   },
-  lab(ctx, w, h) {
-    const to = box(w, h);
-    polyline(
-      ctx,
-      BEZ.map((p) => to(...p)),
-      FAINT,
-      1.5,
-      [5, 4],
-    );
-    polyline(ctx, cubic('bezier', BEZ, to), INK, 3);
-    BEZ.forEach((p, i) => dot(ctx, to(...p), GEOMETRY_COLORS[i] ?? INK, 5));
+  lab(pen, w, h) {
+    bezierFigure(pen, box(w, h), []);
   },
 };
 
-export function drawPreview(canvas: HTMLCanvasElement, id: string): void {
-  const ctx = canvas.getContext('2d');
-  const draw = DRAW[id];
-  if (!ctx || !draw) return;
-  const dpr = Math.min(3, window.devicePixelRatio || 1);
-  const w = canvas.width;
-  const hgt = canvas.height;
-  canvas.width = w * dpr;
-  canvas.height = hgt * dpr;
-  canvas.style.aspectRatio = `${w} / ${hgt}`;
-  ctx.scale(dpr, dpr);
-  draw(ctx, w, hgt);
+/** The Bezier curve BEZ with its dashed control polygon and points, and de Casteljau's levels. */
+function bezierFigure(
+  pen: Pen,
+  to: (x: number, y: number) => Vec2,
+  levels: readonly (readonly Vec2[])[],
+): void {
+  polyline(
+    pen,
+    BEZ.map((p) => to(...p)),
+    FAINT,
+    1.5,
+    [5, 4],
+  );
+  levels.forEach((lvl, i) =>
+    polyline(
+      pen,
+      lvl.map((p) => to(...p)),
+      GEOMETRY_COLORS[i + 2] ?? INK,
+      1.5,
+    ),
+  );
+  polyline(pen, cubic('bezier', BEZ, to), INK, 3);
+  BEZ.forEach((p, i) => dot(pen, to(...p), GEOMETRY_COLORS[i] ?? INK, levels.length ? 4.5 : 5));
+}
+
+export const hasPreview = (id: string): boolean => Object.hasOwn(DRAW, id);
+
+/** Draws scene `id`'s preview (nothing for a scene without one). */
+export function drawPreview(pen: Pen, id: string, w: number, h: number): void {
+  if (hasPreview(id)) DRAW[id]!(pen, w, h);
 }
