@@ -11,6 +11,8 @@ export interface Surface {
   dpr: number;
   /** Resets the transform to CSS px at the current ratio; call before each draw. */
   begin(): CanvasRenderingContext2D;
+  /** begin(), on a cleared canvas: the start of a full redraw. */
+  clear(): CanvasRenderingContext2D;
   destroy(): void;
 }
 
@@ -27,6 +29,10 @@ export function createSurface(canvas: HTMLCanvasElement, onChange: () => void): 
     dpr: 1,
     begin() {
       context.setTransform(surface.dpr, 0, 0, surface.dpr, 0, 0);
+      return context;
+    },
+    clear() {
+      surface.begin().clearRect(0, 0, surface.width, surface.height);
       return context;
     },
     destroy() {

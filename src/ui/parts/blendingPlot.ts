@@ -117,8 +117,7 @@ export function createBlendingPlot(
       shownBasis = id;
       rebuildLegend(id);
     }
-    const pen = surface.begin();
-    pen.clearRect(0, 0, surface.width, surface.height);
+    const pen = surface.clear();
     drawPlot(pen, id, s.t);
     const values = blendingValues(basis(id).matrix, s.t);
     legendValues.forEach((el, j) => (el.textContent = `= ${formatDecimal(values[j] ?? NaN)}`));

@@ -6,44 +6,19 @@
  * LaTeX snippet built from the parts' state (src/tex/latex.ts), in colour or plain.
  */
 import type { Pen } from '../../render/pen';
-import { SvgPen } from '../../render/svgPen';
+import type { Picture, PictureCaption, PicturePart } from '../../render/picture';
+import { paintPicture, pictureSvg } from '../../render/picture';
 import type { TexColors } from '../../tex/latex';
 import { latexSnippet } from '../../tex/latex';
 import { figureParts, texEquations } from '../kit/exportSources';
 import { layoutPicture } from './pictureLayout';
 import { theme } from '../kit/settings';
+import { textWidth } from '../kit/textWidth';
 
 /** What can be exported as a picture on its own: a curve view (CurveView) or any plane figure. */
 export interface ExportableFigure {
   readonly element: HTMLElement;
   drawTo(pen: Pen, width: number, height: number): void;
-}
-
-/** One drawing in a picture, in its own box. */
-export interface PicturePart {
-  readonly x: number;
-  readonly y: number;
-  readonly width: number;
-  readonly height: number;
-  draw(pen: Pen): void;
-}
-
-/** A title drawn above a part (left-aligned, on its baseline). */
-export interface PictureCaption {
-  readonly text: string;
-  readonly x: number;
-  readonly y: number;
-  readonly font: string;
-  readonly color: string;
-}
-
-/** A picture to export: its size, a background, its parts and their titles. */
-export interface Picture {
-  readonly width: number;
-  readonly height: number;
-  readonly background?: string;
-  readonly parts: readonly PicturePart[];
-  readonly captions: readonly PictureCaption[];
 }
 
 /** The picture's size in CSS px: the stage's box as shown (the legend below it is not drawn). */
@@ -66,22 +41,15 @@ export function figurePicture(figure: ExportableFigure): Picture {
   };
 }
 
-let measurer: CanvasRenderingContext2D | null | undefined;
 /** A title that fits `width`: in a smaller face if need be, cut short with "…" at the last. */
 function fitCaption(text: string, width: number, size: number, family: string): [string, string] {
-  measurer ??= document.createElement('canvas').getContext('2d');
   const fontAt = (px: number): string => `600 ${px}px ${family}`;
-  const widthOf = (t: string, font: string): number => {
-    if (!measurer) return t.length * size * 0.6;
-    measurer.font = font;
-    return measurer.measureText(t).width;
-  };
   for (const px of [size, Math.round(size * 0.88), Math.round(size * 0.78)]) {
-    if (widthOf(text, fontAt(px)) <= width) return [text, fontAt(px)];
+    if (textWidth(text, fontAt(px)) <= width) return [text, fontAt(px)];
   }
   const font = fontAt(Math.round(size * 0.78));
   let cut = text;
-  while (cut.length > 1 && widthOf(`${cut}…`, font) > width) cut = cut.slice(0, -1);
+  while (cut.length > 1 && textWidth(`${cut}…`, font) > width) cut = cut.slice(0, -1);
   return [`${cut.trimEnd()}…`, font];
 }
 
@@ -121,18 +89,6 @@ export function scenePicture(root: ParentNode): Picture | undefined {
   return { width: layout.width, height: layout.height, background: th.background, parts, captions };
 }
 
-function drawCaptions(pen: Pen, captions: readonly PictureCaption[]): void {
-  for (const c of captions) {
-    pen.save();
-    pen.fillStyle = c.color;
-    pen.font = c.font;
-    pen.textAlign = 'left';
-    pen.textBaseline = 'alphabetic';
-    pen.fillText(c.text, c.x, c.y);
-    pen.restore();
-  }
-}
-
 /** The picture as a PNG at `scale` device pixels per CSS px (2 by default). */
 export function picturePng(picture: Picture, scale = 2): Promise<Blob> {
   const canvas = document.createElement('canvas');
@@ -140,45 +96,13 @@ export function picturePng(picture: Picture, scale = 2): Promise<Blob> {
   canvas.height = Math.round(picture.height * scale);
   const context = canvas.getContext('2d');
   if (!context) return Promise.reject(new Error('Canvas 2D is not available in this browser.'));
-  context.setTransform(scale, 0, 0, scale, 0, 0);
-  if (picture.background) {
-    context.fillStyle = picture.background;
-    context.fillRect(0, 0, picture.width, picture.height);
-  }
-  for (const part of picture.parts) {
-    // Each canvas in its own box, clipped to it as the screen clips it.
-    context.save();
-    context.translate(part.x, part.y);
-    context.beginPath();
-    context.rect(0, 0, part.width, part.height);
-    context.clip();
-    context.beginPath();
-    part.draw(context);
-    context.restore();
-  }
-  drawCaptions(context, picture.captions);
+  paintPicture(context, picture, scale);
   return new Promise((resolve, reject) =>
     canvas.toBlob(
       (blob) => (blob ? resolve(blob) : reject(new Error('The PNG could not be made.'))),
       'image/png',
     ),
   );
-}
-
-/** The picture as a standalone SVG document: one clipped group per canvas. */
-export function pictureSvg(picture: Picture, title = 'Curves Lab figure'): string {
-  const pen = new SvgPen(picture.width, picture.height, title);
-  if (picture.background) {
-    pen.fillStyle = picture.background;
-    pen.fillRect(0, 0, picture.width, picture.height);
-  }
-  picture.parts.forEach((part, i) => {
-    pen.beginPart(part.x, part.y, part.width, part.height, String(i + 1));
-    part.draw(pen);
-    pen.endPart();
-  });
-  drawCaptions(pen, picture.captions);
-  return `<?xml version="1.0" encoding="UTF-8"?>\n${pen.toString()}\n`;
 }
 
 /** One figure as a PNG (the embed's toPNG). */

@@ -47,8 +47,7 @@ export function createBernsteinPlot(store: Store<BernsteinState>): BernsteinPlot
     if (surface.width < 2) return;
     const s = store.get();
     const th = theme();
-    const pen = surface.begin();
-    pen.clearRect(0, 0, surface.width, surface.height);
+    const pen = surface.clear();
     draw(pen, th, s);
     const values = Array.from({ length: s.n + 1 }, (_, i) => formatDecimal(bernstein(s.n, i, s.t)));
     cursor.setAttribute('aria-valuenow', formatDecimal(s.t));

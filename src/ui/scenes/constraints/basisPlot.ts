@@ -100,8 +100,7 @@ export function createBasisPlot(store: Store<ConstraintsState>): BasisPlot {
       rebuildLegend(s, inverse);
     }
     if (!inverse || surface.width < 2) return;
-    const pen = surface.begin();
-    pen.clearRect(0, 0, surface.width, surface.height);
+    const pen = surface.clear();
     paint(pen, surface.width, surface.height, s, inverse);
   }
 

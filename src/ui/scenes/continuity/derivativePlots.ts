@@ -70,8 +70,7 @@ export function createDerivativePlots(
 
   function draw(): void {
     if (surface.width < 2 || curves.count === 0) return;
-    const pen = surface.begin();
-    pen.clearRect(0, 0, surface.width, surface.height);
+    const pen = surface.clear();
     paint(pen);
   }
 
