@@ -68,6 +68,19 @@ export function boundsOf(points: readonly Vec2[]): Bounds {
   return { minX, minY, maxX, maxY };
 }
 
+/**
+ * The corners of the points' box grown by `fraction` of its longer side: fitted with the points,
+ * they leave room around them (for the labels beside handles).
+ */
+export function roomAround(points: readonly Vec2[], fraction: number): [Vec2, Vec2] {
+  const b = boundsOf(points);
+  const pad = Math.max(b.maxX - b.minX, b.maxY - b.minY) * fraction;
+  return [
+    [b.maxX + pad, b.maxY + pad],
+    [b.minX - pad, b.minY - pad],
+  ];
+}
+
 /** A camera that shows `bounds` with `padding` CSS px to spare on every side. */
 export function fitCamera(bounds: Bounds, width: number, height: number, padding = 40): Camera {
   const spanX = bounds.maxX - bounds.minX;

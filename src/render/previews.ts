@@ -18,6 +18,7 @@ import {
 import { GEOMETRY_COLORS } from './palette';
 import type { Pen } from './pen';
 import { pathThrough } from './shapes';
+import { circlePath } from './marks';
 
 const INK = '#1c2330';
 const FAINT = '#b7bec9';
@@ -49,8 +50,7 @@ function polyline(
 
 function dot(pen: Pen, [x, y]: Vec2, color: string, r = 4): void {
   pen.fillStyle = color;
-  pen.beginPath();
-  pen.arc(x, y, r, 0, Math.PI * 2);
+  circlePath(pen, x, y, r);
   pen.fill();
 }
 

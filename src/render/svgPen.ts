@@ -5,19 +5,7 @@
  * saved and restored as a stack, arcs in the canvas's y-down angle sense.
  */
 import type { Pen } from './pen';
-
-interface PenState {
-  fillStyle: string;
-  strokeStyle: string;
-  lineWidth: number;
-  font: string;
-  textAlign: CanvasTextAlign;
-  textBaseline: CanvasTextBaseline;
-  lineCap: CanvasLineCap;
-  lineJoin: CanvasLineJoin;
-  globalAlpha: number;
-  dash: number[];
-}
+import { PenState, paint } from './penState';
 
 const TAU = Math.PI * 2;
 
@@ -49,21 +37,7 @@ const BASELINE: Record<CanvasTextBaseline, string> = {
   bottom: 'text-after-edge',
 };
 
-const paint = (style: unknown): string => (typeof style === 'string' ? style : '#000');
-
-export class SvgPen implements Pen {
-  fillStyle: string | CanvasGradient | CanvasPattern = '#000000';
-  strokeStyle: string | CanvasGradient | CanvasPattern = '#000000';
-  lineWidth = 1;
-  font = '10px sans-serif';
-  textAlign: CanvasTextAlign = 'start';
-  textBaseline: CanvasTextBaseline = 'alphabetic';
-  lineCap: CanvasLineCap = 'butt';
-  lineJoin: CanvasLineJoin = 'miter';
-  globalAlpha = 1;
-
-  private dash: number[] = [];
-  private readonly stack: PenState[] = [];
+export class SvgPen extends PenState implements Pen {
   private path = '';
   private current: [number, number] | undefined;
   private subpathStart: [number, number] | undefined;
@@ -77,36 +51,8 @@ export class SvgPen implements Pen {
     readonly height: number,
     /** Read by screen readers and file browsers. */
     readonly title = 'Curves Lab figure',
-  ) {}
-
-  save(): void {
-    this.stack.push({
-      fillStyle: paint(this.fillStyle),
-      strokeStyle: paint(this.strokeStyle),
-      lineWidth: this.lineWidth,
-      font: this.font,
-      textAlign: this.textAlign,
-      textBaseline: this.textBaseline,
-      lineCap: this.lineCap,
-      lineJoin: this.lineJoin,
-      globalAlpha: this.globalAlpha,
-      dash: [...this.dash],
-    });
-  }
-
-  restore(): void {
-    const s = this.stack.pop();
-    if (!s) return;
-    this.fillStyle = s.fillStyle;
-    this.strokeStyle = s.strokeStyle;
-    this.lineWidth = s.lineWidth;
-    this.font = s.font;
-    this.textAlign = s.textAlign;
-    this.textBaseline = s.textBaseline;
-    this.lineCap = s.lineCap;
-    this.lineJoin = s.lineJoin;
-    this.globalAlpha = s.globalAlpha;
-    this.dash = s.dash;
+  ) {
+    super();
   }
 
   beginPath(): void {
@@ -204,12 +150,6 @@ export class SvgPen implements Pen {
     );
   }
 
-  setLineDash(segments: number[]): void {
-    // The canvas ignores a pattern with a negative or non-finite entry, and repeats an odd one.
-    if (!segments.every((v) => Number.isFinite(v) && v >= 0)) return;
-    this.dash = segments.length % 2 ? [...segments, ...segments] : [...segments];
-  }
-
   /**
    * Starts a part of a composed picture: what is drawn until `endPart` is in the box at
    * (x, y), in the box's own coordinates, clipped to it as its canvas clips it on screen.
@@ -235,7 +175,7 @@ export class SvgPen implements Pen {
   }
 
   /** The finished document. */
-  toString(): string {
+  override toString(): string {
     const w = num(this.width);
     const h = num(this.height);
     const defs = this.defs.length ? `<defs>${this.defs.join('')}</defs>` : '';

@@ -3,6 +3,7 @@ import { describe, expect, it } from 'vitest';
 import { bernstein } from '../../src/math';
 import { DARK_THEME, LIGHT_THEME } from '../../src/render/palette';
 import {
+  bernsteinAt,
   bernsteinPlotBox,
   drawBernsteinPlot,
   functionColor,
@@ -94,6 +95,20 @@ describe('the Bernstein plot', () => {
     expect(sums.every((a) => a.x === X(0.4))).toBe(true);
     const bands = pen.fills().filter((m) => m.subpaths[0]?.length === 2 * 241 + 1);
     expect(bands).toHaveLength(4);
+  });
+
+  it('finds the function under the pointer: the nearest curve, or the band in the stack', () => {
+    const v = { n: 4, stacked: false };
+    // At t = 1/4, B₁ peaks at 27/64 ≈ 0.42; B₀ = 81/256 ≈ 0.32 and B₂ ≈ 0.21.
+    expect(bernsteinAt(box, th, v, 0.25, Y(27 / 64) + 3)).toBe(1);
+    expect(bernsteinAt(box, th, v, 0.25, Y(81 / 256))).toBe(0);
+    expect(bernsteinAt(box, th, v, 0.25, Y(0.9))).toBeUndefined();
+    const stack = { n: 4, stacked: true };
+    expect(bernsteinAt(box, th, stack, 0.25, Y(0.1))).toBe(0);
+    expect(bernsteinAt(box, th, stack, 0.25, Y(81 / 256 + 0.05))).toBe(1);
+    expect(bernsteinAt(box, th, stack, 0.25, Y(0.97))).toBe(3);
+    expect(bernsteinAt(box, th, stack, 0.25, Y(0.998))).toBe(4);
+    expect(bernsteinAt(box, th, stack, 0.25, Y(1.1))).toBeUndefined();
   });
 
   it('gives distinct colours and readable labels', () => {

@@ -9,7 +9,8 @@ import { worldToScreen } from '../camera';
 import type { Theme } from '../palette';
 import { GEOMETRY_DASHES } from '../palette';
 import type { Pen } from '../pen';
-import { drawArrow, haloText, strokeSamples } from '../shapes';
+import { drawArrow, haloText } from '../shapes';
+import { ringedDot, strokeCurve } from '../marks';
 
 /** A derivative row of G drawn as a vector: from where on the curve it is taken to its tip. */
 export interface RowVector {
@@ -29,13 +30,7 @@ export interface BasisCurvePicture {
 export function drawBasisCurve(pen: Pen, cam: Camera, th: Theme, v: BasisCurvePicture): void {
   const k = th.strokeScale;
   const scr = (p: Vec2): Vec2 => worldToScreen(cam, p[0], p[1]);
-  pen.save();
-  pen.strokeStyle = th.curve;
-  pen.lineWidth = 3 * k;
-  pen.lineJoin = 'round';
-  pen.lineCap = 'round';
-  strokeSamples(pen, cam, v.samples);
-  pen.restore();
+  strokeCurve(pen, cam, v.samples, th.curve, 3 * k);
   if (v.realTangent) {
     const tip = scr(v.realTangent.to);
     drawArrow(pen, scr(v.realTangent.from), tip, th.polygon, 2 * k, [3, 4]);
@@ -53,13 +48,7 @@ function drawRowVector(pen: Pen, cam: Camera, th: Theme, { row, anchor, tip }: R
   const [ax, ay] = worldToScreen(cam, anchor[0], anchor[1]);
   drawArrow(pen, [ax, ay], worldToScreen(cam, tip[0], tip[1]), color, 2.25 * k, dash);
   pen.save();
-  pen.strokeStyle = color;
-  pen.fillStyle = th.background;
-  pen.lineWidth = 2 * k;
-  pen.beginPath();
-  pen.arc(ax, ay, 4.5 * k, 0, Math.PI * 2);
-  pen.fill();
-  pen.stroke();
+  ringedDot(pen, ax, ay, 4.5 * k, th.background, color, 2 * k);
   pen.restore();
 }
 

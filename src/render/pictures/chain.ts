@@ -12,6 +12,7 @@ import type { Theme } from '../palette';
 import { isDark } from '../palette';
 import type { Pen } from '../pen';
 import { drawArrow, drawMovingPoint, haloText } from '../shapes';
+import { circlePath } from '../marks';
 
 /** Okabe–Ito pairs that alternate along the path, for light and dark backgrounds. */
 const SEGMENT_COLORS_LIGHT = ['#0072B2', '#D55E00'] as const;
@@ -153,8 +154,7 @@ function drawBeads(pen: Pen, cam: Camera, th: Theme, curves: ChainSamples, n: nu
   for (let seg = 0; seg < n; seg++) {
     for (let i = seg === 0 ? 0 : 1; i <= steps; i++) {
       curves.at(seg, i / steps, 0, point);
-      pen.beginPath();
-      pen.arc(screenX(cam, point[0]!), screenY(cam, point[1]!), r, 0, Math.PI * 2);
+      circlePath(pen, screenX(cam, point[0]!), screenY(cam, point[1]!), r);
       pen.fill();
       pen.stroke();
     }
@@ -169,8 +169,7 @@ function drawJointRing(pen: Pen, cam: Camera, th: Theme, at: Vec2): void {
   pen.strokeStyle = JOINT_COLOR;
   pen.lineWidth = 2 * th.strokeScale;
   pen.setLineDash([3, 3]);
-  pen.beginPath();
-  pen.arc(x, y, 15 * Math.sqrt(th.strokeScale), 0, Math.PI * 2);
+  circlePath(pen, x, y, 15 * Math.sqrt(th.strokeScale));
   pen.stroke();
   pen.restore();
 }

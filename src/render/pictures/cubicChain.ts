@@ -10,7 +10,8 @@ import { worldToScreen } from '../camera';
 import type { Theme } from '../palette';
 import { GEOMETRY_DASHES } from '../palette';
 import type { Pen } from '../pen';
-import { drawArrow, drawMovingPoint, haloText, strokeSamples } from '../shapes';
+import { drawArrow, drawMovingPoint, haloText } from '../shapes';
+import { strokeCurve } from '../marks';
 
 export interface CubicPicture {
   /** The chain's vertices: d, d + c, d + c + b, d + c + b + a = Q(1). */
@@ -34,13 +35,7 @@ export function drawCubicPicture(pen: Pen, cam: Camera, th: Theme, v: CubicPictu
   // d as a position vector from the origin: thin, it is where the chain starts.
   drawArrow(pen, scr([0, 0]), scr(v.tips[0]!), th.polygon, 1.25 * k, [4, 4]);
   drawFullLinks(pen, cam, th, v);
-  pen.save();
-  pen.strokeStyle = th.curve;
-  pen.lineWidth = 3 * k;
-  pen.lineJoin = 'round';
-  pen.lineCap = 'round';
-  strokeSamples(pen, cam, v.samples);
-  pen.restore();
+  strokeCurve(pen, cam, v.samples, th.curve, 3 * k);
   // Q(t) = d + t·c + t²·b + t³·a, the same links scaled by T(t), tip to tail.
   if (v.weighted) {
     for (let link = 1; link < 4; link++) {

@@ -11,6 +11,7 @@ import type { Theme } from '../palette';
 import { isDark } from '../palette';
 import type { Pen } from '../pen';
 import { drawHandle, haloText, pathThrough } from '../shapes';
+import { strokeLine } from '../marks';
 
 export interface FormColors {
   /** The explicit halves, y = +√… and y = −√…. */
@@ -86,10 +87,7 @@ export function drawExplicitView(pen: Pen, cam: Camera, th: Theme, v: ExplicitVi
   const [sx] = worldToScreen(cam, v.c, 0);
   pen.strokeStyle = colors.line;
   pen.lineWidth = 2 * k;
-  pen.beginPath();
-  pen.moveTo(sx, 0);
-  pen.lineTo(sx, cam.height);
-  pen.stroke();
+  strokeLine(pen, sx, 0, sx, cam.height);
   pen.restore();
   v.ys.forEach((y, i) =>
     drawMeeting(pen, cam, th, v.c, y, y < 0 || (v.ys.length === 2 && i === 1)),
@@ -190,7 +188,12 @@ export function drawImplicitView(pen: Pen, cam: Camera, th: Theme, v: ImplicitVi
   );
 }
 
-/** Each cell tinted by the sign of f at its centre: inside in one pass, outside in the other. */
+/** Cell (i, j)'s side of the curve: −1 inside, +1 outside, by the sign of f at its centre. */
+function cellSign(f: ImplicitView['f'], cell: number, i: number, j: number): -1 | 1 {
+  return f((i + 0.5) * cell, (j + 0.5) * cell) < 0 ? -1 : 1;
+}
+
+/** Each cell tinted by its side of the curve: inside in one pass, outside in the other. */
 function drawSignCells(pen: Pen, cam: Camera, th: Theme, f: ImplicitView['f'], c: Cells) {
   const px = c.cell * cam.scale;
   for (let pass = 0; pass < 2; pass++) {
@@ -198,8 +201,7 @@ function drawSignCells(pen: Pen, cam: Camera, th: Theme, f: ImplicitView['f'], c
     pen.beginPath();
     for (let i = c.i0; i < c.i1; i++) {
       for (let j = c.j0; j < c.j1; j++) {
-        const v = f((i + 0.5) * c.cell, (j + 0.5) * c.cell);
-        if ((pass === 0) !== v < 0) continue;
+        if (cellSign(f, c.cell, i, j) !== (pass === 0 ? -1 : 1)) continue;
         const [x, y] = worldToScreen(cam, i * c.cell, (j + 1) * c.cell);
         pen.rect(x + 0.5, y + 0.5, px - 1, px - 1);
       }
@@ -217,11 +219,11 @@ function drawSignGlyphs(pen: Pen, cam: Camera, th: Theme, f: ImplicitView['f'], 
   for (let i = c.i0; i < c.i1; i++) {
     for (let j = c.j0; j < c.j1; j++) {
       if (((i + j) & 1) !== 0) continue;
-      const v = f((i + 0.5) * c.cell, (j + 0.5) * c.cell);
+      const inside = cellSign(f, c.cell, i, j) < 0;
       const [x, y] = worldToScreen(cam, (i + 0.5) * c.cell, (j + 0.5) * c.cell);
-      pen.fillStyle = v < 0 ? formColors(th).insideInk : formColors(th).outsideInk;
+      pen.fillStyle = inside ? formColors(th).insideInk : formColors(th).outsideInk;
       pen.globalAlpha = 0.55;
-      pen.fillText(v < 0 ? '−' : '+', x, y);
+      pen.fillText(inside ? '−' : '+', x, y);
     }
   }
   pen.globalAlpha = 1;
@@ -322,10 +324,7 @@ function drawAngleAndCoordinates(pen: Pen, cam: Camera, th: Theme, v: Parametric
   pen.stroke();
   pen.strokeStyle = th.polygon;
   pen.lineWidth = 1.25 * k;
-  pen.beginPath();
-  pen.moveTo(o[0], o[1]);
-  pen.lineTo(qs[0], qs[1]);
-  pen.stroke();
+  strokeLine(pen, o[0], o[1], qs[0], qs[1]);
   pen.setLineDash([5 * k, 4 * k]);
   pen.strokeStyle = formColors(th).point;
   pen.beginPath();

@@ -12,6 +12,7 @@ import type { Theme } from '../palette';
 import { isDark } from '../palette';
 import type { Pen } from '../pen';
 import { drawArrow } from '../shapes';
+import { circlePath } from '../marks';
 
 /** Wood and lead, in light and dark schemes alike: the strip is a physical thing. */
 const WOOD = {
@@ -319,8 +320,7 @@ export function drawChosenDuck(
   pen.save();
   pen.strokeStyle = duckColors(th).chosen;
   pen.lineWidth = 2.5 * k;
-  pen.beginPath();
-  pen.arc(at[0], at[1], 13 * Math.sqrt(k) + 3, 0, Math.PI * 2);
+  circlePath(pen, at[0], at[1], 13 * Math.sqrt(k) + 3);
   pen.stroke();
   pen.restore();
   if (!velocity) return;

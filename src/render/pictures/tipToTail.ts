@@ -11,6 +11,7 @@ import type { Theme } from '../palette';
 import { GEOMETRY_DASHES } from '../palette';
 import type { Pen } from '../pen';
 import { drawArrow, haloText } from '../shapes';
+import { circlePath, ringedDot } from '../marks';
 
 export interface TipToTailPicture {
   /** The weights B_j(t), and the partial sums from O (partial[0]) to Q(t) (partial[4]). */
@@ -85,19 +86,11 @@ function drawJointsAndOrigin(pen: Pen, th: Theme, partial: readonly Vec2[]): voi
   pen.save();
   pen.fillStyle = th.label;
   for (let j = 1; j < 4; j++) {
-    const [x, y] = partial[j]!;
-    pen.beginPath();
-    pen.arc(x, y, 2.75 * k, 0, Math.PI * 2);
+    circlePath(pen, partial[j]![0], partial[j]![1], 2.75 * k);
     pen.fill();
   }
   // O: a solid dot, so it never reads as the ring of Q(t).
-  pen.strokeStyle = th.background;
-  pen.fillStyle = th.point;
-  pen.lineWidth = 2 * k;
-  pen.beginPath();
-  pen.arc(origin[0], origin[1], 4 * k, 0, Math.PI * 2);
-  pen.fill();
-  pen.stroke();
+  ringedDot(pen, origin[0], origin[1], 4 * k, th.point, th.background, 2 * k);
   pen.restore();
   const font = `700 ${th.fontSize + 1}px ${th.fontFamily}`;
   haloText(

@@ -9,6 +9,7 @@ import type { Pen } from '../pen';
 import { drawBlendingCurves } from './blendingCurves';
 import type { PlotFrame } from './plotFrame';
 import { drawPlotFrame } from './plotFrame';
+import { strokeLine } from '../marks';
 
 export interface BasisPlotValues {
   /** The blending functions sampled from t = 0 to 1, with their range. */
@@ -75,10 +76,7 @@ function drawConstraintTs(pen: Pen, th: Theme, { y0, y1, X }: PlotFrame, ts: rea
   pen.textBaseline = 'bottom';
   for (const t of ts) {
     const x = Math.round(X(t.toNumber())) + 0.5;
-    pen.beginPath();
-    pen.moveTo(x, y1);
-    pen.lineTo(x, y0);
-    pen.stroke();
+    strokeLine(pen, x, y1, x, y0);
     pen.textAlign = t.toNumber() < 0.05 ? 'left' : t.toNumber() > 0.95 ? 'right' : 'center';
     pen.fillText(`t = ${t.toString()}`, x, y1 - 2);
   }

@@ -10,6 +10,7 @@ import type { Theme } from '../palette';
 import type { Pen } from '../pen';
 import { haloText } from '../shapes';
 import { drawPlotFrame } from './plotFrame';
+import { circlePath, ringedDot, strokeLine } from '../marks';
 
 // Viridis, a perceptually uniform sequential map readable with the common colour-vision
 // deficiencies; its darkest end is dropped on dark pages and its palest on light ones.
@@ -79,6 +80,8 @@ function samplesOf(n: number): Float64Array[] {
   return v;
 }
 
+type Map1 = (v: number) => number;
+
 export interface PlotBox {
   /** The t axis from x0 (t = 0) to x1 (t = 1); value 0 at y0, value 1 at y1. */
   readonly x0: number;
@@ -97,6 +100,45 @@ export function bernsteinPlotBox(width: number, height: number, th: Theme): Plot
   };
 }
 
+/** Screen y of a value: 0 at the box's foot, 1 at its top. */
+const valueY =
+  (box: PlotBox): Map1 =>
+  (value) =>
+    box.y0 - value * (box.y0 - box.y1);
+
+/**
+ * The function drawn at (t, y), y in CSS px: in the stack, the band holding y; as lines, the
+ * nearest curve within 14 px (more when projected); undefined where there is none.
+ */
+export function bernsteinAt(
+  box: PlotBox,
+  th: Theme,
+  v: Pick<BernsteinPlotValues, 'n' | 'stacked'>,
+  t: number,
+  y: number,
+): number | undefined {
+  const Y = valueY(box);
+  if (v.stacked) {
+    let sum = 0;
+    for (let i = 0; i <= v.n; i++) {
+      const next = sum + bernstein(v.n, i, t);
+      if (y <= Y(sum) && y >= Y(next)) return i;
+      sum = next;
+    }
+    return undefined;
+  }
+  let best: number | undefined;
+  let bestDistance = 14 * th.strokeScale;
+  for (let i = 0; i <= v.n; i++) {
+    const d = Math.abs(Y(bernstein(v.n, i, t)) - y);
+    if (d < bestDistance) {
+      bestDistance = d;
+      best = i;
+    }
+  }
+  return best;
+}
+
 export interface BernsteinPlotValues {
   /** The degree: n + 1 functions. */
   readonly n: number;
@@ -106,8 +148,6 @@ export interface BernsteinPlotValues {
   /** Stacked areas instead of lines. */
   readonly stacked: boolean;
 }
-
-type Map1 = (v: number) => number;
 
 /** What the pieces of the plot share. */
 interface Plot extends BernsteinPlotValues {
@@ -139,7 +179,7 @@ export function drawBernsteinPlot(
     width,
     box,
     X: (t) => box.x0 + t * (box.x1 - box.x0),
-    Y: (value) => box.y0 - value * (box.y0 - box.y1),
+    Y: valueY(box),
     data: samplesOf(v.n),
     color: (i) => functionColor(v.n, i, dark),
     isPair: (i) => i === v.emphasis || i === v.n - v.emphasis,
@@ -160,10 +200,7 @@ function drawMirrorLine({ pen, th, X, box }: Plot): void {
   pen.save();
   pen.strokeStyle = th.polygon;
   pen.setLineDash([3, 4]);
-  pen.beginPath();
-  pen.moveTo(Math.round(X(0.5)) + 0.5, box.y1 - 6);
-  pen.lineTo(Math.round(X(0.5)) + 0.5, box.y0);
-  pen.stroke();
+  strokeLine(pen, Math.round(X(0.5)) + 0.5, box.y1 - 6, Math.round(X(0.5)) + 0.5, box.y0);
   pen.restore();
 }
 
@@ -203,10 +240,7 @@ function drawCursor({ pen, th, t, X, box }: Plot): void {
   pen.save();
   pen.strokeStyle = th.curve;
   pen.lineWidth = 1.5 * th.strokeScale;
-  pen.beginPath();
-  pen.moveTo(cx, box.y1 - 4);
-  pen.lineTo(cx, box.y0);
-  pen.stroke();
+  strokeLine(pen, cx, box.y1 - 4, cx, box.y0);
   pen.restore();
   haloText(
     pen,
@@ -265,13 +299,7 @@ function drawPeaks({ pen, th, n, width, X, Y, color, isPair }: Plot): void {
     const px = X(t);
     const py = Y(bernstein(n, i, t));
     pen.save();
-    pen.fillStyle = color(i);
-    pen.strokeStyle = th.background;
-    pen.lineWidth = 2;
-    pen.beginPath();
-    pen.arc(px, py, (isPair(i) ? 5.5 : 4) * k, 0, Math.PI * 2);
-    pen.fill();
-    pen.stroke();
+    ringedDot(pen, px, py, (isPair(i) ? 5.5 : 4) * k, color(i), th.background, 2);
     pen.restore();
     const label = subscriptLabel(i);
     const w = label.length * (th.fontSize + 1) * 0.6;
@@ -288,10 +316,7 @@ function drawPairDrops({ pen, th, n, emphasis, X, Y, color }: Plot): void {
     pen.strokeStyle = color(i);
     pen.lineWidth = 1.25 * th.strokeScale;
     pen.setLineDash([2, 3]);
-    pen.beginPath();
-    pen.moveTo(X(t), Y(bernstein(n, i, t)));
-    pen.lineTo(X(t), Y(0));
-    pen.stroke();
+    strokeLine(pen, X(t), Y(bernstein(n, i, t)), X(t), Y(0));
     pen.restore();
   }
 }
@@ -306,23 +331,10 @@ function drawSymmetryAtT({ pen, th, n, t, emphasis, X, Y, color }: Plot): void {
   pen.strokeStyle = th.curve;
   pen.lineWidth = 1.25 * k;
   pen.setLineDash([6, 4]);
-  pen.beginPath();
-  pen.moveTo(ax, ay);
-  pen.lineTo(bx, ay);
-  pen.stroke();
+  strokeLine(pen, ax, ay, bx, ay);
   pen.setLineDash([]);
-  for (const [x, i] of [
-    [ax, emphasis],
-    [bx, n - emphasis],
-  ] as const) {
-    pen.fillStyle = th.background;
-    pen.strokeStyle = color(i);
-    pen.lineWidth = 3 * k;
-    pen.beginPath();
-    pen.arc(x, ay, 5.5 * k, 0, Math.PI * 2);
-    pen.fill();
-    pen.stroke();
-  }
+  ringedDot(pen, ax, ay, 5.5 * k, th.background, color(emphasis), 3 * k);
+  ringedDot(pen, bx, ay, 5.5 * k, th.background, color(n - emphasis), 3 * k);
   pen.restore();
 }
 
@@ -332,8 +344,7 @@ function drawValuesAtT({ pen, th, n, t, emphasis, X, Y, color }: Plot): void {
     if (i === emphasis) continue;
     pen.save();
     pen.fillStyle = color(i);
-    pen.beginPath();
-    pen.arc(X(t), Y(bernstein(n, i, t)), 3 * th.strokeScale, 0, Math.PI * 2);
+    circlePath(pen, X(t), Y(bernstein(n, i, t)), 3 * th.strokeScale);
     pen.fill();
     pen.restore();
   }
@@ -388,10 +399,7 @@ function drawUnitTop({ pen, th, X, Y }: Plot): void {
   pen.save();
   pen.strokeStyle = th.curve;
   pen.lineWidth = 2.5 * th.strokeScale;
-  pen.beginPath();
-  pen.moveTo(X(0), Y(1));
-  pen.lineTo(X(1), Y(1));
-  pen.stroke();
+  strokeLine(pen, X(0), Y(1), X(1), Y(1));
   pen.restore();
   const font = `700 ${th.fontSize + 1}px ${th.fontFamily}`;
   haloText(pen, 'Σ Bᵢ(t) = 1', X(0) + 6, Y(1) - 6, th.curve, th.background, font);
@@ -404,8 +412,7 @@ function drawRunningSums({ pen, th, n, t, X, Y }: Plot): void {
     sum += bernstein(n, i, t);
     pen.save();
     pen.fillStyle = th.curve;
-    pen.beginPath();
-    pen.arc(X(t), Y(sum), 3 * th.strokeScale, 0, Math.PI * 2);
+    circlePath(pen, X(t), Y(sum), 3 * th.strokeScale);
     pen.fill();
     pen.restore();
   }

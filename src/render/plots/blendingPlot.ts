@@ -9,6 +9,7 @@ import type { Pen } from '../pen';
 import { drawBlendingCurves } from './blendingCurves';
 import type { PlotFrame } from './plotFrame';
 import { drawPlotFrame } from './plotFrame';
+import { ringedDot, strokeLine } from '../marks';
 
 export interface BlendingPlotBox {
   /** The t axis from x0 (t = 0) to x1 (t = 1); the value axis from y0 (bottom) to y1. */
@@ -90,19 +91,10 @@ function drawCursor(pen: Pen, th: Theme, f: PlotFrame, v: BlendingPlotValues): v
   pen.save();
   pen.strokeStyle = th.curve;
   pen.lineWidth = 1.5 * k;
-  pen.beginPath();
-  pen.moveTo(cx, f.y1 - 4);
-  pen.lineTo(cx, f.y0);
-  pen.stroke();
-  v.weights.forEach((w, j) => {
-    pen.fillStyle = th.geometry[j]!;
-    pen.strokeStyle = th.background;
-    pen.lineWidth = 2;
-    pen.beginPath();
-    pen.arc(cx, f.Y(w), 4.5 * k, 0, Math.PI * 2);
-    pen.fill();
-    pen.stroke();
-  });
+  strokeLine(pen, cx, f.y1 - 4, cx, f.y0);
+  v.weights.forEach((w, j) =>
+    ringedDot(pen, cx, f.Y(w), 4.5 * k, th.geometry[j]!, th.background, 2),
+  );
   const right = cx > (f.x0 + f.x1) / 2;
   pen.fillStyle = th.curve;
   pen.font = `600 ${th.fontSize}px ${th.fontFamily}`;
@@ -146,10 +138,7 @@ function drawBars(
   });
   pen.strokeStyle = th.axis;
   pen.lineWidth = 1;
-  pen.beginPath();
-  pen.moveTo(barsX, Math.round(Y(0)) + 0.5);
-  pen.lineTo(width - 8, Math.round(Y(0)) + 0.5);
-  pen.stroke();
+  strokeLine(pen, barsX, Math.round(Y(0)) + 0.5, width - 8, Math.round(Y(0)) + 0.5);
   pen.fillStyle = th.label;
   pen.font = `${th.fontSize}px ${th.fontFamily}`;
   pen.textAlign = 'center';

@@ -14,6 +14,7 @@ import type { Pen } from '../pen';
 import type { ChainSamples } from '../pictures/chain';
 import { JOINT_COLOR, segmentColor } from '../pictures/chain';
 import { haloText } from '../shapes';
+import { circlePath, ringedDot, strokeLine } from '../marks';
 
 export const PANELS = [
   { order: 0, title: 'Q(t) = (x(t), y(t))', short: 'Q(t)' },
@@ -314,22 +315,12 @@ function drawJointMarks({ pen, th, v, X }: Plots, { Y }: PanelBox, order: Order)
         pen.strokeStyle = th.curve;
         pen.lineWidth = 1.5 * k;
         pen.setLineDash([2, 3]);
-        pen.beginPath();
-        pen.moveTo(x, yl);
-        pen.lineTo(x, yr);
-        pen.stroke();
+        strokeLine(pen, x, yl, x, yr);
         pen.setLineDash([]);
       }
-      pen.lineWidth = 2 * k;
-      pen.fillStyle = th.background;
-      pen.strokeStyle = segmentColor(j, th);
-      pen.beginPath();
-      pen.arc(x, yr, 4.5 * k, 0, Math.PI * 2);
-      pen.fill();
-      pen.stroke();
+      ringedDot(pen, x, yr, 4.5 * k, th.background, segmentColor(j, th), 2 * k);
       pen.fillStyle = segmentColor(j - 1, th);
-      pen.beginPath();
-      pen.arc(x, yl, 3 * k, 0, Math.PI * 2);
+      circlePath(pen, x, yl, 3 * k);
       pen.fill();
     }
   }
@@ -343,17 +334,19 @@ function drawTitleAndVerdict(plots: Plots, panel: Panel, { y0 }: PanelBox, verdi
   // Narrow plots (phones) keep the short names, so the verdict on the right stays clear.
   const title = plots.plotWidth < 30 * th.fontSize ? panel.short : panel.title;
   haloText(pen, title, plots.x0 + 6, y0 + th.fontSize + 5, th.label, th.background, titleFont);
+  // The verdict on a backing box at the panel's top right (a rough width suffices).
+  const w = verdict.length * th.fontSize * 0.6;
+  const box = { x: plots.x1 - w - 8, y: y0 + 2, w: w + 6, h: th.fontSize + 6 };
   pen.save();
   pen.font = titleFont;
   pen.textAlign = 'right';
   pen.textBaseline = 'top';
   pen.fillStyle = th.background;
   pen.globalAlpha = 0.85;
-  const w = verdict.length * th.fontSize * 0.6;
-  pen.fillRect(plots.x1 - w - 8, y0 + 2, w + 6, th.fontSize + 6);
+  pen.fillRect(box.x, box.y, box.w, box.h);
   pen.globalAlpha = 1;
   pen.fillStyle = verdict.startsWith('✓') ? th.label : th.curve;
-  pen.fillText(verdict, plots.x1 - 5, y0 + 5);
+  pen.fillText(verdict, box.x + box.w - 3, box.y + 3);
   pen.restore();
 }
 
@@ -361,15 +354,9 @@ function drawTitleAndVerdict(plots: Plots, panel: Panel, { y0 }: PanelBox, verdi
 function drawCursorValues({ pen, th, v, X }: Plots, { Y }: PanelBox, order: Order): void {
   v.curves.at(v.at.segment, v.at.u, order, value);
   pen.save();
-  pen.fillStyle = segmentColor(v.at.segment, th);
-  pen.strokeStyle = th.background;
-  pen.lineWidth = 1.5;
-  for (let c = 0; c < 2; c++) {
-    pen.beginPath();
-    pen.arc(X(v.t), Y(value[c]!), 4 * th.strokeScale, 0, Math.PI * 2);
-    pen.fill();
-    pen.stroke();
-  }
+  const color = segmentColor(v.at.segment, th);
+  for (let c = 0; c < 2; c++)
+    ringedDot(pen, X(v.t), Y(value[c]!), 4 * th.strokeScale, color, th.background, 1.5);
   pen.restore();
 }
 
@@ -388,10 +375,7 @@ function drawTAxis({ pen, th, v, n, X, x0 }: Plots, { top, axisY }: DerivativePl
   pen.strokeStyle = th.curve;
   pen.lineWidth = 1.5 * th.strokeScale;
   const cx = Math.round(X(v.t)) + 0.5;
-  pen.beginPath();
-  pen.moveTo(cx, top);
-  pen.lineTo(cx, axisY);
-  pen.stroke();
+  strokeLine(pen, cx, top, cx, axisY);
   pen.restore();
   pen.save();
   pen.font = `italic ${th.fontSize + 1}px ${th.fontFamily}`;

@@ -44,6 +44,37 @@ function plotData(id: BasisId): BlendingSamples {
   return data;
 }
 
+/**
+ * The legend of basis `id`: for each row of G its line, its function in TeX, and a place for
+ * its weight at t (returned, to be written on every change of t).
+ */
+function fillLegend(legend: HTMLElement, id: BasisId, colors: readonly string[]): HTMLElement[] {
+  const b = basis(id);
+  const polys = blendingPolynomials(b.exact);
+  legend.replaceChildren();
+  return polys.map((p, j) => {
+    const color = colors[j]!;
+    const formula = h('span', { class: 'legend-formula' });
+    const label = b.labels[j as 0 | 1 | 2 | 3].replace(/^([PR])(\d)$/, '$1_{$2}');
+    // Bernstein polynomials read best factored, as the lecture names them.
+    const poly = id === 'bezier' ? bernsteinTex(3, j) : polynomialTex(p);
+    renderTex(formula, `${colorTex(`\\mathbf{${label}}`, color)}\\colon\\; ${poly}`);
+    const value = h('span', { class: 'legend-value' });
+    legend.append(
+      h(
+        'li',
+        {
+          'aria-label': `weight of ${b.labels[j as 0 | 1 | 2 | 3]}, ${GEOMETRY_DASH_NAMES[j]} line`,
+        },
+        lineSwatch(j, color),
+        formula,
+        value,
+      ),
+    );
+    return value;
+  });
+}
+
 /** The plot of one basis's blending functions; `basisOf` picks which (the figure's own, or a fixed one to compare). */
 export function createBlendingPlot(
   store: Store<CurveFigureState>,
@@ -81,31 +112,8 @@ export function createBlendingPlot(
   });
 
   function rebuildLegend(id: BasisId): void {
-    const b = basis(id);
-    const polys = blendingPolynomials(b.exact);
-    title.textContent = `${b.name} blending functions B(t) = T(t)·M`;
-    legend.replaceChildren();
-    legendValues = polys.map((p, j) => {
-      const color = theme().geometry[j]!;
-      const formula = h('span', { class: 'legend-formula' });
-      const label = b.labels[j as 0 | 1 | 2 | 3].replace(/^([PR])(\d)$/, '$1_{$2}');
-      // Bernstein polynomials read best factored, as the lecture names them.
-      const poly = id === 'bezier' ? bernsteinTex(3, j) : polynomialTex(p);
-      renderTex(formula, `${colorTex(`\\mathbf{${label}}`, color)}\\colon\\; ${poly}`);
-      const value = h('span', { class: 'legend-value' });
-      legend.append(
-        h(
-          'li',
-          {
-            'aria-label': `weight of ${b.labels[j as 0 | 1 | 2 | 3]}, ${GEOMETRY_DASH_NAMES[j]} line`,
-          },
-          lineSwatch(j, color),
-          formula,
-          value,
-        ),
-      );
-      return value;
-    });
+    title.textContent = `${basis(id).name} blending functions B(t) = T(t)·M`;
+    legendValues = fillLegend(legend, id, theme().geometry);
   }
 
   const layout = (): BlendingPlotBox => blendingPlotBox(surface.width, surface.height, theme());

@@ -1,25 +1,16 @@
 /**
  * A Pen that remembers what was drawn, for testing drawing functions in Node: every stroke and
  * fill with the path it painted (subpaths of points, arcs, rectangles) and the style it was
- * painted in, every text with its place, font and colour. Canvas semantics as SvgPen keeps
- * them: one current path per beginPath, style saved and restored as a stack.
+ * painted in, every text with its place, font and colour. Its styles, dash and save/restore
+ * are render/penState.ts's, as SvgPen's are; `depth` counts the saves not yet restored.
  */
 import type { Pen } from '../../../src/render/pen';
+import type { PenStyle } from '../../../src/render/penState';
+import { PenState } from '../../../src/render/penState';
 
 type Point = readonly [number, number];
 
-export interface Style {
-  readonly fillStyle: string;
-  readonly strokeStyle: string;
-  readonly lineWidth: number;
-  readonly font: string;
-  readonly textAlign: CanvasTextAlign;
-  readonly textBaseline: CanvasTextBaseline;
-  readonly lineCap: CanvasLineCap;
-  readonly lineJoin: CanvasLineJoin;
-  readonly globalAlpha: number;
-  readonly dash: readonly number[];
-}
+export type Style = PenStyle;
 
 export interface Arc {
   readonly x: number;
@@ -53,58 +44,12 @@ export interface Text {
   readonly style: Style;
 }
 
-const paint = (style: unknown): string => (typeof style === 'string' ? style : '#000');
-
-export class RecordingPen implements Pen {
-  fillStyle: string | CanvasGradient | CanvasPattern = '#000000';
-  strokeStyle: string | CanvasGradient | CanvasPattern = '#000000';
-  lineWidth = 1;
-  font = '10px sans-serif';
-  textAlign: CanvasTextAlign = 'start';
-  textBaseline: CanvasTextBaseline = 'alphabetic';
-  lineCap: CanvasLineCap = 'butt';
-  lineJoin: CanvasLineJoin = 'miter';
-  globalAlpha = 1;
-
+export class RecordingPen extends PenState implements Pen {
   readonly marks: Mark[] = [];
   readonly texts: Text[] = [];
-  /** save() calls not yet restored: a drawing function should leave this at 0. */
-  depth = 0;
-
-  private dash: number[] = [];
-  private readonly stack: Style[] = [];
   private subpaths: Point[][] = [];
   private arcs: Arc[] = [];
   private rects: Rect[] = [];
-
-  style(): Style {
-    return {
-      fillStyle: paint(this.fillStyle),
-      strokeStyle: paint(this.strokeStyle),
-      lineWidth: this.lineWidth,
-      font: this.font,
-      textAlign: this.textAlign,
-      textBaseline: this.textBaseline,
-      lineCap: this.lineCap,
-      lineJoin: this.lineJoin,
-      globalAlpha: this.globalAlpha,
-      dash: [...this.dash],
-    };
-  }
-
-  save(): void {
-    this.depth++;
-    this.stack.push(this.style());
-  }
-
-  restore(): void {
-    const s = this.stack.pop();
-    if (!s) return;
-    this.depth--;
-    const { dash, ...rest } = s;
-    Object.assign(this, rest);
-    this.dash = [...dash];
-  }
 
   beginPath(): void {
     this.subpaths = [];
@@ -155,10 +100,6 @@ export class RecordingPen implements Pen {
 
   fillText(text: string, x: number, y: number): void {
     this.texts.push({ text, x, y, style: this.style() });
-  }
-
-  setLineDash(segments: number[]): void {
-    this.dash = [...segments];
   }
 
   private mark(kind: 'stroke' | 'fill'): void {

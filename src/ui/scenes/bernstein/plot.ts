@@ -5,7 +5,11 @@
 import { bernstein, formatDecimal } from '../../../math';
 import type { Theme } from '../../../render/palette';
 import type { PlotBox } from '../../../render/plots/bernsteinPlot';
-import { bernsteinPlotBox, drawBernsteinPlot } from '../../../render/plots/bernsteinPlot';
+import {
+  bernsteinAt,
+  bernsteinPlotBox,
+  drawBernsteinPlot,
+} from '../../../render/plots/bernsteinPlot';
 import type { Pen } from '../../../render/pen';
 import { createSurface } from '../../../render/surface';
 import { Disposer, h } from '../../kit/dom';
@@ -71,31 +75,9 @@ export function createBernsteinPlot(store: Store<BernsteinState>): BernsteinPlot
     store.set((s) => ({ ...s, t }));
   };
   function pick(clientX: number, clientY: number): number | undefined {
-    const s = store.get();
+    const { n, stacked } = store.get();
     const th = theme();
-    const { y0, y1 } = layout(th);
-    const t = tAt(clientX);
-    const y = clientY - rect.top;
-    const Y = (v: number): number => y0 - v * (y0 - y1);
-    if (s.stacked) {
-      let sum = 0;
-      for (let i = 0; i <= s.n; i++) {
-        const next = sum + bernstein(s.n, i, t);
-        if (y <= Y(sum) && y >= Y(next)) return i;
-        sum = next;
-      }
-      return undefined;
-    }
-    let best: number | undefined;
-    let bestDistance = 14 * th.strokeScale;
-    for (let i = 0; i <= s.n; i++) {
-      const d = Math.abs(Y(bernstein(s.n, i, t)) - y);
-      if (d < bestDistance) {
-        bestDistance = d;
-        best = i;
-      }
-    }
-    return best;
+    return bernsteinAt(layout(th), th, { n, stacked }, tAt(clientX), clientY - rect.top);
   }
   disposer.listen(element, 'pointerdown', (e) => {
     const ev = e as PointerEvent;

@@ -5,9 +5,14 @@
  */
 import type { Matrix, Vec2 } from '../../../math';
 import { evaluate, velocity } from '../../../math';
+import type { Camera } from '../../../render/camera';
+import { roomAround } from '../../../render/camera';
+import type { Theme } from '../../../render/palette';
+import type { Pen } from '../../../render/pen';
 import type { RowVector } from '../../../render/pictures/basisCurve';
 import { drawBasisCurve, drawNoCurve } from '../../../render/pictures/basisCurve';
 import { Disposer, h } from '../../kit/dom';
+import type { PlaneHandle } from '../../parts/plane';
 import { createPlane, fmtPoint } from '../../parts/plane';
 import { theme } from '../../kit/settings';
 import type { Store } from '../../kit/store';
@@ -39,6 +44,69 @@ function realTangent(c: Matrix): { from: Vec2; to: Vec2 } {
   return { from: q0, to: [q0[0] + (v0[0] ?? 0) / 3, q0[1] + (v0[1] ?? 0) / 3] };
 }
 
+/** A handle per geometry row: a value row's point, a derivative row's arrow tip. */
+function rowHandles(s: ConstraintsState): PlaneHandle[] {
+  return figureHandles(s).map((hd) => {
+    const slot = s.slots[hd.row as 0];
+    const g = s.geometry[hd.row as 0];
+    return {
+      label: slotHandleLabel(slot),
+      position: hd.position,
+      color: theme().geometry[hd.row] ?? '#333',
+      shape: hd.kind === 'vector' ? 'tangent' : 'point',
+      description:
+        hd.kind === 'vector'
+          ? `G${hd.row + 1} = ${slotLabel(slot)} = ${fmtPoint(g)}, a vector: the arrow's tip`
+          : `G${hd.row + 1} = ${slotLabel(slot)} at ${fmtPoint(g)}`,
+    };
+  });
+}
+
+/** The curve with its derivative rows as arrows, or why there is none. */
+function drawStudentCurve(pen: Pen, cam: Camera, th: Theme, s: ConstraintsState): void {
+  const d = derive(s);
+  if (!d.c || !d.samples) {
+    drawNoCurve(pen, cam, th);
+    return;
+  }
+  const vectors: RowVector[] = [];
+  for (const hd of figureHandles(s))
+    if (hd.kind === 'vector' && hd.anchor)
+      vectors.push({ row: hd.row, anchor: hd.anchor, tip: hd.position });
+  drawBasisCurve(pen, cam, th, {
+    samples: d.samples,
+    vectors,
+    realTangent: hasSlideRow(s.slots) ? realTangent(d.c) : undefined,
+  });
+}
+
+/** The legend: what the discs and arrows are for these constraints, and their t. */
+function legendText(s: ConstraintsState): string {
+  if (!derive(s).c)
+    return 'A is singular, so there is no basis matrix and no curve. Change a constraint to bring it back.';
+  const parts: string[] = [];
+  const values = s.slots.filter((x) => slotDerivative(x) === 0).map(slotLabel);
+  const firsts = s.slots.filter((x) => slotDerivative(x) === 1);
+  const seconds = s.slots.filter((x) => slotDerivative(x) === 2);
+  if (values.length)
+    parts.push(`Discs: ${values.join(', ')} — points the curve passes through at their t.`);
+  if (firsts.length)
+    parts.push(
+      `Diamonds on arrows: ${firsts.map(slotLabel).join(', ')} — velocity vectors leaving the curve at Q(t), drawn at a third of their length.`,
+    );
+  if (seconds.length)
+    parts.push(
+      `${seconds.map(slotLabel).join(', ')}: second-derivative vectors at Q(t), drawn at a sixth.`,
+    );
+  if (hasSlideRow(s.slots))
+    parts.push(
+      "With the slide's row the Q'(0) arrow is not the curve's tangent: the dotted grey arrow is the real Q'(0).",
+    );
+  const ts = [...new Set(s.slots.map((x) => slotT(x).toString()))];
+  parts.push(`Constraints at t = ${ts.join(', ')}.`);
+  return parts.join(' ');
+}
+
 export function createBasisCurve(store: Store<ConstraintsState>): BasisCurve {
   const disposer = new Disposer();
   const legend = h('p', { class: 'curve-legend' });
@@ -46,24 +114,7 @@ export function createBasisCurve(store: Store<ConstraintsState>): BasisCurve {
 
   const plane = createPlane({
     label: 'The curve of your basis: drag the geometry rows, or focus one and use the arrow keys',
-    handles() {
-      const s = store.get();
-      return figureHandles(s).map((hd) => {
-        const slot = s.slots[hd.row as 0];
-        const g = s.geometry[hd.row as 0];
-        const label = slotHandleLabel(slot);
-        return {
-          label,
-          position: hd.position,
-          color: theme().geometry[hd.row] ?? '#333',
-          shape: hd.kind === 'vector' ? 'tangent' : 'point',
-          description:
-            hd.kind === 'vector'
-              ? `G${hd.row + 1} = ${slotLabel(slot)} = ${fmtPoint(g)}, a vector: the arrow's tip`
-              : `G${hd.row + 1} = ${slotLabel(slot)} at ${fmtPoint(g)}`,
-        };
-      });
-    },
+    handles: () => rowHandles(store.get()),
     describe: () => describeBasisCurve(store.get()),
     beginDrag(index) {
       const before = store.get();
@@ -73,39 +124,16 @@ export function createBasisCurve(store: Store<ConstraintsState>): BasisCurve {
     moveHandle(index, to) {
       store.set((s) => withGeometry(s, moveFigureHandle(s, index, to, dragAnchor)));
     },
-    draw(pen, cam, th) {
-      const s = store.get();
-      const d = derive(s);
-      if (!d.c || !d.samples) {
-        drawNoCurve(pen, cam, th);
-        return;
-      }
-      const vectors: RowVector[] = [];
-      for (const hd of figureHandles(s))
-        if (hd.kind === 'vector' && hd.anchor)
-          vectors.push({ row: hd.row, anchor: hd.anchor, tip: hd.position });
-      drawBasisCurve(pen, cam, th, {
-        samples: d.samples,
-        vectors,
-        realTangent: hasSlideRow(s.slots) ? realTangent(d.c) : undefined,
-      });
-    },
+    draw: (pen, cam, th) => drawStudentCurve(pen, cam, th, store.get()),
     fitPoints() {
       const s = store.get();
-      const d = derive(s);
       const pts: Vec2[] = figureHandles(s).map((hd) => hd.position);
-      const samples = d.samples;
+      const samples = derive(s).samples;
       if (samples)
         for (let i = 0; i < samples.length; i += 8) pts.push([samples[i]!, samples[i + 1]!]);
       if (!pts.length) return s.geometry.slice();
       // Room for the labels drawn right of the handles: widen the box a little.
-      const xs = pts.map((p) => p[0]);
-      const ys = pts.map((p) => p[1]);
-      const [x0, x1] = [Math.min(...xs), Math.max(...xs)];
-      const [y0, y1] = [Math.min(...ys), Math.max(...ys)];
-      const pad = Math.max(x1 - x0, y1 - y0) * 0.08;
-      pts.push([x1 + pad, y1 + pad], [x0 - pad, y0 - pad]);
-      return pts;
+      return [...pts, ...roomAround(pts, 0.08)];
     },
     announce(index) {
       const s = store.get();
@@ -121,35 +149,9 @@ export function createBasisCurve(store: Store<ConstraintsState>): BasisCurve {
     plane.live,
   );
 
-  function updateLegend(s: ConstraintsState): void {
-    const d = derive(s);
-    if (!d.c) {
-      legend.textContent =
-        'A is singular, so there is no basis matrix and no curve. Change a constraint to bring it back.';
-      return;
-    }
-    const parts: string[] = [];
-    const values = s.slots.filter((x) => slotDerivative(x) === 0).map(slotLabel);
-    const firsts = s.slots.filter((x) => slotDerivative(x) === 1);
-    const seconds = s.slots.filter((x) => slotDerivative(x) === 2);
-    if (values.length)
-      parts.push(`Discs: ${values.join(', ')} — points the curve passes through at their t.`);
-    if (firsts.length)
-      parts.push(
-        `Diamonds on arrows: ${firsts.map(slotLabel).join(', ')} — velocity vectors leaving the curve at Q(t), drawn at a third of their length.`,
-      );
-    if (seconds.length)
-      parts.push(
-        `${seconds.map(slotLabel).join(', ')}: second-derivative vectors at Q(t), drawn at a sixth.`,
-      );
-    if (hasSlideRow(s.slots))
-      parts.push(
-        "With the slide's row the Q'(0) arrow is not the curve's tangent: the dotted grey arrow is the real Q'(0).",
-      );
-    const ts = [...new Set(s.slots.map((x) => slotT(x).toString()))];
-    parts.push(`Constraints at t = ${ts.join(', ')}.`);
-    legend.textContent = parts.join(' ');
-  }
+  const updateLegend = (s: ConstraintsState): void => {
+    legend.textContent = legendText(s);
+  };
   updateLegend(store.get());
 
   // The anchor a drag froze is for that drag only (keyboard moves solve afresh).

@@ -29,6 +29,27 @@ export interface BasisPlot {
 const SAMPLES = 121;
 const TITLE = 'Your blending functions B(t) = T(t)·M';
 
+/** A legend line per function: its line, B_j(t) in TeX, and whose weight it is. */
+function legendItems(s: ConstraintsState, m: RationalMatrix): HTMLElement[] {
+  return blendingPolynomials(m).map((p, j) => {
+    // The scheme's own colours, as the curves have: the legend is built again when it changes.
+    const color = theme().geometry[j]!;
+    const formula = h('span', { class: 'legend-formula' });
+    renderTex(formula, `${colorTex(`B_{${j + 1}}`, color)}(t) = ${polynomialTex(p)}`);
+    const what = h('span', {
+      class: 'legend-value',
+      text: `weight of G${j + 1} = ${slotLabel(s.slots[j as 0])}`,
+    });
+    return h(
+      'li',
+      { 'aria-label': `B${j + 1}, the weight of G${j + 1}, ${GEOMETRY_DASH_NAMES[j]} line` },
+      lineSwatch(j, color),
+      formula,
+      what,
+    );
+  });
+}
+
 export function createBasisPlot(store: Store<ConstraintsState>): BasisPlot {
   const disposer = new Disposer();
   const canvas = h('canvas', { class: 'plot-canvas', 'aria-hidden': 'true' });
@@ -68,26 +89,7 @@ export function createBasisPlot(store: Store<ConstraintsState>): BasisPlot {
     legend.replaceChildren();
     stage.hidden = !m;
     empty.hidden = !!m;
-    if (!m) return;
-    blendingPolynomials(m).forEach((p, j) => {
-      // The scheme's own colours, as the curves have: the legend is built again when it changes.
-      const color = theme().geometry[j]!;
-      const formula = h('span', { class: 'legend-formula' });
-      renderTex(formula, `${colorTex(`B_{${j + 1}}`, color)}(t) = ${polynomialTex(p)}`);
-      const what = h('span', {
-        class: 'legend-value',
-        text: `weight of G${j + 1} = ${slotLabel(s.slots[j as 0])}`,
-      });
-      legend.append(
-        h(
-          'li',
-          { 'aria-label': `B${j + 1}, the weight of G${j + 1}, ${GEOMETRY_DASH_NAMES[j]} line` },
-          lineSwatch(j, color),
-          formula,
-          what,
-        ),
-      );
-    });
+    if (m) legend.append(...legendItems(s, m));
   }
 
   function draw(): void {

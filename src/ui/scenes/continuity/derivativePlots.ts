@@ -10,6 +10,7 @@ import { derivativePlotsLayout, drawDerivativePlots } from '../../../render/plot
 import { createSurface } from '../../../render/surface';
 import { Disposer, h } from '../../kit/dom';
 import { registerFigurePart } from '../../kit/exportSources';
+import { fmtPoint } from '../../parts/plane';
 import { scrubT } from '../../parts/plotScrub';
 import { onSettingsChange, theme } from '../../kit/settings';
 import type { Store } from '../../kit/store';
@@ -24,7 +25,38 @@ export interface DerivativePlots {
   destroy(): void;
 }
 
-const value = new Float64Array(2);
+/** How to read the plots: the line styles, the band, the marks at a joint. */
+function plotsLegend(): HTMLElement {
+  const swatch = (cls: string): HTMLElement =>
+    h('span', { class: `swatch ${cls}`, 'aria-hidden': 'true' });
+  return h(
+    'ul',
+    { class: 'plot-legend continuity-plot-legend' },
+    h('li', {}, swatch('swatch-x'), 'x: solid'),
+    h('li', {}, swatch('swatch-dashed swatch-y'), 'y: dashed'),
+    h('li', {}, swatch('swatch-speed'), 'speed |Q′|: grey band'),
+    h(
+      'li',
+      {},
+      h('span', { class: 'marker-pair', 'aria-hidden': 'true', text: '● ○' }),
+      'at a joint: the left segment’s end (disc) and the right one’s start (ring)',
+    ),
+  );
+}
+
+const value: [number, number] = [0, 0];
+
+/** The values the cursor reads, in words: Q, Q′, the speed and Q″ at t. */
+function readoutText(t: number, segment: number, u: number, curves: ChainCurves): string {
+  curves.at(segment, u, 0, value);
+  const q = fmtPoint(value);
+  curves.at(segment, u, 1, value);
+  const v = fmtPoint(value);
+  const speed = formatDecimal(Math.hypot(value[0], value[1]));
+  curves.at(segment, u, 2, value);
+  const a = fmtPoint(value);
+  return `At t = ${formatDecimal(t)} (segment ${segment + 1}, u = ${formatDecimal(u)}): Q = ${q}, Q′ = ${v}, |Q′| = ${speed}, Q″ = ${a}.`;
+}
 
 export function createDerivativePlots(
   store: Store<ChainState>,
@@ -40,21 +72,7 @@ export function createDerivativePlots(
     'aria-label': 't on the plots',
   });
   const stage = h('div', { class: 'plot-stage continuity-plot-stage' }, canvas, cursor);
-  const swatch = (cls: string): HTMLElement =>
-    h('span', { class: `swatch ${cls}`, 'aria-hidden': 'true' });
-  const legend = h(
-    'ul',
-    { class: 'plot-legend continuity-plot-legend' },
-    h('li', {}, swatch('swatch-x'), 'x: solid'),
-    h('li', {}, swatch('swatch-dashed swatch-y'), 'y: dashed'),
-    h('li', {}, swatch('swatch-speed'), 'speed |Q′|: grey band'),
-    h(
-      'li',
-      {},
-      h('span', { class: 'marker-pair', 'aria-hidden': 'true', text: '● ○' }),
-      'at a joint: the left segment’s end (disc) and the right one’s start (ring)',
-    ),
-  );
+  const legend = plotsLegend();
   const readout = h('p', { class: 'plot-readout', 'aria-live': 'off' });
   const element = h('div', { class: 'derivative-plots' }, stage, legend, readout);
 
@@ -100,15 +118,7 @@ export function createDerivativePlots(
       'aria-valuetext',
       `t = ${formatDecimal(s.t)}, segment ${segment + 1} at u = ${formatDecimal(u)}`,
     );
-    if (curves.count === 0) return;
-    curves.at(segment, u, 0, value);
-    const q = `(${formatDecimal(value[0]!)}, ${formatDecimal(value[1]!)})`;
-    curves.at(segment, u, 1, value);
-    const v = `(${formatDecimal(value[0]!)}, ${formatDecimal(value[1]!)})`;
-    const speed = formatDecimal(Math.hypot(value[0]!, value[1]!));
-    curves.at(segment, u, 2, value);
-    const a = `(${formatDecimal(value[0]!)}, ${formatDecimal(value[1]!)})`;
-    readout.textContent = `At t = ${formatDecimal(s.t)} (segment ${segment + 1}, u = ${formatDecimal(u)}): Q = ${q}, Q′ = ${v}, |Q′| = ${speed}, Q″ = ${a}.`;
+    if (curves.count > 0) readout.textContent = readoutText(s.t, segment, u, curves);
   }
 
   // Drag on the plots, or the keys on their cursor, move t along the whole chain.

@@ -4,8 +4,10 @@
  */
 import type { Vec2 } from '../../../math';
 import { evaluate, formatDecimal, sampleCurve, velocity } from '../../../math';
+import { roomAround } from '../../../render/camera';
 import { drawCubicPicture } from '../../../render/pictures/cubicChain';
 import { Disposer, h } from '../../kit/dom';
+import type { PlaneHandle } from '../../parts/plane';
 import { createPlane, fmtPoint } from '../../parts/plane';
 import { theme } from '../../kit/settings';
 import type { Store } from '../../kit/store';
@@ -23,6 +25,32 @@ export const TIP_LABELS = ['d', '+c', '+b', '+a'] as const;
 
 const SAMPLES = 201;
 
+const rowOf = (c: CubicState['c'], i: number): Vec2 => [c[i]?.[0] ?? 0, c[i]?.[1] ?? 0];
+
+/** A handle at each link's tip, in the colour of its row: d's a disc, the others diamonds. */
+function tipHandles(c: CubicState['c']): PlaneHandle[] {
+  return chainTips(c).map((position, link) => {
+    const i = CHAIN[link] ?? 3;
+    return {
+      label: TIP_LABELS[link]!,
+      position,
+      color: theme().geometry[i] ?? '#333',
+      shape: link === 0 ? 'point' : 'tangent',
+      description:
+        link === 0
+          ? `d = Q(0) at ${fmtPoint(position)}`
+          : `Tip of ${ROW_NAMES[i]} = ${fmtPoint(rowOf(c, i))}, at ${fmtPoint(position)}`,
+    };
+  });
+}
+
+/** The figure in words: the rows of C and Q(t). */
+function describeCubic(s: CubicState): string {
+  const rows = ROW_NAMES.map((n, i) => `${n} = ${fmtPoint(rowOf(s.c, i))}`);
+  const q = evaluate(s.c, s.t) as unknown as Vec2;
+  return `Cubic in the power basis with rows ${rows.join(', ')}. Q(${formatDecimal(s.t)}) = ${fmtPoint(q)}.`;
+}
+
 export function createCubicFigure(store: Store<CubicState>): CubicFigure {
   const disposer = new Disposer();
   const samples = new Float64Array(SAMPLES * 2);
@@ -38,24 +66,7 @@ export function createCubicFigure(store: Store<CubicState>): CubicFigure {
   const plane = createPlane({
     label:
       'The cubic Q(t) = T·C: drag the tips of the rows d, c, b, a, or focus one and use the arrow keys',
-    handles() {
-      const s = store.get();
-      return chainTips(s.c).map((position, link) => {
-        const i = CHAIN[link] ?? 3;
-        const name = ROW_NAMES[i]!;
-        const row: Vec2 = [s.c[i]?.[0] ?? 0, s.c[i]?.[1] ?? 0];
-        return {
-          label: TIP_LABELS[link]!,
-          position,
-          color: theme().geometry[i] ?? '#333',
-          shape: link === 0 ? 'point' : 'tangent',
-          description:
-            link === 0
-              ? `d = Q(0) at ${fmtPoint(position)}`
-              : `Tip of ${name} = ${fmtPoint(row)}, at ${fmtPoint(position)}`,
-        };
-      });
-    },
+    handles: () => tipHandles(store.get().c),
     beginDrag() {
       const before = store.get().c;
       return () => store.set((s) => ({ ...s, c: before }));
@@ -78,32 +89,17 @@ export function createCubicFigure(store: Store<CubicState>): CubicFigure {
       });
     },
     fitPoints() {
-      const s = store.get();
+      const c = store.get().c;
       // The origin stays out: d's arrow from it may leave the view, the curve should not.
-      const pts: Vec2[] = chainTips(s.c);
-      const smp = curveSamples(s.c);
+      const pts: Vec2[] = chainTips(c);
+      const smp = curveSamples(c);
       for (let i = 0; i < smp.length; i += 8) pts.push([smp[i]!, smp[i + 1]!]);
       // Room for the labels beside the tips (and the Fit button in the corner).
-      const xs = pts.map((p) => p[0]);
-      const ys = pts.map((p) => p[1]);
-      const [x0, x1, y0, y1] = [Math.min(...xs), Math.max(...xs), Math.min(...ys), Math.max(...ys)];
-      const pad = Math.max(x1 - x0, y1 - y0) * 0.08;
-      pts.push([x1 + pad, y1 + pad], [x0 - pad, y0 - pad]);
-      return pts;
+      return [...pts, ...roomAround(pts, 0.08)];
     },
-    announce(link) {
-      const s = store.get();
-      const i = CHAIN[link] ?? 3;
-      return `${ROW_NAMES[i]} is now ${fmtPoint([s.c[i]?.[0] ?? 0, s.c[i]?.[1] ?? 0])}`;
-    },
-    describe() {
-      const s = store.get();
-      const rows = ROW_NAMES.map(
-        (n, i) => `${n} = ${fmtPoint([s.c[i]?.[0] ?? 0, s.c[i]?.[1] ?? 0])}`,
-      );
-      const q = evaluate(s.c, s.t) as unknown as Vec2;
-      return `Cubic in the power basis with rows ${rows.join(', ')}. Q(${formatDecimal(s.t)}) = ${fmtPoint(q)}.`;
-    },
+    announce: (link) =>
+      `${ROW_NAMES[CHAIN[link] ?? 3]} is now ${fmtPoint(rowOf(store.get().c, CHAIN[link] ?? 3))}`,
+    describe: () => describeCubic(store.get()),
   });
 
   const legend = h('p', {
