@@ -13,7 +13,12 @@ import {
   drawParametricView,
   formColors,
 } from '../../../render/pictures/curveForms';
-import type { FormColors } from '../../../render/pictures/curveForms';
+import type {
+  ExplicitView,
+  FormColors,
+  ImplicitView,
+  ParametricView,
+} from '../../../render/pictures/curveForms';
 import { colorTex } from '../../../tex/matrixTex';
 import { Disposer, h } from '../../kit/dom';
 import { renderTex } from '../../kit/katexView';
@@ -64,6 +69,23 @@ const exact = (x: number): string => formatPrecise(x);
 const exactPair = (p: Vec2): string => `(${exact(p[0])}, ${exact(p[1])})`;
 const signed = formatShowingSign;
 const round3 = (x: number): number => Math.round(x * 1000) / 1000 || 0;
+
+/** What each of the three pictures shows of the state. */
+const explicitView = (s: RepresentationsState): ExplicitView => ({
+  halves: EXPLICIT_HALVES,
+  c: s.c,
+  ys: explicitValues(s.c),
+  handleY: LINE_HANDLE_Y,
+});
+const implicitView = (s: RepresentationsState): ImplicitView => ({
+  f: implicitValue,
+  probe: s.probe,
+});
+const parametricView = (s: RepresentationsState): ParametricView => ({
+  point: parametricPoint,
+  period: TAU,
+  u: s.u,
+});
 
 /** The explicit form, its halves coloured as drawn. */
 const explicitTex = (): string =>
@@ -128,11 +150,7 @@ export const representationsScene: Scene = {
         const before = store.get().c;
         return () => store.set((s) => ({ ...s, c: before }));
       },
-      draw: (pen, cam, th) => {
-        const { c } = store.get();
-        const ys = explicitValues(c);
-        drawExplicitView(pen, cam, th, { halves: EXPLICIT_HALVES, c, ys, handleY: LINE_HANDLE_Y });
-      },
+      draw: (pen, cam, th) => drawExplicitView(pen, cam, th, explicitView(store.get())),
       fitPoints: () => FRAME,
       describe: () =>
         `The circle x² + y² = 4 written as two halves, y = +√(4 − x²) and y = −√(4 − x²). ${explicitSentence(store.get())}`,
@@ -202,8 +220,7 @@ export const representationsScene: Scene = {
         const before = store.get().probe;
         return () => store.set((s) => ({ ...s, probe: before }));
       },
-      draw: (pen, cam, th) =>
-        drawImplicitView(pen, cam, th, { f: implicitValue, probe: store.get().probe }),
+      draw: (pen, cam, th) => drawImplicitView(pen, cam, th, implicitView(store.get())),
       fitPoints: () => FRAME,
       describe: () => {
         const [x, y] = store.get().probe;
@@ -286,8 +303,7 @@ export const representationsScene: Scene = {
         const before = store.get().u;
         return () => store.set((s) => ({ ...s, u: before }));
       },
-      draw: (pen, cam, th) =>
-        drawParametricView(pen, cam, th, { point: parametricPoint, period: TAU, u: store.get().u }),
+      draw: (pen, cam, th) => drawParametricView(pen, cam, th, parametricView(store.get())),
       fitPoints: () => FRAME,
       describe: () => {
         const s = store.get();
