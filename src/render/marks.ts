@@ -1,10 +1,14 @@
 /**
  * The small marks every picture and plot draws again and again — a dot, a ringed disc, a
- * straight line, a sampled curve — written once.
+ * straight line, the curve and its velocity — written once. (strokeCurve and drawVelocity are,
+ * call for call, the plane branch's in shapes.ts: one of the two goes when they meet.)
  */
+import type { Vec2 } from '../math/vector';
 import type { Camera } from './camera';
+import { worldToScreen } from './camera';
+import type { Theme } from './palette';
 import type { Pen } from './pen';
-import { strokeSamples } from './shapes';
+import { drawArrow, strokeSamples } from './shapes';
 
 /** A full circle as a new current path. */
 export function circlePath(pen: Pen, x: number, y: number, r: number): void {
@@ -38,19 +42,26 @@ export function strokeLine(pen: Pen, x0: number, y0: number, x1: number, y1: num
   pen.stroke();
 }
 
-/** A curve's samples (world x0, y0, x1, y1, …) as a solid line with round joins and caps. */
-export function strokeCurve(
-  pen: Pen,
-  cam: Camera,
-  samples: Float64Array,
-  color: string,
-  width: number,
-): void {
+/** The curve Q(t) from its samples (world x0, y0, x1, y1, …): three strokes wide, rounded. */
+export function strokeCurve(pen: Pen, cam: Camera, th: Theme, samples: Float64Array): void {
   pen.save();
-  pen.strokeStyle = color;
-  pen.lineWidth = width;
+  pen.strokeStyle = th.curve;
+  pen.lineWidth = 3 * th.strokeScale;
   pen.lineJoin = 'round';
   pen.lineCap = 'round';
   strokeSamples(pen, cam, samples);
   pen.restore();
+}
+
+/** The velocity Q′(t) at world point Q(t) = `q`: a dashed arrow a third of its length. */
+export function drawVelocity(
+  pen: Pen,
+  cam: Camera,
+  th: Theme,
+  q: Vec2,
+  v: readonly number[],
+  width: number,
+): void {
+  const tip = worldToScreen(cam, q[0] + (v[0] ?? 0) / 3, q[1] + (v[1] ?? 0) / 3);
+  drawArrow(pen, worldToScreen(cam, q[0], q[1]), tip, th.velocity, width, [7, 4]);
 }

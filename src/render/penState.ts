@@ -15,7 +15,7 @@ export interface PenStyle {
   readonly lineCap: CanvasLineCap;
   readonly lineJoin: CanvasLineJoin;
   readonly globalAlpha: number;
-  readonly dash: readonly number[];
+  readonly lineDash: readonly number[];
 }
 
 /** A paint as a colour string (gradients and patterns are not drawn by our code). */
@@ -47,7 +47,7 @@ export abstract class PenState {
       lineCap: this.lineCap,
       lineJoin: this.lineJoin,
       globalAlpha: this.globalAlpha,
-      dash: [...this.dash],
+      lineDash: [...this.dash],
     };
   }
 
@@ -67,7 +67,7 @@ export abstract class PenState {
     this.lineCap = s.lineCap;
     this.lineJoin = s.lineJoin;
     this.globalAlpha = s.globalAlpha;
-    this.dash = [...s.dash];
+    this.dash = [...s.lineDash];
   }
 
   /** Saves not yet restored: a drawing function leaves as many as it found. */

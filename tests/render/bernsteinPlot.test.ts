@@ -61,14 +61,14 @@ describe('the Bernstein plot', () => {
     expect(curve(3).style.lineWidth).toBe(3.5);
     expect(curve(2).style.lineWidth).toBe(2);
     expect(curve(2).style.globalAlpha).toBe(0.55);
-    expect(curve(0).style.dash).toEqual([]);
-    expect(curve(1).style.dash).toEqual([9, 5]);
+    expect(curve(0).style.lineDash).toEqual([]);
+    expect(curve(1).style.lineDash).toEqual([9, 5]);
   });
 
   it('shows the symmetry B_i(t) = B_{n−i}(1 − t) at the cursor', () => {
     const pen = plot(4, 0.3, 1);
     const level = Y(bernstein(4, 1, 0.3));
-    const line = pen.strokes(th.curve).find((m) => m.style.dash.join() === '6,4')!;
+    const line = pen.strokes(th.curve).find((m) => m.style.lineDash.join() === '6,4')!;
     expect(line.subpaths[0]).toEqual([
       [X(0.3), level],
       [X(0.7), level],

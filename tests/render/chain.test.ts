@@ -83,8 +83,8 @@ describe('drawChain', () => {
   it('draws the Bezier control polygons dashed, through the control points', () => {
     const pen = new RecordingPen();
     drawChain(pen, cam, th, picture(C1_CHAIN), curvesOf(C1_CHAIN));
-    const polygon = pen.strokes(segmentColor(0, th)).find((m) => m.style.dash.length > 0)!;
-    expect(polygon.style.dash).toEqual([6, 5]);
+    const polygon = pen.strokes(segmentColor(0, th)).find((m) => m.style.lineDash.length > 0)!;
+    expect(polygon.style.lineDash).toEqual([6, 5]);
     expect(polygon.subpaths[0]).toEqual(C1_CHAIN[0]!.map(scr));
   });
 
@@ -113,7 +113,7 @@ describe('drawChain', () => {
     // The head's tip at P1 + R1/3 = (1, 1).
     const heads = pen.fills(segmentColor(0, th));
     expect(heads.some((m) => m.subpaths[0]![0]!.join() === scr([1, 1]).join())).toBe(true);
-    expect(pen.strokes(segmentColor(0, th)).some((m) => m.style.dash.length > 0)).toBe(false);
+    expect(pen.strokes(segmentColor(0, th)).some((m) => m.style.lineDash.length > 0)).toBe(false);
   });
 
   it('puts a bead every tenth of t, the joint once, on the curve', () => {
@@ -145,7 +145,7 @@ describe('drawChain', () => {
     expect(ring).toHaveLength(1);
     expect(ring[0]!.arcs[0]).toMatchObject({ r: 15 });
     expect(hasArcAt(ring[0]!.arcs, scr([3, 0]))).toBe(true);
-    expect(ring[0]!.style.dash).toEqual([3, 3]);
+    expect(ring[0]!.style.lineDash).toEqual([3, 3]);
     const none = new RecordingPen();
     drawChain(none, cam, th, picture(C1_CHAIN), curvesOf(C1_CHAIN));
     expect(none.strokes(JOINT_COLOR)).toHaveLength(0);
@@ -166,7 +166,7 @@ describe('drawChain', () => {
     expect(label.y).toBeCloseTo(at[1] + 22);
     expect(label.style.fillStyle).toBe(th.point);
     const velocity = pen.strokes(th.velocity)[0]!;
-    expect(velocity.style.dash).toEqual([7, 4]);
+    expect(velocity.style.lineDash).toEqual([7, 4]);
     expect(passesThrough(velocity, at)).toBe(true);
     expect(passesThrough(velocity, scr([q[0] + v[0] / 6, q[1] + v[1] / 6]))).toBe(true);
   });
@@ -243,7 +243,7 @@ describe('drawDerivativePlots', () => {
     expect(rings).toHaveLength(6);
     expect(discs).toHaveLength(6);
     expect(rings.every((a) => a.x === jointX)).toBe(true);
-    const bridges = pen.strokes(th.curve).filter((m) => m.style.dash.join() === '2,3');
+    const bridges = pen.strokes(th.curve).filter((m) => m.style.lineDash.join() === '2,3');
     // Only Q'' jumps, and only its y (x'' is 0 on both sides).
     expect(bridges).toHaveLength(1);
     const [[a, b]] = bridges[0]!.subpaths as [[number, number][]];
@@ -262,7 +262,7 @@ describe('drawDerivativePlots', () => {
     );
     const cursor = pen
       .strokes(th.curve)
-      .find((m) => m.style.lineWidth === 1.5 && m.style.dash.length === 0)!;
+      .find((m) => m.style.lineWidth === 1.5 && m.style.lineDash.length === 0)!;
     expect(cursor.subpaths[0]).toEqual([
       [Math.round(X(1.5)) + 0.5, layout.top],
       [Math.round(X(1.5)) + 0.5, layout.axisY],

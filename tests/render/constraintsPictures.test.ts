@@ -22,7 +22,7 @@ describe('the plot of the student’s basis', () => {
   const X = (t: number): number => x0 + t * (W - 14 - x0);
 
   it('marks every constraint’s t with a dashed line and its exact value', () => {
-    const marks = pen.strokes(th.axis).filter((m) => m.style.dash.join() === '3,4');
+    const marks = pen.strokes(th.axis).filter((m) => m.style.lineDash.join() === '3,4');
     expect(marks.map((m) => m.subpaths[0]![0]![0])).toEqual(
       [0, 0.5, 1].map((t) => Math.round(X(t)) + 0.5),
     );
@@ -34,7 +34,7 @@ describe('the plot of the student’s basis', () => {
   it('draws one curve per row in its colour and dash', () => {
     for (let j = 0; j < 4; j++) {
       const curve = pen.strokes(th.geometry[j]).find((m) => m.subpaths[0]?.length === 121)!;
-      expect(curve.style.dash).toEqual([...GEOMETRY_DASHES[j]!]);
+      expect(curve.style.lineDash).toEqual([...GEOMETRY_DASHES[j]!]);
       expect(curve.subpaths[0]![0]![0]).toBe(X(0));
     }
     expect(pen.label('t')!.x).toBe(X(0.5));
@@ -58,7 +58,7 @@ describe('the curve of the student’s basis', () => {
     expect(hasArcAt(ring, scr([1, 1]))).toBe(true);
     const head = pen.fills(th.geometry[2])[0]!;
     expect(head.subpaths[0]![0]).toEqual(scr([2, 2]));
-    expect(pen.strokes(th.geometry[2])[0]!.style.dash).toEqual([2, 4]);
+    expect(pen.strokes(th.geometry[2])[0]!.style.lineDash).toEqual([2, 4]);
     expect(pen.label("real Q'(0)")).toBeUndefined();
   });
 
@@ -71,7 +71,7 @@ describe('the curve of the student’s basis', () => {
     });
     const label = pen.label("real Q'(0)")!;
     expect([label.x, label.y]).toEqual([scr([1, 0])[0] + 8, scr([1, 0])[1] + 18]);
-    expect(pen.strokes(th.polygon)[0]!.style.dash).toEqual([3, 4]);
+    expect(pen.strokes(th.polygon)[0]!.style.lineDash).toEqual([3, 4]);
   });
 
   it('says why there is no curve', () => {

@@ -54,7 +54,7 @@ describe('the cubic picture', () => {
     // d from the origin, thin and dashed.
     const d = pen.strokes(th.polygon)[0]!;
     expect(d.subpaths[0]![0]).toEqual(scr([0, 0]));
-    expect(d.style.dash).toEqual([4, 4]);
+    expect(d.style.lineDash).toEqual([4, 4]);
     for (const [link, name, row] of [
       [1, 'c', 2],
       [2, 'b', 1],

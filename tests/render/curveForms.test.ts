@@ -39,8 +39,8 @@ describe('the explicit view', () => {
     expect(passesThrough(top, scr([0, 2]))).toBe(true);
     expect(passesThrough(top, scr([0, -2]))).toBe(false);
     expect(passesThrough(bottom, scr([0, -2]))).toBe(true);
-    expect(top.style.dash).toEqual([]);
-    expect(bottom.style.dash).toEqual([9, 5]);
+    expect(top.style.lineDash).toEqual([]);
+    expect(bottom.style.lineDash).toEqual([9, 5]);
     expect(pen.depth).toBe(0);
   });
 
@@ -127,7 +127,7 @@ describe('the parametric view', () => {
     const path = traced.subpaths[0]!;
     expect(path[0]).toEqual(scr(point(0)));
     expect(path[path.length - 1]).toEqual(scr(point(u)));
-    const rest = pen.strokes(th.polygon).find((m) => m.style.dash.length > 0)!;
+    const rest = pen.strokes(th.polygon).find((m) => m.style.lineDash.length > 0)!;
     expect(rest.subpaths[0]).toHaveLength(181);
   });
 

@@ -30,7 +30,7 @@ export interface BasisCurvePicture {
 export function drawBasisCurve(pen: Pen, cam: Camera, th: Theme, v: BasisCurvePicture): void {
   const k = th.strokeScale;
   const scr = (p: Vec2): Vec2 => worldToScreen(cam, p[0], p[1]);
-  strokeCurve(pen, cam, v.samples, th.curve, 3 * k);
+  strokeCurve(pen, cam, th, v.samples);
   if (v.realTangent) {
     const tip = scr(v.realTangent.to);
     drawArrow(pen, scr(v.realTangent.from), tip, th.polygon, 2 * k, [3, 4]);

@@ -12,7 +12,7 @@ import type { Theme } from '../palette';
 import { isDark } from '../palette';
 import type { Pen } from '../pen';
 import { drawArrow, drawMovingPoint, haloText } from '../shapes';
-import { circlePath } from '../marks';
+import { circlePath, drawVelocity } from '../marks';
 
 /** Okabe–Ito pairs that alternate along the path, for light and dark backgrounds. */
 const SEGMENT_COLORS_LIGHT = ['#0072B2', '#D55E00'] as const;
@@ -186,10 +186,10 @@ function drawPointAndVelocity(
   const { segment, u } = chain.at;
   curves.at(segment, u, 0, point);
   curves.at(segment, u, 1, speedVector);
-  const q = worldToScreen(cam, point[0]!, point[1]!);
-  const tip = worldToScreen(cam, point[0]! + speedVector[0]! / 3, point[1]! + speedVector[1]! / 3);
-  drawArrow(pen, q, tip, th.velocity, 2.25 * k, [7, 4]);
-  drawMovingPoint(pen, q, `Q(${formatDecimal(chain.t)})`, th, k, 6.5, 22);
+  const q: Vec2 = [point[0]!, point[1]!];
+  drawVelocity(pen, cam, th, q, [speedVector[0]!, speedVector[1]!], 2.25 * k);
+  const at = worldToScreen(cam, q[0], q[1]);
+  drawMovingPoint(pen, at, `Q(${formatDecimal(chain.t)})`, th, k, 6.5, 22);
 }
 
 /** Over a chain too dense to edit: where the handles went. */

@@ -11,7 +11,7 @@ import type { Theme } from '../palette';
 import { GEOMETRY_DASHES } from '../palette';
 import type { Pen } from '../pen';
 import { drawArrow, drawMovingPoint, haloText } from '../shapes';
-import { strokeCurve } from '../marks';
+import { drawVelocity, strokeCurve } from '../marks';
 
 export interface CubicPicture {
   /** The chain's vertices: d, d + c, d + c + b, d + c + b + a = Q(1). */
@@ -35,7 +35,7 @@ export function drawCubicPicture(pen: Pen, cam: Camera, th: Theme, v: CubicPictu
   // d as a position vector from the origin: thin, it is where the chain starts.
   drawArrow(pen, scr([0, 0]), scr(v.tips[0]!), th.polygon, 1.25 * k, [4, 4]);
   drawFullLinks(pen, cam, th, v);
-  strokeCurve(pen, cam, v.samples, th.curve, 3 * k);
+  strokeCurve(pen, cam, th, v.samples);
   // Q(t) = d + t·c + t²·b + t³·a, the same links scaled by T(t), tip to tail.
   if (v.weighted) {
     for (let link = 1; link < 4; link++) {
@@ -43,10 +43,8 @@ export function drawCubicPicture(pen: Pen, cam: Camera, th: Theme, v: CubicPictu
       drawArrow(pen, scr(v.weighted[link - 1]!), scr(v.weighted[link]!), color, 2.5 * k);
     }
   }
-  const q = scr(v.q);
-  const tip = scr([v.q[0] + v.velocity[0] / 3, v.q[1] + v.velocity[1] / 3]);
-  drawArrow(pen, q, tip, th.velocity, 2.5 * k, [7, 4]);
-  drawMovingPoint(pen, q, `Q(${formatDecimal(v.t)})`, th, k, 6, 20);
+  drawVelocity(pen, cam, th, v.q, v.velocity, 2.5 * k);
+  drawMovingPoint(pen, scr(v.q), `Q(${formatDecimal(v.t)})`, th, k, 6, 20);
 }
 
 /** The links c, b, a at full length (t = 1), faint, each named at its middle: they end at Q(1). */

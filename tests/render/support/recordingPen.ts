@@ -3,6 +3,10 @@
  * fill with the path it painted (subpaths of points, arcs, rectangles) and the style it was
  * painted in, every text with its place, font and colour. Its styles, dash and save/restore
  * are render/penState.ts's, as SvgPen's are; `depth` counts the saves not yet restored.
+ *
+ * It also keeps every call in order with the style at that moment (`calls('fillText')`,
+ * `{ op, args, style }`), the shape of the plane branch's tests/render/recordingPen.ts, so
+ * one recording pen can serve both kinds of test.
  */
 import type { Pen } from '../../../src/render/pen';
 import type { PenStyle } from '../../../src/render/penState';
@@ -44,7 +48,16 @@ export interface Text {
   readonly style: Style;
 }
 
+/** A method call, with the style the pen had at that moment. */
+export interface PenCall {
+  readonly op: string;
+  readonly args: readonly unknown[];
+  readonly style: Style;
+}
+
 export class RecordingPen extends PenState implements Pen {
+  /** Every call, in order. */
+  readonly log: PenCall[] = [];
   readonly marks: Mark[] = [];
   readonly texts: Text[] = [];
   private subpaths: Point[][] = [];
@@ -52,43 +65,52 @@ export class RecordingPen extends PenState implements Pen {
   private rects: Rect[] = [];
 
   beginPath(): void {
+    this.record('beginPath', []);
     this.subpaths = [];
     this.arcs = [];
     this.rects = [];
   }
 
   closePath(): void {
+    this.record('closePath', []);
     const last = this.subpaths[this.subpaths.length - 1];
     if (last && last.length > 0) last.push(last[0]!);
   }
 
   moveTo(x: number, y: number): void {
+    this.record('moveTo', [x, y]);
     this.subpaths.push([[x, y]]);
   }
 
   lineTo(x: number, y: number): void {
+    this.record('lineTo', [x, y]);
     const last = this.subpaths[this.subpaths.length - 1];
     if (last) last.push([x, y]);
     else this.moveTo(x, y);
   }
 
-  arc(x: number, y: number, r: number, start: number, end: number): void {
+  arc(x: number, y: number, r: number, start: number, end: number, ccw?: boolean): void {
+    this.record('arc', ccw === undefined ? [x, y, r, start, end] : [x, y, r, start, end, ccw]);
     this.arcs.push({ x, y, r, start, end });
   }
 
   rect(x: number, y: number, w: number, h: number): void {
+    this.record('rect', [x, y, w, h]);
     this.rects.push({ x, y, w, h });
   }
 
   fill(): void {
+    this.record('fill', []);
     this.mark('fill');
   }
 
   stroke(): void {
+    this.record('stroke', []);
     this.mark('stroke');
   }
 
   fillRect(x: number, y: number, w: number, h: number): void {
+    this.record('fillRect', [x, y, w, h]);
     this.marks.push({
       kind: 'fillRect',
       subpaths: [],
@@ -99,7 +121,32 @@ export class RecordingPen extends PenState implements Pen {
   }
 
   fillText(text: string, x: number, y: number): void {
+    this.record('fillText', [text, x, y]);
     this.texts.push({ text, x, y, style: this.style() });
+  }
+
+  override save(): void {
+    this.record('save', []);
+    super.save();
+  }
+
+  override restore(): void {
+    super.restore();
+    this.record('restore', []);
+  }
+
+  override setLineDash(segments: number[]): void {
+    super.setLineDash(segments);
+    this.record('setLineDash', [segments]);
+  }
+
+  /** The calls of one method (or all calls), in order. */
+  calls(op?: string): PenCall[] {
+    return this.log.filter((c) => op === undefined || c.op === op);
+  }
+
+  private record(op: string, args: unknown[]): void {
+    this.log.push({ op, args, style: this.style() });
   }
 
   private mark(kind: 'stroke' | 'fill'): void {
@@ -156,6 +203,9 @@ export class RecordingPen extends PenState implements Pen {
       .flatMap((m) => m.arcs);
   }
 }
+
+/** A new recording pen (the plane branch's tests make theirs so). */
+export const recordingPen = (): RecordingPen => new RecordingPen();
 
 /** Distance from `p` to the nearest point of a polyline. */
 export function distanceToPolyline(p: Point, line: readonly Point[]): number {
