@@ -25,6 +25,35 @@ async function describedBy(page: Page, field: Locator): Promise<Locator> {
 }
 
 /**
+ * Where the message stands: in the table's own row right under the field's row — below the
+ * field, above the next row of fields, at the table's left — not at the foot of the table.
+ */
+async function sitsUnderField(field: Locator): Promise<void> {
+  const where = await field.evaluate(
+    (input, id) => {
+      const m = document.getElementById(id)!.getBoundingClientRect();
+      const row = input.closest('tr')!;
+      const next = [...row.parentElement!.children]
+        .slice([...row.parentElement!.children].indexOf(row) + 1)
+        .find((tr) => tr.querySelector('input'));
+      const table = row.closest('table')!.getBoundingClientRect();
+      return {
+        gap: m.top - row.getBoundingClientRect().bottom,
+        beforeNext: next ? next.getBoundingClientRect().top - m.bottom : 0,
+        indent: m.left - table.left,
+        visible: m.height > 0 && m.width > 0,
+      };
+    },
+    (await field.getAttribute('aria-describedby'))!,
+  );
+  expect(where.visible, 'the message is shown').toBe(true);
+  expect(where.gap, 'px from the field’s row down to its message').toBeGreaterThanOrEqual(0);
+  expect(where.gap, 'px from the field’s row down to its message').toBeLessThan(8);
+  expect(where.beforeNext, 'the message comes before the next row').toBeGreaterThanOrEqual(0);
+  expect(where.indent, 'px from the table’s left edge').toBeLessThan(12);
+}
+
+/**
  * Types each refused text into `field` (committing with Tab where the field reads on change)
  * and checks the message, the mark and that `state()` did not move; then a huge value.
  */
@@ -45,6 +74,7 @@ async function refusesAndClamps(
     await expect(field).toHaveAttribute('aria-invalid', 'true');
     expect(await state(), `${label} after ${text}`).toEqual(before);
   }
+  await sitsUnderField(field);
   // Leaving the field shows the value in use again; the reason stays readable beside it.
   await field.blur();
   await expect(field).toHaveValue(kept);
@@ -92,6 +122,38 @@ test('the lab’s geometry table: refused, kept, clamped — and G follows only 
   );
 });
 
+test('typing “abc” into P1 x: the reason right under P1’s row, one message at a time', async ({
+  page,
+}) => {
+  await openApp(page, 'scene=hermite');
+  const p1 = page.getByLabel('P1 x', { exact: true });
+  const p1Message = await describedBy(page, p1);
+  const c = await readMatrix(page, 'C');
+  await p1.fill('abc');
+  await expect(p1Message).toHaveText('P1 x: “abc” is not a number. Keeping 0.');
+  await expect(p1).toHaveAttribute('aria-invalid', 'true');
+  await expect(p1Message).toHaveAttribute('role', 'status');
+  await sitsUnderField(p1);
+  // The row is at the foot of the 800 px screen: the page makes room for the words.
+  const box = (await p1Message.boundingBox())!;
+  expect(box.y + box.height, 'the message’s foot, px').toBeLessThanOrEqual(800);
+  expect(await readMatrix(page, 'C')).toEqual(c);
+  // Another field's verdict is the newer one: P1's words go, R1's stand under R1.
+  const r1 = page.getByLabel('R1 y', { exact: true });
+  const r1Message = await describedBy(page, r1);
+  expect(await r1.getAttribute('aria-describedby')).not.toBe(
+    await p1.getAttribute('aria-describedby'),
+  );
+  await r1.fill('2,5x');
+  await expect(r1Message).toHaveText('R1 y: “2.5x” is not a number. Keeping 6.');
+  await expect(p1Message).toBeHidden();
+  await sitsUnderField(r1);
+  await r1.blur();
+  await expect(r1).toHaveValue('6');
+  await expect(r1Message).toBeVisible();
+  expect(await readMatrix(page, 'C')).toEqual(c);
+});
+
 test('the cubic scene’s coefficient table: the same rule, and C keeps its numbers', async ({
   page,
 }) => {
@@ -121,6 +183,18 @@ test('the constraints scene’s G rows and t fields refuse and keep the last goo
     await expect(t).toHaveAttribute('aria-invalid', 'true');
     expect(await readMatrix(page, 'M')).toEqual(m);
   }
+  // As every number field: leaving it shows the t in use, the reason stays beside it…
+  await t.blur();
+  await expect(t).toHaveValue('1/4');
+  await expect(t).not.toHaveAttribute('aria-invalid');
+  await expect(message).toContainText('Keeping t = 1/4.');
+  // …and Escape puts the t in use back and clears the reason.
+  await t.fill('x');
+  await expect(message).toContainText('is not a number');
+  await t.press('Escape');
+  await expect(t).toHaveValue('1/4');
+  await expect(message).toHaveText('');
+  expect(await readMatrix(page, 'M')).toEqual(m);
 });
 
 test('the spline’s duck table: refused on change, the duck stays; clamped far out', async ({

@@ -3,10 +3,10 @@
  * M·G; four of them stacked give the constraint matrix A with G = A·M·G, hence M = A^-1.
  */
 
-import { Rational } from './rational';
-import type { RationalMatrix } from './rational';
-import { invertExact } from './rationalMatrix';
-import type { InversionResult } from './rationalMatrix';
+import { Rational } from './rational.js';
+import type { RationalMatrix } from './rational.js';
+import { invertExact } from './rationalMatrix.js';
+import type { InversionResult } from './rationalMatrix.js';
 
 /** 0 for Q(t), 1 for Q'(t), 2 for Q''(t). */
 export type DerivativeOrder = 0 | 1 | 2;
@@ -53,17 +53,4 @@ export function basisFromConstraints(cs: readonly Constraint[]): InversionResult
 /** "Q(0)", "Q'(1)", "Q''(1/3)". */
 export function constraintName(c: Constraint): string {
   return `Q${"'".repeat(c.derivative)}(${c.t.toString()})`;
-}
-
-const CONSTRAINT_NAME = /^Q('{0,2})\((.*)\)$/;
-
-/** The inverse of constraintName ("Q'(1/3)" → Q'(1/3)), for URL state; undefined if malformed. */
-export function parseConstraint(text: string): Constraint | undefined {
-  const match = CONSTRAINT_NAME.exec(text.trim());
-  if (!match) return undefined;
-  const t = Rational.parse(match[2] ?? '');
-  const derivative = (match[1] ?? '').length;
-  if (t === undefined || (derivative !== 0 && derivative !== 1 && derivative !== 2))
-    return undefined;
-  return constraint(derivative, t);
 }

@@ -9,9 +9,11 @@ import {
   bernstein,
   blendingValues,
   coefficients,
+  constraintMatrix,
   deCasteljau,
   evaluate,
   geometryMatrix,
+  hermiteConstraints,
   naturalSpline,
   sampleCurve,
 } from '../math';
@@ -108,12 +110,8 @@ const DRAW: Record<string, Draw> = {
     dot(pen, to(0.3, 0.62), INK, 4);
   },
   constraints(pen, w, h) {
-    const rows = [
-      [0, 0, 0, 1],
-      [1, 1, 1, 1],
-      [0, 0, 1, 0],
-      [3, 2, 1, 0],
-    ];
+    // The Hermite constraint matrix A, as the scene derives it.
+    const rows = constraintMatrix(hermiteConstraints);
     pen.font = '600 15px system-ui, sans-serif';
     pen.textAlign = 'center';
     pen.textBaseline = 'middle';

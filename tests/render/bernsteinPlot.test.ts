@@ -9,7 +9,7 @@ import {
   functionColor,
   subscriptLabel,
 } from '../../src/render/plots/bernsteinPlot';
-import { RecordingPen, hasArcAt } from './support/recordingPen';
+import { RecordingPen, hasArcAt } from './recordingPen';
 
 const th = LIGHT_THEME;
 const W = 520;

@@ -12,7 +12,7 @@ import {
   drawTangentMarkLabels,
   drawTangentMarks,
 } from '../../src/render/pictures/bezierMarks';
-import { RecordingPen } from './support/recordingPen';
+import { RecordingPen } from './recordingPen';
 
 const th = LIGHT_THEME;
 const cam: Camera = { centerX: 2, centerY: 1, scale: 50, width: 600, height: 300 };

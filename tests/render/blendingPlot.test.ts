@@ -3,7 +3,7 @@ import { describe, expect, it } from 'vitest';
 import { basis, blendingValues, sampleBlending } from '../../src/math';
 import { LIGHT_THEME } from '../../src/render/palette';
 import { blendingPlotBox, drawBlendingPlot } from '../../src/render/plots/blendingPlot';
-import { RecordingPen, hasArcAt } from './support/recordingPen';
+import { RecordingPen, hasArcAt } from './recordingPen';
 
 const th = LIGHT_THEME;
 const W = 560;

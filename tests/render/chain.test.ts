@@ -18,7 +18,7 @@ import {
   verdictOf,
 } from '../../src/render/plots/derivativePlots';
 import { ChainCurves } from '../../src/ui/scenes/continuity/chainCurves';
-import { RecordingPen, hasArcAt, passesThrough } from './support/recordingPen';
+import { RecordingPen, hasArcAt, passesThrough } from './recordingPen';
 
 const th = LIGHT_THEME;
 const cam: Camera = { centerX: 3, centerY: 0, scale: 50, width: 400, height: 300 };
@@ -197,11 +197,14 @@ describe('drawDerivativePlots', () => {
     t,
     at: { segment: Math.min(segments.length - 1, Math.floor(t)), u: t % 1 },
   });
+  /** A measurer as the page's would be, for a monospaced 0.6 em. */
+  const measure = (text: string, font: string): number =>
+    text.length * 0.6 * Number(/(\d+)px/.exec(font)![1]);
 
   it('says which derivative jumps, in words on each panel', () => {
     const pen = new RecordingPen();
-    const said = drawDerivativePlots(pen, W, H, th, values(C1_CHAIN));
-    expect(said).toEqual([
+    const placed = drawDerivativePlots(pen, W, H, th, values(C1_CHAIN), measure);
+    expect(placed.map((p) => p.said)).toEqual([
       'Q(t): ✓ continuous',
       'Q′(t), |Q′|: ✓ continuous',
       'Q″(t): ✗ jumps at t = 1',
@@ -211,11 +214,21 @@ describe('drawDerivativePlots', () => {
     expect(ok[0]!.style.fillStyle).toBe(th.label);
     const jump = pen.label('✗ jumps at t = 1')!;
     expect(jump.style.fillStyle).toBe(th.curve);
-    // Right-aligned at the plots' right end, at the top of the third panel.
+    // On its backing box, inside the third panel, as wide as the words and 3 px of room.
     const layout = derivativePlotsLayout(H, th);
-    expect(jump.style.textAlign).toBe('right');
-    expect(jump.x).toBe(W - layout.right - 5);
-    expect(jump.y).toBe(layout.top + 2 * (layout.panelHeight + layout.gap) + 5);
+    const box = placed[2]!.box;
+    expect(jump.style.textAlign).toBe('left');
+    expect([jump.x, jump.y]).toEqual([box.x + 3, box.y + 3]);
+    expect(box.w).toBe(measure('✗ jumps at t = 1', jump.style.font) + 6);
+    const y0 = layout.top + 2 * (layout.panelHeight + layout.gap);
+    expect(box.y).toBeGreaterThanOrEqual(y0);
+    expect(box.y + box.h).toBeLessThanOrEqual(y0 + layout.panelHeight);
+    expect(box.x + box.w).toBeLessThanOrEqual(W - layout.right);
+    // The backing box is painted where the words go.
+    const backing = pen
+      .fills(th.background)
+      .find((m) => m.kind === 'fillRect' && m.rects[0]!.y === box.y);
+    expect(backing?.rects[0]).toEqual(box);
     expect(pen.depth).toBe(0);
   });
 
@@ -234,7 +247,7 @@ describe('drawDerivativePlots', () => {
 
   it('marks both sides of a joint, and bridges a jump with a dotted line', () => {
     const pen = new RecordingPen();
-    drawDerivativePlots(pen, W, H, th, values(C1_CHAIN));
+    drawDerivativePlots(pen, W, H, th, values(C1_CHAIN), measure);
     const layout = derivativePlotsLayout(H, th);
     const jointX = layout.left + (1 / 2) * (W - layout.left - layout.right);
     const rings = pen.arcsOf('stroke', segmentColor(1, th)).filter((a) => a.r === 4.5);
@@ -254,7 +267,7 @@ describe('drawDerivativePlots', () => {
 
   it('labels the shared t axis and draws the cursor at t through every panel', () => {
     const pen = new RecordingPen();
-    drawDerivativePlots(pen, W, H, th, values(C1_CHAIN, 1.5));
+    drawDerivativePlots(pen, W, H, th, values(C1_CHAIN, 1.5), measure);
     const layout = derivativePlotsLayout(H, th);
     const X = (t: number): number => layout.left + (t / 2) * (W - layout.left - layout.right);
     expect(['0', '0.5', '1', '1.5', '2'].map((t) => pen.label(t)?.x)).toEqual(
@@ -272,17 +285,17 @@ describe('drawDerivativePlots', () => {
 
   it('keeps the short titles on a narrow canvas', () => {
     const wide = new RecordingPen();
-    drawDerivativePlots(wide, 900, H, th, values(C1_CHAIN));
+    drawDerivativePlots(wide, 900, H, th, values(C1_CHAIN), measure);
     expect(wide.label('Q″(t) = (x″, y″)')).toBeDefined();
     const narrow = new RecordingPen();
-    drawDerivativePlots(narrow, 300, H, th, values(C1_CHAIN));
+    drawDerivativePlots(narrow, 300, H, th, values(C1_CHAIN), measure);
     expect(narrow.label('Q″(t)')).toBeDefined();
     expect(narrow.label('Q″(t) = (x″, y″)')).toBeUndefined();
   });
 
   it('draws nothing for an empty chain', () => {
     const pen = new RecordingPen();
-    expect(drawDerivativePlots(pen, W, H, th, values([]))).toEqual([]);
+    expect(drawDerivativePlots(pen, W, H, th, values([]), measure)).toEqual([]);
     expect(pen.marks).toHaveLength(0);
   });
 });

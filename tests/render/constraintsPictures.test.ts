@@ -7,7 +7,7 @@ import { worldToScreen } from '../../src/render/camera';
 import { GEOMETRY_DASHES, LIGHT_THEME } from '../../src/render/palette';
 import { drawBasisCurve, drawNoCurve } from '../../src/render/pictures/basisCurve';
 import { drawBasisPlot } from '../../src/render/plots/basisPlot';
-import { RecordingPen, hasArcAt } from './support/recordingPen';
+import { RecordingPen, hasArcAt } from './recordingPen';
 
 const th = LIGHT_THEME;
 

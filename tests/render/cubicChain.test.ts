@@ -7,7 +7,7 @@ import { worldToScreen } from '../../src/render/camera';
 import { LIGHT_THEME } from '../../src/render/palette';
 import type { CubicPicture } from '../../src/render/pictures/cubicChain';
 import { drawCubicPicture } from '../../src/render/pictures/cubicChain';
-import { RecordingPen, passesThrough } from './support/recordingPen';
+import { RecordingPen, passesThrough } from './recordingPen';
 
 const th = LIGHT_THEME;
 const cam: Camera = { centerX: 5, centerY: 2, scale: 30, width: 480, height: 360 };

@@ -10,7 +10,7 @@ import {
   drawParametricView,
   formColors,
 } from '../../src/render/pictures/curveForms';
-import { RecordingPen, hasArcAt, passesThrough } from './support/recordingPen';
+import { RecordingPen, hasArcAt, passesThrough } from './recordingPen';
 
 const th = LIGHT_THEME;
 const colors = formColors(th);

@@ -2,7 +2,7 @@
 import { describe, expect, it } from 'vitest';
 import { SCENE_ORDER } from '../../e2e/sceneOrder';
 import { drawPreview, hasPreview } from '../../src/render/previews';
-import { RecordingPen } from './support/recordingPen';
+import { RecordingPen } from './recordingPen';
 
 describe('the contents previews', () => {
   it.each(SCENE_ORDER)('draws %s inside its 240 × 120 box', (id) => {

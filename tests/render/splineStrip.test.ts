@@ -11,7 +11,7 @@ import {
   drawChosenDuck,
   duckColors,
 } from '../../src/render/pictures/splineStrip';
-import { RecordingPen, passesThrough } from './support/recordingPen';
+import { RecordingPen, passesThrough } from './recordingPen';
 
 const th = LIGHT_THEME;
 const cam: Camera = { centerX: 3, centerY: 0, scale: 60, width: 480, height: 320 };

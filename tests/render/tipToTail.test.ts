@@ -7,7 +7,7 @@ import type { Camera } from '../../src/render/camera';
 import { worldToScreen } from '../../src/render/camera';
 import { LIGHT_THEME } from '../../src/render/palette';
 import { drawTipToTailSum } from '../../src/render/pictures/tipToTail';
-import { RecordingPen, hasArcAt, passesThrough } from './support/recordingPen';
+import { RecordingPen, hasArcAt, passesThrough } from './recordingPen';
 
 const th = LIGHT_THEME;
 const cam: Camera = { centerX: 3, centerY: 2, scale: 60, width: 600, height: 400 };

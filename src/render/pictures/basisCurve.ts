@@ -9,8 +9,8 @@ import { worldToScreen } from '../camera';
 import type { Theme } from '../palette';
 import { GEOMETRY_DASHES } from '../palette';
 import type { Pen } from '../pen';
-import { drawArrow, haloText } from '../shapes';
-import { ringedDot, strokeCurve } from '../marks';
+import { drawArrow, haloText, strokeCurve } from '../shapes';
+import { ringedDot } from '../marks';
 
 /** A derivative row of G drawn as a vector: from where on the curve it is taken to its tip. */
 export interface RowVector {

@@ -9,10 +9,9 @@ import { formatDecimal } from '../../math';
 import type { Camera } from '../camera';
 import { screenX, screenY, worldToScreen } from '../camera';
 import type { Theme } from '../palette';
-import { isDark } from '../palette';
 import type { Pen } from '../pen';
-import { drawArrow, drawMovingPoint, haloText } from '../shapes';
-import { circlePath, drawVelocity } from '../marks';
+import { drawArrow, drawMovingPoint, drawVelocity, haloText } from '../shapes';
+import { circlePath } from '../marks';
 
 /** Okabe–Ito pairs that alternate along the path, for light and dark backgrounds. */
 const SEGMENT_COLORS_LIGHT = ['#0072B2', '#D55E00'] as const;
@@ -20,7 +19,7 @@ const SEGMENT_COLORS_DARK = ['#56B4E9', '#E69F00'] as const;
 export const JOINT_COLOR = '#009E73';
 
 export function segmentColor(k: number, th: Theme): string {
-  return (isDark(th) ? SEGMENT_COLORS_DARK : SEGMENT_COLORS_LIGHT)[k % 2]!;
+  return (th.dark ? SEGMENT_COLORS_DARK : SEGMENT_COLORS_LIGHT)[k % 2]!;
 }
 
 /** Beads every BEAD_STEP of t; drawn while the path has few enough segments to read them. */

@@ -10,8 +10,7 @@ import { worldToScreen } from '../camera';
 import type { Theme } from '../palette';
 import { GEOMETRY_DASHES } from '../palette';
 import type { Pen } from '../pen';
-import { drawArrow, drawMovingPoint, haloText } from '../shapes';
-import { drawVelocity, strokeCurve } from '../marks';
+import { drawArrow, drawMovingPoint, drawVelocity, haloText, strokeCurve } from '../shapes';
 
 export interface CubicPicture {
   /** The chain's vertices: d, d + c, d + c + b, d + c + b + a = Q(1). */

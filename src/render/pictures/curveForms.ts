@@ -8,7 +8,6 @@ import { formatDecimal, formatShowingSign } from '../../math';
 import type { Camera } from '../camera';
 import { gridStep, screenToWorld, worldToScreen } from '../camera';
 import type { Theme } from '../palette';
-import { isDark } from '../palette';
 import type { Pen } from '../pen';
 import { drawHandle, haloText, pathThrough } from '../shapes';
 import { strokeLine } from '../marks';
@@ -51,7 +50,7 @@ const DARK_COLORS: FormColors = {
 };
 
 export function formColors(th: Theme): FormColors {
-  return isDark(th) ? DARK_COLORS : LIGHT_COLORS;
+  return th.dark ? DARK_COLORS : LIGHT_COLORS;
 }
 
 /** The explicit halves differ in colour and line style (solid, dashed), so colour is never the only cue. */
@@ -188,12 +187,24 @@ export function drawImplicitView(pen: Pen, cam: Camera, th: Theme, v: ImplicitVi
   );
 }
 
-/** Cell (i, j)'s side of the curve: −1 inside, +1 outside, by the sign of f at its centre. */
-function cellSign(f: ImplicitView['f'], cell: number, i: number, j: number): -1 | 1 {
-  return f((i + 0.5) * cell, (j + 0.5) * cell) < 0 ? -1 : 1;
+const CORNERS = [
+  [0, 0],
+  [1, 0],
+  [1, 1],
+  [0, 1],
+] as const;
+
+/**
+ * Cell (i, j)'s side of the curve from its four corners: −1 all inside, +1 all outside, 0 where
+ * f changes sign — the curve passes through that cell, which stays untinted (no tint past it).
+ */
+function cellSign(f: ImplicitView['f'], cell: number, i: number, j: number): -1 | 0 | 1 {
+  let inside = 0;
+  for (const [di, dj] of CORNERS) if (f((i + di) * cell, (j + dj) * cell) < 0) inside++;
+  return inside === 4 ? -1 : inside === 0 ? 1 : 0;
 }
 
-/** Each cell tinted by its side of the curve: inside in one pass, outside in the other. */
+/** Each cell wholly on one side tinted by it: inside in one pass, outside in the other. */
 function drawSignCells(pen: Pen, cam: Camera, th: Theme, f: ImplicitView['f'], c: Cells) {
   const px = c.cell * cam.scale;
   for (let pass = 0; pass < 2; pass++) {
@@ -210,7 +221,7 @@ function drawSignCells(pen: Pen, cam: Camera, th: Theme, f: ImplicitView['f'], c
   }
 }
 
-/** Sign glyphs on every other cell, a cue besides the tint. */
+/** Sign glyphs on every other tinted cell (by f at its centre), a cue besides the tint. */
 function drawSignGlyphs(pen: Pen, cam: Camera, th: Theme, f: ImplicitView['f'], c: Cells) {
   const px = c.cell * cam.scale;
   pen.font = `700 ${Math.max(10, Math.min(16, px * 0.7))}px ${th.fontFamily}`;
@@ -218,8 +229,8 @@ function drawSignGlyphs(pen: Pen, cam: Camera, th: Theme, f: ImplicitView['f'], 
   pen.textBaseline = 'middle';
   for (let i = c.i0; i < c.i1; i++) {
     for (let j = c.j0; j < c.j1; j++) {
-      if (((i + j) & 1) !== 0) continue;
-      const inside = cellSign(f, c.cell, i, j) < 0;
+      if (((i + j) & 1) !== 0 || cellSign(f, c.cell, i, j) === 0) continue;
+      const inside = f((i + 0.5) * c.cell, (j + 0.5) * c.cell) < 0;
       const [x, y] = worldToScreen(cam, (i + 0.5) * c.cell, (j + 0.5) * c.cell);
       pen.fillStyle = inside ? formColors(th).insideInk : formColors(th).outsideInk;
       pen.globalAlpha = 0.55;

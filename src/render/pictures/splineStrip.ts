@@ -9,7 +9,6 @@ import type { Matrix, Vec2 } from '../../math';
 import type { Camera } from '../camera';
 import { screenX, screenY, worldToScreen } from '../camera';
 import type { Theme } from '../palette';
-import { isDark } from '../palette';
 import type { Pen } from '../pen';
 import { drawArrow } from '../shapes';
 import { circlePath } from '../marks';
@@ -27,9 +26,7 @@ export const COMB_COLOR = '#009E73';
 
 /** The ducks' handles and the chosen one's ring: Okabe–Ito blue and vermilion, lighter on dark. */
 export function duckColors(th: Theme): { readonly duck: string; readonly chosen: string } {
-  return isDark(th)
-    ? { duck: '#56B4E9', chosen: '#E69F00' }
-    : { duck: '#0072B2', chosen: '#D55E00' };
+  return th.dark ? { duck: '#56B4E9', chosen: '#E69F00' } : { duck: '#0072B2', chosen: '#D55E00' };
 }
 
 /** Comb hair length in px for a curvature of 1/px: a bend of radius 100 px gets a 30 px hair. */

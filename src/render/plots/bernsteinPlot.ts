@@ -5,7 +5,7 @@
  * scene's legend and formulas wear too.
  */
 import { Rational, bernstein, formatDecimal } from '../../math';
-import { GEOMETRY_COLORS, GEOMETRY_DASHES, isDark } from '../palette';
+import { GEOMETRY_COLORS, GEOMETRY_DASHES } from '../palette';
 import type { Theme } from '../palette';
 import type { Pen } from '../pen';
 import { haloText } from '../shapes';
@@ -171,7 +171,7 @@ export function drawBernsteinPlot(
   v: BernsteinPlotValues,
 ): void {
   const box = bernsteinPlotBox(width, height, th);
-  const dark = isDark(th);
+  const dark = th.dark;
   const plot: Plot = {
     ...v,
     pen,

@@ -10,11 +10,13 @@ import { formatDecimal } from '../../math';
 import { niceStep } from '../camera';
 import { tickLabel } from '../drawGrid';
 import type { Theme } from '../palette';
-import type { Pen } from '../pen';
+import type { Box } from '../labelPlacement';
+import type { Pen, TextWidth } from '../pen';
 import type { ChainSamples } from '../pictures/chain';
 import { JOINT_COLOR, segmentColor } from '../pictures/chain';
 import { haloText } from '../shapes';
 import { circlePath, ringedDot, strokeLine } from '../marks';
+import { curvePixelsIn, placeVerdict } from './verdictPlace';
 
 export const PANELS = [
   { order: 0, title: 'Q(t) = (x(t), y(t))', short: 'Q(t)' },
@@ -87,6 +89,7 @@ interface Plots {
   readonly x1: number;
   readonly plotWidth: number;
   readonly samples: number;
+  readonly measure: TextWidth;
 }
 
 /** A panel's box and its value scale. */
@@ -96,9 +99,15 @@ interface PanelBox {
   readonly Y: (value: number) => number;
 }
 
+/** What a panel says ("Q(t): ✓ continuous") and where its verdict went (canvas px). */
+export interface PanelVerdict {
+  readonly said: string;
+  readonly box: Box;
+}
+
 /**
- * The three panels and the shared t axis on a `width` × `height` canvas; returns what each
- * panel says ("Q(t): ✓ continuous"), for the page to keep beside the (hidden) canvas.
+ * The three panels and the shared t axis on a `width` × `height` canvas, the verdicts' widths
+ * by `measure`; returns what each panel says, for the page to keep beside the (hidden) canvas.
  */
 export function drawDerivativePlots(
   pen: Pen,
@@ -106,7 +115,8 @@ export function drawDerivativePlots(
   height: number,
   th: Theme,
   v: DerivativePlotsValues,
-): string[] {
+  measure: TextWidth,
+): PanelVerdict[] {
   const n = v.curves.count;
   if (n === 0) return [];
   pen.fillStyle = th.background;
@@ -123,17 +133,18 @@ export function drawDerivativePlots(
     x1: width - layout.right,
     plotWidth,
     samples: plotSamples(n, plotWidth),
+    measure,
   };
   const verdicts = PANELS.map((panel, p) => {
     const y0 = layout.top + p * (layout.panelHeight + layout.gap);
-    return `${panel.short}: ${drawPanel(plots, panel, y0, y0 + layout.panelHeight)}`;
+    return drawPanel(plots, panel, y0, y0 + layout.panelHeight);
   });
   drawTAxis(plots, layout);
   return verdicts;
 }
 
 /** One derivative's panel; returns its verdict. */
-function drawPanel(plots: Plots, panel: Panel, y0: number, y1: number): string {
+function drawPanel(plots: Plots, panel: Panel, y0: number, y1: number): PanelVerdict {
   const { pen, th, v, n } = plots;
   const order = panel.order;
   const { min, max } = panelRange(plots, order);
@@ -144,9 +155,9 @@ function drawPanel(plots: Plots, panel: Panel, y0: number, y1: number): string {
   drawComponents(plots, box, order);
   if (n <= 64) drawJointMarks(plots, box, order);
   const verdict = verdictOf(v.reports, order, n);
-  drawTitleAndVerdict(plots, panel, box, verdict);
+  const placed = drawTitleAndVerdict(plots, panel, box, verdict);
   drawCursorValues(plots, box, order);
-  return verdict;
+  return { said: `${panel.short}: ${verdict}`, box: placed };
 }
 
 const value = new Float64Array(2);
@@ -327,27 +338,42 @@ function drawJointMarks({ pen, th, v, X }: Plots, { Y }: PanelBox, order: Order)
   pen.restore();
 }
 
-/** The title, and whether this derivative is continuous: text and mark, not colour alone. */
-function drawTitleAndVerdict(plots: Plots, panel: Panel, { y0 }: PanelBox, verdict: string): void {
-  const { pen, th } = plots;
+/**
+ * The title, and whether this derivative is continuous: text and mark, not colour alone. The
+ * verdict goes where no line runs (verdictPlace.ts), on a backing box; returns that box.
+ */
+function drawTitleAndVerdict(
+  plots: Plots,
+  panel: Panel,
+  { y0, y1, Y }: PanelBox,
+  verdict: string,
+): Box {
+  const { pen, th, measure } = plots;
   const titleFont = `600 ${th.fontSize}px ${th.fontFamily}`;
   // Narrow plots (phones) keep the short names, so the verdict on the right stays clear.
   const title = plots.plotWidth < 30 * th.fontSize ? panel.short : panel.title;
   haloText(pen, title, plots.x0 + 6, y0 + th.fontSize + 5, th.label, th.background, titleFont);
-  // The verdict on a backing box at the panel's top right (a rough width suffices).
-  const w = verdict.length * th.fontSize * 0.6;
-  const box = { x: plots.x1 - w - 8, y: y0 + 2, w: w + 6, h: th.fontSize + 6 };
+  const { n, plotWidth } = plots;
+  const spot = placeVerdict(
+    measure(verdict, titleFont) + 6,
+    th.fontSize + 6,
+    { x0: plots.x0, x1: plots.x1, y0, y1 },
+    plots.x0 + 6 + measure(title, titleFont),
+    (box) =>
+      curvePixelsIn(plots.v.curves, box, { n, left: plots.x0, plotWidth, order: panel.order, Y }),
+  );
   pen.save();
   pen.font = titleFont;
-  pen.textAlign = 'right';
+  pen.textAlign = 'left';
   pen.textBaseline = 'top';
   pen.fillStyle = th.background;
   pen.globalAlpha = 0.85;
-  pen.fillRect(box.x, box.y, box.w, box.h);
+  pen.fillRect(spot.x, spot.y, spot.w, spot.h);
   pen.globalAlpha = 1;
   pen.fillStyle = verdict.startsWith('✓') ? th.label : th.curve;
-  pen.fillText(verdict, box.x + box.w - 3, box.y + 3);
+  pen.fillText(verdict, spot.x + 3, spot.y + 3);
   pen.restore();
+  return spot;
 }
 
 /** The cursor's values in this panel: x and y at t, in the colour of t's segment. */

@@ -6,15 +6,15 @@
  */
 import './foldPanel.css';
 import { h } from '../kit/dom';
-import { settings } from '../kit/settings';
+import type { FigureTheme } from '../kit/figureTheme';
 import { appendTexText } from '../kit/texText';
 
 /** Screens at least this tall, in the normal setting, show every panel open (1920×1080 and up). */
 export const TALL_SCREEN = '(min-height: 1000px)';
 
 /** Whether a scene's secondary panels should start open: a tall screen, normal type. */
-export function roomForEverything(): boolean {
-  return window.matchMedia(TALL_SCREEN).matches && !settings().projector;
+export function roomForEverything(theme: FigureTheme): boolean {
+  return window.matchMedia(TALL_SCREEN).matches && !theme.projector();
 }
 
 export interface FoldOptions {
@@ -32,7 +32,8 @@ export function foldPanel(panel: HTMLElement, options: FoldOptions): HTMLDetails
   const summary = h('summary', { class: 'part-title fold-title' });
   if (options.title !== undefined) {
     own?.remove();
-    appendTexText(summary, options.title);
+    // One flex item for the words and their formulas, so they flow (and wrap) as one line.
+    summary.append(appendTexText(h('span', { class: 'fold-label' }), options.title));
   } else if (own) {
     // The live title (say "… at t = 0.3") keeps updating inside the summary.
     own.classList.remove('part-title');

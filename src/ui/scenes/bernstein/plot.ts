@@ -14,8 +14,8 @@ import type { Pen } from '../../../render/pen';
 import { createSurface } from '../../../render/surface';
 import { Disposer, h } from '../../kit/dom';
 import { registerFigurePart } from '../../kit/exportSources';
-import { onSettingsChange, theme } from '../../kit/settings';
-import { moveValue, sliderMove } from '../../kit/sliderKeys';
+import type { FigureTheme } from '../../kit/figureTheme';
+import { scrubT } from '../../parts/plotScrub';
 import type { Store } from '../../kit/store';
 import type { BernsteinState } from './state';
 
@@ -25,7 +25,10 @@ export interface BernsteinPlot {
   destroy(): void;
 }
 
-export function createBernsteinPlot(store: Store<BernsteinState>): BernsteinPlot {
+export function createBernsteinPlot(
+  store: Store<BernsteinState>,
+  figureTheme: FigureTheme,
+): BernsteinPlot {
   const disposer = new Disposer();
   const canvas = h('canvas', { class: 'plot-canvas', 'aria-hidden': 'true' });
   const cursor = h('div', {
@@ -42,7 +45,7 @@ export function createBernsteinPlot(store: Store<BernsteinState>): BernsteinPlot
   // Drawn at the canvas's own size: the layout below reads it from the surface.
   registerFigurePart(canvas, {
     size: () => ({ width: surface.width, height: surface.height }),
-    draw: (pen) => draw(pen, theme(), store.get()),
+    draw: (pen) => draw(pen, figureTheme.current(), store.get()),
   });
 
   const layout = (th: Theme): PlotBox => bernsteinPlotBox(surface.width, surface.height, th);
@@ -50,7 +53,7 @@ export function createBernsteinPlot(store: Store<BernsteinState>): BernsteinPlot
   function render(): void {
     if (surface.width < 2) return;
     const s = store.get();
-    const th = theme();
+    const th = figureTheme.current();
     const pen = surface.clear();
     draw(pen, th, s);
     const values = Array.from({ length: s.n + 1 }, (_, i) => formatDecimal(bernstein(s.n, i, s.t)));
@@ -63,60 +66,39 @@ export function createBernsteinPlot(store: Store<BernsteinState>): BernsteinPlot
     drawBernsteinPlot(pen, surface.width, surface.height, th, v);
   }
 
-  // Pointer: drag sets t; hovering picks the function under the pointer.
-  let dragging = -1;
+  // Pointer: a drag sets t (the one scrubber of every plot); hovering picks the function under it.
   let rect = { left: 0, top: 0 };
-  const tAt = (clientX: number): number => {
-    const { x0, x1 } = layout(theme());
-    return Math.min(1, Math.max(0, (clientX - rect.left - x0) / (x1 - x0)));
-  };
-  const setT = (clientX: number): void => {
-    const t = Math.round(tAt(clientX) * 1000) / 1000;
-    store.set((s) => ({ ...s, t }));
-  };
+  const scrub = scrubT(disposer, {
+    stage: element,
+    cursor,
+    tAt(x) {
+      const { x0, x1 } = layout(figureTheme.current());
+      return (x - x0) / (x1 - x0);
+    },
+    tMax: () => 1,
+    setT: (next) => store.set((s) => ({ ...s, t: next(s.t) })),
+  });
   function pick(clientX: number, clientY: number): number | undefined {
     const { n, stacked } = store.get();
-    const th = theme();
-    return bernsteinAt(layout(th), th, { n, stacked }, tAt(clientX), clientY - rect.top);
+    const th = figureTheme.current();
+    const t = Math.min(
+      1,
+      Math.max(0, (clientX - rect.left - layout(th).x0) / (layout(th).x1 - layout(th).x0)),
+    );
+    return bernsteinAt(layout(th), th, { n, stacked }, t, clientY - rect.top);
   }
-  disposer.listen(element, 'pointerdown', (e) => {
-    const ev = e as PointerEvent;
-    if (ev.button !== 0) return;
-    dragging = ev.pointerId;
-    element.setPointerCapture(ev.pointerId);
-    const r = element.getBoundingClientRect();
-    rect = { left: r.left, top: r.top };
-    cursor.focus({ preventScroll: true });
-    setT(ev.clientX);
-  });
   disposer.listen(element, 'pointermove', (e) => {
     const ev = e as PointerEvent;
-    if (ev.pointerId === dragging) {
-      setT(ev.clientX);
-      return;
-    }
-    if (ev.pointerType === 'touch') return;
+    if (scrub.dragging() || ev.pointerType === 'touch') return;
     const r = element.getBoundingClientRect();
     rect = { left: r.left, top: r.top };
     const hover = pick(ev.clientX, ev.clientY);
     if (hover !== store.get().hover) store.set((s) => ({ ...s, hover }));
   });
-  const stop = (e: Event): void => {
-    if ((e as PointerEvent).pointerId === dragging) dragging = -1;
-  };
-  disposer.listen(element, 'pointerup', stop);
-  disposer.listen(element, 'pointercancel', stop);
-  disposer.listen(element, 'lostpointercapture', stop);
   disposer.listen(element, 'pointerleave', () => {
     if (store.get().hover !== undefined) store.set((s) => ({ ...s, hover: undefined }));
   });
-  disposer.listen(cursor, 'keydown', (e) => {
-    const move = sliderMove(e as KeyboardEvent);
-    if (!move) return;
-    e.preventDefault();
-    store.set((s) => ({ ...s, t: moveValue(move, s.t, 0, 1) }));
-  });
-  disposer.add(onSettingsChange(() => render()));
+  disposer.add(figureTheme.onChange(() => render()));
 
   return {
     element,

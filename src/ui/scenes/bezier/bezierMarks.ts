@@ -4,7 +4,7 @@
  * render/pictures/bezierMarks.ts, as are de Casteljau's levels at t.
  */
 import type { GeometryVector, Vec2 } from '../../../math';
-import { add, scale, sub } from '../../../math';
+import { add, formatPoint, scale, sub } from '../../../math';
 import type { Camera } from '../../../render/camera';
 import type { Theme } from '../../../render/palette';
 import { GEOMETRY_COLORS } from '../../../render/palette';
@@ -12,7 +12,6 @@ import type { Pen } from '../../../render/pen';
 import type { TangentMark } from '../../../render/pictures/bezierMarks';
 import { drawTangentMarkLabels, drawTangentMarks } from '../../../render/pictures/bezierMarks';
 import { textWidth } from '../../kit/textWidth';
-import { fmtPoint } from '../../parts/plane';
 
 export { drawDeCasteljau } from '../../../render/pictures/bezierMarks';
 
@@ -58,7 +57,7 @@ function tangentMarks(g: GeometryVector, length: TangentLength): TangentMark[] {
   return tangentArrows(g, length).map((a) => ({
     from: a.from,
     to: a.to,
-    label: `${a.name} = ${fmtPoint(a.vector)}`,
+    label: `${a.name} = ${formatPoint(a.vector)}`,
   }));
 }
 

@@ -4,7 +4,7 @@
  * a derivative row is an arrow leaving the curve at Q(t). Singular sets draw no curve.
  */
 import type { Matrix, Vec2 } from '../../../math';
-import { evaluate, velocity } from '../../../math';
+import { evaluate, formatPoint, velocity } from '../../../math';
 import type { Camera } from '../../../render/camera';
 import { roomAround } from '../../../render/camera';
 import type { Theme } from '../../../render/palette';
@@ -13,8 +13,8 @@ import type { RowVector } from '../../../render/pictures/basisCurve';
 import { drawBasisCurve, drawNoCurve } from '../../../render/pictures/basisCurve';
 import { Disposer, h } from '../../kit/dom';
 import type { PlaneHandle } from '../../parts/plane';
-import { createPlane, fmtPoint } from '../../parts/plane';
-import { theme } from '../../kit/settings';
+import { createPlane } from '../../parts/plane';
+import type { FigureTheme } from '../../kit/figureTheme';
 import type { Store } from '../../kit/store';
 import { hasSlideRow, slotDerivative, slotHandleLabel, slotLabel, slotT } from './constraintSet';
 import type { ConstraintsState } from './state';
@@ -29,11 +29,11 @@ export interface BasisCurve {
 /** The figure in words: each geometry row with its constraint, and Q at t = 0, ½ and 1. */
 export function describeBasisCurve(s: ConstraintsState): string {
   const rows = s.geometry
-    .map((g, i) => `G${i + 1} = ${slotLabel(s.slots[i as 0])} = ${fmtPoint(g)}`)
+    .map((g, i) => `G${i + 1} = ${slotLabel(s.slots[i as 0])} = ${formatPoint(g)}`)
     .join(', ');
   const d = derive(s);
   if (!d.c) return `${rows}. No curve: these constraints do not determine one.`;
-  const q = (t: number): string => fmtPoint(evaluate(d.c!, t) as unknown as Vec2);
+  const q = (t: number): string => formatPoint(evaluate(d.c!, t));
   return `The curve of your basis with ${rows}. Q(0) = ${q(0)}, Q(1/2) = ${q(0.5)}, Q(1) = ${q(1)}.`;
 }
 
@@ -45,19 +45,19 @@ function realTangent(c: Matrix): { from: Vec2; to: Vec2 } {
 }
 
 /** A handle per geometry row: a value row's point, a derivative row's arrow tip. */
-function rowHandles(s: ConstraintsState): PlaneHandle[] {
+function rowHandles(s: ConstraintsState, th: Theme): PlaneHandle[] {
   return figureHandles(s).map((hd) => {
     const slot = s.slots[hd.row as 0];
     const g = s.geometry[hd.row as 0];
     return {
       label: slotHandleLabel(slot),
       position: hd.position,
-      color: theme().geometry[hd.row] ?? '#333',
+      color: th.geometry[hd.row] ?? '#333',
       shape: hd.kind === 'vector' ? 'tangent' : 'point',
       description:
         hd.kind === 'vector'
-          ? `G${hd.row + 1} = ${slotLabel(slot)} = ${fmtPoint(g)}, a vector: the arrow's tip`
-          : `G${hd.row + 1} = ${slotLabel(slot)} at ${fmtPoint(g)}`,
+          ? `G${hd.row + 1} = ${slotLabel(slot)} = ${formatPoint(g)}, a vector: the arrow's tip`
+          : `G${hd.row + 1} = ${slotLabel(slot)} at ${formatPoint(g)}`,
     };
   });
 }
@@ -107,14 +107,15 @@ function legendText(s: ConstraintsState): string {
   return parts.join(' ');
 }
 
-export function createBasisCurve(store: Store<ConstraintsState>): BasisCurve {
+export function createBasisCurve(store: Store<ConstraintsState>, theme: FigureTheme): BasisCurve {
   const disposer = new Disposer();
   const legend = h('p', { class: 'curve-legend' });
   let dragAnchor: Vec2 | undefined;
 
   const plane = createPlane({
+    theme,
     label: 'The curve of your basis: drag the geometry rows, or focus one and use the arrow keys',
-    handles: () => rowHandles(store.get()),
+    handles: () => rowHandles(store.get(), theme.current()),
     describe: () => describeBasisCurve(store.get()),
     beginDrag(index) {
       const before = store.get();
@@ -137,7 +138,7 @@ export function createBasisCurve(store: Store<ConstraintsState>): BasisCurve {
     },
     announce(index) {
       const s = store.get();
-      return `G${index + 1}, ${slotLabel(s.slots[index as 0])}, moved to ${fmtPoint(s.geometry[index as 0])}`;
+      return `G${index + 1}, ${slotLabel(s.slots[index as 0])}, moved to ${formatPoint(s.geometry[index as 0])}`;
     },
   });
 

@@ -5,17 +5,17 @@
  */
 import type { RationalMatrix } from '../../../math';
 import { blendingPolynomials, sampleBlending, toNumbers } from '../../../math';
+import type { Theme } from '../../../render/palette';
 import { GEOMETRY_DASH_NAMES } from '../../../render/palette';
 import { drawBasisPlot } from '../../../render/plots/basisPlot';
 import type { Pen } from '../../../render/pen';
 import { createSurface } from '../../../render/surface';
-import { colorTex } from '../../../tex/matrixTex';
-import { polynomialTex } from '../../../tex/polynomialTex';
+import { blendingFunctionTex } from '../../../tex/blendingTex';
 import { Disposer, h } from '../../kit/dom';
 import { registerFigurePart } from '../../kit/exportSources';
 import { renderTex } from '../../kit/katexView';
 import { lineSwatch } from '../../parts/lineSwatch';
-import { onSettingsChange, theme } from '../../kit/settings';
+import type { FigureTheme } from '../../kit/figureTheme';
 import type { Store } from '../../kit/store';
 import { slotLabel, slotT } from './constraintSet';
 import type { ConstraintsState } from './state';
@@ -30,12 +30,12 @@ const SAMPLES = 121;
 const TITLE = 'Your blending functions B(t) = T(t)·M';
 
 /** A legend line per function: its line, B_j(t) in TeX, and whose weight it is. */
-function legendItems(s: ConstraintsState, m: RationalMatrix): HTMLElement[] {
+function legendItems(s: ConstraintsState, m: RationalMatrix, th: Theme): HTMLElement[] {
   return blendingPolynomials(m).map((p, j) => {
     // The scheme's own colours, as the curves have: the legend is built again when it changes.
-    const color = theme().geometry[j]!;
+    const color = th.geometry[j]!;
     const formula = h('span', { class: 'legend-formula' });
-    renderTex(formula, `${colorTex(`B_{${j + 1}}`, color)}(t) = ${polynomialTex(p)}`);
+    renderTex(formula, blendingFunctionTex(j, p, color));
     const what = h('span', {
       class: 'legend-value',
       text: `weight of G${j + 1} = ${slotLabel(s.slots[j as 0])}`,
@@ -50,7 +50,7 @@ function legendItems(s: ConstraintsState, m: RationalMatrix): HTMLElement[] {
   });
 }
 
-export function createBasisPlot(store: Store<ConstraintsState>): BasisPlot {
+export function createBasisPlot(store: Store<ConstraintsState>, theme: FigureTheme): BasisPlot {
   const disposer = new Disposer();
   const canvas = h('canvas', { class: 'plot-canvas', 'aria-hidden': 'true' });
   const stage = h('div', { class: 'plot-stage cs-plot-stage' }, canvas);
@@ -89,7 +89,7 @@ export function createBasisPlot(store: Store<ConstraintsState>): BasisPlot {
     legend.replaceChildren();
     stage.hidden = !m;
     empty.hidden = !!m;
-    if (m) legend.append(...legendItems(s, m));
+    if (m) legend.append(...legendItems(s, m, theme.current()));
   }
 
   function draw(): void {
@@ -117,7 +117,7 @@ export function createBasisPlot(store: Store<ConstraintsState>): BasisPlot {
     // The constraints' t, each once: where the basis was told something.
     const ts = [...new Map(s.slots.map((x) => [slotT(x).toString(), slotT(x)])).values()];
     const blending = sampleBlending(toNumbers(inverse), SAMPLES);
-    drawBasisPlot(pen, width, height, theme(), { blending, ts });
+    drawBasisPlot(pen, width, height, theme.current(), { blending, ts });
   }
 
   disposer.add(
@@ -126,7 +126,7 @@ export function createBasisPlot(store: Store<ConstraintsState>): BasisPlot {
     }),
   );
   disposer.add(
-    onSettingsChange(() => {
+    theme.onChange(() => {
       // The legend's TeX carries the colours of the scheme: build it again.
       shownInverse = undefined;
       draw();

@@ -4,15 +4,15 @@
  * steps of t so speed can be seen standing still, and the point Q(t) with its velocity.
  */
 import type { Vec2 } from '../../../math';
-import { formatDecimal } from '../../../math';
+import { formatDecimal, formatPoint } from '../../../math';
 import type { Camera } from '../../../render/camera';
 import { screenToWorld } from '../../../render/camera';
 import type { ChainPicture } from '../../../render/pictures/chain';
 import { BEAD_STEP, drawChain, drawZoomHint } from '../../../render/pictures/chain';
 import { h } from '../../kit/dom';
 import type { Plane } from '../../parts/plane';
-import { createPlane, fmtPoint } from '../../parts/plane';
-import { theme } from '../../kit/settings';
+import { createPlane } from '../../parts/plane';
+import type { FigureTheme } from '../../kit/figureTheme';
 import type { Store } from '../../kit/store';
 import type { ChainCurves } from './chainCurves';
 import { ChainHandles, MAX_EDITABLE_SEGMENTS } from './chainHandles';
@@ -33,6 +33,8 @@ export interface ChainFigure {
 export interface ChainFigureOptions {
   /** What the live region adds after "P3 moved to (x, y).": the joint's levels. */
   describeJoint(): string;
+  /** The scheme the figure draws in (the scene's). */
+  readonly theme: FigureTheme;
 }
 
 const LEGENDS: Record<ChainState['basis'], string> = {
@@ -54,10 +56,11 @@ export function createChainFigure(
   const stage: { plane?: Plane } = {};
 
   const plane = createPlane({
+    theme: options.theme,
     label:
       'Joined segments: drag any control point, or focus one with Tab and move it with the arrow keys',
     handles() {
-      chainHandles.sync(store.get(), stage.plane?.camera(), theme());
+      chainHandles.sync(store.get(), stage.plane?.camera(), options.theme.current());
       return chainHandles.handles;
     },
     moveHandle(index, to) {
@@ -77,7 +80,7 @@ export function createChainFigure(
     announce(index) {
       const hd = chainHandles.handles[index];
       if (!hd) return '';
-      return `${hd.label} moved to ${fmtPoint(hd.position)}. ${options.describeJoint()}`;
+      return `${hd.label} moved to ${formatPoint(hd.position)}. ${options.describeJoint()}`;
     },
   });
 
@@ -162,7 +165,7 @@ export function describeChain(s: ChainState, curves: ChainCurves, joint: string)
       .slice(0, n)
       .map(
         (g, k) =>
-          `segment ${k + 1}: ${g.map((p, r) => `${rowLabel(s.basis, k, r)} = ${fmtPoint(p)}`).join(', ')}`,
+          `segment ${k + 1}: ${g.map((p, r) => `${rowLabel(s.basis, k, r)} = ${formatPoint(p)}`).join(', ')}`,
       );
     parts.push(rows.join('; '));
   }
@@ -170,7 +173,7 @@ export function describeChain(s: ChainState, curves: ChainCurves, joint: string)
   if (n > 0) {
     const { segment, u } = locate(s.t, n);
     curves.at(segment, u, 0, described);
-    text += ` Q(${formatDecimal(s.t)}) = ${fmtPoint([described[0]!, described[1]!])}, on segment ${segment + 1} at its own t = ${formatDecimal(u)}.`;
+    text += ` Q(${formatDecimal(s.t)}) = ${formatPoint(described)}, on segment ${segment + 1} at its own t = ${formatDecimal(u)}.`;
   }
   return text;
 }

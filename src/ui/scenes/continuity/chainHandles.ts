@@ -5,12 +5,12 @@
  * be told apart anyway (zoom in to edit them).
  */
 import type { GeometryVector } from '../../../math';
+import { formatPoint } from '../../../math';
 import type { Camera } from '../../../render/camera';
 import { screenToWorld } from '../../../render/camera';
 import type { Theme } from '../../../render/palette';
 import { JOINT_COLOR, segmentColor } from '../../../render/pictures/chain';
 import type { PlaneHandle } from '../../parts/plane';
-import { fmtPoint } from '../../parts/plane';
 import type { ChainState, HandleRef } from './chainState';
 import { firstHandleOf, handleLabel, handlePosition, handleRefs } from './chainState';
 
@@ -90,10 +90,10 @@ export class ChainHandles {
         color: ref.joint >= 0 ? JOINT_COLOR : segmentColor(k, th),
         shape: tangent ? 'tangent' : 'point',
         description: tangent
-          ? `Tangent ${label} = ${fmtPoint(g[ref.row as 0])}, handle`
+          ? `Tangent ${label} = ${formatPoint(g[ref.row as 0])}, handle`
           : ref.joint >= 0
-            ? `Joint ${label} at ${fmtPoint(position)}`
-            : `${label} at ${fmtPoint(position)}`,
+            ? `Joint ${label} at ${formatPoint(position)}`
+            : `${label} at ${formatPoint(position)}`,
       });
     }
     return out;

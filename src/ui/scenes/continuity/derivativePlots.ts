@@ -3,17 +3,17 @@
  * (drawn by render/plots/derivativePlots.ts), with their legend and a readout of the values at
  * t. Drag on the plots (or use the arrow keys) to move t.
  */
-import { formatDecimal } from '../../../math';
+import { formatDecimal, formatPoint } from '../../../math';
 import type { Theme } from '../../../render/palette';
 import type { Pen } from '../../../render/pen';
 import { derivativePlotsLayout, drawDerivativePlots } from '../../../render/plots/derivativePlots';
 import { createSurface } from '../../../render/surface';
 import { Disposer, h } from '../../kit/dom';
 import { registerFigurePart } from '../../kit/exportSources';
-import { fmtPoint } from '../../parts/plane';
 import { scrubT } from '../../parts/plotScrub';
-import { onSettingsChange, theme } from '../../kit/settings';
+import type { FigureTheme } from '../../kit/figureTheme';
 import type { Store } from '../../kit/store';
+import { textWidth } from '../../kit/textWidth';
 import type { ChainCurves } from './chainCurves';
 import type { ChainState } from './chainState';
 import { locate } from './chainState';
@@ -49,18 +49,19 @@ const value: [number, number] = [0, 0];
 /** The values the cursor reads, in words: Q, Q′, the speed and Q″ at t. */
 function readoutText(t: number, segment: number, u: number, curves: ChainCurves): string {
   curves.at(segment, u, 0, value);
-  const q = fmtPoint(value);
+  const q = formatPoint(value);
   curves.at(segment, u, 1, value);
-  const v = fmtPoint(value);
+  const v = formatPoint(value);
   const speed = formatDecimal(Math.hypot(value[0], value[1]));
   curves.at(segment, u, 2, value);
-  const a = fmtPoint(value);
+  const a = formatPoint(value);
   return `At t = ${formatDecimal(t)} (segment ${segment + 1}, u = ${formatDecimal(u)}): Q = ${q}, Q′ = ${v}, |Q′| = ${speed}, Q″ = ${a}.`;
 }
 
 export function createDerivativePlots(
   store: Store<ChainState>,
   curves: ChainCurves,
+  figureTheme: FigureTheme,
 ): DerivativePlots {
   const disposer = new Disposer();
   const canvas = h('canvas', { class: 'plot-canvas', 'aria-hidden': 'true' });
@@ -97,16 +98,23 @@ export function createDerivativePlots(
     const s = store.get();
     const n = curves.count;
     if (n === 0) return;
-    const verdicts = drawDerivativePlots(pen, surface.width, surface.height, theme(), {
+    const values = {
       curves,
       reports: jointReports(s.basis, s.segments),
       t: s.t,
       at: locate(s.t, n),
-    });
+    };
+    const th = figureTheme.current();
+    const verdicts = drawDerivativePlots(pen, surface.width, surface.height, th, values, textWidth);
     // What each panel says, for tests and for authors checking a state (the canvas is hidden
     // from screen readers, whose words come from the badges and the table).
-    const said = verdicts.join('; ');
+    const said = verdicts.map((v) => v.said).join('; ');
     if (stage.dataset.verdicts !== said) stage.dataset.verdicts = said;
+    // And where each verdict was placed (canvas px: x,y,w,h), for the test that no line crosses it.
+    const placed = verdicts
+      .map(({ box }) => [box.x, box.y, box.w, box.h].map((v) => Math.round(v)).join(','))
+      .join(';');
+    if (canvas.dataset.verdictBoxes !== placed) canvas.dataset.verdictBoxes = placed;
   }
 
   function show(s: ChainState): void {
@@ -126,13 +134,13 @@ export function createDerivativePlots(
     stage,
     cursor,
     tAt(x) {
-      const { left, right } = layout(theme());
+      const { left, right } = layout(figureTheme.current());
       return ((x - left) / (surface.width - left - right)) * store.get().segments.length;
     },
     tMax: () => store.get().segments.length,
     setT: (next) => store.set((s) => ({ ...s, playing: false, t: next(s.t) })),
   });
-  disposer.add(onSettingsChange(() => draw()));
+  disposer.add(figureTheme.onChange(() => draw()));
 
   show(store.get());
   return {

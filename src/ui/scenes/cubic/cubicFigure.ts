@@ -3,13 +3,14 @@
  * (render/pictures/cubicChain.ts), a handle at each tip, its legend and its words.
  */
 import type { Vec2 } from '../../../math';
-import { evaluate, formatDecimal, sampleCurve, velocity } from '../../../math';
+import { evaluate, formatDecimal, formatPoint, sampleCurve, velocity } from '../../../math';
 import { roomAround } from '../../../render/camera';
+import type { Theme } from '../../../render/palette';
 import { drawCubicPicture } from '../../../render/pictures/cubicChain';
 import { Disposer, h } from '../../kit/dom';
 import type { PlaneHandle } from '../../parts/plane';
-import { createPlane, fmtPoint } from '../../parts/plane';
-import { theme } from '../../kit/settings';
+import { createPlane } from '../../parts/plane';
+import type { FigureTheme } from '../../kit/figureTheme';
 import type { Store } from '../../kit/store';
 import type { CubicState } from './state';
 import { CHAIN, ROW_NAMES, chainTips, moveTip, weightedTips } from './state';
@@ -28,30 +29,30 @@ const SAMPLES = 201;
 const rowOf = (c: CubicState['c'], i: number): Vec2 => [c[i]?.[0] ?? 0, c[i]?.[1] ?? 0];
 
 /** A handle at each link's tip, in the colour of its row: d's a disc, the others diamonds. */
-function tipHandles(c: CubicState['c']): PlaneHandle[] {
+function tipHandles(c: CubicState['c'], th: Theme): PlaneHandle[] {
   return chainTips(c).map((position, link) => {
     const i = CHAIN[link] ?? 3;
     return {
       label: TIP_LABELS[link]!,
       position,
-      color: theme().geometry[i] ?? '#333',
+      color: th.geometry[i] ?? '#333',
       shape: link === 0 ? 'point' : 'tangent',
       description:
         link === 0
-          ? `d = Q(0) at ${fmtPoint(position)}`
-          : `Tip of ${ROW_NAMES[i]} = ${fmtPoint(rowOf(c, i))}, at ${fmtPoint(position)}`,
+          ? `d = Q(0) at ${formatPoint(position)}`
+          : `Tip of ${ROW_NAMES[i]} = ${formatPoint(rowOf(c, i))}, at ${formatPoint(position)}`,
     };
   });
 }
 
 /** The figure in words: the rows of C and Q(t). */
 function describeCubic(s: CubicState): string {
-  const rows = ROW_NAMES.map((n, i) => `${n} = ${fmtPoint(rowOf(s.c, i))}`);
+  const rows = ROW_NAMES.map((n, i) => `${n} = ${formatPoint(rowOf(s.c, i))}`);
   const q = evaluate(s.c, s.t) as unknown as Vec2;
-  return `Cubic in the power basis with rows ${rows.join(', ')}. Q(${formatDecimal(s.t)}) = ${fmtPoint(q)}.`;
+  return `Cubic in the power basis with rows ${rows.join(', ')}. Q(${formatDecimal(s.t)}) = ${formatPoint(q)}.`;
 }
 
-export function createCubicFigure(store: Store<CubicState>): CubicFigure {
+export function createCubicFigure(store: Store<CubicState>, theme: FigureTheme): CubicFigure {
   const disposer = new Disposer();
   const samples = new Float64Array(SAMPLES * 2);
   let sampled: CubicState['c'] | undefined;
@@ -64,9 +65,10 @@ export function createCubicFigure(store: Store<CubicState>): CubicFigure {
   };
 
   const plane = createPlane({
+    theme,
     label:
       'The cubic Q(t) = T·C: drag the tips of the rows d, c, b, a, or focus one and use the arrow keys',
-    handles: () => tipHandles(store.get().c),
+    handles: () => tipHandles(store.get().c, theme.current()),
     beginDrag() {
       const before = store.get().c;
       return () => store.set((s) => ({ ...s, c: before }));
@@ -98,7 +100,7 @@ export function createCubicFigure(store: Store<CubicState>): CubicFigure {
       return [...pts, ...roomAround(pts, 0.08)];
     },
     announce: (link) =>
-      `${ROW_NAMES[CHAIN[link] ?? 3]} is now ${fmtPoint(rowOf(store.get().c, CHAIN[link] ?? 3))}`,
+      `${ROW_NAMES[CHAIN[link] ?? 3]} is now ${formatPoint(rowOf(store.get().c, CHAIN[link] ?? 3))}`,
     describe: () => describeCubic(store.get()),
   });
 

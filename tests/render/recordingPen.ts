@@ -5,12 +5,11 @@
  * are render/penState.ts's, as SvgPen's are; `depth` counts the saves not yet restored.
  *
  * It also keeps every call in order with the style at that moment (`calls('fillText')`,
- * `{ op, args, style }`), the shape of the plane branch's tests/render/recordingPen.ts, so
- * one recording pen can serve both kinds of test.
+ * `{ op, args, style }`), for tests that ask what was drawn in which order.
  */
-import type { Pen } from '../../../src/render/pen';
-import type { PenStyle } from '../../../src/render/penState';
-import { PenState } from '../../../src/render/penState';
+import type { Pen } from '../../src/render/pen';
+import type { PenStyle } from '../../src/render/penState';
+import { PenState } from '../../src/render/penState';
 
 type Point = readonly [number, number];
 
@@ -204,7 +203,7 @@ export class RecordingPen extends PenState implements Pen {
   }
 }
 
-/** A new recording pen (the plane branch's tests make theirs so). */
+/** A new recording pen. */
 export const recordingPen = (): RecordingPen => new RecordingPen();
 
 /** Distance from `p` to the nearest point of a polyline. */
