@@ -14,7 +14,7 @@ import { blendingLegendTex } from '../../tex/blendingTex';
 import type { CurveFigureState } from './curveState';
 import { Disposer, h } from '../kit/dom';
 import { registerFigurePart } from '../kit/exportSources';
-import { scrubT } from './plotScrub';
+import { plotCursor, scrubT, showCursorValue } from './plotScrub';
 import { renderTex } from '../kit/katexView';
 import { lineSwatch } from './lineSwatch';
 import type { FigureTheme } from '../kit/figureTheme';
@@ -63,6 +63,25 @@ function fillLegend(legend: HTMLElement, id: BasisId, colors: readonly string[])
   });
 }
 
+/** The plot's part of the page: its title, the canvas with its t cursor, the legend. */
+function plotElements() {
+  const title = h('h3', { class: 'part-title' });
+  const canvas = h('canvas', { class: 'plot-canvas', 'aria-hidden': 'true' });
+  const cursor = plotCursor('t on the blending plot', 1);
+  const stage = h('div', { class: 'plot-stage' }, canvas, cursor);
+  const legend = h('ul', { class: 'plot-legend' });
+  const element = h('section', { class: 'part blending-plot' }, title, stage, legend);
+  return { element, title, canvas, cursor, stage, legend };
+}
+
+/** The weights at t, in the legend and on the cursor for screen readers. */
+function showWeights(legendValues: HTMLElement[], cursor: HTMLElement, id: BasisId, t: number) {
+  const values = blendingValues(basis(id).matrix, t);
+  legendValues.forEach((el, j) => (el.textContent = `= ${formatDecimal(values[j] ?? NaN)}`));
+  const weights = values.map(formatDecimal).join(', ');
+  showCursorValue(cursor, formatDecimal(t), `t = ${formatDecimal(t)}; weights ${weights}`);
+}
+
 /** The plot of one basis's blending functions; `basisOf` picks which (the figure's own, or a fixed one to compare). */
 export function createBlendingPlot(
   store: Store<CurveFigureState>,
@@ -71,25 +90,11 @@ export function createBlendingPlot(
 ): BlendingPlot {
   const disposer = new Disposer();
   const theme = (): ReturnType<FigureTheme['current']> => figureTheme.current();
-  const title = h('h3', { class: 'part-title' });
-  const canvas = h('canvas', { class: 'plot-canvas', 'aria-hidden': 'true' });
-  const cursor = h('div', {
-    class: 'plot-slider',
-    role: 'slider',
-    tabindex: 0,
-    'aria-valuemin': 0,
-    'aria-valuemax': 1,
-    'aria-label': 't on the blending plot',
-  });
-  const stage = h('div', { class: 'plot-stage' }, canvas, cursor);
-  const legend = h('ul', { class: 'plot-legend' });
-  const element = h('section', { class: 'part blending-plot' }, title, stage, legend);
+  const { element, title, canvas, cursor, stage, legend } = plotElements();
 
   let legendValues: HTMLElement[] = [];
-  let shownBasis: BasisId | undefined;
-
   // The legend exists from the start, so the figure's height is known before the first frame.
-  shownBasis = basisOf(store.get());
+  let shownBasis: BasisId | undefined = basisOf(store.get());
   rebuildLegend(shownBasis);
   const surface = createSurface(canvas, () => draw());
   disposer.add(() => surface.destroy());
@@ -115,13 +120,7 @@ export function createBlendingPlot(
     }
     const pen = surface.clear();
     drawPlot(pen, id, s.t);
-    const values = blendingValues(basis(id).matrix, s.t);
-    legendValues.forEach((el, j) => (el.textContent = `= ${formatDecimal(values[j] ?? NaN)}`));
-    cursor.setAttribute('aria-valuenow', formatDecimal(s.t));
-    cursor.setAttribute(
-      'aria-valuetext',
-      `t = ${formatDecimal(s.t)}; weights ${values.map(formatDecimal).join(', ')}`,
-    );
+    showWeights(legendValues, cursor, id, s.t);
   }
 
   function drawPlot(pen: Pen, id: BasisId, t: number): void {
@@ -145,15 +144,12 @@ export function createBlendingPlot(
     setT: (next) => store.set((s) => ({ ...s, playing: false, t: next(s.t) })),
   });
 
-  disposer.add(
-    store.subscribe((s, prev) => {
-      if (s.t !== prev.t || basisOf(s) !== basisOf(prev)) draw();
-    }),
-  );
+  const changed = (s: CurveFigureState, p: CurveFigureState): boolean =>
+    s.t !== p.t || basisOf(s) !== basisOf(p);
+  disposer.add(store.subscribe((s, p) => (changed(s, p) ? draw() : undefined)));
   disposer.add(
     figureTheme.onChange(() => {
-      // The legend's TeX carries the colours of the scheme: build it again.
-      shownBasis = undefined;
+      shownBasis = undefined; // the legend's TeX carries the scheme's colours: build it again
       draw();
     }),
   );

@@ -6,6 +6,7 @@
  * Bernstein plot.
  */
 import type { Disposer } from '../kit/dom';
+import { h } from '../kit/dom';
 import { moveValue, sliderMove } from '../kit/sliderKeys';
 
 export interface PlotScrubOptions {
@@ -63,4 +64,25 @@ export function scrubT(disposer: Disposer, options: PlotScrubOptions): PlotScrub
     options.setT((t) => moveValue(move, t, 0, options.tMax()));
   });
   return { dragging: () => dragging !== -1 };
+}
+
+/**
+ * A plot's focusable t cursor, the slider the keys move (its place and value are the plot's to
+ * set): t from 0 to `max`, or to a maximum set later (a chain's length) when `max` is undefined.
+ */
+export function plotCursor(label: string, max?: number): HTMLElement {
+  return h('div', {
+    class: 'plot-slider',
+    role: 'slider',
+    tabindex: 0,
+    'aria-valuemin': 0,
+    ...(max === undefined ? {} : { 'aria-valuemax': max }),
+    'aria-label': label,
+  });
+}
+
+/** Writes t and what the plot reads at t into its cursor, for screen readers. */
+export function showCursorValue(cursor: HTMLElement, now: string, text: string): void {
+  cursor.setAttribute('aria-valuenow', now);
+  cursor.setAttribute('aria-valuetext', text);
 }

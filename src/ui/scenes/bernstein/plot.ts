@@ -15,7 +15,7 @@ import { createSurface } from '../../../render/surface';
 import { Disposer, h } from '../../kit/dom';
 import { registerFigurePart } from '../../kit/exportSources';
 import type { FigureTheme } from '../../kit/figureTheme';
-import { scrubT } from '../../parts/plotScrub';
+import { plotCursor, scrubT, showCursorValue } from '../../parts/plotScrub';
 import type { Store } from '../../kit/store';
 import type { BernsteinState } from './state';
 
@@ -31,14 +31,7 @@ export function createBernsteinPlot(
 ): BernsteinPlot {
   const disposer = new Disposer();
   const canvas = h('canvas', { class: 'plot-canvas', 'aria-hidden': 'true' });
-  const cursor = h('div', {
-    class: 'plot-slider',
-    role: 'slider',
-    tabindex: 0,
-    'aria-valuemin': 0,
-    'aria-valuemax': 1,
-    'aria-label': 't on the Bernstein plot',
-  });
+  const cursor = plotCursor('t on the Bernstein plot', 1);
   const element = h('div', { class: 'plot-stage bern-stage' }, canvas, cursor);
   const surface = createSurface(canvas, () => render());
   disposer.add(() => surface.destroy());
@@ -57,8 +50,11 @@ export function createBernsteinPlot(
     const pen = surface.clear();
     draw(pen, th, s);
     const values = Array.from({ length: s.n + 1 }, (_, i) => formatDecimal(bernstein(s.n, i, s.t)));
-    cursor.setAttribute('aria-valuenow', formatDecimal(s.t));
-    cursor.setAttribute('aria-valuetext', `t = ${formatDecimal(s.t)}; values ${values.join(', ')}`);
+    showCursorValue(
+      cursor,
+      formatDecimal(s.t),
+      `t = ${formatDecimal(s.t)}; values ${values.join(', ')}`,
+    );
   }
 
   function draw(pen: Pen, th: Theme, s: BernsteinState): void {

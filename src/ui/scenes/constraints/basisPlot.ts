@@ -50,6 +50,21 @@ function legendItems(s: ConstraintsState, m: RationalMatrix, th: Theme): HTMLEle
   });
 }
 
+/** The plot of the basis functions M = `inverse` of the constraints in `s`. */
+function paintBasisPlot(
+  pen: Pen,
+  width: number,
+  height: number,
+  th: Theme,
+  s: ConstraintsState,
+  inverse: RationalMatrix,
+): void {
+  // The constraints' t, each once: where the basis was told something.
+  const ts = [...new Map(s.slots.map((x) => [slotT(x).toString(), slotT(x)])).values()];
+  const blending = sampleBlending(toNumbers(inverse), SAMPLES);
+  drawBasisPlot(pen, width, height, th, { blending, ts });
+}
+
 export function createBasisPlot(store: Store<ConstraintsState>, theme: FigureTheme): BasisPlot {
   const disposer = new Disposer();
   const canvas = h('canvas', { class: 'plot-canvas', 'aria-hidden': 'true' });
@@ -106,25 +121,10 @@ export function createBasisPlot(store: Store<ConstraintsState>, theme: FigureThe
     paint(pen, surface.width, surface.height, s, inverse);
   }
 
-  /** The plot of the basis functions M = `inverse` of the constraints in `s`. */
-  function paint(
-    pen: Pen,
-    width: number,
-    height: number,
-    s: ConstraintsState,
-    inverse: RationalMatrix,
-  ): void {
-    // The constraints' t, each once: where the basis was told something.
-    const ts = [...new Map(s.slots.map((x) => [slotT(x).toString(), slotT(x)])).values()];
-    const blending = sampleBlending(toNumbers(inverse), SAMPLES);
-    drawBasisPlot(pen, width, height, theme.current(), { blending, ts });
-  }
+  const paint = (pen: Pen, w: number, hgt: number, s: ConstraintsState, m: RationalMatrix): void =>
+    paintBasisPlot(pen, w, hgt, theme.current(), s, m);
 
-  disposer.add(
-    store.subscribe((s, prev) => {
-      if (s.slots !== prev.slots) draw();
-    }),
-  );
+  disposer.add(store.subscribe((s, prev) => (s.slots !== prev.slots ? draw() : undefined)));
   disposer.add(
     theme.onChange(() => {
       // The legend's TeX carries the colours of the scheme: build it again.

@@ -6,11 +6,12 @@
 import { formatDecimal, formatPoint } from '../../../math';
 import type { Theme } from '../../../render/palette';
 import type { Pen } from '../../../render/pen';
+import type { PanelVerdict } from '../../../render/plots/derivativePlots';
 import { derivativePlotsLayout, drawDerivativePlots } from '../../../render/plots/derivativePlots';
 import { createSurface } from '../../../render/surface';
 import { Disposer, h } from '../../kit/dom';
 import { registerFigurePart } from '../../kit/exportSources';
-import { scrubT } from '../../parts/plotScrub';
+import { plotCursor, scrubT, showCursorValue } from '../../parts/plotScrub';
 import type { FigureTheme } from '../../kit/figureTheme';
 import type { Store } from '../../kit/store';
 import { textWidth } from '../../kit/textWidth';
@@ -58,6 +59,20 @@ function readoutText(t: number, segment: number, u: number, curves: ChainCurves)
   return `At t = ${formatDecimal(t)} (segment ${segment + 1}, u = ${formatDecimal(u)}): Q = ${q}, Q′ = ${v}, |Q′| = ${speed}, Q″ = ${a}.`;
 }
 
+/**
+ * What each panel says, beside the canvas for tests and for authors checking a state (the
+ * canvas is hidden from screen readers, whose words come from the badges and the table), and
+ * where each verdict was placed (canvas px: x,y,w,h), for the test that no line crosses it.
+ */
+function keepVerdicts(stage: HTMLElement, canvas: HTMLElement, verdicts: PanelVerdict[]): void {
+  const said = verdicts.map((v) => v.said).join('; ');
+  if (stage.dataset.verdicts !== said) stage.dataset.verdicts = said;
+  const placed = verdicts
+    .map(({ box }) => [box.x, box.y, box.w, box.h].map((v) => Math.round(v)).join(','))
+    .join(';');
+  if (canvas.dataset.verdictBoxes !== placed) canvas.dataset.verdictBoxes = placed;
+}
+
 export function createDerivativePlots(
   store: Store<ChainState>,
   curves: ChainCurves,
@@ -65,13 +80,7 @@ export function createDerivativePlots(
 ): DerivativePlots {
   const disposer = new Disposer();
   const canvas = h('canvas', { class: 'plot-canvas', 'aria-hidden': 'true' });
-  const cursor = h('div', {
-    class: 'plot-slider',
-    role: 'slider',
-    tabindex: 0,
-    'aria-valuemin': 0,
-    'aria-label': 't on the plots',
-  });
+  const cursor = plotCursor('t on the plots');
   const stage = h('div', { class: 'plot-stage continuity-plot-stage' }, canvas, cursor);
   const legend = plotsLegend();
   const readout = h('p', { class: 'plot-readout', 'aria-live': 'off' });
@@ -106,26 +115,15 @@ export function createDerivativePlots(
     };
     const th = figureTheme.current();
     const verdicts = drawDerivativePlots(pen, surface.width, surface.height, th, values, textWidth);
-    // What each panel says, for tests and for authors checking a state (the canvas is hidden
-    // from screen readers, whose words come from the badges and the table).
-    const said = verdicts.map((v) => v.said).join('; ');
-    if (stage.dataset.verdicts !== said) stage.dataset.verdicts = said;
-    // And where each verdict was placed (canvas px: x,y,w,h), for the test that no line crosses it.
-    const placed = verdicts
-      .map(({ box }) => [box.x, box.y, box.w, box.h].map((v) => Math.round(v)).join(','))
-      .join(';');
-    if (canvas.dataset.verdictBoxes !== placed) canvas.dataset.verdictBoxes = placed;
+    keepVerdicts(stage, canvas, verdicts);
   }
 
   function show(s: ChainState): void {
     const n = s.segments.length;
     cursor.setAttribute('aria-valuemax', String(n));
-    cursor.setAttribute('aria-valuenow', String(s.t));
     const { segment, u } = locate(s.t, n);
-    cursor.setAttribute(
-      'aria-valuetext',
-      `t = ${formatDecimal(s.t)}, segment ${segment + 1} at u = ${formatDecimal(u)}`,
-    );
+    const where = `segment ${segment + 1} at u = ${formatDecimal(u)}`;
+    showCursorValue(cursor, String(s.t), `t = ${formatDecimal(s.t)}, ${where}`);
     if (curves.count > 0) readout.textContent = readoutText(s.t, segment, u, curves);
   }
 
