@@ -88,6 +88,37 @@ function recordOf(params: EmbedDialogState['params']): Record<string, string> {
   return { ...params };
 }
 
+/**
+ * What the snippet shows: a curve figure's parts (kept in `parts`, at least one), or the whole
+ * scene when there are none to choose; and the projector size. A change calls `onChange`.
+ */
+function embedOptions(
+  parts: Set<PartName> | undefined,
+  onChange: (projector: boolean) => void,
+): HTMLElement {
+  const options = h('fieldset', { class: 'embed-options' }, h('legend', { text: 'Show' }));
+  const big = h('input', { type: 'checkbox' });
+  const changed = (): void => onChange(big.checked);
+  if (parts) {
+    for (const part of PART_NAMES) {
+      const input = h('input', { type: 'checkbox' });
+      input.checked = parts.has(part);
+      input.addEventListener('change', () => {
+        if (input.checked) parts.add(part);
+        else if (parts.size > 1) parts.delete(part);
+        else input.checked = true; // a figure shows at least one part
+        changed();
+      });
+      options.append(h('label', { class: 'check' }, input, ` ${PART_LABELS[part]}`));
+    }
+  } else {
+    options.append(h('span', { class: 'embed-whole', text: 'The whole scene, as here.' }));
+  }
+  big.addEventListener('change', changed);
+  options.append(h('label', { class: 'check' }, big, ' Projector size'));
+  return options;
+}
+
 /** Opens the dialog for `state`; resolves when it closes. */
 export function openEmbedDialog(state: EmbedDialogState): Promise<void> {
   const params = recordOf(state.params);
@@ -116,28 +147,10 @@ export function openEmbedDialog(state: EmbedDialogState): Promise<void> {
     frame.set(iframeSnippet(spec(), urls.page, title));
   };
 
-  const options = h('fieldset', { class: 'embed-options' }, h('legend', { text: 'Show' }));
-  if (isCurve) {
-    for (const part of PART_NAMES) {
-      const input = h('input', { type: 'checkbox' });
-      input.checked = parts.has(part);
-      input.addEventListener('change', () => {
-        if (input.checked) parts.add(part);
-        else if (parts.size > 1) parts.delete(part);
-        else input.checked = true; // a figure shows at least one part
-        refresh();
-      });
-      options.append(h('label', { class: 'check' }, input, ` ${PART_LABELS[part]}`));
-    }
-  } else {
-    options.append(h('span', { class: 'embed-whole', text: 'The whole scene, as here.' }));
-  }
-  const big = h('input', { type: 'checkbox' });
-  big.addEventListener('change', () => {
-    projector = big.checked;
+  const options = embedOptions(isCurve ? parts : undefined, (big) => {
+    projector = big;
     refresh();
   });
-  options.append(h('label', { class: 'check' }, big, ' Projector size'));
 
   const headingId = `embed-title-${Math.random().toString(36).slice(2, 8)}`;
   const close = h('button', { type: 'button', class: 'chip primary', text: 'Close' });

@@ -25,9 +25,8 @@ function named(sub: string): HTMLElement {
   return h('span', { class: 'point-name' }, 'P', h('sub', { text: sub }));
 }
 
-export function createCasteljauPanel(store: Store<CurveFigureState>): CasteljauPanel {
-  const disposer = new Disposer();
-  const title = h('h3', { class: 'part-title' });
+/** Levels 1 to 3 of the construction, each point an output to write (level 3 is Q(t)). */
+function levelsList(): { list: HTMLElement; outputs: HTMLElement[][] } {
   const list = h('ol', { class: 'casteljau-levels' });
   const outputs: HTMLElement[][] = [];
   for (let level = 1; level <= 3; level++) {
@@ -59,34 +58,46 @@ export function createCasteljauPanel(store: Store<CurveFigureState>): CasteljauP
     );
     outputs.push(items);
   }
+  return { list, outputs };
+}
+
+/** How each point is made, the tangent at Q(t), and why the construction stays in the hull. */
+function casteljauNote(): HTMLElement {
+  return h(
+    'p',
+    { class: 'casteljau-note' },
+    'Each point is (1 − ',
+    h('i', { text: 't' }),
+    ')·A + ',
+    h('i', { text: 't' }),
+    '·B of its two neighbours in the level above. The last segment, ',
+    named('123'),
+    ' → ',
+    named('234'),
+    ', is tangent to the curve: Q′(',
+    h('i', { text: 't' }),
+    ') = 3(',
+    named('234'),
+    ' − ',
+    named('123'),
+    '). The weights 1 − ',
+    h('i', { text: 't' }),
+    ' and ',
+    h('i', { text: 't' }),
+    ' are never negative and sum to 1, so every level — and the curve — stays inside the convex hull.',
+  );
+}
+
+export function createCasteljauPanel(store: Store<CurveFigureState>): CasteljauPanel {
+  const disposer = new Disposer();
+  const title = h('h3', { class: 'part-title' });
+  const { list, outputs } = levelsList();
   const element = h(
     'section',
     { class: 'part casteljau-panel', 'aria-label': 'De Casteljau’s construction' },
     title,
     list,
-    h(
-      'p',
-      { class: 'casteljau-note' },
-      'Each point is (1 − ',
-      h('i', { text: 't' }),
-      ')·A + ',
-      h('i', { text: 't' }),
-      '·B of its two neighbours in the level above. The last segment, ',
-      named('123'),
-      ' → ',
-      named('234'),
-      ', is tangent to the curve: Q′(',
-      h('i', { text: 't' }),
-      ') = 3(',
-      named('234'),
-      ' − ',
-      named('123'),
-      '). The weights 1 − ',
-      h('i', { text: 't' }),
-      ' and ',
-      h('i', { text: 't' }),
-      ' are never negative and sum to 1, so every level — and the curve — stays inside the convex hull.',
-    ),
+    casteljauNote(),
   );
 
   function update(s: CurveFigureState): void {

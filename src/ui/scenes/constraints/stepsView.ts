@@ -29,11 +29,10 @@ function columnsWithoutPivot(m: RationalMatrix): number[] {
   return Array.from({ length: n }, (_, j) => j).filter((j) => !pivots.has(j));
 }
 
-export function createStepsView(store: Store<ConstraintsState>): StepsView {
-  const disposer = new Disposer();
-  // A step shows 32 numbers but few distinct ones (0, 1, …): typeset each once, then clone.
+/** A step shows 32 numbers but few distinct ones (0, 1, …): each TeX typeset once, then cloned. */
+function typesetCache(): (tex: string) => Node {
   const typeset = new Map<string, HTMLElement>();
-  const cellMath = (tex: string): Node => {
+  return (tex) => {
     let el = typeset.get(tex);
     if (!el) {
       el = h('span');
@@ -43,6 +42,87 @@ export function createStepsView(store: Store<ConstraintsState>): StepsView {
     }
     return el.cloneNode(true);
   };
+}
+
+/** [A | I] after the state's step (0: before any), the step itself, and how many there are. */
+function augmentedAt(s: ConstraintsState): {
+  matrix: RationalMatrix;
+  step?: InversionStep;
+  total: number;
+} {
+  const d = derive(s);
+  const steps = d.result.steps;
+  const total = steps.length;
+  const k = Math.min(Math.max(0, s.step), total);
+  if (k === 0) {
+    const id = identityExact(4);
+    return { matrix: d.a.map((row, i) => [...row, ...(id[i] ?? [])]), total };
+  }
+  const step = steps[k - 1]!;
+  return { matrix: step.augmented, step, total };
+}
+
+/** The augmented matrix's rows: the changed ones tinted and marked ◀, the pivot ringed. */
+function augmentedRows(
+  matrix: RationalMatrix,
+  cellMath: (tex: string) => Node,
+  changed: readonly number[],
+  pivot?: readonly [number, number],
+): HTMLElement[] {
+  const n = matrix.length;
+  const head = h(
+    'tr',
+    {},
+    h('th', { scope: 'col', class: 'visually-hidden', text: 'Row' }),
+    h('th', { scope: 'colgroup', colspan: n, text: 'A' }),
+    h('th', { scope: 'colgroup', colspan: n, class: 'cs-right', text: 'I' }),
+    h('td', { class: 'cs-mark' }),
+  );
+  const body = matrix.map((row, i) => {
+    const isChanged = changed.includes(i);
+    const tr = h(
+      'tr',
+      { class: isChanged ? 'changed' : undefined },
+      h('th', { scope: 'row', text: `R${i + 1}` }),
+    );
+    row.forEach((x, j) => {
+      const td = h('td', { class: j === n ? 'cs-right' : undefined });
+      if (pivot && pivot[0] === i && pivot[1] === j) td.classList.add('pivot');
+      td.append(cellMath(x.isInteger() ? rationalTex(x) : `\\displaystyle ${rationalTex(x)}`));
+      tr.append(td);
+    });
+    const mark = isChanged ? h('span', { text: '◀', 'aria-label': 'changed' }) : '';
+    tr.append(h('td', { class: 'cs-mark' }, mark));
+    return tr;
+  });
+  return [h('thead', {}, head), h('tbody', {}, ...body)];
+}
+
+/** What the step does and why; at the last one, whether A turned into I or where it stuck. */
+function stepWords(s: ConstraintsState, k: number): (HTMLElement | string)[] {
+  const { matrix, step, total } = augmentedAt(s);
+  const words: (HTMLElement | string)[] = step
+    ? [
+        h('strong', { class: 'cs-op-text', text: operationText(step.operation) }),
+        ` — ${operationPurpose(step.operation, step.augmented)}`,
+      ]
+    : [
+        h('strong', { text: 'Start: ' }),
+        'A beside the identity. Row operations turn the left half into I; the same operations turn the right half into A⁻¹.',
+      ];
+  if (k !== total) return words;
+  if (derive(s).result.kind === 'inverse') {
+    const done = ' Done: the left half is I, so the right half is A⁻¹ = M.';
+    return [...words, h('span', { class: 'cs-op-done', text: done })];
+  }
+  const missing = columnsWithoutPivot(matrix).map((j) => j + 1);
+  const stuck = ` Stuck: column ${missing.join(' and ')} has no pivot left, so the left half can never become I — A has no inverse.`;
+  return [...words, h('span', { class: 'cs-op-done cs-op-stuck', text: stuck })];
+}
+
+export function createStepsView(store: Store<ConstraintsState>): StepsView {
+  const disposer = new Disposer();
+  const cellMath = typesetCache();
   const prev = h('button', { type: 'button', class: 'chip', text: '◀ Previous step' });
   const next = h('button', { type: 'button', class: 'chip', text: 'Next step ▶' });
   const counter = h('span', { class: 'cs-step-count', 'aria-live': 'polite' });
@@ -65,101 +145,17 @@ export function createStepsView(store: Store<ConstraintsState>): StepsView {
     h('div', { class: 'cs-aug-scroll' }, table),
   );
 
-  function augmentedAt(s: ConstraintsState): {
-    matrix: RationalMatrix;
-    step?: InversionStep;
-    total: number;
-  } {
-    const d = derive(s);
-    const steps = d.result.steps;
-    const total = steps.length;
-    const k = Math.min(Math.max(0, s.step), total);
-    if (k === 0) {
-      const id = identityExact(4);
-      return { matrix: d.a.map((row, i) => [...row, ...(id[i] ?? [])]), total };
-    }
-    const step = steps[k - 1]!;
-    return { matrix: step.augmented, step, total };
-  }
-
-  function renderTable(
-    matrix: RationalMatrix,
-    changed: readonly number[],
-    pivot?: readonly [number, number],
-  ): void {
-    const n = matrix.length;
-    const head = h(
-      'tr',
-      {},
-      h('th', { scope: 'col', class: 'visually-hidden', text: 'Row' }),
-      h('th', { scope: 'colgroup', colspan: n, text: 'A' }),
-      h('th', { scope: 'colgroup', colspan: n, class: 'cs-right', text: 'I' }),
-      h('td', { class: 'cs-mark' }),
-    );
-    const body = matrix.map((row, i) => {
-      const isChanged = changed.includes(i);
-      const tr = h(
-        'tr',
-        { class: isChanged ? 'changed' : undefined },
-        h('th', { scope: 'row', text: `R${i + 1}` }),
-      );
-      row.forEach((x, j) => {
-        const td = h('td', { class: j === n ? 'cs-right' : undefined });
-        if (pivot && pivot[0] === i && pivot[1] === j) td.classList.add('pivot');
-        td.append(cellMath(x.isInteger() ? rationalTex(x) : `\\displaystyle ${rationalTex(x)}`));
-        tr.append(td);
-      });
-      tr.append(
-        h(
-          'td',
-          { class: 'cs-mark' },
-          isChanged ? h('span', { text: '◀', 'aria-label': 'changed' }) : '',
-        ),
-      );
-      return tr;
-    });
-    table.replaceChildren(h('thead', {}, head), h('tbody', {}, ...body));
-  }
-
   function update(s: ConstraintsState): void {
-    const d = derive(s);
     const { matrix, step, total } = augmentedAt(s);
     const k = step ? Math.min(s.step, total) : 0;
     counter.textContent = `Step ${k} of ${total}`;
     prev.disabled = k === 0;
     next.disabled = k >= total;
-    operation.replaceChildren();
-    if (!step) {
-      operation.append(
-        h('strong', { text: 'Start: ' }),
-        'A beside the identity. Row operations turn the left half into I; the same operations turn the right half into A⁻¹.',
-      );
-      renderTable(matrix, []);
-    } else {
-      operation.append(
-        h('strong', { class: 'cs-op-text', text: operationText(step.operation) }),
-        ` — ${operationPurpose(step.operation, step.augmented)}`,
-      );
-      renderTable(matrix, changedRows(step.operation), pivotCell(step));
-    }
-    if (k === total) {
-      if (d.result.kind === 'inverse') {
-        operation.append(
-          h('span', {
-            class: 'cs-op-done',
-            text: ' Done: the left half is I, so the right half is A⁻¹ = M.',
-          }),
-        );
-      } else {
-        const missing = columnsWithoutPivot(matrix).map((j) => j + 1);
-        operation.append(
-          h('span', {
-            class: 'cs-op-done cs-op-stuck',
-            text: ` Stuck: column ${missing.join(' and ')} has no pivot left, so the left half can never become I — A has no inverse.`,
-          }),
-        );
-      }
-    }
+    operation.replaceChildren(...stepWords(s, k));
+    const rows = step
+      ? augmentedRows(matrix, cellMath, changedRows(step.operation), pivotCell(step))
+      : augmentedRows(matrix, cellMath, []);
+    table.replaceChildren(...rows);
   }
 
   const go = (delta: number): void =>

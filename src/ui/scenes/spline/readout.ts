@@ -54,66 +54,70 @@ export interface Readout {
   update(pieces: readonly Matrix[], index: number, count: number): void;
 }
 
+/** A row per order (Q, Q′, Q″): its name, the two sides' values, and whether they agree. */
+function readoutRows() {
+  return ORDERS.map((o, order) => {
+    const name = new LiveTex(h('span'));
+    name.set(`${o.tex}`);
+    const cells = {
+      left: h('td', { class: 'num', 'data-readout': `d${order}-left` }),
+      right: h('td', { class: 'num', 'data-readout': `d${order}-right` }),
+      check: h('td', { class: 'check-cell', 'data-readout': `d${order}-check` }),
+      order,
+    };
+    const head = h(
+      'th',
+      { scope: 'row' },
+      name.element,
+      h('span', { class: 'order-name', text: ` ${o.name}` }),
+    );
+    return { ...cells, row: h('tr', {}, head, cells.left, cells.right, cells.check) };
+  });
+}
+
+/** The table's head: the piece arriving at the duck and the one leaving it. */
+function sidesHead(leftHead: LiveTex, rightHead: LiveTex): HTMLElement {
+  const side = (name: string, tex: LiveTex): HTMLElement =>
+    h('th', { scope: 'col' }, h('span', { class: 'side-name', text: name }), tex.element);
+  return h(
+    'thead',
+    {},
+    h('tr', {}, h('td'), side('arriving', leftHead), side('leaving', rightHead), h('td')),
+  );
+}
+
+/** Whether the sides agree in `order`; at a free end, whether Q″ is zero there. */
+function checkMark(
+  l: readonly number[] | undefined,
+  r: readonly number[] | undefined,
+  order: number,
+): string {
+  if (l && r) return same(l, r) ? '✓ equal' : '✗ differ';
+  if (order !== 2) return '';
+  const v = l ?? r ?? [NaN, NaN];
+  return v.every((x) => Math.abs(x) < 1e-9) ? '✓ zero' : '✗ not zero';
+}
+
+/** The verdict under the table, for duck `name` of `count`. */
+function sidesVerdict(name: string, count: number, sides: DuckSides, allSame: boolean): string {
+  if (count < 2) return 'One duck holds no strip.';
+  if (!sides.left || !sides.right)
+    return `${name} is a free end: one piece meets it, and its acceleration Q″ is zero — the strip runs out straight, as wood does past the last duck.`;
+  return allSame
+    ? `Both pieces meeting at ${name} share the point, the velocity and the acceleration: the strip is C2 there.`
+    : `The pieces at ${name} disagree (this should never happen).`;
+}
+
 export function createReadout(picker: HTMLElement): Readout {
   const title = h('h2', { class: 'part-title' }, 'Smoothness at duck ', picker);
   const leftHead = new LiveTex(h('span'));
   const rightHead = new LiveTex(h('span'));
-  const cells = ORDERS.map((o, order) => {
-    const name = new LiveTex(h('span'));
-    name.set(`${o.tex}`);
-    return {
-      left: h('td', { class: 'num', 'data-readout': `d${order}-left` }),
-      right: h('td', { class: 'num', 'data-readout': `d${order}-right` }),
-      check: h('td', { class: 'check-cell', 'data-readout': `d${order}-check` }),
-      row: h('tr'),
-      name,
-      order,
-    };
-  });
-  const body = h(
-    'tbody',
-    {},
-    ...cells.map((c) => {
-      c.row.append(
-        h(
-          'th',
-          { scope: 'row' },
-          c.name.element,
-          h('span', { class: 'order-name', text: ` ${ORDERS[c.order]!.name}` }),
-        ),
-        c.left,
-        c.right,
-        c.check,
-      );
-      return c.row;
-    }),
-  );
+  const cells = readoutRows();
   const table = h(
     'table',
     { class: 'readout-table sides-table' },
-    h(
-      'thead',
-      {},
-      h(
-        'tr',
-        {},
-        h('td'),
-        h(
-          'th',
-          { scope: 'col' },
-          h('span', { class: 'side-name', text: 'arriving' }),
-          leftHead.element,
-        ),
-        h(
-          'th',
-          { scope: 'col' },
-          h('span', { class: 'side-name', text: 'leaving' }),
-          rightHead.element,
-        ),
-        h('td'),
-      ),
-    ),
-    body,
+    sidesHead(leftHead, rightHead),
+    h('tbody', {}, ...cells.map((c) => c.row)),
   );
   const verdict = h('p', { class: 'verdict', 'data-readout': 'verdict' });
   const element = h(
@@ -128,7 +132,8 @@ export function createReadout(picker: HTMLElement): Readout {
     element,
     title,
     update(pieces, index, count) {
-      const { left, right } = duckSides(pieces, index);
+      const sides = duckSides(pieces, index);
+      const { left, right } = sides;
       leftHead.set(left ? `Q_{${index}}(1)` : '\\text{—}');
       rightHead.set(right ? `Q_{${index + 1}}(0)` : '\\text{—}');
       let allSame = true;
@@ -139,27 +144,10 @@ export function createReadout(picker: HTMLElement): Readout {
         c.right.textContent = r ? fmtVector(r) : 'free end';
         c.left.classList.toggle('absent', !l);
         c.right.classList.toggle('absent', !r);
-        let mark = '';
-        if (l && r) {
-          const ok = same(l, r);
-          allSame &&= ok;
-          mark = ok ? '✓ equal' : '✗ differ';
-        } else if (c.order === 2) {
-          const v = l ?? r ?? [NaN, NaN];
-          const zero = v.every((x) => Math.abs(x) < 1e-9);
-          mark = zero ? '✓ zero' : '✗ not zero';
-        }
-        c.check.textContent = mark;
+        if (l && r) allSame &&= same(l, r);
+        c.check.textContent = checkMark(l, r, c.order);
       }
-      const name = duckLabel(index);
-      verdict.textContent =
-        count < 2
-          ? 'One duck holds no strip.'
-          : left && right
-            ? allSame
-              ? `Both pieces meeting at ${name} share the point, the velocity and the acceleration: the strip is C2 there.`
-              : `The pieces at ${name} disagree (this should never happen).`
-            : `${name} is a free end: one piece meets it, and its acceleration Q″ is zero — the strip runs out straight, as wood does past the last duck.`;
+      verdict.textContent = sidesVerdict(duckLabel(index), count, sides, allSame);
     },
   };
 }
