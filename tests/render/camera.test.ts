@@ -7,6 +7,8 @@ import {
   niceStep,
   panBy,
   screenToWorld,
+  screenX,
+  screenY,
   worldToScreen,
   worldToScreenMany,
   zoomAt,
@@ -106,6 +108,17 @@ describe('camera', () => {
         },
       ),
       { numRuns: 1000 },
+    );
+  });
+  it('maps one coordinate at a time exactly as worldToScreen maps the point (screenX, screenY)', () => {
+    fc.assert(
+      fc.property(
+        fc.double({ min: -1e4, max: 1e4, noNaN: true }),
+        fc.double({ min: -1e4, max: 1e4, noNaN: true }),
+        (x, y) => {
+          expect([screenX(cam, x), screenY(cam, y)]).toEqual(worldToScreen(cam, x, y));
+        },
+      ),
     );
   });
   it('maps a buffer of world points as worldToScreen maps each (worldToScreenMany)', () => {
