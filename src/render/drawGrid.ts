@@ -80,6 +80,32 @@ export function drawGrid(pen: Pen, cam: Camera, theme: Theme): void {
   pen.save();
   pen.fillStyle = theme.background;
   pen.fillRect(0, 0, cam.width, cam.height);
+  drawGridLines(pen, cam, theme, step, { left, right, bottom, top });
+  drawAxes(pen, cam, theme);
+  drawTickLabels(pen, cam, theme, step, { firstX, lastX, firstY, lastY });
+  // Axis names at the positive ends.
+  const [xName, yName] = axisNameBoxes(cam, theme);
+  pen.font = `italic ${theme.fontSize + 1}px ${theme.fontFamily}`;
+  pen.textAlign = 'right';
+  pen.textBaseline = 'bottom';
+  pen.fillText('x', xName.x + xName.w, xName.y + xName.h);
+  pen.textAlign = 'left';
+  pen.textBaseline = 'top';
+  pen.fillText('y', yName.x, yName.y);
+  pen.restore();
+}
+
+/** The view's edges in world units. */
+interface WorldView {
+  readonly left: number;
+  readonly right: number;
+  readonly bottom: number;
+  readonly top: number;
+}
+
+/** The minor lines at a fifth of `step`, then the major ones at `step`, pixel-aligned. */
+function drawGridLines(pen: Pen, cam: Camera, theme: Theme, step: number, view: WorldView): void {
+  const { left, right, bottom, top } = view;
   pen.lineWidth = 1;
   pen.setLineDash([]);
   for (let pass = 0; pass < 2; pass++) {
@@ -101,11 +127,11 @@ export function drawGrid(pen: Pen, cam: Camera, theme: Theme): void {
     }
     pen.stroke();
   }
+}
 
-  // Axes, and labels pinned to the view's edge when an axis is off-screen.
+/** The axes through the origin, where they are in view. */
+function drawAxes(pen: Pen, cam: Camera, theme: Theme): void {
   const [originX, originY] = worldToScreen(cam, 0, 0);
-  const pad = PAD;
-  const { axisX, axisY } = axesAt(cam);
   pen.strokeStyle = theme.axis;
   pen.lineWidth = 1.25 * theme.strokeScale;
   pen.beginPath();
@@ -118,7 +144,20 @@ export function drawGrid(pen: Pen, cam: Camera, theme: Theme): void {
     pen.lineTo(Math.round(originX) + 0.5, cam.height);
   }
   pen.stroke();
+}
 
+/** The grid lines' numbers i · step for i in `ticks`, on each axis or pinned to the view's edge. */
+function drawTickLabels(
+  pen: Pen,
+  cam: Camera,
+  theme: Theme,
+  step: number,
+  ticks: { firstX: number; lastX: number; firstY: number; lastY: number },
+): void {
+  const { firstX, lastX, firstY, lastY } = ticks;
+  const [originX, originY] = worldToScreen(cam, 0, 0);
+  const pad = PAD;
+  const { axisX, axisY } = axesAt(cam);
   pen.fillStyle = theme.label;
   pen.font = `${theme.fontSize}px ${theme.fontFamily}`;
   const labelY = Math.min(Math.max(axisY + pad, pad), cam.height - theme.fontSize - pad);
@@ -151,14 +190,4 @@ export function drawGrid(pen: Pen, cam: Camera, theme: Theme): void {
     pen.textBaseline = 'top';
     pen.fillText('0', originX + pad, originY + pad);
   }
-  // Axis names at the positive ends.
-  const [xName, yName] = axisNameBoxes(cam, theme);
-  pen.font = `italic ${theme.fontSize + 1}px ${theme.fontFamily}`;
-  pen.textAlign = 'right';
-  pen.textBaseline = 'bottom';
-  pen.fillText('x', xName.x + xName.w, xName.y + xName.h);
-  pen.textAlign = 'left';
-  pen.textBaseline = 'top';
-  pen.fillText('y', yName.x, yName.y);
-  pen.restore();
 }
