@@ -68,33 +68,6 @@ export function axisNameBoxes(cam: Camera, theme: Theme): readonly [x: Box, y: B
   ];
 }
 
-export function drawGrid(pen: Pen, cam: Camera, theme: Theme): void {
-  const step = gridSpacing(cam.scale, theme);
-  const [left, top] = screenToWorld(cam, 0, 0);
-  const [right, bottom] = screenToWorld(cam, cam.width, cam.height);
-  const firstX = Math.ceil(left / step);
-  const lastX = Math.floor(right / step);
-  const firstY = Math.ceil(bottom / step);
-  const lastY = Math.floor(top / step);
-
-  pen.save();
-  pen.fillStyle = theme.background;
-  pen.fillRect(0, 0, cam.width, cam.height);
-  drawGridLines(pen, cam, theme, step, { left, right, bottom, top });
-  drawAxes(pen, cam, theme);
-  drawTickLabels(pen, cam, theme, step, { firstX, lastX, firstY, lastY });
-  // Axis names at the positive ends.
-  const [xName, yName] = axisNameBoxes(cam, theme);
-  pen.font = `italic ${theme.fontSize + 1}px ${theme.fontFamily}`;
-  pen.textAlign = 'right';
-  pen.textBaseline = 'bottom';
-  pen.fillText('x', xName.x + xName.w, xName.y + xName.h);
-  pen.textAlign = 'left';
-  pen.textBaseline = 'top';
-  pen.fillText('y', yName.x, yName.y);
-  pen.restore();
-}
-
 /** The view's edges in world units. */
 interface WorldView {
   readonly left: number;
@@ -190,4 +163,31 @@ function drawTickLabels(
     pen.textBaseline = 'top';
     pen.fillText('0', originX + pad, originY + pad);
   }
+}
+
+export function drawGrid(pen: Pen, cam: Camera, theme: Theme): void {
+  const step = gridSpacing(cam.scale, theme);
+  const [left, top] = screenToWorld(cam, 0, 0);
+  const [right, bottom] = screenToWorld(cam, cam.width, cam.height);
+  const firstX = Math.ceil(left / step);
+  const lastX = Math.floor(right / step);
+  const firstY = Math.ceil(bottom / step);
+  const lastY = Math.floor(top / step);
+
+  pen.save();
+  pen.fillStyle = theme.background;
+  pen.fillRect(0, 0, cam.width, cam.height);
+  drawGridLines(pen, cam, theme, step, { left, right, bottom, top });
+  drawAxes(pen, cam, theme);
+  drawTickLabels(pen, cam, theme, step, { firstX, lastX, firstY, lastY });
+  // Axis names at the positive ends.
+  const [xName, yName] = axisNameBoxes(cam, theme);
+  pen.font = `italic ${theme.fontSize + 1}px ${theme.fontFamily}`;
+  pen.textAlign = 'right';
+  pen.textBaseline = 'bottom';
+  pen.fillText('x', xName.x + xName.w, xName.y + xName.h);
+  pen.textAlign = 'left';
+  pen.textBaseline = 'top';
+  pen.fillText('y', yName.x, yName.y);
+  pen.restore();
 }
