@@ -39,46 +39,10 @@ export function gridSpacing(scale: number, theme: Theme): number {
   return gridStep(scale, 56 + theme.fontSize * 2);
 }
 
-/** The grid's gap from the canvas edge and the axes to their labels, CSS px. */
-const PAD = 4;
-
-/** Where the axis is drawn: at the world's 0, or pinned to the view's edge when it is off. */
-function axesAt(cam: Camera): { readonly axisX: number; readonly axisY: number } {
-  const [originX, originY] = worldToScreen(cam, 0, 0);
-  return {
-    axisX: Math.min(Math.max(originX, 0), cam.width),
-    axisY: Math.min(Math.max(originY, 0), cam.height),
-  };
-}
-
-/**
- * The boxes of the axis names "x" (at the right end of the x axis) and "y" (at the top of the
- * y axis), as drawGrid places them: other labels keep off them (labelPlacement).
- */
-export function axisNameBoxes(cam: Camera, theme: Theme): readonly [x: Box, y: Box] {
-  const { axisX, axisY } = axesAt(cam);
-  const size = theme.fontSize + 1;
-  // An italic x or y is narrower than its size; a box that wide leaves room for the halo.
-  const w = size;
-  const xBottom = axisY - PAD < theme.fontSize ? axisY + theme.fontSize + 2 * PAD : axisY - PAD;
-  const yLeft = axisX + PAD * 2 > cam.width - 20 ? axisX - 14 : axisX + PAD * 2;
-  return [
-    { x: cam.width - PAD - w, y: xBottom - size, w, h: size },
-    { x: yLeft, y: PAD, w, h: size },
-  ];
-}
-
-/** The view's edges in world units. */
-interface WorldView {
-  readonly left: number;
-  readonly right: number;
-  readonly bottom: number;
-  readonly top: number;
-}
-
 /** The minor lines at a fifth of `step`, then the major ones at `step`, pixel-aligned. */
-function drawGridLines(pen: Pen, cam: Camera, theme: Theme, step: number, view: WorldView): void {
-  const { left, right, bottom, top } = view;
+function drawGridLines(pen: Pen, cam: Camera, theme: Theme, step: number): void {
+  const [left, top] = screenToWorld(cam, 0, 0);
+  const [right, bottom] = screenToWorld(cam, cam.width, cam.height);
   pen.lineWidth = 1;
   pen.setLineDash([]);
   for (let pass = 0; pass < 2; pass++) {
@@ -119,15 +83,51 @@ function drawAxes(pen: Pen, cam: Camera, theme: Theme): void {
   pen.stroke();
 }
 
-/** The grid lines' numbers i · step for i in `ticks`, on each axis or pinned to the view's edge. */
-function drawTickLabels(
-  pen: Pen,
-  cam: Camera,
-  theme: Theme,
-  step: number,
-  ticks: { firstX: number; lastX: number; firstY: number; lastY: number },
-): void {
-  const { firstX, lastX, firstY, lastY } = ticks;
+/** The grid's gap from the canvas edge and the axes to their labels, CSS px. */
+const PAD = 4;
+
+/** Where the axis is drawn: at the world's 0, or pinned to the view's edge when it is off. */
+function axesAt(cam: Camera): { readonly axisX: number; readonly axisY: number } {
+  const [originX, originY] = worldToScreen(cam, 0, 0);
+  return {
+    axisX: Math.min(Math.max(originX, 0), cam.width),
+    axisY: Math.min(Math.max(originY, 0), cam.height),
+  };
+}
+
+/**
+ * The boxes of the axis names "x" (at the right end of the x axis) and "y" (at the top of the
+ * y axis), as drawGrid places them: other labels keep off them (labelPlacement).
+ */
+export function axisNameBoxes(cam: Camera, theme: Theme): readonly [x: Box, y: Box] {
+  const { axisX, axisY } = axesAt(cam);
+  const size = theme.fontSize + 1;
+  // An italic x or y is narrower than its size; a box that wide leaves room for the halo.
+  const w = size;
+  const xBottom = axisY - PAD < theme.fontSize ? axisY + theme.fontSize + 2 * PAD : axisY - PAD;
+  const yLeft = axisX + PAD * 2 > cam.width - 20 ? axisX - 14 : axisX + PAD * 2;
+  return [
+    { x: cam.width - PAD - w, y: xBottom - size, w, h: size },
+    { x: yLeft, y: PAD, w, h: size },
+  ];
+}
+
+export function drawGrid(pen: Pen, cam: Camera, theme: Theme): void {
+  const step = gridSpacing(cam.scale, theme);
+  const [left, top] = screenToWorld(cam, 0, 0);
+  const [right, bottom] = screenToWorld(cam, cam.width, cam.height);
+  const firstX = Math.ceil(left / step);
+  const lastX = Math.floor(right / step);
+  const firstY = Math.ceil(bottom / step);
+  const lastY = Math.floor(top / step);
+
+  pen.save();
+  pen.fillStyle = theme.background;
+  pen.fillRect(0, 0, cam.width, cam.height);
+  drawGridLines(pen, cam, theme, step);
+  drawAxes(pen, cam, theme);
+
+  // Tick labels, pinned to the view's edge when an axis is off-screen.
   const [originX, originY] = worldToScreen(cam, 0, 0);
   const pad = PAD;
   const { axisX, axisY } = axesAt(cam);
@@ -163,23 +163,6 @@ function drawTickLabels(
     pen.textBaseline = 'top';
     pen.fillText('0', originX + pad, originY + pad);
   }
-}
-
-export function drawGrid(pen: Pen, cam: Camera, theme: Theme): void {
-  const step = gridSpacing(cam.scale, theme);
-  const [left, top] = screenToWorld(cam, 0, 0);
-  const [right, bottom] = screenToWorld(cam, cam.width, cam.height);
-  const firstX = Math.ceil(left / step);
-  const lastX = Math.floor(right / step);
-  const firstY = Math.ceil(bottom / step);
-  const lastY = Math.floor(top / step);
-
-  pen.save();
-  pen.fillStyle = theme.background;
-  pen.fillRect(0, 0, cam.width, cam.height);
-  drawGridLines(pen, cam, theme, step, { left, right, bottom, top });
-  drawAxes(pen, cam, theme);
-  drawTickLabels(pen, cam, theme, step, { firstX, lastX, firstY, lastY });
   // Axis names at the positive ends.
   const [xName, yName] = axisNameBoxes(cam, theme);
   pen.font = `italic ${theme.fontSize + 1}px ${theme.fontFamily}`;

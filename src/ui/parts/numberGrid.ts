@@ -34,59 +34,6 @@ export interface NumberGrid {
   destroy(): void;
 }
 
-/** A row's x or y field: numeric keyboard, no autocorrect, its place in data attributes. */
-function gridInput(row: number, col: 0 | 1): HTMLInputElement {
-  return h('input', {
-    type: 'text',
-    inputmode: 'decimal',
-    autocomplete: 'off',
-    spellcheck: 'false',
-    'data-row': row,
-    'data-col': col,
-  });
-}
-
-/** A row's header cell, in the row's colour (its content is written by relabel). */
-function rowHead(color: string): HTMLTableCellElement {
-  const th = h('th', { scope: 'row' });
-  th.style.setProperty('--row-color', color);
-  return th;
-}
-
-const fieldRow = (th: HTMLElement, cells: HTMLInputElement[]): HTMLElement =>
-  h('tr', {}, th, h('td', {}, cells[0]!), h('td', {}, cells[1]!));
-
-/** The table around the rows: its caption and the Row, x, y heads. */
-function gridTable(className: string, caption: HTMLElement, body: HTMLElement): HTMLElement {
-  const col = (text: string): HTMLElement => h('th', { scope: 'col', text });
-  return h(
-    'table',
-    { class: `geometry-table ${className}` },
-    caption,
-    h('thead', {}, h('tr', {}, col('Row'), col('x'), col('y'))),
-    body,
-  );
-}
-
-/** Each row's header (its swatch and name) and its fields' accessible names, from `options`. */
-function labelRows(
-  options: NumberGridOptions,
-  headers: readonly HTMLElement[],
-  inputs: readonly HTMLInputElement[][],
-): void {
-  headers.forEach((th, row) =>
-    th.replaceChildren(
-      h('span', { class: 'row-swatch', 'aria-hidden': 'true' }),
-      ...options.rowHeader(row),
-    ),
-  );
-  inputs.forEach((cells, row) =>
-    cells.forEach((input, col) =>
-      input.setAttribute('aria-label', options.label(row, col as 0 | 1)),
-    ),
-  );
-}
-
 export function createNumberGrid(options: NumberGridOptions): NumberGrid {
   const disposer = new Disposer();
   // Each row's refusal is said right under that row, where the eye is.
@@ -96,7 +43,14 @@ export function createNumberGrid(options: NumberGridOptions): NumberGrid {
   const inputs = Array.from({ length: options.rows }, (_, row) =>
     ([0, 1] as const).map((col) => {
       const { message } = messageRows[row]!;
-      const input = gridInput(row, col);
+      const input = h('input', {
+        type: 'text',
+        inputmode: 'decimal',
+        autocomplete: 'off',
+        spellcheck: 'false',
+        'data-row': row,
+        'data-col': col,
+      });
       bindNumberField(
         input,
         {
@@ -117,19 +71,48 @@ export function createNumberGrid(options: NumberGridOptions): NumberGrid {
     'tbody',
     {},
     ...inputs.flatMap((cells, row) => {
-      const th = rowHead(options.rowColor(row));
+      const th = h('th', { scope: 'row' });
+      th.style.setProperty('--row-color', options.rowColor(row));
       headers.push(th);
-      return [fieldRow(th, cells), messageRows[row]!.row];
+      return [
+        h('tr', {}, th, h('td', {}, cells[0]!), h('td', {}, cells[1]!)),
+        messageRows[row]!.row,
+      ];
     }),
   );
   const caption = h('caption', { class: 'part-title', text: options.caption });
-  const element = h(
-    'section',
-    { class: 'part geometry' },
-    gridTable(options.className, caption, body),
+  const table = h(
+    'table',
+    { class: `geometry-table ${options.className}` },
+    caption,
+    h(
+      'thead',
+      {},
+      h(
+        'tr',
+        {},
+        h('th', { scope: 'col', text: 'Row' }),
+        h('th', { scope: 'col', text: 'x' }),
+        h('th', { scope: 'col', text: 'y' }),
+      ),
+    ),
+    body,
   );
+  const element = h('section', { class: 'part geometry' }, table);
 
-  const relabel = (): void => labelRows(options, headers, inputs);
+  function relabel(): void {
+    headers.forEach((th, row) =>
+      th.replaceChildren(
+        h('span', { class: 'row-swatch', 'aria-hidden': 'true' }),
+        ...options.rowHeader(row),
+      ),
+    );
+    inputs.forEach((cells, row) =>
+      cells.forEach((input, col) =>
+        input.setAttribute('aria-label', options.label(row, col as 0 | 1)),
+      ),
+    );
+  }
 
   /** Writes the numbers in use; `only` limits it to one field (its blur or Escape). */
   function show(force = false, only?: HTMLInputElement): void {
