@@ -13,6 +13,7 @@ import type { Pen } from '../../render/pen';
 import type { CurveFigureState } from './curveState';
 import { derive, handlesOf, moveHandle } from './curveState';
 import { Disposer, h } from '../kit/dom';
+import type { PlaneHandle } from './plane';
 import { createPlane } from './plane';
 import type { FigureTheme } from '../kit/figureTheme';
 import type { Store } from '../kit/store';
@@ -95,6 +96,27 @@ export function describeCurve(s: CurveFigureState): string {
   return `${b.name} curve with ${rows}. Q(${formatDecimal(s.t)}) = ${formatPoint(q)}.`;
 }
 
+/** A handle per row of G in the basis: its points as discs, Hermite's tangent tips as diamonds. */
+function curveHandles(s: CurveFigureState, th: Theme): PlaneHandle[] {
+  return handlesOf(s.basis, s.geometry).map((hd) => ({
+    label: hd.label,
+    position: hd.position,
+    color: th.geometry[hd.row] ?? '#333',
+    shape: hd.role === 'tangent' ? 'tangent' : 'point',
+    description:
+      hd.role === 'tangent'
+        ? `Tangent ${hd.label} = ${formatPoint(s.geometry[hd.row as 0])}, handle`
+        : `${hd.label} at ${formatPoint(hd.position)}`,
+  }));
+}
+
+/** The legend under the picture: the figure's own (none for `null`), else the basis's. */
+function legendText(s: CurveFigureState, own: CurveViewOptions['legend']): string {
+  if (own !== undefined) return own?.(s) ?? '';
+  const velocity = ' Dashed purple arrow: the velocity Q′(t), drawn at a third of its length.';
+  return LEGENDS[s.basis] + (s.showVelocity ? velocity : '');
+}
+
 export function createCurveView(
   store: Store<CurveFigureState>,
   options: CurveViewOptions,
@@ -106,19 +128,7 @@ export function createCurveView(
   const plane = createPlane({
     label: options.label,
     theme: figureTheme,
-    handles() {
-      const s = store.get();
-      return handlesOf(s.basis, s.geometry).map((hd) => ({
-        label: hd.label,
-        position: hd.position,
-        color: figureTheme.current().geometry[hd.row] ?? '#333',
-        shape: hd.role === 'tangent' ? 'tangent' : 'point',
-        description:
-          hd.role === 'tangent'
-            ? `Tangent ${hd.label} = ${formatPoint(s.geometry[hd.row as 0])}, handle`
-            : `${hd.label} at ${formatPoint(hd.position)}`,
-      }));
-    },
+    handles: () => curveHandles(store.get(), figureTheme.current()),
     moveHandle(index, to) {
       store.set((s) => ({ ...s, geometry: moveHandle(s.basis, s.geometry, index, to) }));
     },
@@ -149,16 +159,8 @@ export function createCurveView(
   const element = h('figure', { class: 'part curve-view' }, plane.element, legend, plane.live);
 
   function updateLegend(s: CurveFigureState): void {
-    if (options.legend !== undefined) {
-      legend.textContent = options.legend?.(s) ?? '';
-      legend.hidden = options.legend === null;
-      return;
-    }
-    legend.textContent =
-      LEGENDS[s.basis] +
-      (s.showVelocity
-        ? ' Dashed purple arrow: the velocity Q′(t), drawn at a third of its length.'
-        : '');
+    legend.textContent = legendText(s, options.legend);
+    legend.hidden = options.legend === null;
   }
   updateLegend(store.get());
   disposer.add(
