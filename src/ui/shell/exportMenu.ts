@@ -143,6 +143,82 @@ function disclosure(
   return { close };
 }
 
+/** The one "Export" button a phone shows instead of the chips, opening `actionsId`. */
+function exportToggle(actionsId: string): HTMLButtonElement {
+  return h(
+    'button',
+    {
+      type: 'button',
+      class: 'chip export-toggle',
+      'aria-expanded': 'false',
+      'aria-controls': actionsId,
+      'aria-label': 'Export',
+    },
+    // The word where there is room for it; on the narrowest screens only "⋯".
+    h('span', { class: 'export-toggle-word', text: 'Export' }),
+    h('span', { class: 'caret', 'aria-hidden': 'true', text: '▾' }),
+    h('span', { class: 'export-toggle-icon', 'aria-hidden': 'true', text: '⋯' }),
+  );
+}
+
+/**
+ * An action that cannot act says why (`reason`): in its tooltip, in its accessible description
+ * (a span in `why` with `descriptionId`) and in its own words; one that can shows its title.
+ */
+function markBlocked(
+  button: HTMLButtonElement,
+  action: Action,
+  reason: string | undefined,
+  why: HTMLElement,
+  descriptionId: string,
+): void {
+  button.querySelector('.export-why')!.textContent = reason ?? '';
+  if (reason) {
+    // aria-disabled, not disabled: the button stays focusable, so its reason can be read.
+    button.setAttribute('aria-disabled', 'true');
+    why.append(h('span', { id: descriptionId, text: reason }));
+    button.setAttribute('aria-describedby', descriptionId);
+    button.title = reason;
+  } else {
+    button.removeAttribute('aria-disabled');
+    button.removeAttribute('aria-describedby');
+    const title = TITLES[action];
+    if (title) button.title = title;
+    else button.removeAttribute('title');
+  }
+}
+
+/** PNG, SVG or TeX of `target` through the export module `m`, and what became of it, said. */
+async function exportFile(
+  m: typeof import('./export'),
+  target: ExportTarget,
+  action: Action,
+  notify: ExportMenuOptions['notify'],
+): Promise<void> {
+  const scene = { id: target.id, title: target.title };
+  if (action === 'png' || action === 'svg') {
+    const done =
+      action === 'png'
+        ? await m.downloadScenePng(target.root, scene)
+        : m.downloadSceneSvg(target.root, scene);
+    if (!done) notify(['The figure is hidden: open its panel to export it.']);
+    return;
+  }
+  const colors = action === 'tex-plain' ? 'plain' : 'color';
+  const comments = [`Curves Lab — ${target.title}`, `Live: ${target.url()}`];
+  const how = await m.copySceneTex(target.root, scene, colors, comments);
+  if (how === 'none') return;
+  const what =
+    colors === 'plain'
+      ? 'LaTeX, plain (it needs amsmath)'
+      : 'LaTeX in colour (it needs amsmath and xcolor)';
+  notify([
+    how === 'copied'
+      ? `The matrices are on the clipboard as ${what}.`
+      : `The matrices were saved as a .tex file: ${what}.`,
+  ]);
+}
+
 export function createExportMenu(options: ExportMenuOptions): ExportMenu {
   const disposer = new Disposer();
   const id = `export-${++menuCounter}`;
@@ -178,20 +254,7 @@ export function createExportMenu(options: ExportMenuOptions): ExportMenu {
     buttons.svg,
     texMenu,
   );
-  const toggle = h(
-    'button',
-    {
-      type: 'button',
-      class: 'chip export-toggle',
-      'aria-expanded': 'false',
-      'aria-controls': `${id}-actions`,
-      'aria-label': 'Export',
-    },
-    // The word where there is room for it; on the narrowest screens only "⋯".
-    h('span', { class: 'export-toggle-word', text: 'Export' }),
-    h('span', { class: 'caret', 'aria-hidden': 'true', text: '▾' }),
-    h('span', { class: 'export-toggle-icon', 'aria-hidden': 'true', text: '⋯' }),
-  );
+  const toggle = exportToggle(`${id}-actions`);
   // The reasons a disabled action gives: its accessible description.
   const why = h('div', { class: 'visually-hidden' });
   const element = h('div', { class: 'export-menu' }, toggle, actions, why);
@@ -208,24 +271,8 @@ export function createExportMenu(options: ExportMenuOptions): ExportMenu {
     state = next;
     blocked = reasons(next);
     why.replaceChildren();
-    for (const [action, button] of Object.entries(buttons) as [Action, HTMLButtonElement][]) {
-      const reason = blocked[action];
-      const descriptionId = `${id}-why-${action}`;
-      button.querySelector('.export-why')!.textContent = reason ?? '';
-      if (reason) {
-        // aria-disabled, not disabled: the button stays focusable, so its reason can be read.
-        button.setAttribute('aria-disabled', 'true');
-        why.append(h('span', { id: descriptionId, text: reason }));
-        button.setAttribute('aria-describedby', descriptionId);
-        button.title = reason;
-      } else {
-        button.removeAttribute('aria-disabled');
-        button.removeAttribute('aria-describedby');
-        const title = TITLES[action];
-        if (title) button.title = title;
-        else button.removeAttribute('title');
-      }
-    }
+    for (const [action, button] of Object.entries(buttons) as [Action, HTMLButtonElement][])
+      markBlocked(button, action, blocked[action], why, `${id}-why-${action}`);
     if (blocked.tex) tex.close();
   }
 
@@ -237,28 +284,7 @@ export function createExportMenu(options: ExportMenuOptions): ExportMenu {
       return;
     }
     const m = await import('./export');
-    const scene = { id: target.id, title: target.title };
-    if (action === 'png' || action === 'svg') {
-      const done =
-        action === 'png'
-          ? await m.downloadScenePng(target.root, scene)
-          : m.downloadSceneSvg(target.root, scene);
-      if (!done) options.notify(['The figure is hidden: open its panel to export it.']);
-      return;
-    }
-    const colors = action === 'tex-plain' ? 'plain' : 'color';
-    const comments = [`Curves Lab — ${target.title}`, `Live: ${target.url()}`];
-    const how = await m.copySceneTex(target.root, scene, colors, comments);
-    if (how === 'none') return;
-    const what =
-      colors === 'plain'
-        ? 'LaTeX, plain (it needs amsmath)'
-        : 'LaTeX in colour (it needs amsmath and xcolor)';
-    options.notify([
-      how === 'copied'
-        ? `The matrices are on the clipboard as ${what}.`
-        : `The matrices were saved as a .tex file: ${what}.`,
-    ]);
+    await exportFile(m, target, action, options.notify);
   }
 
   for (const [action, button] of Object.entries(buttons) as [Action, HTMLButtonElement][]) {
