@@ -29,10 +29,19 @@ export const MAX_SCALE = 1e6;
 const clampScale = (s: number): number => Math.min(MAX_SCALE, Math.max(MIN_SCALE, s));
 
 export function worldToScreen(cam: Camera, x: number, y: number): Vec2 {
-  return [
-    cam.width / 2 + (x - cam.centerX) * cam.scale,
-    cam.height / 2 - (y - cam.centerY) * cam.scale,
-  ];
+  return [screenX(cam, x), screenY(cam, y)];
+}
+
+/**
+ * worldToScreen one coordinate at a time, for loops over thousands of samples (a long chain,
+ * a spline of 1000 ducks) that must allocate nothing per point.
+ */
+export function screenX(cam: Camera, x: number): number {
+  return cam.width / 2 + (x - cam.centerX) * cam.scale;
+}
+
+export function screenY(cam: Camera, y: number): number {
+  return cam.height / 2 - (y - cam.centerY) * cam.scale;
 }
 
 /**
@@ -78,6 +87,19 @@ export function boundsOf(points: readonly Vec2[]): Bounds {
   }
   if (minX > maxX) return { minX: -1, minY: -1, maxX: 1, maxY: 1 };
   return { minX, minY, maxX, maxY };
+}
+
+/**
+ * The corners of the points' box grown by `fraction` of its longer side: fitted with the points,
+ * they leave room around them (for the labels beside handles).
+ */
+export function roomAround(points: readonly Vec2[], fraction: number): [Vec2, Vec2] {
+  const b = boundsOf(points);
+  const pad = Math.max(b.maxX - b.minX, b.maxY - b.minY) * fraction;
+  return [
+    [b.maxX + pad, b.maxY + pad],
+    [b.minX - pad, b.minY - pad],
+  ];
 }
 
 /** A camera that shows `bounds` with `padding` CSS px to spare on every side. */

@@ -7,6 +7,7 @@ import './bernstein.css';
 import { bernstein, formatDecimal } from '../../../math';
 import { bernsteinFormulas, bernsteinName } from '../../../tex/bernsteinFormulas';
 import { GEOMETRY_DASH_NAMES } from '../../../render/palette';
+import { functionColor } from '../../../render/plots/bernsteinPlot';
 import { createBernsteinPlot } from './plot';
 import type { BernsteinState } from './state';
 import {
@@ -14,7 +15,6 @@ import {
   MIN_DEGREE,
   bernsteinParams,
   defaultBernsteinState,
-  functionColor,
   maximumAt,
   maximumValue,
   parseBernsteinParams,
