@@ -32,7 +32,8 @@ const ALLOWED = {
   'ui/scene': [...BASE, 'tex', 'render', 'practice', 'ui/kit', 'ui/parts'],
   'ui/scenes/catalog.ts': ['ui/kit', 'ui/scene'],
   'ui/scenes/all.ts': ['ui/kit', 'ui/scene'],
-  'ui/shell': [...BASE, 'tex', 'render', 'ui/kit', 'ui/parts', 'ui/scenes/catalog.ts'],
+  // practice: the print view lays out practice sheets from the core alone (print/practiceSheet.ts).
+  'ui/shell': [...BASE, 'tex', 'render', 'practice', 'ui/kit', 'ui/parts', 'ui/scenes/catalog.ts'],
   embed: [
     ...BASE,
     'styles.css',

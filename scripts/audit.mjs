@@ -9,8 +9,8 @@ import { spawnSync } from 'node:child_process';
 import { readFileSync, readdirSync, statSync } from 'node:fs';
 import path from 'node:path';
 
-/** The packages src/ imports, which Vite bundles into the site. */
-const BUNDLED = ['katex'];
+/** The packages src/ imports, which Vite bundles into the site (qr: the print view's QR codes). */
+const BUNDLED = ['katex', 'qr'];
 
 /** The packages the sources under dir import (bare specifiers, `node:` aside). */
 function importedPackages(dir, found = new Set()) {

@@ -8,8 +8,13 @@ const root = document.getElementById('app');
 if (root) {
   // `npm run bench` needs its hooks on window before the first scene mounts; nobody else
   // pays for them (they pull in KaTeX, which the contents page does without).
-  const benching = new URLSearchParams(location.search).get('bench') === '1';
-  if (benching) void import('./ui/shell/benchHooks').then(() => createApp(root));
+  const params = new URLSearchParams(location.search);
+  const benching = params.get('bench') === '1';
+  // `view=print` (and the handout) is paper, not the app: its own chunk, loaded only for it.
+  const view = params.get('view');
+  if (view === 'print' || view === 'handout')
+    void import('./ui/shell/print/printPage').then((m) => m.createPrintPage(root));
+  else if (benching) void import('./ui/shell/benchHooks').then(() => createApp(root));
   else createApp(root);
   // The offline copy's precache (every scene, every font) must not compete with the first
   // scene for the network and the CPU: register the worker once that scene is ready.

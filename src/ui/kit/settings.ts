@@ -32,9 +32,25 @@ darkQuery?.addEventListener('change', () => {
   listeners.forEach((fn) => fn());
 });
 
-export function settings(): Settings {
-  return current;
+/** While true (the print view, a print in progress), figures draw as on paper. */
+let onPaper = false;
+
+/**
+ * Paper is white whatever the screen's scheme, and its type is the page's, not the projector's:
+ * while on, `settings()` and `theme()` say light and no projector (nothing is stored or announced).
+ * Returns what it was, to put back.
+ */
+export function drawOnPaper(on: boolean): boolean {
+  const was = onPaper;
+  onPaper = on;
+  return was;
 }
+
+export function settings(): Settings {
+  return onPaper ? PAPER_SETTINGS : current;
+}
+
+const PAPER_SETTINGS: Settings = { projector: false, dark: false };
 
 export function setProjector(on: boolean): void {
   if (on === current.projector) return;
@@ -54,6 +70,7 @@ export function onSettingsChange(fn: () => void): () => void {
 }
 
 export function theme(): Theme {
+  if (onPaper) return LIGHT_THEME;
   const base = current.dark ? DARK_THEME : LIGHT_THEME;
   return current.projector ? projectorTheme(base) : base;
 }

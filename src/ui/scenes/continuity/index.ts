@@ -229,11 +229,11 @@ export const continuityScene: Scene = {
       h('h2', { class: 'part-title', text: 'Check yourself' }),
       h(
         'details',
-        { class: 'question' },
-        appendTexText(h('summary'), 'The slide asks: what’s $C^2$?'),
-        texParagraph(
+        { class: 'question', 'data-check': 'prompt' },
+        appendTexText(h('summary', { 'data-check': 'question' }), 'The slide asks: what’s $C^2$?'),
+        appendTexText(
+          h('p', { class: 'answer', 'data-check': 'answer' }),
           "$C^2$: the points, the velocities and the second derivatives — the accelerations — all coincide: $Q_1(1) = Q_2(0)$, $Q_1'(1) = Q_2'(0)$ and $Q_1''(1) = Q_2''(0)$. For Bezier segments the last is $P_7 - 2P_6 + P_5 = P_4 - 2P_3 + P_2$. The loftsman’s spline is $C^2$ at every duck: the bottom plot then has no jump at all.",
-          'answer',
         ),
         h(
           'p',

@@ -170,7 +170,7 @@ export function createConstraintPrompt(answers?: AnswerMemory): Panel {
   });
   const answer = h(
     'div',
-    { id: 'cubic-answer', class: 'cubic-answer', hidden: true },
+    { id: 'cubic-answer', class: 'cubic-answer', 'data-check': 'answer', hidden: true },
     appendTexText(
       h('p', {}, h('strong', { text: 'Four, per coordinate.' }), ' '),
       "$x(t) = a_x t^3 + b_x t^2 + c_x t + d_x$ has four unknown coefficients, so it takes four independent conditions — values $Q(t)$ or derivatives $Q'(t)$, $Q''(t)$ at chosen $t$ — to fix them. The same four conditions fix $y(t)$ (and $z(t)$) at once.",
@@ -187,9 +187,17 @@ export function createConstraintPrompt(answers?: AnswerMemory): Panel {
   );
   const element = h(
     'section',
-    { class: 'part cubic-prompt', 'aria-labelledby': 'cubic-prompt-title' },
+    {
+      class: 'part cubic-prompt',
+      'aria-labelledby': 'cubic-prompt-title',
+      'data-check': 'prompt',
+    },
     h('h2', { class: 'part-title', id: 'cubic-prompt-title', text: 'Check yourself' }),
-    h('p', { class: 'cubic-question', text: 'How many constraints determine a cubic Q(t)?' }),
+    h('p', {
+      class: 'cubic-question',
+      'data-check': 'question',
+      text: 'How many constraints determine a cubic Q(t)?',
+    }),
     h(
       'div',
       { class: 'cubic-guess-row' },

@@ -81,9 +81,9 @@ export const summaryScene: Scene = {
           {},
           h(
             'details',
-            { class: 'question' },
-            appendTexText(h('summary'), q),
-            appendTexText(h('p', { class: 'answer' }), `${a} `),
+            { class: 'question', 'data-check': 'prompt' },
+            appendTexText(h('summary', { 'data-check': 'question' }), q),
+            appendTexText(h('p', { class: 'answer', 'data-check': 'answer' }), `${a} `),
             h('p', { class: 'answer-link' }, link(id, 'See it in the scene →')),
           ),
         ),
