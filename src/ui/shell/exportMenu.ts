@@ -1,7 +1,7 @@
 /**
- * The header's export actions: Embed, PNG, SVG and TeX (in colour or plain). On a wide
- * screen they are chips, TeX opening a small choice; on a phone (≤ 900 px) they sit in one
- * "Export" menu. Both are disclosures (a button with aria-expanded and the group it shows),
+ * The header's export actions: Embed, PNG, SVG, TeX (in colour or plain) and Print (the paper
+ * layout, print/livePrint.ts). On a wide screen they are chips, TeX opening a small choice; on
+ * a phone (≤ 900 px) they sit in one "Export" menu. Both are disclosures (a button with aria-expanded and the group it shows),
  * so they work by touch, by mouse and from the keyboard: Enter or Space opens, the arrow
  * keys move between the actions, Escape closes and returns to the button. An action that
  * cannot act says why: in its tooltip, in its accessible description, and in a notice
@@ -33,7 +33,7 @@ export interface ExportMenu {
   destroy(): void;
 }
 
-type Action = 'embed' | 'png' | 'svg' | 'tex' | 'tex-color' | 'tex-plain';
+type Action = 'embed' | 'png' | 'svg' | 'tex' | 'tex-color' | 'tex-plain' | 'print';
 
 let menuCounter = 0;
 
@@ -62,7 +62,15 @@ function reasons(
 ): Record<Action, string | undefined> {
   if (state === 'loading' || state === 'failed') {
     const why = state === 'loading' ? 'The scene is still loading.' : 'The scene did not load.';
-    return { embed: why, png: why, svg: why, tex: why, 'tex-color': why, 'tex-plain': why };
+    return {
+      embed: why,
+      png: why,
+      svg: why,
+      tex: why,
+      'tex-color': why,
+      'tex-plain': why,
+      print: why,
+    };
   }
   if (state === 'contents') {
     const picture = 'The contents have no figure to export: open a scene first.';
@@ -74,6 +82,7 @@ function reasons(
       tex,
       'tex-color': tex,
       'tex-plain': tex,
+      print: 'The contents have no paper layout: open a scene to print it.',
     };
   }
   const picture = hasFigureParts(state.root)
@@ -82,7 +91,15 @@ function reasons(
   const tex = hasTexSources(state.root)
     ? undefined
     : 'This scene shows no matrices, so there is no TeX to export.';
-  return { embed: undefined, png: picture, svg: picture, tex, 'tex-color': tex, 'tex-plain': tex };
+  return {
+    embed: undefined,
+    png: picture,
+    svg: picture,
+    tex,
+    'tex-color': tex,
+    'tex-plain': tex,
+    print: undefined,
+  };
 }
 
 /**
@@ -158,6 +175,7 @@ export function createExportMenu(options: ExportMenuOptions): ExportMenu {
       'Copy TeX in colour (xcolor)',
     ),
     'tex-plain': actionButton('tex-plain', 'Copy TeX, plain', 'Copy TeX, plain', 'Copy TeX, plain'),
+    print: actionButton('print', 'Print', 'Print (paper layout)', 'Print the paper layout'),
   };
   buttons.tex.classList.add('tex-toggle');
   buttons.tex.setAttribute('aria-controls', `${id}-tex`);
@@ -177,6 +195,7 @@ export function createExportMenu(options: ExportMenuOptions): ExportMenu {
     buttons.png,
     buttons.svg,
     texMenu,
+    buttons.print,
   );
   const toggle = h(
     'button',
@@ -206,6 +225,7 @@ export function createExportMenu(options: ExportMenuOptions): ExportMenu {
 
   function show(next: typeof state): void {
     state = next;
+    if (typeof next !== 'string') preparePrinting();
     blocked = reasons(next);
     why.replaceChildren();
     for (const [action, button] of Object.entries(buttons) as [Action, HTMLButtonElement][]) {
@@ -229,11 +249,36 @@ export function createExportMenu(options: ExportMenuOptions): ExportMenu {
     if (blocked.tex) tex.close();
   }
 
+  /**
+   * Printing is composed on `beforeprint`, which cannot wait for code to arrive: its chunk is
+   * fetched once the first scene has been shown a while (the browser's menu and a phone's share
+   * sheet print too), and at once by the Print action.
+   */
+  let printing: Promise<void> | undefined;
+  const loadPrinting = (): Promise<void> =>
+    (printing ??= import('./print/livePrint').then((m) =>
+      m.installLivePrint(() => (typeof state === 'string' ? undefined : state)),
+    ));
+  let printTimer = 0;
+  function preparePrinting(): void {
+    if (printing || printTimer) return;
+    printTimer = window.setTimeout(() => {
+      const idle = window.requestIdleCallback ?? ((fn: () => void) => window.setTimeout(fn, 0));
+      idle(() => void loadPrinting());
+    }, PRINT_PREFETCH_MS);
+  }
+  disposer.add(() => window.clearTimeout(printTimer));
+
   async function act(action: Action): Promise<void> {
     const target = state;
     if (typeof target === 'string') return;
     if (action === 'embed') {
       options.onEmbed(target);
+      return;
+    }
+    if (action === 'print') {
+      await loadPrinting();
+      window.print();
       return;
     }
     const m = await import('./export');
@@ -294,4 +339,8 @@ const TITLES: Partial<Record<Action, string>> = {
   tex: 'The matrices as LaTeX, in colour or plain',
   'tex-color': 'LaTeX with the colours of the page: needs amsmath and xcolor',
   'tex-plain': 'LaTeX without colour: needs amsmath only',
+  print: 'Print this scene as paper: vector figures, the matrices, a QR code to this state',
 };
+
+/** How long a scene is shown before the print code is fetched (after the first render's work). */
+const PRINT_PREFETCH_MS = 2500;
