@@ -1,8 +1,12 @@
 /** Primitive marks of the curve view, in canvas CSS px: polylines, arrows, handles. */
 import type { Vec2 } from '../math/vector';
 import type { Camera } from './camera';
+import { worldToScreen, worldToScreenMany } from './camera';
 import type { Theme } from './palette';
 import type { Pen } from './pen';
+
+/** Screen points of the last polyline of world points, reused from frame to frame. */
+let screenSamples = new Float64Array(0);
 
 /** A polyline through world points stored as x0,y0,x1,y1,… (the curve's sample buffer). */
 export function strokeSamples(
@@ -11,17 +15,38 @@ export function strokeSamples(
   samples: Float64Array,
   count = samples.length / 2,
 ): void {
-  const { width, height, scale, centerX, centerY } = cam;
-  const ox = width / 2 - centerX * scale;
-  const oy = height / 2 + centerY * scale;
+  if (screenSamples.length < 2 * count) screenSamples = new Float64Array(2 * count);
+  const at = worldToScreenMany(cam, samples, count, screenSamples);
   pen.beginPath();
   for (let i = 0; i < count; i++) {
-    const sx = ox + samples[2 * i]! * scale;
-    const sy = oy - samples[2 * i + 1]! * scale;
-    if (i === 0) pen.moveTo(sx, sy);
-    else pen.lineTo(sx, sy);
+    if (i === 0) pen.moveTo(at[0]!, at[1]!);
+    else pen.lineTo(at[2 * i]!, at[2 * i + 1]!);
   }
   pen.stroke();
+}
+
+/** The curve Q(t) itself: its samples in the curve colour, three strokes wide, rounded. */
+export function strokeCurve(pen: Pen, cam: Camera, th: Theme, samples: Float64Array): void {
+  pen.save();
+  pen.strokeStyle = th.curve;
+  pen.lineWidth = 3 * th.strokeScale;
+  pen.lineJoin = 'round';
+  pen.lineCap = 'round';
+  strokeSamples(pen, cam, samples);
+  pen.restore();
+}
+
+/** The velocity Q′(t) at world point Q(t) = `q`: a dashed arrow a third of its length. */
+export function drawVelocity(
+  pen: Pen,
+  cam: Camera,
+  th: Theme,
+  q: Vec2,
+  v: readonly number[],
+  width: number,
+): void {
+  const tip = worldToScreen(cam, q[0] + (v[0] ?? 0) / 3, q[1] + (v[1] ?? 0) / 3);
+  drawArrow(pen, worldToScreen(cam, q[0], q[1]), tip, th.velocity, width, [7, 4]);
 }
 
 /** A polyline or polygon through screen points. */

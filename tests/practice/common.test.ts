@@ -14,7 +14,7 @@ import { parseCubicParams } from '../../src/ui/scenes/cubic/state';
 import { parseConstraintsParams } from '../../src/ui/scenes/constraints/urlParams';
 import { slotsParam } from '../../src/ui/scenes/constraints/constraintSet';
 import { parseCurveParams } from '../../src/ui/kit/urlState';
-import { parseBezierOptions } from '../../src/ui/scenes/bezier/options';
+import { parseBezierDisplay } from '../../src/ui/scenes/bezier/options';
 import { parseBernsteinParams } from '../../src/ui/scenes/bernstein/state';
 import { parseChainParams } from '../../src/ui/scenes/continuity/chainUrl';
 import { sceneEntry } from '../../src/ui/scenes/catalog';
@@ -56,14 +56,14 @@ function expectLiveState(e: Exercise): void {
       const parsed = parseCubicParams(url);
       expect(parsed.messages).toEqual([]);
       if (d.kind !== 'power-basis') throw new Error(d.kind);
-      expect(parsed.state.c).toEqual(numbers(d.c));
-      expect(parsed.state.t).toBe(d.t.toNumber());
+      expect(parsed.value.c).toEqual(numbers(d.c));
+      expect(parsed.value.t).toBe(d.t.toNumber());
       return;
     }
     case 'constraints': {
       const parsed = parseConstraintsParams(url);
       expect(parsed.messages).toEqual([]);
-      expect(slotsParam(parsed.state.slots)).toBe(params.c);
+      expect(slotsParam(parsed.value.slots)).toBe(params.c);
       return;
     }
     case 'bernstein': {
@@ -81,9 +81,9 @@ function expectLiveState(e: Exercise): void {
       const parsed = parseChainParams(url);
       expect(parsed.messages).toEqual([]);
       if (d.kind !== 'continuity') throw new Error(d.kind);
-      expect(parsed.state.level).toBe(params.level);
+      expect(parsed.value.level).toBe(params.level);
       // The scene holds its level by moving points; here nothing needs to move.
-      expect(parsed.state.segments.map((g) => g.map((p) => [...p]))).toEqual([
+      expect(parsed.value.segments.map((g) => g.map((p) => [...p]))).toEqual([
         numbers(d.first),
         numbers(d.second),
       ]);
@@ -93,7 +93,7 @@ function expectLiveState(e: Exercise): void {
       // hermite, blending, bezier, lab: the curve contract of PRODUCT.md.
       const parsed = parseCurveParams(url);
       expect(parsed.messages).toEqual([]);
-      if (scene === 'bezier') expect(parseBezierOptions(url).messages).toEqual([]);
+      if (scene === 'bezier') expect(parseBezierDisplay(url).messages).toEqual([]);
       if ('t' in d && d.t !== undefined && typeof d.t === 'object')
         expect(parsed.value.t).toBe(d.t.toNumber());
       const g = 'g' in d ? d.g : 'target' in d ? d.target : undefined;

@@ -22,7 +22,6 @@ import { Disposer, h } from '../kit/dom';
 import { registerTexSource } from '../kit/exportSources';
 import { LiveMatrix, LiveTex, renderTex } from '../kit/katexView';
 import type { FigureTheme } from '../kit/figureTheme';
-import { APP_THEME } from '../kit/figureTheme';
 import type { Store } from '../kit/store';
 
 export type MatrixName = 'T' | 'M' | 'G' | 'C' | 'Q';
@@ -99,7 +98,7 @@ function relabel(view: ReturnType<typeof panelView>, b: Basis, colors: readonly 
 
 export function createMatrixPanel(
   store: Store<CurveFigureState>,
-  figureTheme: FigureTheme = APP_THEME,
+  figureTheme: FigureTheme,
 ): MatrixPanel {
   const disposer = new Disposer();
   const view = panelView();

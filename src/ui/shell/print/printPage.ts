@@ -103,7 +103,7 @@ async function printScene(
   numbering: { kicker?: string; firstQuestion: number },
 ): Promise<ComposedScene> {
   const scene = await entry.load();
-  const staged = await stageScene(scene, state);
+  const staged = await stageScene(scene, entry, state);
   try {
     chrome.notify(staged.messages.map((m) => `${entry.title}: ${m}`));
     const composed = composeScene(staged.host, { ...entry, kicker: numbering.kicker });

@@ -4,7 +4,8 @@
  * messages go nowhere but `messages`; it keeps no typed answers.
  */
 import { h } from '../../kit/dom';
-import type { Scene, SceneContext } from '../../kit/scene';
+import { createOwnTheme } from '../../kit/figureTheme';
+import type { SceneCard, SceneContext, SceneDefinition } from '../../kit/scene';
 
 export interface Staged {
   /** The scene's host, as the app's `.scene-host`. */
@@ -25,8 +26,12 @@ async function settled(): Promise<void> {
   }
 }
 
-export async function stageScene(scene: Scene, params: URLSearchParams): Promise<Staged> {
-  const host = h('div', { class: 'scene-host', 'data-scene': scene.id });
+export async function stageScene(
+  scene: SceneDefinition,
+  card: SceneCard,
+  params: URLSearchParams,
+): Promise<Staged> {
+  const host = h('div', { class: 'scene-host', 'data-scene': card.id });
   const stage = h(
     'div',
     { class: 'app paper-stage', 'aria-hidden': 'true', inert: true },
@@ -38,8 +43,10 @@ export async function stageScene(scene: Scene, params: URLSearchParams): Promise
     params,
     notify: (m) => messages.push(...m),
     setParams: () => undefined,
+    // Paper is light and in the page's type, whatever the screen's scheme or projector setting.
+    theme: createOwnTheme({ dark: false, projector: false }),
   };
-  const instance = scene.mount(host, context);
+  const instance = scene.mount(host, context, card);
   await settled();
   return {
     host,
