@@ -12,9 +12,21 @@ const IN_MATRICES = '.geometry-table, .number-grid, table';
 /** Controls that act rather than hold a state (Play's pressed look is a moment, not a state). */
 const ACTIONS = '.play, .reset, .fit-button, .handle';
 
-function text(el: Element | null | undefined): string {
-  return (el?.textContent ?? '').replace(/\s+/g, ' ').trim();
+/**
+ * An element's words, its KaTeX read once: typeset math holds its text three times (MathML,
+ * its TeX annotation, the visible boxes), so only the MathML's is kept ("B0,4", not "B0,4B_{0,4}B0,4").
+ */
+export function plainText(el: Element | null | undefined): string {
+  if (!el) return '';
+  let source = el;
+  if (el.querySelector('.katex')) {
+    source = el.cloneNode(true) as Element;
+    for (const x of source.querySelectorAll('.katex-html, annotation')) x.remove();
+  }
+  return (source.textContent ?? '').replace(/\s+/g, ' ').trim();
 }
+
+const text = plainText;
 
 /** Hidden from readers inside `root` (a stage that hides the whole scene does not count). */
 function hiddenWithin(root: ParentNode, el: Element): boolean {

@@ -38,6 +38,7 @@ export function paperOfScene(container: HTMLElement, target: PrintTarget): void 
   paper.addSection({
     blocks: [...composed.blocks, ...questionBlocks(composed.questions)],
     footer: { title: target.title, link },
+    scene: target.id,
   });
   if (composed.questions.length)
     paper.addSection(answersSection(target.title, composed.questions, link));

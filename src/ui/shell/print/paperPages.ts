@@ -35,6 +35,8 @@ export interface Section {
   readonly footer: PageFooter;
   /** A class for the section's pages (the title page is laid out apart). */
   readonly pageClass?: string;
+  /** The scene the section shows: its copied parts keep their look (the scene's CSS is scoped by it). */
+  readonly scene?: string;
 }
 
 export interface Paper {
@@ -77,6 +79,7 @@ function footerElement(footer: PageFooter): HTMLElement {
 
 function pageElement(section: Section): { page: HTMLElement; body: HTMLElement } {
   const body = h('div', { class: 'paper-body' });
+  if (section.scene) body.dataset.scene = section.scene;
   const page = h(
     'section',
     { class: section.pageClass ? `paper-page ${section.pageClass}` : 'paper-page' },

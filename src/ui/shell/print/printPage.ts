@@ -110,6 +110,7 @@ async function printScene(
     const first = chrome.paper.addSection({
       blocks: [...composed.blocks, ...questionBlocks(composed.questions, numbering.firstQuestion)],
       footer: { title: entry.title, link },
+      scene: entry.id,
     });
     return { first, questions: composed.questions };
   } finally {

@@ -65,10 +65,14 @@ function valueText(el: Element): string | undefined {
 export function paperCopy<T extends Element>(el: T): T {
   const copy = el.cloneNode(true) as T;
   // A folded section holds what the screen does not show (and may not have built yet).
-  for (const d of copy.querySelectorAll('details:not([open])')) d.remove();
-  const fields = [...el.querySelectorAll('input, select, textarea')].filter(
-    (f) => !f.closest('details:not([open])'),
-  );
+  // So does what it hides (a field for a typed t while a menu's t is chosen): the copy shows
+  // everything it holds once its `hidden` is gone. The element itself may be hidden (an answer).
+  const folded = 'details:not([open]), [hidden]';
+  for (const d of copy.querySelectorAll(folded)) d.remove();
+  const fields = [...el.querySelectorAll('input, select, textarea')].filter((f) => {
+    const out = f.closest(folded);
+    return !out || out === el;
+  });
   [...copy.querySelectorAll('input, select, textarea')].forEach((field, i) => {
     const value = fields[i] ? valueText(fields[i]!) : undefined;
     // A slider's value is written beside it already (its <output>).
