@@ -356,4 +356,56 @@ test('paper holds what the screen shows: no hidden field comes back, typeset lab
   const settings = await page.locator('.paper-settings').innerText();
   expect(settings).not.toContain('B_{');
   expect(settings).toContain('B0,4, solid line: off · B1,4, dashed line: on');
+  // A fold the screen keeps closed does not print as a lone summary line ("▸ De Casteljau's…").
+  for (const id of ['bezier', 'spline']) {
+    await openPaper(page, `scene=${id}&view=print&paper=a4`);
+    await expect(page.locator('.paper-sheets summary')).toHaveCount(0);
+  }
+});
+
+/** The pages and figure sizes of the paper in `.paper-print` or `.paper-sheets`. */
+async function paperShape(page: Page, within: string): Promise<string[]> {
+  return page.$$eval(`${within} .paper-page`, (pages) =>
+    pages.map((p) =>
+      [...p.querySelectorAll('.paper-figure svg.paper-svg')]
+        .map((svg) => svg.getAttribute('viewBox'))
+        .join(' | '),
+    ),
+  );
+}
+
+test('Print on a phone and on a projector prints the pages a laptop prints', async ({ page }) => {
+  const state = 'scene=hermite&t=0.4';
+  await openPaper(page, `${state}&view=print`);
+  const laptop = await paperShape(page, '.paper-sheets');
+  const laptopType = await page.$eval(
+    '.paper-sheets .paper-text',
+    (p) => getComputedStyle(p).fontSize,
+  );
+  await page.emulateMedia({ media: 'screen' });
+  await page.addInitScript(() =>
+    localStorage.setItem('curves-lab:settings', JSON.stringify({ projector: true })),
+  );
+  await page.setViewportSize({ width: 390, height: 844 });
+  await page.goto(`/?${state}`);
+  await page.waitForSelector('html[data-ready="true"]');
+  await page.evaluate(() => {
+    window.print = () => window.dispatchEvent(new Event('beforeprint'));
+  });
+  await page.getByRole('button', { name: 'Export' }).click();
+  await page.getByRole('button', { name: 'Print the paper layout' }).click();
+  await expect(page.locator('.paper-print .paper-page').first()).toBeAttached();
+  // The same pages with the same figures, drawn at the desktop's width (not the phone's 390 px).
+  // (The scenes' own media queries still stack a phone's panels: the figures' proportions differ.)
+  const phone = await paperShape(page, '.paper-print');
+  const figures = (shape: string[]): number[] => shape.map((p) => (p ? p.split('|').length : 0));
+  expect(figures(phone)).toEqual(figures(laptop));
+  for (const box of phone.join(' | ').split(' | ').filter(Boolean))
+    expect(Number(box.split(' ')[2])).toBeGreaterThan(700);
+  const type = await page.$eval('.paper-print .paper-text', (p) => getComputedStyle(p).fontSize);
+  expect(type).toBe(laptopType);
+  await page.emulateMedia({ media: 'print' });
+  expect(await visibleControls(page)).toEqual([]);
+  await page.evaluate(() => window.dispatchEvent(new Event('afterprint')));
+  await expect(page.locator('html')).toHaveClass(/projector/);
 });

@@ -254,11 +254,13 @@ export function createExportMenu(options: ExportMenuOptions): ExportMenu {
    * fetched once the first scene has been shown a while (the browser's menu and a phone's share
    * sheet print too), and at once by the Print action.
    */
-  let printing: Promise<void> | undefined;
-  const loadPrinting = (): Promise<void> =>
-    (printing ??= import('./print/livePrint').then((m) =>
-      m.installLivePrint(() => (typeof state === 'string' ? undefined : state)),
-    ));
+  type LivePrint = typeof import('./print/livePrint');
+  let printing: Promise<LivePrint> | undefined;
+  const loadPrinting = (): Promise<LivePrint> =>
+    (printing ??= import('./print/livePrint').then((m) => {
+      m.installLivePrint(() => (typeof state === 'string' ? undefined : state));
+      return m;
+    }));
   let printTimer = 0;
   function preparePrinting(): void {
     if (printing || printTimer) return;
@@ -277,8 +279,7 @@ export function createExportMenu(options: ExportMenuOptions): ExportMenu {
       return;
     }
     if (action === 'print') {
-      await loadPrinting();
-      window.print();
+      await (await loadPrinting()).printComposed(target);
       return;
     }
     const m = await import('./export');

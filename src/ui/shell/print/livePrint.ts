@@ -8,10 +8,11 @@
  */
 import { h } from '../../kit/dom';
 import { applyToDocument } from '../../kit/settings';
-import { SCENE_CATALOG } from '../../scenes/catalog';
+import { SCENE_CATALOG, sceneEntry } from '../../scenes/catalog';
 import { answersSection } from './handoutParts';
 import { createPaper } from './paperPages';
 import { composeScene, questionBlocks } from './sceneSheet';
+import { stageScene } from './stage';
 import './paper.css';
 
 /** The scene on screen, as the export menu knows it. */
@@ -46,29 +47,67 @@ export function paperOfScene(container: HTMLElement, target: PrintTarget): void 
 }
 
 let installed = false;
+/** The paper the Print action composed, ready before the print starts: beforeprint keeps it. */
+let composed: HTMLElement | undefined;
+let container: HTMLElement | undefined;
+
+/** Paper's type and scheme, not the screen's, while pages are measured and printed. */
+function paperContainer(): HTMLElement {
+  container?.remove();
+  document.documentElement.classList.remove('dark', 'projector');
+  container = h('div', { class: 'paper-print paper-measuring', 'aria-hidden': 'true' });
+  document.body.append(container);
+  return container;
+}
+
+function shown(paper: HTMLElement): void {
+  paper.classList.remove('paper-measuring');
+  document.documentElement.classList.add('paper-printing');
+}
+
+/**
+ * The Print action: the scene in its state now, mounted again out of sight at the desktop's
+ * width in the light scheme and the page's type, as `&view=print` lays it out — so a phone and
+ * a projector print the same pages as a laptop. Then the browser's print.
+ */
+export async function printComposed(target: PrintTarget): Promise<void> {
+  const entry = sceneEntry(target.id);
+  if (!entry) {
+    window.print();
+    return;
+  }
+  const paper = paperContainer();
+  const state = new URL(target.url(), location.href).searchParams;
+  const staged = await stageScene(await entry.load(), entry, state);
+  try {
+    paperOfScene(paper, { ...target, root: staged.host });
+  } finally {
+    staged.destroy();
+  }
+  shown(paper);
+  composed = paper;
+  window.print();
+}
 
 /** Listens for printing for as long as the page lives; `current` is the scene shown, if any. */
 export function installLivePrint(current: () => PrintTarget | undefined): void {
   if (installed) return;
   installed = true;
-  let container: HTMLElement | undefined;
   const html = document.documentElement;
+  // The browser's own print (Ctrl+P, its menu): composed at once from the scene on screen.
   window.addEventListener('beforeprint', () => {
+    if (composed && composed === container) return;
     container?.remove();
     container = undefined;
     const target = current();
     if (!target) return;
-    // Paper's type and scheme, not the screen's, while the pages are measured and printed.
-    html.classList.remove('dark', 'projector');
-    container = h('div', { class: 'paper-print paper-measuring', 'aria-hidden': 'true' });
-    document.body.append(container);
-    paperOfScene(container, target);
-    container.classList.remove('paper-measuring');
-    html.classList.add('paper-printing');
+    const paper = paperContainer();
+    paperOfScene(paper, target);
+    shown(paper);
   });
   window.addEventListener('afterprint', () => {
     container?.remove();
-    container = undefined;
+    container = composed = undefined;
     html.classList.remove('paper-printing');
     applyToDocument();
   });

@@ -233,7 +233,8 @@ function textBlocks(root: HTMLElement): Block[] {
   return [...root.querySelectorAll<HTMLElement>('.part')]
     .filter((part) => {
       if (part.parentElement?.closest('.part')) return false;
-      if (part.getClientRects().length === 0) return false;
+      // Hidden, or a fold the screen keeps closed (only its summary line would print).
+      if (part.getClientRects().length === 0 || part.closest('details:not([open])')) return false;
       if (part.querySelector('canvas, [data-tex-source], [data-check]')) return false;
       if (part.matches('[data-tex-source], [data-check]')) return false;
       if (withMatrices && part.querySelector('.geometry-table, table input')) return false;
