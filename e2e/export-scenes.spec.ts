@@ -463,6 +463,9 @@ test.describe('on a phone: one Export menu', () => {
     await expect(toggle).toHaveAttribute('aria-expanded', 'false');
     // TeX from the menu, plain, compiled.
     await page.keyboard.press('Enter');
+    // ↑ wraps to the last action, Print; one more is TeX, plain.
+    await page.keyboard.press('ArrowUp');
+    await expect(action(page, 'print')).toBeFocused();
     await page.keyboard.press('ArrowUp');
     await expect(action(page, 'tex-plain')).toBeFocused();
     await page.keyboard.press('Enter');
