@@ -381,6 +381,12 @@ type JointShow = (
   report: JointReport,
 ) => void;
 
+/** The answer of a check-yourself prompt, marked for paper (the print view lists it at the end). */
+function checkAnswer(p: HTMLParagraphElement): HTMLParagraphElement {
+  p.dataset.check = 'answer';
+  return p;
+}
+
 /** "What's C2?" — the slide's question, answered on request. */
 function checkYourself(disposer: Disposer, tryC2: () => void): HTMLElement {
   const button = h('button', { type: 'button', class: 'chip', text: 'Hold C2 and see' });
@@ -391,11 +397,13 @@ function checkYourself(disposer: Disposer, tryC2: () => void): HTMLElement {
     h('h2', { class: 'part-title', text: 'Check yourself' }),
     h(
       'details',
-      { class: 'question' },
-      appendTexText(h('summary'), 'The slide asks: what’s $C^2$?'),
-      texParagraph(
-        "$C^2$: the points, the velocities and the second derivatives — the accelerations — all coincide: $Q_1(1) = Q_2(0)$, $Q_1'(1) = Q_2'(0)$ and $Q_1''(1) = Q_2''(0)$. For Bezier segments the last is $P_7 - 2P_6 + P_5 = P_4 - 2P_3 + P_2$. The loftsman’s spline is $C^2$ at every duck: the bottom plot then has no jump at all.",
-        'answer',
+      { class: 'question', 'data-check': 'prompt' },
+      appendTexText(h('summary', { 'data-check': 'question' }), 'The slide asks: what’s $C^2$?'),
+      checkAnswer(
+        texParagraph(
+          "$C^2$: the points, the velocities and the second derivatives — the accelerations — all coincide: $Q_1(1) = Q_2(0)$, $Q_1'(1) = Q_2'(0)$ and $Q_1''(1) = Q_2''(0)$. For Bezier segments the last is $P_7 - 2P_6 + P_5 = P_4 - 2P_3 + P_2$. The loftsman’s spline is $C^2$ at every duck: the bottom plot then has no jump at all.",
+          'answer',
+        ),
       ),
       h(
         'p',
