@@ -121,7 +121,10 @@ const DRAWS_THE_CURVE = new Set(['cubic', 'constraints', 'hermite', 'bezier', 'l
 /** The scenes without a figure: words and questions only. */
 const NO_FIGURE = new Set(['summary']);
 
-for (const id of SCENE_ORDER) {
+/** Practice prints as sheets of exercises and their keys (tested below), not as a scene's view. */
+const PRINTED_AS_SCENES = SCENE_ORDER.filter((id) => id !== 'practice');
+
+for (const id of PRINTED_AS_SCENES) {
   test(`the print view of ${id}: vector figures, no cut, no control, a QR code to the live state`, async ({
     page,
   }) => {
@@ -261,8 +264,9 @@ test('the lecture handout: title, contents, every lecture scene in order, the an
   expect(Math.abs(size[1]! - 841.9)).toBeLessThan(1.5);
   expect(pages[0]).toContain('Parametric cubic curves');
   expect(pages[1]).toContain('Contents');
-  // Every lecture scene, in lecture order, each starting a page of its own.
-  const lecture = SCENE_ORDER.filter((id) => id !== 'lab');
+  // Every lecture scene, in lecture order, each starting a page of its own (free play and
+  // practice are no chapter of the handout: printPage.ts NOT_IN_HANDOUT).
+  const lecture = SCENE_ORDER.filter((id) => id !== 'lab' && id !== 'practice');
   const starts = lecture.map((id, i) =>
     pages.findIndex(
       (text) =>
