@@ -236,9 +236,13 @@ async function exportFile(
   ]);
 }
 
-export function createExportMenu(options: ExportMenuOptions): ExportMenu {
-  const disposer = new Disposer();
-  const id = `export-${++menuCounter}`;
+/** The menu's chips: one button per action, the TeX pair in a group of its own. */
+function exportActions(id: string): {
+  buttons: Record<Action, HTMLButtonElement>;
+  texMenu: HTMLElement;
+  texChoices: HTMLElement;
+  actions: HTMLElement;
+} {
   const buttons: Record<Action, HTMLButtonElement> = {
     embed: actionButton('embed', 'Embed', 'Embed in a course page…', 'Embed in a course page'),
     png: actionButton('png', 'PNG', 'Download PNG image', 'Download PNG image of the figure'),
@@ -273,6 +277,44 @@ export function createExportMenu(options: ExportMenuOptions): ExportMenu {
     texMenu,
     buttons.print,
   );
+  return { buttons, texMenu, texChoices, actions };
+}
+
+type LivePrint = typeof import('./print/livePrint');
+
+/**
+ * Printing is composed on `beforeprint`, which cannot wait for code to arrive: its chunk is
+ * fetched once the first scene has been shown a while (the browser's menu and a phone's share
+ * sheet print too), and at once by the Print action.
+ */
+function printLoader(
+  disposer: Disposer,
+  current: () => ExportTarget | undefined,
+): { load(): Promise<LivePrint>; prefetch(): void } {
+  let printing: Promise<LivePrint> | undefined;
+  const load = (): Promise<LivePrint> =>
+    (printing ??= import('./print/livePrint').then((m) => {
+      m.installLivePrint(current);
+      return m;
+    }));
+  let printTimer = 0;
+  disposer.add(() => window.clearTimeout(printTimer));
+  return {
+    load,
+    prefetch() {
+      if (printing || printTimer) return;
+      printTimer = window.setTimeout(() => {
+        const idle = window.requestIdleCallback ?? ((fn: () => void) => window.setTimeout(fn, 0));
+        idle(() => void load());
+      }, PRINT_PREFETCH_MS);
+    },
+  };
+}
+
+export function createExportMenu(options: ExportMenuOptions): ExportMenu {
+  const disposer = new Disposer();
+  const id = `export-${++menuCounter}`;
+  const { buttons, texMenu, texChoices, actions } = exportActions(id);
   const toggle = exportToggle(`${id}-actions`);
   // The reasons a disabled action gives: its accessible description.
   const why = h('div', { class: 'visually-hidden' });
@@ -288,7 +330,7 @@ export function createExportMenu(options: ExportMenuOptions): ExportMenu {
 
   function show(next: typeof state): void {
     state = next;
-    if (typeof next !== 'string') preparePrinting();
+    if (typeof next !== 'string') printing.prefetch();
     blocked = reasons(next);
     why.replaceChildren();
     for (const [action, button] of Object.entries(buttons) as [Action, HTMLButtonElement][])
@@ -296,27 +338,7 @@ export function createExportMenu(options: ExportMenuOptions): ExportMenu {
     if (blocked.tex) tex.close();
   }
 
-  /**
-   * Printing is composed on `beforeprint`, which cannot wait for code to arrive: its chunk is
-   * fetched once the first scene has been shown a while (the browser's menu and a phone's share
-   * sheet print too), and at once by the Print action.
-   */
-  type LivePrint = typeof import('./print/livePrint');
-  let printing: Promise<LivePrint> | undefined;
-  const loadPrinting = (): Promise<LivePrint> =>
-    (printing ??= import('./print/livePrint').then((m) => {
-      m.installLivePrint(() => (typeof state === 'string' ? undefined : state));
-      return m;
-    }));
-  let printTimer = 0;
-  function preparePrinting(): void {
-    if (printing || printTimer) return;
-    printTimer = window.setTimeout(() => {
-      const idle = window.requestIdleCallback ?? ((fn: () => void) => window.setTimeout(fn, 0));
-      idle(() => void loadPrinting());
-    }, PRINT_PREFETCH_MS);
-  }
-  disposer.add(() => window.clearTimeout(printTimer));
+  const printing = printLoader(disposer, () => (typeof state === 'string' ? undefined : state));
 
   async function act(action: Action): Promise<void> {
     const target = state;
@@ -326,7 +348,7 @@ export function createExportMenu(options: ExportMenuOptions): ExportMenu {
       return;
     }
     if (action === 'print') {
-      await (await loadPrinting()).printComposed(target);
+      await (await printing.load()).printComposed(target);
       return;
     }
     const m = await import('./export');
