@@ -36,6 +36,8 @@ export interface CurveMarks {
   readonly t: number;
   /** Draw the velocity Q′(t), at a third of its length. */
   readonly velocity: boolean;
+  /** Draw Q(t) and its velocity (default true; the practice scene's curve to match has no t). */
+  readonly movingPoint?: boolean;
 }
 
 /** Draws one curve figure: polygon or tangent arrows, the curve, Q(t) and its velocity. */
@@ -48,6 +50,7 @@ export function drawCurveFigure(pen: Pen, cam: Camera, th: Theme, m: CurveMarks)
   } else drawControlPolygon(pen, th, m, scr);
 
   strokeCurve(pen, cam, th, m.samples);
+  if (m.movingPoint === false) return;
 
   const q = evaluate(m.c, m.t) as unknown as Vec2;
   if (m.velocity) drawVelocity(pen, cam, th, q, velocity(m.c, m.t), 2.25 * k);

@@ -12,7 +12,7 @@
  */
 import { Disposer } from './dom';
 import type { FigureTheme } from './figureTheme';
-import type { SceneFrame, SlideNote } from './sceneFrame';
+import type { PracticeLink, SceneFrame, SlideNote } from './sceneFrame';
 import { addControl, createSceneFrame } from './sceneFrame';
 import type { Store } from './store';
 import { createStore } from './store';
@@ -67,6 +67,8 @@ export interface SceneSpec<S, T = unknown> {
   readonly intro?: readonly string[];
   /** The slide's slips, corrected (ERRATA.md). */
   readonly notes?: readonly SlideNote[];
+  /** "Practise this": the practice scene's exercises on this scene's idea, beside the title. */
+  readonly practice?: readonly PracticeLink[];
   /** Reads the URL: the state it asks for, and polite messages about what was ignored. */
   parse(params: URLSearchParams): Parsed<S>;
   /** What Reset puts back, from the state it is pressed in (the lab keeps its basis); none, no Reset. */
@@ -109,6 +111,11 @@ export interface SceneBuilt {
   fit?(): void;
   /** Whatever else Reset puts back, outside the store (a message, say). */
   onReset?(): void;
+  /**
+   * The undo history of a part the scene builds and replaces itself, read at each Ctrl+Z (the
+   * practice scene's matching drags); only for a scene without a `history` of its store.
+   */
+  history?(): UndoHistory | undefined;
 }
 
 export function defineScene<S, T = unknown>(spec: SceneSpec<S, T>): SceneDefinition {
@@ -142,6 +149,7 @@ function mountScene<S, T>(
     title: card.title,
     intro: spec.intro ?? [],
     notes: spec.notes,
+    practice: spec.practice,
     history,
     onReset,
   });
@@ -163,7 +171,9 @@ function mountScene<S, T>(
   if (frame.element.parentNode !== host) host.append(frame.element);
   if (spec.params) recordParams(store, spec, context, disposer);
   return {
-    history,
+    get history() {
+      return history ?? built?.history?.();
+    },
     destroy() {
       disposer.dispose();
       host.replaceChildren();

@@ -34,6 +34,8 @@ export interface CurveViewOptions {
   readonly fitPoints?: (s: CurveFigureState) => readonly Vec2[];
   /** The legend under the picture; default: the basis's own; `null` for none. */
   readonly legend?: ((s: CurveFigureState) => string) | null;
+  /** Draw the moving point Q(t) (default true; a curve to match has no t to show). */
+  readonly movingPoint?: boolean;
 }
 
 export interface CurveView {
@@ -139,7 +141,10 @@ export function createCurveView(
     draw(pen, cam, th) {
       const s = store.get();
       options.underlay?.(pen, cam, th, s);
-      drawCurveFigure(pen, cam, th, curveMarks(s));
+      drawCurveFigure(pen, cam, th, {
+        ...curveMarks(s),
+        movingPoint: options.movingPoint ?? true,
+      });
       options.overlay?.(pen, cam, th, s);
     },
     fitPoints() {

@@ -16,6 +16,7 @@ import { scene as continuity } from './continuity';
 import { scene as bezier } from './bezier';
 import { scene as bernstein } from './bernstein';
 import { scene as summary } from './summary';
+import { scene as practice } from './practice';
 import { scene as lab } from './lab';
 
 const DEFINITIONS: Readonly<Record<SceneId, SceneDefinition>> = {
@@ -29,6 +30,7 @@ const DEFINITIONS: Readonly<Record<SceneId, SceneDefinition>> = {
   bezier,
   bernstein,
   summary,
+  practice,
   lab,
 };
 

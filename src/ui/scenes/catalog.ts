@@ -82,6 +82,13 @@ const CATALOG = [
     load: () => import('./summary').then((m) => m.scene),
   },
   {
+    id: 'practice',
+    title: 'Practice',
+    summary:
+      'Generated exercises on every idea of the lecture, checked exactly, with worked solutions and the scene in the same state.',
+    load: () => import('./practice').then((m) => m.scene),
+  },
+  {
     id: 'lab',
     title: 'Lab',
     summary:

@@ -77,8 +77,12 @@ function createHeader(exportMenu: ExportMenu): Header {
   return { element, prev, next, sceneSelect, projector, helpButton };
 }
 
-/** A plain link to a scene (`?scene=id`, the summary's and the answers'), as an app step. */
-function sceneLinkOf(e: MouseEvent): string | undefined {
+/**
+ * A link to a scene as an app step: a plain `?scene=id` (the summary's, the answers') opens
+ * the scene as this tab left it; a link with a state of its own (practice's "See it live" and
+ * "Practise this", an author's) opens that state, as a URL opened as such always does.
+ */
+function sceneLinkOf(e: MouseEvent): { id: string; state?: URLSearchParams } | undefined {
   if (e.defaultPrevented || e.button !== 0 || e.ctrlKey || e.metaKey || e.shiftKey || e.altKey)
     return undefined;
   const link = e.target instanceof Element ? e.target.closest('a[href]') : null;
@@ -86,10 +90,9 @@ function sceneLinkOf(e: MouseEvent): string | undefined {
     return undefined;
   const url = new URL(link.href);
   if (url.origin !== location.origin || url.pathname !== location.pathname) return undefined;
-  const keys = [...url.searchParams.keys()];
   const id = url.searchParams.get('scene');
-  // A link with a state of its own (practice's, an author's) opens as it says.
-  return keys.length === 1 && id !== null && sceneEntry(id) ? id : undefined;
+  if (id === null || !sceneEntry(id)) return undefined;
+  return url.searchParams.size === 1 ? { id } : { id, state: url.searchParams };
 }
 
 /** The keys of the lecture hall, on the page: what each does to the app. */
@@ -132,7 +135,7 @@ function listenToTheHall(
   disposer: Disposer,
   header: Header,
   app: HallKeys & {
-    go(id: string | undefined): void;
+    go(id: string | undefined, state?: URLSearchParams): void;
     open(params: URLSearchParams): void;
   },
 ): void {
@@ -145,10 +148,10 @@ function listenToTheHall(
   disposer.listen(header.helpButton, 'click', () => app.help());
   disposer.listen(window, 'popstate', () => app.open(new URLSearchParams(location.search)));
   disposer.listen(document, 'click', (e) => {
-    const id = sceneLinkOf(e);
-    if (id === undefined) return;
+    const link = sceneLinkOf(e);
+    if (link === undefined) return;
     e.preventDefault();
-    app.go(id);
+    app.go(link.id, link.state);
   });
   disposer.listen(document, 'keydown', (e) => onHallKey(e as KeyboardEvent, app));
 }
@@ -211,12 +214,13 @@ export function createApp(root: HTMLElement): App {
     scenes.open(params);
   }
 
-  function go(id: string | undefined): void {
+  /** `state`: a link's own state (practice's "See it live"), which means what it says. */
+  function go(id: string | undefined, state?: URLSearchParams): void {
     // Settle the scene being left in its own history entry first, then push the new one.
     scenes.flushUrl();
     const entry = id === undefined ? undefined : sceneEntry(id);
-    const recalled = entry ? scenes.memory.recallScene(entry.id, entry.title) : {};
-    const params = new URLSearchParams(id ? { scene: id, ...recalled.params } : {});
+    const recalled = entry && !state ? scenes.memory.recallScene(entry.id, entry.title) : {};
+    const params = state ?? new URLSearchParams(id ? { scene: id, ...recalled.params } : {});
     history.pushState(
       null,
       '',

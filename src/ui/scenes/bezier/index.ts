@@ -42,6 +42,10 @@ export const scene = defineScene({
       text: 'The slide defines $G_h = M_{bh}\\,G_b$, then uses the same matrix as $M_{hb}$ in $M_b = M_h\\,M_{hb}$. It is one matrix, mapping Bezier geometry to Hermite geometry; this app calls it $M_{hb}$.',
     },
   ],
+  practice: [
+    { kind: 'bezier-hermite', label: 'Bezier and Hermite' },
+    { kind: 'de-casteljau', label: 'de Casteljau' },
+  ],
   parse: parseBezierParams,
   defaults: defaultBezierState,
   params: bezierParams,

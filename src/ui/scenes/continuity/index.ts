@@ -73,6 +73,7 @@ export const scene = defineScene({
     'A long curve is made of cubic segments, and how smoothly they meet is a choice. $C^0$: the points coincide. $G^1$: the velocities also share a direction. $C^1$: the points and the velocities coincide.',
     'Pick a level and drag any point: the level holds as you move, and the plots show every jump left at the joint. Play rides the path at constant $dt$ — feel the speed change.',
   ],
+  practice: [{ kind: 'continuity', label: 'continuity at a joint' }],
   parse: parseChainParams,
   defaults: (s: ChainState) => defaultChainState(s.basis),
   params: chainParams,

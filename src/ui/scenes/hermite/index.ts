@@ -22,6 +22,7 @@ export const scene = defineScene<CurveFigureState>({
       text: "The slide writes $Q'(0) = [0\\;0\\;1\\;1]\\cdot\\mathbf{M}_h\\cdot\\mathbf{G}_h$. Since $\\mathbf{T}'(t) = [3t^2\\;2t\\;1\\;0]$, the row is $\\mathbf{T}'(0) = [0\\;0\\;1\\;0]$ — and only that row gives the $\\mathbf{M}_h$ shown here. (The constraints scene lets you try the slide's row.)",
     },
   ],
+  practice: [{ kind: 'hermite-point', label: 'a point Q(t)' }],
   // This scene is Hermite by definition: a `basis` in its URL is not asked for.
   parse: (params) => parseCurveScene('hermite', params),
   defaults: () => curveSceneRules('hermite').defaults('hermite'),

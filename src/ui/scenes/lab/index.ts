@@ -17,6 +17,7 @@ export const scene = defineScene<CurveFigureState>({
   intro: [
     'Free play with one curve $\\mathbf{Q}(t) = \\mathbf{T}\\,\\mathbf{M}\\,\\mathbf{G}$ in any basis: switch it and the shape stays, while $\\mathbf{G}$ and $\\mathbf{M}$ change.',
   ],
+  practice: [{ kind: 'matching', label: 'match a curve' }],
   parse: (params) => parseCurveScene('lab', params),
   // Reset keeps the basis.
   defaults: (s) => defaultCurveState(s.basis),
