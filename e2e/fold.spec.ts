@@ -14,6 +14,7 @@ import { SCENE_ORDER } from './sceneOrder';
 const IMPORTANT: Readonly<Record<SceneId, readonly string[]>> = {
   spline: ['.spline-figure .plane-canvas', '.toolbar'],
   representations: ['.repr-panel .plane-canvas', '.u-control', '.toolbar'],
+  paths: ['.paths-figure .space-stage-main', '.paths-speed-canvas', '.paths-speed-row', '.toolbar'],
   cubic: ['.cubic-area-curve .plane-canvas', '.cubic-area-matrices [data-matrix]', '.toolbar'],
   constraints: ['.cs-slot', '[data-matrix="A"]', '[data-matrix="M"]', '.cs-curve .plane-canvas'],
   hermite: [

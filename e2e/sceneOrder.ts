@@ -2,6 +2,7 @@
 export const SCENE_ORDER = [
   'spline',
   'representations',
+  'paths',
   'cubic',
   'constraints',
   'hermite',

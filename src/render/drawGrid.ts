@@ -68,7 +68,16 @@ export function axisNameBoxes(cam: Camera, theme: Theme): readonly [x: Box, y: B
   ];
 }
 
-export function drawGrid(pen: Pen, cam: Camera, theme: Theme): void {
+/**
+ * The grid, its axes and their labels. `names` are the axis names written at the positive ends:
+ * x and y in the plane; a draughtsman's view of space names its own two (x, z in the front view).
+ */
+export function drawGrid(
+  pen: Pen,
+  cam: Camera,
+  theme: Theme,
+  names: readonly [string, string] = ['x', 'y'],
+): void {
   const step = gridSpacing(cam.scale, theme);
   const [left, top] = screenToWorld(cam, 0, 0);
   const [right, bottom] = screenToWorld(cam, cam.width, cam.height);
@@ -156,9 +165,9 @@ export function drawGrid(pen: Pen, cam: Camera, theme: Theme): void {
   pen.font = `italic ${theme.fontSize + 1}px ${theme.fontFamily}`;
   pen.textAlign = 'right';
   pen.textBaseline = 'bottom';
-  pen.fillText('x', xName.x + xName.w, xName.y + xName.h);
+  pen.fillText(names[0], xName.x + xName.w, xName.y + xName.h);
   pen.textAlign = 'left';
   pen.textBaseline = 'top';
-  pen.fillText('y', yName.x, yName.y);
+  pen.fillText(names[1], yName.x, yName.y);
   pen.restore();
 }

@@ -2,6 +2,7 @@
 import type { Scene } from '../kit/scene';
 import { splineScene } from './spline';
 import { representationsScene } from './representations';
+import { pathsScene } from './paths';
 import { cubicScene } from './cubic';
 import { constraintsScene } from './constraints';
 import { hermiteScene } from './hermite';
@@ -15,6 +16,7 @@ import { labScene } from './lab';
 export const SCENES: readonly Scene[] = [
   splineScene,
   representationsScene,
+  pathsScene,
   cubicScene,
   constraintsScene,
   hermiteScene,

@@ -35,6 +35,13 @@ export const SCENE_CATALOG: readonly SceneEntry[] = [
     load: () => import('./representations').then((m) => m.representationsScene),
   },
   {
+    id: 'paths',
+    title: 'Movement paths',
+    summary:
+      'A path of C1 segments in space and a dart riding it: constant dt against constant speed, and why equal steps of t are not equal steps along the curve.',
+    load: () => import('./paths').then((m) => m.pathsScene),
+  },
+  {
     id: 'cubic',
     title: 'The cubic in the power basis',
     summary:

@@ -1,0 +1,148 @@
+/**
+ * One curve in the 3D view: the handles of its basis (four points, or Hermite's endpoints and
+ * tangent tips), the control polygon or tangent arrows, the curve, its shadow, Q(t) with its drop
+ * line and, on request, Q'(t). Bound to any store whose state has `{ basis, geometry:
+ * GeometryVector3, t }` (SpaceCurveState): the lab's 3D mode mounts it as the 2D lab mounts
+ * curveView.
+ */
+import { basis, formatDecimal } from '../../math';
+import type { SpaceCurvePicture } from '../../render/spaceCurve';
+import { drawSpaceCurve, spaceCurveMarks } from '../../render/spaceCurve';
+import { Disposer, h } from '../kit/dom';
+import type { FigureTheme } from '../kit/figureTheme';
+import { APP_THEME } from '../kit/figureTheme';
+import type { Store } from '../kit/store';
+import type { SpaceCurveState } from './spaceCurveState';
+import { deriveSpaceCurve, moveSpaceHandle, spaceCurveAt, spaceHandlesOf } from './spaceCurveState';
+import type { SpaceView } from './spaceView';
+import { createSpaceView, fmtPoint3 } from './spaceView';
+
+export interface SpaceCurveViewOptions {
+  /** Accessible name of the figure (default "Space curve"). */
+  readonly label?: string;
+  readonly theme?: FigureTheme;
+  /** Open with the top, front and side views beside the 3D view. */
+  readonly threeViews?: boolean;
+  onThreeViews?(on: boolean): void;
+}
+
+export interface SpaceCurveView {
+  /** The figure: the view and its legend. */
+  readonly element: HTMLElement;
+  readonly view: SpaceView;
+  render(): void;
+  fit(): void;
+  destroy(): void;
+}
+
+/** The figure in words: the basis, each row of G in three coordinates, and Q(t). */
+export function describeSpaceCurve(s: SpaceCurveState): string {
+  const b = basis(s.basis);
+  const rows = s.geometry.map((g, i) => `${b.labels[i as 0]} = ${fmtPoint3(g)}`).join(', ');
+  return `${b.name} curve in space with ${rows}. Q(${formatDecimal(s.t)}) = ${fmtPoint3(spaceCurveAt(s).point)}.`;
+}
+
+/** What the picture needs of the state, in the theme's colours. */
+export function spaceCurvePicture(
+  s: SpaceCurveState,
+  colors: readonly string[],
+): SpaceCurvePicture {
+  const handles = spaceHandlesOf(s.basis, s.geometry);
+  const { point, velocity } = spaceCurveAt(s);
+  const base = {
+    samples: deriveSpaceCurve(s).samples,
+    point,
+    pointLabel: `Q(${formatDecimal(s.t)})`,
+    velocity: s.showVelocity ? velocity : undefined,
+  };
+  if (s.basis !== 'hermite') return { ...base, polygon: s.geometry };
+  // R1 leaves P1; R4 arrives at P4 (each drawn a third of its length, to its handle).
+  const arrows = handles
+    .filter((hd) => hd.role === 'tangent' && hd.anchor)
+    .map((hd) => ({
+      from: hd.row === 2 ? hd.anchor! : hd.position,
+      to: hd.row === 2 ? hd.position : hd.anchor!,
+      color: colors[hd.row] ?? '#333',
+    }));
+  return { ...base, arrows };
+}
+
+export function createSpaceCurveView<S extends SpaceCurveState>(
+  store: Store<S>,
+  options: SpaceCurveViewOptions = {},
+): SpaceCurveView {
+  const disposer = new Disposer();
+  const figureTheme = options.theme ?? APP_THEME;
+  const colors = () => figureTheme.current().geometry;
+  let picture: { state?: S; value?: SpaceCurvePicture } = {};
+  const pictureOf = (s: S): SpaceCurvePicture => {
+    if (picture.state !== s) picture = { state: s, value: spaceCurvePicture(s, colors()) };
+    return picture.value!;
+  };
+  const view = createSpaceView({
+    label: options.label ?? 'Space curve',
+    theme: figureTheme,
+    threeViews: options.threeViews,
+    onThreeViews: options.onThreeViews,
+    handles() {
+      const s = store.get();
+      return spaceHandlesOf(s.basis, s.geometry).map((hd) => ({
+        label: hd.label,
+        position: hd.position,
+        color: colors()[hd.row] ?? '#333',
+        shape: hd.role === 'tangent' ? 'tangent' : 'point',
+        description:
+          hd.role === 'tangent'
+            ? `Tangent ${hd.label} = ${fmtPoint3(s.geometry[hd.row as 0])}, handle`
+            : undefined,
+      }));
+    },
+    moveHandle(index, to) {
+      store.set((s) => ({ ...s, geometry: moveSpaceHandle(s.basis, s.geometry, index, to) }));
+    },
+    beginDrag() {
+      const before = store.get().geometry;
+      return () => store.set((s) => ({ ...s, geometry: before }));
+    },
+    draw: (pen, frame) => drawSpaceCurve(pen, frame, pictureOf(store.get())),
+    marks: (frame) => spaceCurveMarks(frame, pictureOf(store.get())),
+    dropPoints: () => [
+      { position: pictureOf(store.get()).point, color: figureTheme.current().point },
+    ],
+    fitPoints() {
+      const s = store.get();
+      const { samples } = deriveSpaceCurve(s);
+      const pts = spaceHandlesOf(s.basis, s.geometry).map((hd) => hd.position);
+      for (let i = 0; i < samples.length; i += 24)
+        pts.push([samples[i]!, samples[i + 1]!, samples[i + 2]!]);
+      return pts;
+    },
+    announce(index) {
+      const s = store.get();
+      return `${basis(s.basis).labels[index as 0]} moved to ${fmtPoint3(s.geometry[index as 0])}`;
+    },
+    describe: () => describeSpaceCurve(store.get()),
+  });
+  const legend = h('p', {
+    class: 'curve-legend',
+    text: 'Drag a point to move it across the view; Shift-drag (or “Drag: height”) moves it up and down. Dashed lines drop each point to the ground z = 0; the grey line is the curve’s shadow there. Drag the background to turn the view.',
+  });
+  const element = h('figure', { class: 'part space-curve-view' }, view.element, legend, view.live);
+  disposer.add(
+    store.subscribe((s, prev) => {
+      if (s.basis !== prev.basis) view.keepInView();
+      else view.render();
+    }),
+  );
+  return {
+    element,
+    view,
+    render: () => view.render(),
+    fit: () => view.fit(),
+    destroy() {
+      disposer.dispose();
+      view.destroy();
+      element.remove();
+    },
+  };
+}

@@ -1,0 +1,230 @@
+/**
+ * The movement path in the 3D view: the loop, its joints and mirrored handles to drag, the two
+ * darts (constant dt and constant speed) with their drop lines, the beads at equal steps of time,
+ * and on request the Frenet frame at the constant-speed dart.
+ */
+import type { FrenetFrame3, SpacePath, Vec3 } from '../../../math';
+import { add3, formatDecimal, scale3 } from '../../../math';
+import type { FrenetPicture, PathPicture } from '../../../render/pathRide';
+import { drawFrenet, drawPath } from '../../../render/pathRide';
+import { glyphItem } from '../../../render/space';
+import { Disposer, h } from '../../kit/dom';
+import type { FigureTheme } from '../../kit/figureTheme';
+import type { Store } from '../../kit/store';
+import type { SpaceHandle, SpaceView } from '../../parts/spaceView';
+import { createSpaceView, fmtPoint3 } from '../../parts/spaceView';
+import type { PathJoint, PathsState } from './pathState';
+import { handleLabel, handlePosition, handleRole, moveHandle, pathOf } from './pathState';
+import type { Glyph } from './ride';
+import { RIDE_MODES, RIDE_NAMES, equalSteps, glyphAt } from './ride';
+import { rideColor } from './speedPanel';
+
+/** Beads per ride: one every half second of a 12-second loop. */
+const BEADS = 24;
+/** A dart's length on the screen, px (more with projector strokes). */
+const DART_PX = 40;
+/** Samples of each segment in the drawn loop. */
+const SAMPLES_PER_SEGMENT = 64;
+
+export interface PathFigure {
+  readonly element: HTMLElement;
+  readonly view: SpaceView;
+  /** The darts at the state's time (what the panels show too). */
+  glyphs(): readonly Glyph[];
+  render(): void;
+  destroy(): void;
+}
+
+interface Derived {
+  readonly samples: Float64Array;
+  readonly arms: readonly (readonly [Vec3, Vec3])[];
+  readonly beads: Record<string, readonly Vec3[]>;
+}
+
+const derivedCache = new WeakMap<readonly PathJoint[], Derived>();
+
+function derive(joints: readonly PathJoint[], path: SpacePath): Derived {
+  const hit = derivedCache.get(joints);
+  if (hit) return hit;
+  const n = path.segments.length;
+  const count = n * SAMPLES_PER_SEGMENT + 1;
+  const samples = new Float64Array(3 * count);
+  for (let i = 0; i < count; i++) {
+    const k = Math.min(n - 1, Math.floor(i / SAMPLES_PER_SEGMENT));
+    const p = path.curves[k]!.jet(i / SAMPLES_PER_SEGMENT - k).point;
+    samples.set(p, 3 * i);
+  }
+  const arms = joints.flatMap((j): (readonly [Vec3, Vec3])[] => [
+    [j.point, add3(j.point, j.handle)],
+    [j.point, add3(j.point, scale3(j.handle, -1))],
+  ]);
+  const beads = Object.fromEntries(RIDE_MODES.map((m) => [m, equalSteps(path, m, BEADS)]));
+  const value = { samples, arms, beads };
+  derivedCache.set(joints, value);
+  return value;
+}
+
+/** The Frenet frame as the picture draws it: the vectors that exist, and the osculating circle. */
+function frenetPicture(frame: FrenetFrame3, theme: FigureTheme): FrenetPicture {
+  const th = theme.current();
+  const arrows = (
+    [
+      [frame.tangent, th.velocity, 'T'],
+      [frame.normal, th.geometry[0]!, 'N'],
+      [frame.binormal, th.curve, 'B'],
+    ] as const
+  ).flatMap(([d, color, label]) => (d.defined ? [{ direction: d.value, color, label }] : []));
+  const k = frame.curvature;
+  const t = frame.tangent;
+  const n = frame.normal;
+  // A circle larger than a few hundred units is a straight line to the eye: left out.
+  if (!(k.defined && k.value > 1e-3 && t.defined && n.defined))
+    return { point: frame.point, arrows };
+  const r = 1 / k.value;
+  return {
+    point: frame.point,
+    arrows,
+    circle: {
+      centre: add3(frame.point, scale3(n.value, r)),
+      radius: r,
+      u: scale3(n.value, -1),
+      v: t.value,
+      color: th.geometry[0]!,
+    },
+  };
+}
+
+export function createPathFigure(
+  store: Store<PathsState>,
+  theme: FigureTheme,
+  onThreeViews: (on: boolean) => void,
+): PathFigure {
+  const disposer = new Disposer();
+  let glyphCache: { state?: PathsState; glyphs: readonly Glyph[] } = { glyphs: [] };
+  const glyphs = (): readonly Glyph[] => {
+    const s = store.get();
+    if (glyphCache.state !== s) {
+      const path = pathOf(s.joints);
+      glyphCache = { state: s, glyphs: RIDE_MODES.map((m) => glyphAt(path, m, s.at)) };
+    }
+    return glyphCache.glyphs;
+  };
+  const picture = (): PathPicture => {
+    const s = store.get();
+    const d = derive(s.joints, pathOf(s.joints));
+    const speed = glyphs().find((g) => g.mode === 'constant-speed');
+    return {
+      samples: d.samples,
+      arms: d.arms,
+      beads: s.showSteps
+        ? RIDE_MODES.map((m) => ({
+            points: d.beads[m]!,
+            color: rideColor(theme, m),
+            hollow: m === 'constant-dt',
+          }))
+        : [],
+      frenet: s.showFrame && speed ? frenetPicture(speed.sample.frame, theme) : undefined,
+    };
+  };
+  const handles = (): SpaceHandle[] => {
+    const { joints } = store.get();
+    const th = theme.current();
+    return Array.from({ length: 3 * joints.length }, (_, i) => {
+      const { joint, role } = handleRole(i, joints.length);
+      const position = handlePosition(joints, i);
+      const at = handleLabel(3 * joint);
+      const what =
+        role === 'joint'
+          ? 'a joint'
+          : `the handle ${role === 'out' ? 'after' : 'before'} joint ${at}`;
+      return {
+        label: handleLabel(i),
+        position,
+        color: role === 'joint' ? th.geometry[0]! : th.geometry[3]!,
+        shape: role === 'joint' ? 'point' : 'tangent',
+        quiet: role !== 'joint',
+        description: `${handleLabel(i)}, ${what}, at ${fmtPoint3(position)}`,
+      };
+    });
+  };
+  const view = createSpaceView({
+    label: 'Movement path',
+    theme,
+    threeViews: store.get().threeViews,
+    onThreeViews,
+    handles,
+    moveHandle(index, to) {
+      store.set((s) => ({ ...s, joints: moveHandle(s.joints, index, to) }));
+    },
+    beginDrag() {
+      const before = store.get().joints;
+      return () => store.set((s) => ({ ...s, joints: before }));
+    },
+    draw(pen, frame) {
+      const p = picture();
+      drawPath(pen, frame, p);
+      if (p.frenet) drawFrenet(pen, frame, p.frenet);
+    },
+    marks: (frame) =>
+      glyphs().map((g) =>
+        glyphItem(
+          frame,
+          g.sample.point,
+          g.pose ?? { forward: [1, 0, 0], right: [0, -1, 0], top: [0, 0, 1] },
+          rideColor(theme, g.mode),
+          DART_PX * Math.sqrt(frame.theme.strokeScale),
+        ),
+      ),
+    dropPoints: () =>
+      glyphs().map((g) => ({ position: g.sample.point, color: rideColor(theme, g.mode) })),
+    fitPoints() {
+      const s = store.get();
+      const d = derive(s.joints, pathOf(s.joints));
+      const pts: Vec3[] = handles().map((hd) => hd.position);
+      for (let i = 0; i < d.samples.length; i += 24)
+        pts.push([d.samples[i]!, d.samples[i + 1]!, d.samples[i + 2]!]);
+      return pts;
+    },
+    announce(index) {
+      const { joints } = store.get();
+      const { joint, role } = handleRole(index, joints.length);
+      const moved = `${handleLabel(index)} moved to ${fmtPoint3(handlePosition(joints, index))}`;
+      if (role === 'joint') return `${moved}; its handles came along.`;
+      const mirror = role === 'out' ? index + 1 : index - 1;
+      const m = ((mirror % (3 * joints.length)) + 3 * joints.length) % (3 * joints.length);
+      void joint;
+      return `${moved}; ${handleLabel(m)} mirrored to ${fmtPoint3(handlePosition(joints, m))}.`;
+    },
+    describe() {
+      const s = store.get();
+      const path = pathOf(s.joints);
+      const joints = s.joints
+        .map((j, k) => `${handleLabel(3 * k)} = ${fmtPoint3(j.point)}`)
+        .join(', ');
+      const darts = glyphs()
+        .map((g) => `the ${RIDE_NAMES[g.mode]} dart at ${fmtPoint3(g.sample.point)}`)
+        .join(', ');
+      return `A loop of ${s.joints.length} Bezier segments in space joined C1, ${formatDecimal(path.length)} units long, with joints ${joints}. Now ${darts}.`;
+    },
+  });
+  const legend = h('p', { class: 'curve-legend paths-legend' });
+  legend.append(
+    'Discs: the joints; diamonds: their handles, mirrored through the joint (C1). ',
+    h('span', { class: 'paths-key dt', text: 'Rings and the orange dart: constant dt' }),
+    '; ',
+    h('span', { class: 'paths-key speed', text: 'dots and the green dart: constant speed' }),
+    ', each at 24 equal steps of time. Shift-drag moves a point up and down; drag the background to turn the view.',
+  );
+  const element = h('figure', { class: 'part paths-figure' }, view.element, legend, view.live);
+  return {
+    element,
+    view,
+    glyphs,
+    render: () => view.render(),
+    destroy() {
+      disposer.dispose();
+      view.destroy();
+      element.remove();
+    },
+  };
+}

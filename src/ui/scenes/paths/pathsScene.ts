@@ -1,0 +1,186 @@
+/**
+ * The movement-paths scene's body: the frame and its controls (Play, the ride's time, what is
+ * shown), the path in the 3D view, the speed panel and the Frenet panel, and the URL.
+ */
+import { formatDecimal } from '../../../math';
+import { Disposer, h } from '../../kit/dom';
+import { APP_THEME } from '../../kit/figureTheme';
+import type { SceneContext } from '../../kit/scene';
+import { addControl, createSceneFrame } from '../../kit/sceneFrame';
+import { bindSliderKeys } from '../../kit/sliderKeys';
+import type { Store } from '../../kit/store';
+import { texParagraph } from '../../kit/texText';
+import type { UndoHistory } from '../../kit/undoHistory';
+import { createFramePanel } from './framePanel';
+import { createPathFigure } from './pathFigure';
+import type { PathsState } from './pathState';
+import { defaultPathsState, pathOf, pathsParams } from './pathState';
+import { RIDE_SECONDS } from './ride';
+import { createSpeedPanel } from './speedPanel';
+
+/** Plays the ride: the time runs at one loop per RIDE_SECONDS, round and round. */
+function createPlayer(store: Store<PathsState>, disposer: Disposer): void {
+  let frame = 0;
+  let last = 0;
+  const tick = (now: number): void => {
+    frame = 0;
+    const s = store.get();
+    if (!s.playing) return;
+    const dt = last ? Math.min(0.1, (now - last) / 1000) : 0;
+    last = now;
+    const at = (s.at + dt / RIDE_SECONDS) % 1;
+    store.set({ ...s, at: Math.round(at * 1e6) / 1e6 });
+    frame = requestAnimationFrame(tick);
+  };
+  disposer.add(
+    store.subscribe((s) => {
+      if (s.playing && !frame) {
+        last = 0;
+        frame = requestAnimationFrame(tick);
+      }
+    }),
+  );
+  disposer.add(() => cancelAnimationFrame(frame));
+  // A hidden tab stops the ride rather than jumping when it returns.
+  disposer.listen(document, 'visibilitychange', () => {
+    if (document.hidden && store.get().playing) store.set((s) => ({ ...s, playing: false }));
+  });
+}
+
+/** Play and the ride's time, in seconds of the loop. */
+function createTimeControl(store: Store<PathsState>, disposer: Disposer) {
+  const slider = h('input', {
+    id: 'paths-time',
+    type: 'range',
+    min: 0,
+    max: 1,
+    step: 0.001,
+    class: 't-slider',
+    'aria-valuetext': '',
+  });
+  const output = h('output', { for: 'paths-time', class: 't-value paths-time-value' });
+  const play = h('button', { type: 'button', class: 'chip play', 'aria-pressed': 'false' });
+  disposer.listen(slider, 'input', () => {
+    const at = Number(slider.value);
+    if (Number.isFinite(at)) store.set((s) => ({ ...s, at, playing: false }));
+  });
+  bindSliderKeys(slider, disposer);
+  disposer.listen(play, 'click', () => store.set((s) => ({ ...s, playing: !s.playing })));
+  const element = h(
+    'div',
+    { class: 'control t-control' },
+    play,
+    h('label', { for: 'paths-time', class: 'control-label', text: 'Time' }),
+    slider,
+    output,
+  );
+  let shown: { at?: number; playing?: boolean } = {};
+  const show = (s: PathsState): void => {
+    if (s.at !== shown.at) {
+      const seconds = `${formatDecimal(s.at * RIDE_SECONDS)} s of ${RIDE_SECONDS} s`;
+      if (slider.value !== String(s.at)) slider.value = String(s.at);
+      slider.setAttribute('aria-valuetext', seconds);
+      output.textContent = `${(s.at * RIDE_SECONDS).toFixed(1)} s`;
+    }
+    if (s.playing !== shown.playing) {
+      play.textContent = s.playing ? 'Pause' : 'Play';
+      play.setAttribute('aria-pressed', String(s.playing));
+      play.setAttribute('aria-label', s.playing ? 'Pause the ride' : 'Play: ride the path');
+    }
+    shown = { at: s.at, playing: s.playing };
+  };
+  return { element, show };
+}
+
+/** A check box bound to one of the state's toggles. */
+function toggle(
+  store: Store<PathsState>,
+  disposer: Disposer,
+  text: string,
+  key: 'showSteps' | 'showFrame',
+) {
+  const input = h('input', { type: 'checkbox' });
+  disposer.listen(input, 'change', () => store.set((s) => ({ ...s, [key]: input.checked })));
+  const label = h('label', { class: 'check' }, input, ` ${text}`);
+  return { label, show: (s: PathsState) => (input.checked = s[key]) };
+}
+
+export function mountPaths(
+  host: HTMLElement,
+  context: SceneContext,
+  store: Store<PathsState>,
+  history: UndoHistory,
+): { destroy(): void } {
+  const disposer = new Disposer();
+  const theme = APP_THEME;
+  const figure = createPathFigure(store, theme, (on) =>
+    store.set((s) => ({ ...s, threeViews: on })),
+  );
+  disposer.add(() => figure.destroy());
+  const frame = createSceneFrame({
+    title: 'Movement paths',
+    history,
+    intro: [
+      'A camera or an object flying through a scene follows a path of cubic segments in space, $\\mathbf{Q}(t) = [x(t)\\ y(t)\\ z(t)]$, joined $C^1$. Two darts ride this one in the same 12 seconds: the orange one steps $t$ evenly (constant $dt$), the green one steps the distance along the path evenly (constant speed).',
+      "Equal steps of $t$ are not equal steps along the curve: where the control points lie far apart the orange dart races, where they bunch it crawls — the speed $|\\mathbf{Q}'(t)|$ changes. Drag the joints and handles and watch both.",
+    ],
+    onReset: () => {
+      store.set((s) => ({ ...defaultPathsState(), threeViews: s.threeViews }));
+      requestAnimationFrame(() => figure.view.fit());
+    },
+  });
+  frame.element.classList.add('paths-scene');
+  const time = createTimeControl(store, disposer);
+  const steps = toggle(store, disposer, 'Equal steps', 'showSteps');
+  const frenet = toggle(store, disposer, 'Frenet frame', 'showFrame');
+  addControl(frame, time.element, steps.label, frenet.label);
+  createPlayer(store, disposer);
+
+  const speed = createSpeedPanel(theme);
+  disposer.add(() => speed.destroy());
+  const framePanel = createFramePanel();
+  const why = h(
+    'section',
+    { class: 'part paths-why' },
+    h('h2', { class: 'part-title', text: 'C1 at every joint' }),
+    texParagraph(
+      'Number the control points along the loop as the lecture does: $P_1 \\dots P_4$, then $P_4 \\dots P_7$, …. Each joint keeps its two handles mirrored through it, $P_5 = 2P_4 - P_3$, so the velocities meet: $3(P_4 - P_3) = 3(P_5 - P_4)$. Drag a joint and its handles come along; drag a handle and its mirror follows.',
+    ),
+  );
+  const side = h('div', { class: 'paths-side' }, speed.element, framePanel.element, why);
+  const grid = h('div', { class: 'paths-grid' }, figure.element, side);
+  frame.body.append(grid);
+  host.append(frame.element);
+
+  let written = '';
+  const writeUrl = (s: PathsState): void => {
+    // While the ride plays the time changes every frame: the URL takes it when it stops.
+    if (s.playing) return;
+    const params = pathsParams(s);
+    const key = JSON.stringify(params);
+    if (key === written) return;
+    written = key;
+    context.setParams(params);
+  };
+
+  const sync = (s: PathsState): void => {
+    figure.render();
+    const glyphs = figure.glyphs();
+    speed.show(pathOf(s.joints), s.at, glyphs);
+    framePanel.element.hidden = !s.showFrame;
+    if (s.showFrame) framePanel.show(glyphs.find((g) => g.mode === 'constant-speed')?.sample.frame);
+    time.show(s);
+    steps.show(s);
+    frenet.show(s);
+    if (figure.view.threeViews() !== s.threeViews) figure.view.setThreeViews(s.threeViews);
+    writeUrl(s);
+  };
+  sync(store.get());
+  disposer.add(store.subscribe((s) => sync(s)));
+  return {
+    destroy() {
+      disposer.dispose();
+      frame.element.remove();
+    },
+  };
+}
