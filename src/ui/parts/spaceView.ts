@@ -419,6 +419,9 @@ export function createSpaceView(options: SpaceViewOptions): SpaceView {
       pen.clearRect(0, 0, cam.width, cam.height);
       s.screen = paint(pen, s, cam, handles);
       syncButtons(s, handles, cam);
+      // The camera drawn with, for tests and authors: target, angles, distance, projection, size.
+      const camera = JSON.stringify(cam);
+      if (s.element.dataset.camera !== camera) s.element.dataset.camera = camera;
     }
     // A point in hand is described when it is let go, not while it moves.
     if (input.holding()) window.clearTimeout(describeTimer);

@@ -81,6 +81,8 @@ function createTimeControl(store: Store<PathsState>, disposer: Disposer) {
       if (slider.value !== String(s.at)) slider.value = String(s.at);
       slider.setAttribute('aria-valuetext', seconds);
       output.textContent = `${(s.at * RIDE_SECONDS).toFixed(1)} s`;
+      // The time as held (the slider rounds it to its step), for tests and authors.
+      output.dataset.at = String(s.at);
     }
     if (s.playing !== shown.playing) {
       play.textContent = s.playing ? 'Pause' : 'Play';
