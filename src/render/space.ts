@@ -148,8 +148,20 @@ function clippedPolygon(frame: SpaceFrame, corners: readonly Vec3[]): ScreenPoin
 export function segmentTo(pen: Pen, frame: SpaceFrame, a: Vec3, b: Vec3): void {
   const cut = clipSegment(frame.camera, a, b);
   if (!cut) return;
-  const p = frame.project(cut[0]);
-  const q = frame.project(cut[1]);
+  // An end cut exactly at the near plane may round to a hair behind it: a hair along the
+  // segment brings it back in front, so a line crossing the plane is never lost.
+  const seen = (p: Vec3, towards: Vec3) => {
+    const at = frame.project(p);
+    if (at.visible) return at;
+    const t = 1e-9;
+    return frame.project([
+      p[0] + t * (towards[0] - p[0]),
+      p[1] + t * (towards[1] - p[1]),
+      p[2] + t * (towards[2] - p[2]),
+    ]);
+  };
+  const p = seen(cut[0], cut[1]);
+  const q = seen(cut[1], cut[0]);
   if (!p.visible || !q.visible) return;
   pen.moveTo(p.x, p.y);
   pen.lineTo(q.x, q.y);

@@ -1,0 +1,115 @@
+/**
+ * A Pen that records what is drawn, for testing drawing code in Node: each stroke and fill with
+ * the path's points and the style it was drawn in, and each text with its place.
+ */
+import type { Pen } from '../../src/render/pen';
+
+export interface Mark {
+  readonly kind: 'stroke' | 'fill' | 'text' | 'rect';
+  /** Subpaths of the current path, each a list of [x, y] (arcs recorded by their centre). */
+  readonly paths: readonly (readonly [number, number][])[];
+  readonly style: string;
+  readonly dash: readonly number[];
+  readonly alpha: number;
+  readonly text?: string;
+}
+
+export class RecordingPen implements Pen {
+  marks: Mark[] = [];
+  fillStyle: Pen['fillStyle'] = '#000';
+  strokeStyle: Pen['strokeStyle'] = '#000';
+  lineWidth = 1;
+  font = '10px sans-serif';
+  textAlign: CanvasTextAlign = 'start';
+  textBaseline: CanvasTextBaseline = 'alphabetic';
+  lineCap: CanvasLineCap = 'butt';
+  lineJoin: CanvasLineJoin = 'miter';
+  globalAlpha = 1;
+  private dash: number[] = [];
+  private paths: [number, number][][] = [];
+  private stack: unknown[][] = [];
+
+  save(): void {
+    this.stack.push([
+      this.fillStyle,
+      this.strokeStyle,
+      this.lineWidth,
+      this.globalAlpha,
+      this.dash,
+    ]);
+  }
+  restore(): void {
+    const s = this.stack.pop();
+    if (s)
+      [this.fillStyle, this.strokeStyle, this.lineWidth, this.globalAlpha, this.dash] = s as [
+        string,
+        string,
+        number,
+        number,
+        number[],
+      ];
+  }
+  beginPath(): void {
+    this.paths = [];
+  }
+  closePath(): void {}
+  moveTo(x: number, y: number): void {
+    this.paths.push([[x, y]]);
+  }
+  lineTo(x: number, y: number): void {
+    if (this.paths.length === 0) this.paths.push([]);
+    this.paths[this.paths.length - 1]!.push([x, y]);
+  }
+  arc(x: number, y: number): void {
+    this.paths.push([[x, y]]);
+  }
+  rect(x: number, y: number, w: number, h: number): void {
+    this.paths.push([
+      [x, y],
+      [x + w, y + h],
+    ]);
+  }
+  private record(kind: Mark['kind'], style: unknown, extra: Partial<Mark> = {}): void {
+    this.marks.push({
+      kind,
+      paths: this.paths.map((p) => p.slice()),
+      style: String(style),
+      dash: this.dash.slice(),
+      alpha: this.globalAlpha,
+      ...extra,
+    });
+  }
+  fill(): void {
+    this.record('fill', this.fillStyle);
+  }
+  stroke(): void {
+    this.record('stroke', this.strokeStyle);
+  }
+  fillRect(x: number, y: number, w: number, h: number): void {
+    this.marks.push({
+      kind: 'rect',
+      paths: [
+        [
+          [x, y],
+          [x + w, y + h],
+        ],
+      ],
+      style: String(this.fillStyle),
+      dash: [],
+      alpha: this.globalAlpha,
+    });
+  }
+  fillText(text: string, x: number, y: number): void {
+    this.marks.push({
+      kind: 'text',
+      paths: [[[x, y]]],
+      style: String(this.fillStyle),
+      dash: [],
+      alpha: this.globalAlpha,
+      text,
+    });
+  }
+  setLineDash(segments: number[]): void {
+    this.dash = segments.slice();
+  }
+}
