@@ -358,3 +358,114 @@ export async function sceneRun(browser, base, { query, moves }) {
     await context.close();
   }
 }
+
+/**
+ * Work per frame from the animation-frame callbacks themselves, for changes that do not go
+ * through a store (turning the 3D view redraws in the view's own callback): per frame, the
+ * handlers of the input events since the frame before plus every callback of the frame.
+ */
+export function callbackFrameWork(rec, from, to) {
+  const frames = new Map();
+  for (const [ts, end, start] of rec.callbacks) {
+    if (start < from || start > to) continue;
+    const f = frames.get(ts) ?? { start, end, work: 0 };
+    f.work += end - start;
+    f.start = Math.min(f.start, start);
+    f.end = Math.max(f.end, end);
+    frames.set(ts, f);
+  }
+  const ordered = [...frames.values()].sort((a, b) => a.start - b.start);
+  const inputs = rec.inputs.filter(([t]) => t >= from && t <= to);
+  const work = [];
+  let j = 0;
+  let previousEnd = from;
+  for (const f of ordered) {
+    let handlers = 0;
+    let any = false;
+    while (j < inputs.length && inputs[j][0] < f.start) {
+      const [at, , handled] = inputs[j];
+      if (at >= previousEnd && Number.isFinite(handled))
+        handlers += Math.min(handled, f.start) - at;
+      any = true;
+      j++;
+    }
+    previousEnd = f.end;
+    // Frames with no input before them did no work for the gesture (the frame counter's own).
+    if (any) work.push(handlers + f.work);
+  }
+  return { work };
+}
+
+/** Whether the 3D view and the three draughtsman's views are all inside the viewport. */
+async function spaceVisibility(page) {
+  return page.evaluate(() => {
+    const stages = [...document.querySelectorAll('.space-stage')];
+    const inside = (el) => {
+      const r = el.getBoundingClientRect();
+      return r.width > 0 && r.height > 0 && r.top >= 0 && r.left >= 0 && r.bottom <= innerHeight;
+    };
+    return {
+      views: stages.map((s) => s.dataset.view).join(' '),
+      allVisible: stages.length === 4 && stages.every(inside),
+    };
+  });
+}
+
+/**
+ * A scripted drag in the movement-paths scene with its three draughtsman's views shown
+ * (`views=1`): `gesture` 'handle' drags joint P4 in the 3D view (every view redrawn, the speed
+ * plot and readouts updated), 'orbit' drags the 3D view's background (the view turns); `moves`
+ * pointer moves at `rate` a second along the same loop as the lab's drag.
+ */
+export async function spaceDragRun(browser, base, { gesture, moves, rate }) {
+  const { page, context, errors } = await openPage(browser, `${base}?scene=paths&views=1&bench=1`);
+  try {
+    const visible = await spaceVisibility(page);
+    const main = page.locator('.space-stage[data-view="main"]');
+    const box =
+      gesture === 'handle'
+        ? await main.locator('[data-handle="P4"]').boundingBox()
+        : await main.locator('canvas').boundingBox();
+    if (!box) throw new Error('no 3D view in the paths scene');
+    const cx = gesture === 'handle' ? box.x + box.width / 2 : box.x + 30;
+    const cy = gesture === 'handle' ? box.y + box.height / 2 : box.y + 30;
+    await page.mouse.move(cx, cy);
+    await sleep(100);
+    const from = await page.evaluate(() => performance.now());
+    await page.mouse.down();
+    await page.evaluate(() => window.__benchRec.startFrames());
+    const interval = 1000 / rate;
+    const t0 = Date.now();
+    const sent = [];
+    for (let i = 1; i <= moves; i++) {
+      const wait = t0 + i * interval - Date.now();
+      if (wait > 1) await sleep(wait);
+      const a = (2 * Math.PI * i) / (2.5 * rate);
+      sent.push(page.mouse.move(cx + 70 * Math.sin(a), cy + 50 * (1 - Math.cos(a))));
+    }
+    await Promise.all(sent);
+    await sleep(100);
+    await page.mouse.up();
+    const rec = await page.evaluate(() => {
+      const r = window.__benchRec;
+      r.framesOn = false;
+      return { ...r, to: performance.now() };
+    });
+    const samples =
+      gesture === 'handle' ? frameSamples(rec, from, rec.to) : callbackFrameWork(rec, from, rec.to);
+    const frames = rec.frames;
+    const deltas = frames.slice(1).map((t, k) => t - frames[k]);
+    const late = deltas.filter((_, k) => frames[k + 1] - frames[0] >= 1000);
+    return {
+      visible,
+      samples,
+      framesOverPeriod: late.filter((d) => d > FRAME_MS + RAF_JITTER_MS).length,
+      frameCount: late.length,
+      longestFrame: late.length ? Math.max(...late) : NaN,
+      movesPerSec: moveRate(rec.inputs.filter(([t]) => t >= from && t <= rec.to)),
+      errors,
+    };
+  } finally {
+    await context.close();
+  }
+}

@@ -36,6 +36,18 @@ export function targetsOf(r) {
     t('dragUpdateMs.p95', '≤ 2 ms', ms(r.dragUpdateMs.p95.median), r.dragUpdateMs.p95.median <= 2),
     t('naive / ours', '≥ 5×', times(r.naiveRatio.median), r.naiveRatio.median >= 5),
     t(
+      '3D drag of a point, p95 (four views)',
+      '≤ 2 ms',
+      ms(r.spaceDragUpdateMs.handle.p95.median),
+      r.spaceDragUpdateMs.handle.p95.median <= 2,
+    ),
+    t(
+      '3D orbit, p95 (four views)',
+      '≤ 2 ms',
+      ms(r.spaceDragUpdateMs.orbit.p95.median),
+      r.spaceDragUpdateMs.orbit.p95.median <= 2,
+    ),
+    t(
       'frames over one 60 Hz period (> 17.7 ms) after 1 s',
       '0',
       `${count(r.longFrames.framesOverPeriod.median)} (max ${count(r.longFrames.framesOverPeriod.max)})`,
@@ -178,6 +190,24 @@ export function printTable(r) {
   rows.push(
     row('long tasks > 50 ms', f.longTasks, count, `naive ${count(f.naiveLongTasks.median)}`),
   );
+  const sp = r.spaceDragUpdateMs;
+  for (const [gesture, label] of [
+    ['handle', '3D drag of a point (work)'],
+    ['orbit', '3D orbit (work)'],
+  ]) {
+    const g = sp[gesture];
+    const note = `four views in view: ${g.viewsVisible ? 'yes' : 'NO'}`;
+    rows.push(row(`${label}, median`, g.median, ms, note));
+    rows.push(row(`${label}, p95`, g.p95, ms));
+    rows.push(row(`${label}, max`, g.max, ms));
+    rows.push(
+      row(
+        `  frames over one 60 Hz period (of ${count(g.frames.median)})`,
+        g.framesOverPeriod,
+        count,
+      ),
+    );
+  }
   const e = r.evalPerSec;
   rows.push(
     row(

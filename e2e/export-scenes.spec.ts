@@ -16,6 +16,7 @@ import type { SceneId } from './sceneOrder';
 const CANVASES: Partial<Record<SceneId, number>> = {
   spline: 1,
   representations: 3,
+  paths: 2,
   cubic: 1,
   constraints: 2,
   hermite: 2,

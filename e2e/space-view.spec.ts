@@ -7,6 +7,7 @@
  * axes. Each handle's world point is read from its `data-world`, each view's camera from its
  * stage's `data-camera`, and checked against the projection computed here.
  */
+import { readFileSync } from 'node:fs';
 import type { Locator, Page } from '@playwright/test';
 import type { OrbitCamera } from '../src/render/camera3d';
 import { pixelsPerUnit, project } from '../src/render/camera3d';
@@ -279,5 +280,55 @@ test.describe('the 3D view', () => {
     await page.locator('.history-button.undo').click();
     await settled(page);
     expect(await world(page, 'main', 'P2')).toEqual(before);
+  });
+
+  test('the SVG export holds every view as it is turned now (the PNG is drawn by the same code)', async ({
+    page,
+  }) => {
+    await openApp(page, 'scene=paths&views=1');
+    const curveIn = async (): Promise<{ parts: number; curve: string[] }> => {
+      const [download] = await Promise.all([
+        page.waitForEvent('download'),
+        page.locator('[data-export="svg"]').click(),
+      ]);
+      const svg = readFileSync((await download.path())!, 'utf8');
+      return page.evaluate(
+        ([text, ink]) => {
+          const doc = new DOMParser().parseFromString(text, 'image/svg+xml');
+          const parts = [...doc.querySelectorAll('g.figure-part')];
+          // In each picture, the path drawn in the curve's ink: the loop in that projection.
+          const curve = parts.map(
+            (g) =>
+              [...g.querySelectorAll(`path[stroke="${ink}"]`)]
+                .map((p) => p.getAttribute('d') ?? '')
+                .sort((a, b) => b.length - a.length)[0] ?? '',
+          );
+          return { parts: parts.length, curve };
+        },
+        [svg, LIGHT_THEME.curve] as const,
+      );
+    };
+    const before = await curveIn();
+    // The 3D view, the three draughtsman's views and the speed plot.
+    expect(before.parts).toBe(5);
+    const drawn = before.curve.filter((d) => d.length > 500);
+    expect(drawn).toHaveLength(4);
+    const box = (await stage(page, 'main').locator('canvas').boundingBox())!;
+    await dragBy(page, { x: box.x + 20, y: box.y + 20 }, 80, 30);
+    const after = await curveIn();
+    // Only the 3D view's picture turned with it.
+    const changed = after.curve.map((d, i) => d !== before.curve[i]);
+    expect(changed.filter(Boolean)).toHaveLength(1);
+  });
+
+  test('the keyboard help says how to move and turn in 3D', async ({ page }) => {
+    await openApp(page, 'scene=paths');
+    await page.locator('body').press('?');
+    const help = page.locator('dialog.help-dialog');
+    await expect(help).toContainText('Shift-drag a point: up and down (z)');
+    await expect(help).toContainText('Page Up / Page Down: along the third');
+    await page.keyboard.press('Escape');
+    // And the view's own switch says it too.
+    await expect(page.locator('.space-height-mode')).toHaveAttribute('title', /Shift-drag/);
   });
 });

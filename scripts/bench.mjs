@@ -8,7 +8,7 @@ import { rmSync, writeFileSync } from 'node:fs';
 import { cpus, loadavg, tmpdir } from 'node:os';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { dragRun, launch, sceneRun, startupRun, summary } from '../bench/browser.mjs';
+import { dragRun, launch, sceneRun, spaceDragRun, startupRun, summary } from '../bench/browser.mjs';
 import { bundleFigures } from '../bench/bundle.mjs';
 import { printTable, targetsOf } from '../bench/report.mjs';
 import { buildApp, buildNodeBench, startPreview } from '../bench/server.mjs';
@@ -101,6 +101,39 @@ try {
     naiveFramesOver16_7ms: spread(naive.map((r) => r.framesOver)),
     naiveLongTasks: spread(naive.map((r) => r.longTasks)),
     longTaskTiming: ours.every((r) => r.longTaskSupported),
+  };
+
+  // 3b: the 3D view beside it: a point dragged, and the view turned, with the top, front and
+  // side views shown (the movement-paths scene), the two in turn.
+  const space = { handle: [], orbit: [] };
+  for (let run = 0; run < RUNS; run++) {
+    for (const gesture of ['handle', 'orbit']) {
+      log(`3D drag ${run + 1}/${RUNS}: ${gesture}, ${DRAG.moves} moves at ${DRAG.rate}/s`);
+      space[gesture].push(await spaceDragRun(browser, base, { ...DRAG, gesture }));
+    }
+  }
+  const spaceFigures = (runs) => {
+    const perRun = runs.map((r) => summary(r.samples.work));
+    return {
+      median: spread(perRun.map((s) => s.median)),
+      p95: spread(perRun.map((s) => s.p95)),
+      max: spread(perRun.map((s) => s.max)),
+      framesWithWork: spread(perRun.map((s) => s.count)),
+      framesOverPeriod: spread(runs.map((r) => r.framesOverPeriod)),
+      frames: spread(runs.map((r) => r.frameCount)),
+      longestFrameMs: spread(runs.map((r) => r.longestFrame)),
+      movesPerSec: spread(runs.map((r) => r.movesPerSec)),
+      viewsVisible: runs.every((r) => r.visible.allVisible),
+      pageErrors: runs.flatMap((r) => r.errors).slice(0, 5),
+    };
+  };
+  results.spaceDragUpdateMs = {
+    handle: spaceFigures(space.handle),
+    orbit: spaceFigures(space.orbit),
+    runs: RUNS,
+    movesPerRun: DRAG.moves,
+    movesSentPerSec: DRAG.rate,
+    scene: 'paths, views=1 (the 3D view and the top, front and side views)',
   };
 
   // 4: evaluation throughput (Node).

@@ -429,8 +429,20 @@ export function markRadius(theme: Theme, shape: HandleShape = 'point'): number {
   return (shape === 'tangent' ? 6 : 7) * Math.sqrt(theme.strokeScale);
 }
 
-/** A handle as a depth item: its disc (or diamond) and its name beside it. */
-export function markItem(frame: SpaceFrame, mark: SpaceMark): DepthItem {
+/** A name to write beside a point, on top of every mark (drawLabels). */
+export interface SpaceLabel {
+  readonly text: string;
+  readonly color: string;
+  /** The point's place on the screen. */
+  readonly x: number;
+  readonly y: number;
+}
+
+/**
+ * A handle as a depth item: its disc (or diamond); its name, unless it is unlabelled, is handed
+ * to `labels` for drawLabels to write over every mark.
+ */
+export function markItem(frame: SpaceFrame, mark: SpaceMark, labels?: SpaceLabel[]): DepthItem {
   const th = frame.theme;
   return {
     position: mark.position,
@@ -442,19 +454,56 @@ export function markItem(frame: SpaceFrame, mark: SpaceMark): DepthItem {
         shape: mark.shape ?? 'point',
         emphasis: mark.emphasis ?? 'none',
       });
-      if (mark.unlabelled) return;
-      const k = th.strokeScale;
-      const font = `700 ${th.fontSize + 2}px ${th.fontFamily}`;
-      const spot = placeLabel(
-        [at.x, at.y],
-        frame.measure(mark.label, font),
-        th.fontSize + 2,
-        { dx: 10 * k, dy: 6 * k },
-        frame.camera,
-      );
-      haloText(pen, mark.label, spot.x, spot.y, mark.color, th.background, font);
+      if (!mark.unlabelled) labels?.push({ text: mark.label, color: mark.color, x: at.x, y: at.y });
     },
   };
+}
+
+const HALO: readonly (readonly [number, number])[] = [
+  [-1, 0],
+  [1, 0],
+  [0, -1],
+  [0, 1],
+  [-1, -1],
+  [1, 1],
+  [-1, 1],
+  [1, -1],
+];
+
+/**
+ * Points' names, up and to the right of each as a rule (labelPlacement.ts keeps them inside the
+ * view), with a halo in the background colour as shapes.ts haloText draws one — all in one font,
+ * set once: a drag writes every name of every view on every frame, and each change of a
+ * canvas's font is parsed anew.
+ */
+export function drawLabels(pen: Pen, frame: SpaceFrame, labels: readonly SpaceLabel[]): void {
+  if (labels.length === 0) return;
+  const th = frame.theme;
+  const k = th.strokeScale;
+  const font = `700 ${th.fontSize + 2}px ${th.fontFamily}`;
+  const spots = labels.map((l) =>
+    placeLabel(
+      [l.x, l.y],
+      frame.measure(l.text, font),
+      th.fontSize + 2,
+      { dx: 10 * k, dy: 6 * k },
+      frame.camera,
+    ),
+  );
+  pen.save();
+  pen.font = font;
+  pen.textAlign = 'left';
+  pen.textBaseline = 'bottom';
+  pen.fillStyle = th.background;
+  labels.forEach((l, i) => {
+    const { x, y } = spots[i]!;
+    for (const [ox, oy] of HALO) pen.fillText(l.text, x + ox * 1.5, y + oy * 1.5);
+  });
+  labels.forEach((l, i) => {
+    pen.fillStyle = l.color;
+    pen.fillText(l.text, spots[i]!.x, spots[i]!.y);
+  });
+  pen.restore();
 }
 
 /** The moving point Q(t) as a depth item: the plane's ring and label. */

@@ -7,7 +7,6 @@ import { gridStep } from './camera';
 import { tickLabel } from './drawGrid';
 import type { Theme } from './palette';
 import type { Pen } from './pen';
-import { haloText } from './shapes';
 
 export interface SpeedPlotData {
   /** The constant-dt ride's speed at evenly spaced times over the loop, units per second. */
@@ -53,23 +52,34 @@ export function speedPlotBox(
   return { x0, x1: width - 12, y0, y1, top, step };
 }
 
-export function drawSpeedPlot(
+/** Screen x of a time (a fraction of the loop) and screen y of a speed, in a box. */
+function scales(box: SpeedPlotBox) {
+  const { x0, x1, y0, y1, top } = box;
+  return {
+    X: (phi: number) => x0 + phi * (x1 - x0),
+    Y: (v: number) => y0 - (v / top) * (y0 - y1),
+  };
+}
+
+/**
+ * What stays while a point is dragged: the background, the grid (every second, every value
+ * step, and the joints the constant-dt ride crosses), the axes, their labels and the legend.
+ */
+export function drawSpeedPlotBackdrop(
   pen: Pen,
   width: number,
   height: number,
   th: Theme,
   data: SpeedPlotData,
-): SpeedPlotBox {
-  const box = speedPlotBox(width, height, th, data);
+  box: SpeedPlotBox,
+): void {
   const { x0, x1, y0, y1, top, step } = box;
   const k = th.strokeScale;
-  const X = (phi: number) => x0 + phi * (x1 - x0);
-  const Y = (v: number) => y0 - (v / top) * (y0 - y1);
+  const { X, Y } = scales(box);
   const crisp = (v: number) => Math.round(v) + 0.5;
   pen.save();
   pen.fillStyle = th.background;
   pen.fillRect(0, 0, width, height);
-  // Grid: every second, every value step; the joints the constant-dt ride crosses, stronger.
   pen.lineWidth = 1;
   pen.strokeStyle = th.gridMinor;
   pen.beginPath();
@@ -100,7 +110,19 @@ export function drawSpeedPlot(
   pen.lineTo(crisp(x0), y0);
   pen.stroke();
   labels(pen, th, data, box, X, Y);
-  // The two rides.
+  pen.restore();
+}
+
+/** What moves: the two rides' speeds and the cursor at the ride's time. */
+export function drawSpeedPlotLines(
+  pen: Pen,
+  th: Theme,
+  data: SpeedPlotData,
+  box: SpeedPlotBox,
+): void {
+  const k = th.strokeScale;
+  const { X, Y } = scales(box);
+  pen.save();
   pen.lineJoin = 'round';
   pen.lineWidth = 2.5 * k;
   pen.strokeStyle = data.colors.constant;
@@ -118,8 +140,21 @@ export function drawSpeedPlot(
   });
   pen.stroke();
   pen.setLineDash([]);
-  cursor(pen, th, data, X, Y, y0, y1);
+  cursor(pen, th, data, X, Y, box.y0, box.y1);
   pen.restore();
+}
+
+/** The whole plot (an export, a test): the backdrop, then the lines. */
+export function drawSpeedPlot(
+  pen: Pen,
+  width: number,
+  height: number,
+  th: Theme,
+  data: SpeedPlotData,
+): SpeedPlotBox {
+  const box = speedPlotBox(width, height, th, data);
+  drawSpeedPlotBackdrop(pen, width, height, th, data, box);
+  drawSpeedPlotLines(pen, th, data, box);
   return box;
 }
 
@@ -147,9 +182,12 @@ function labels(
   pen.fillText('speed, units/s', 6, box.y1 - 6);
   pen.textAlign = 'right';
   pen.fillText('time, s', box.x1, y0 - 4);
-  // The legend, in the lines' colours and styles.
-  const font = `600 ${th.fontSize}px ${th.fontFamily}`;
-  const y = th.fontSize + 6;
+  // The legend, in the lines' colours and styles (one font for both: each change of the
+  // canvas's font is parsed anew, and the plot is drawn on every frame of a drag).
+  pen.font = `600 ${th.fontSize}px ${th.fontFamily}`;
+  pen.textAlign = 'left';
+  pen.textBaseline = 'middle';
+  const y = th.fontSize / 2 + 7;
   const entries = [
     { text: 'constant dt', color: data.colors.dt, dash: data.dtDash },
     { text: 'constant speed', color: data.colors.constant, dash: [] as readonly number[] },
@@ -160,11 +198,12 @@ function labels(
     pen.lineWidth = 2.5 * th.strokeScale;
     pen.setLineDash(e.dash.map((d) => d * th.strokeScale));
     pen.beginPath();
-    pen.moveTo(x, y - th.fontSize / 2 + 1);
-    pen.lineTo(x + 26, y - th.fontSize / 2 + 1);
+    pen.moveTo(x, y);
+    pen.lineTo(x + 26, y);
     pen.stroke();
     pen.setLineDash([]);
-    haloText(pen, e.text, x + 32, y + 2, e.color, th.background, font);
+    pen.fillStyle = e.color;
+    pen.fillText(e.text, x + 32, y);
     x += 32 + e.text.length * th.fontSize * 0.62 + 18;
   }
 }

@@ -16,6 +16,7 @@ import { LIGHT_THEME } from '../../src/render/palette';
 import {
   drawDropLines,
   drawInDepthOrder,
+  drawLabels,
   drawSpaceBackdrop,
   glyphItem,
   groundFor,
@@ -24,6 +25,7 @@ import {
   spaceFrame,
   strokePolyline3,
 } from '../../src/render/space';
+import type { SpaceLabel } from '../../src/render/space';
 import { drawSpaceCurve, spaceCurveMarks } from '../../src/render/spaceCurve';
 import { RecordingPen } from './spaceRecorder';
 
@@ -169,14 +171,19 @@ describe('depth order and drop lines', () => {
     const cam = draughtsmanView(orbit({ distance: 30 }), 'top');
     const frame = spaceFrame('top', cam, th);
     const pen = new RecordingPen();
+    const labels: SpaceLabel[] = [];
     drawInDepthOrder(pen, frame, [
-      markItem(frame, { position: [1, 1, 4], label: 'high', color: '#ff0000' }),
-      markItem(frame, { position: [1, 1, 1], label: 'low', color: '#0000ff' }),
+      markItem(frame, { position: [1, 1, 4], label: 'high', color: '#ff0000' }, labels),
+      markItem(frame, { position: [1, 1, 1], label: 'low', color: '#0000ff' }, labels),
     ]);
+    drawLabels(pen, frame, labels);
     const discs = pen.marks.filter((m) => m.kind === 'fill').map((m) => m.style);
     expect(discs.indexOf('#0000ff')).toBeLessThan(discs.lastIndexOf('#ff0000'));
-    const labels = pen.marks.filter((m) => m.kind === 'text' && m.style === '#ff0000');
-    expect(labels.map((m) => m.text)).toContain('high');
+    const names = pen.marks.filter((m) => m.kind === 'text' && m.style === '#ff0000');
+    expect(names.map((m) => m.text)).toContain('high');
+    // The names are written over every mark: after the last disc.
+    const lastDisc = pen.marks.map((m) => m.kind).lastIndexOf('fill');
+    expect(pen.marks.findIndex((m) => m.kind === 'text')).toBeGreaterThan(lastDisc);
   });
 
   it('drops a dashed line from each point to the ground, and none in the top view', () => {

@@ -142,9 +142,18 @@ describe('the URL', () => {
     expect(long.messages[0]).toContain('far too long');
   });
 
-  it('builds each joints array’s path once', () => {
+  it('builds each joints array’s path once, as the math core’s spacePath does', () => {
     const js = defaultJoints();
     expect(pathOf(js)).toBe(pathOf(js));
+    const core = spacePath(segmentsOf(js));
+    const ours = pathOf(js);
+    expect(ours.length).toBe(core.length);
+    expect([...ours.offsets]).toEqual([...core.offsets]);
+    expect(ours.segments).toEqual(core.segments);
+    // A joint moved: the two segments away from it keep their tables.
+    const moved = moveHandle(js, 3, [4, -2, 2.5]);
+    expect(pathOf(moved).tables[2]).toBe(ours.tables[2]);
+    expect(pathOf(moved).tables[0]).not.toBe(ours.tables[0]);
   });
 });
 
@@ -193,7 +202,17 @@ describe('the two rides', () => {
     for (const g of even) expect(g).toBeCloseTo(path.length / 24, 6);
     const uneven = gaps('constant-dt');
     expect(Math.max(...uneven) / Math.min(...uneven)).toBeGreaterThan(1.5);
-    expect(equalSteps(path, 'constant-dt', 24)).toHaveLength(24);
+    // The beads: where the rides are at equal steps of time, to a thousandth of the loop.
+    for (const mode of ['constant-dt', 'constant-speed'] as const) {
+      const beads = equalSteps(path, mode, 24);
+      expect(beads).toHaveLength(24);
+      beads.forEach((b, i) => {
+        const exact = glyphAt(path, mode, i / 24).sample.point;
+        expect(Math.hypot(b[0] - exact[0], b[1] - exact[1], b[2] - exact[2])).toBeLessThan(
+          path.length / 1000,
+        );
+      });
+    }
   });
 
   it('turns the dart upright along the tangent (not by the Frenet normal)', () => {

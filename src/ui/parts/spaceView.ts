@@ -38,11 +38,19 @@ import {
   project,
 } from '../../render/camera3d';
 import type { Pen } from '../../render/pen';
-import type { DepthItem, DropPoint, Ground, SpaceFrame, SpaceViewKind } from '../../render/space';
+import type {
+  DepthItem,
+  DropPoint,
+  Ground,
+  SpaceFrame,
+  SpaceLabel,
+  SpaceViewKind,
+} from '../../render/space';
 import {
   VIEW_AXIS_NAMES,
   drawDropLines,
   drawInDepthOrder,
+  drawLabels,
   drawSpaceBackdrop,
   drawViewName,
   groundFor,
@@ -59,6 +67,8 @@ import { APP_THEME } from '../kit/figureTheme';
 import { textWidth } from '../kit/textWidth';
 import type { SpaceViewId } from './spaceMoves';
 import { DRAUGHTSMAN_VIEWS, describeOrbit, fitBalanced, standardCamera } from './spaceMoves';
+import type { BackdropCache } from './backdropCache';
+import { createBackdropCache } from './backdropCache';
 import { createSpaceViewBar } from './spaceViewBar';
 import { attachSpaceInput } from './spaceViewInput';
 import './spaceView.css';
@@ -145,6 +155,8 @@ export interface Stage {
   readonly shown: { name: string; transform: string; world: string; color: string }[];
   /** The handles' screen points as last painted: what the pointer picks from. */
   screen: ReturnType<typeof project>[];
+  /** The grid or ground as a bitmap while it stays the same (a drag of a point). */
+  readonly backdrop: BackdropCache;
 }
 
 let viewCounter = 0;
@@ -168,7 +180,16 @@ function createStage(id: SpaceViewId, label: string, describedBy: string): Stage
     canvas,
     layer,
   );
-  return { id, element, canvas, layer, buttons: [], shown: [], screen: [] };
+  return {
+    id,
+    element,
+    canvas,
+    layer,
+    buttons: [],
+    shown: [],
+    screen: [],
+    backdrop: createBackdropCache(),
+  };
 }
 
 export function createSpaceView(options: SpaceViewOptions): SpaceView {
@@ -213,6 +234,18 @@ export function createSpaceView(options: SpaceViewOptions): SpaceView {
     reset: () => resetView(),
   });
   const element = h('div', { class: 'space-view' }, bar.element, grid, description);
+
+  // Labels are measured once per text and font: a drag redraws every name in every view.
+  const widths = new Map<string, number>();
+  const measure = (text: string, font: string): number => {
+    const key = `${font}|${text}`;
+    let w = widths.get(key);
+    if (w === undefined) {
+      if (widths.size > 512) widths.clear();
+      widths.set(key, (w = textWidth(text, font)));
+    }
+    return w;
+  };
 
   const sizeOf = (s: Stage) => ({ width: s.surface?.width ?? 0, height: s.surface?.height ?? 0 });
   const shown = (s: Stage) => s.id === 'main' || three;
@@ -312,11 +345,12 @@ export function createSpaceView(options: SpaceViewOptions): SpaceView {
     theme: figureTheme,
     cameraOf,
     heightMode: () => bar.heightMode(),
-    setMain: (cam) => ((main = cam), (mainFitted = false), requestRender()),
+    // A turn or a zoom redraws only the views whose camera it changed.
+    setMain: (cam) => ((main = cam), (mainFitted = false), requestRender(['main'])),
     setOrtho: (cam) => (
       (ortho = { ...cam, yaw: 0, pitch: 0 }),
       (orthoFitted = false),
-      requestRender()
+      requestRender(DRAUGHTSMAN_VIEWS)
     ),
     fit: () => fit(),
     reset: () => resetView(),
@@ -337,6 +371,7 @@ export function createSpaceView(options: SpaceViewOptions): SpaceView {
       render();
     });
     disposer.add(() => s.surface?.destroy());
+    disposer.add(() => s.backdrop.destroy());
     registerFigurePart(s.canvas, {
       size: () => sizeOf(s),
       draw: (pen) => {
@@ -351,31 +386,40 @@ export function createSpaceView(options: SpaceViewOptions): SpaceView {
     s: Stage,
     cam: OrbitCamera,
     handles: readonly SpaceHandle[],
+    screen?: CanvasRenderingContext2D,
   ): ReturnType<typeof project>[] {
     const th = figureTheme.current();
     const kind: SpaceViewKind = s.id === 'main' ? 'orbit' : s.id;
-    const frame = spaceFrame(kind, cam, th, textWidth);
+    const frame = spaceFrame(kind, cam, th, measure);
     // The ground stays put while a point is in hand (its lines would jump under the pointer).
     if (!ground || !input.holding()) ground = groundFor(options.fitPoints());
-    drawSpaceBackdrop(pen, frame, ground);
+    const g = ground;
+    if (screen) {
+      const look = [th.background, th.gridMinor, th.gridMajor, th.axis, th.label, th.fontSize];
+      const key = JSON.stringify([cam, g, look, th.fontFamily, th.strokeScale]);
+      s.backdrop.paint(screen, key, s.surface?.dpr ?? 1, (p) => drawSpaceBackdrop(p, frame, g));
+    } else drawSpaceBackdrop(pen, frame, g);
     drawDropLines(pen, frame, [
       ...handles.map((hd) => ({ position: hd.position, color: hd.color })),
       ...(options.dropPoints?.() ?? []),
     ]);
     options.draw(pen, frame);
     const emphasis = input.emphasis(s.id);
+    const labels: SpaceLabel[] = [];
     const items = handles.map((hd, i) => {
       const e = emphasis(i);
-      return markItem(frame, {
+      const mark = {
         position: hd.position,
         label: hd.label,
         color: hd.color,
         shape: hd.shape,
         emphasis: e,
         unlabelled: hd.quiet === true && e === 'none',
-      });
+      };
+      return markItem(frame, mark, labels);
     });
     drawInDepthOrder(pen, frame, [...items, ...(options.marks?.(frame) ?? [])]);
+    drawLabels(pen, frame, labels);
     if (s.id !== 'main') drawViewName(pen, frame, VIEW_NAMES[s.id]);
     else if (three) drawViewName(pen, frame, VIEW_NAMES.main);
     return handles.map((hd) => frame.project(hd.position));
@@ -410,14 +454,16 @@ export function createSpaceView(options: SpaceViewOptions): SpaceView {
     });
   }
 
-  function render(): void {
+  /** Draws the views (`only`: these, for a change of their camera alone; else all). */
+  function render(only?: ReadonlySet<SpaceViewId>): void {
     const handles = options.handles();
     for (const s of stages) {
       const cam = cameraOf(s);
       if (!shown(s) || !cam || !s.surface || cam.width < 2) continue;
+      if (only && !only.has(s.id)) continue;
       const pen = s.surface.begin();
       pen.clearRect(0, 0, cam.width, cam.height);
-      s.screen = paint(pen, s, cam, handles);
+      s.screen = paint(pen, s, cam, handles, pen);
       syncButtons(s, handles, cam);
       // The camera drawn with, for tests and authors: target, angles, distance, projection, size.
       const camera = JSON.stringify(cam);
@@ -431,8 +477,19 @@ export function createSpaceView(options: SpaceViewOptions): SpaceView {
   }
 
   let frame = 0;
-  function requestRender(): void {
-    if (!frame) frame = requestAnimationFrame(() => ((frame = 0), render()));
+  /** The views a pending frame redraws; undefined: all of them. */
+  let pending: Set<SpaceViewId> | undefined;
+  function requestRender(views?: readonly SpaceViewId[]): void {
+    if (!frame) pending = views && new Set(views);
+    else if (!views) pending = undefined;
+    else if (pending) for (const v of views) pending.add(v);
+    if (!frame)
+      frame = requestAnimationFrame(() => {
+        frame = 0;
+        const only = pending;
+        pending = undefined;
+        render(only);
+      });
   }
   disposer.add(() => cancelAnimationFrame(frame));
   disposer.add(
@@ -482,8 +539,8 @@ export function createSpaceView(options: SpaceViewOptions): SpaceView {
     element,
     live,
     description,
-    render,
-    requestRender,
+    render: () => render(),
+    requestRender: () => requestRender(),
     fit,
     resetView,
     keepInView() {

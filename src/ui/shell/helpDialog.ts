@@ -9,6 +9,10 @@ const SHORTCUTS: readonly (readonly [string, string])[] = [
   ['Tab', 'move between controls and control points, in order'],
   ['Arrow keys on a point', 'move it (Shift: larger steps, Alt: finer steps)'],
   [
+    'In a 3D view',
+    'arrows on a point: along the two axes nearest the screen’s right and up; Page Up / Page Down: along the third; Shift-drag a point: up and down (z); arrows on the view itself: turn it, + and −: zoom, 0: the standard view',
+  ],
+  [
     'On a t slider',
     'arrows: t by 0.01 (Shift: 0.1, Alt: 0.001); Page Up / Page Down: by 0.1 (not a scene); Home / End: the ends',
   ],

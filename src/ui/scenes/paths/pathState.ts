@@ -14,8 +14,8 @@
  * `at=` the ride's time from 0 to 1, `frame=1` the Frenet frame, `steps=0` no equal-step beads,
  * `views=1` the top, front and side views. Parsing never throws.
  */
-import type { Segment3, SpacePath, Vec3 } from '../../../math';
-import { add3, defaultFlightPath, spacePath, sub3 } from '../../../math';
+import type { ArcLengthTable, ParametricCurve3, Segment3, SpacePath, Vec3 } from '../../../math';
+import { add3, arcLengthTable, defaultFlightPath, segmentCurve3, sub3 } from '../../../math';
 import { MAX_MAGNITUDE } from '../../kit/numberInput';
 import type { StoreHistoryOptions } from '../../kit/undo';
 import type { Parsed } from '../../kit/urlState';
@@ -73,12 +73,49 @@ export function segmentsOf(joints: readonly PathJoint[]): Segment3[] {
   });
 }
 
-// The path (its arc-length tables) depends on the joints only: built once per joints array.
+/**
+ * One segment's curve and arc-length table, kept by its control points: a drag moves one joint
+ * or one handle, which changes the two segments beside it, so the others' tables (the costly
+ * part of a path: each integrated to ARC_LENGTH_TOLERANCE) are reused.
+ */
+const segmentParts = new Map<string, { curve: ParametricCurve3; table: ArcLengthTable }>();
+const SEGMENT_CACHE = 64;
+
+function partsOf(segment: Segment3): { curve: ParametricCurve3; table: ArcLengthTable } {
+  const key = segment.geometry.map((p) => p.join(',')).join(';');
+  let parts = segmentParts.get(key);
+  if (!parts) {
+    const curve = segmentCurve3(segment.basis, segment.geometry);
+    parts = { curve, table: arcLengthTable(curve) };
+    // The newest are kept; a long drag's old segments go.
+    if (segmentParts.size >= SEGMENT_CACHE) segmentParts.delete(segmentParts.keys().next().value!);
+    segmentParts.set(key, parts);
+  }
+  return parts;
+}
+
+// The path depends on the joints only: built once per joints array.
 const paths = new WeakMap<readonly PathJoint[], SpacePath>();
 
+/**
+ * The path of the joints: what math/spacePath.ts spacePath builds (its curves, tables, offsets
+ * and length), from the segments' kept parts.
+ */
 export function pathOf(joints: readonly PathJoint[]): SpacePath {
   let path = paths.get(joints);
-  if (!path) paths.set(joints, (path = spacePath(segmentsOf(joints))));
+  if (path) return path;
+  const segments = segmentsOf(joints);
+  const parts = segments.map(partsOf);
+  const offsets = new Float64Array(segments.length + 1);
+  parts.forEach((p, k) => (offsets[k + 1] = offsets[k]! + p.table.length));
+  path = {
+    segments,
+    curves: parts.map((p) => p.curve),
+    tables: parts.map((p) => p.table),
+    offsets,
+    length: offsets[segments.length]!,
+  };
+  paths.set(joints, path);
   return path;
 }
 

@@ -18,6 +18,9 @@ import { defaultPathsState, pathOf, pathsParams } from './pathState';
 import { RIDE_SECONDS } from './ride';
 import { createSpeedPanel } from './speedPanel';
 
+/** How long the URL waits after a change: a drag writes it once it settles. */
+const URL_DELAY_MS = 200;
+
 /** Plays the ride: the time runs at one loop per RIDE_SECONDS, round and round. */
 function createPlayer(store: Store<PathsState>, disposer: Disposer): void {
   let frame = 0;
@@ -154,15 +157,23 @@ export function mountPaths(
   frame.body.append(grid);
   host.append(frame.element);
 
+  // The URL follows a drag once it settles, not on every frame (and the time of a ride that
+  // plays when it stops).
   let written = '';
-  const writeUrl = (s: PathsState): void => {
-    // While the ride plays the time changes every frame: the URL takes it when it stops.
-    if (s.playing) return;
-    const params = pathsParams(s);
-    const key = JSON.stringify(params);
-    if (key === written) return;
-    written = key;
-    context.setParams(params);
+  let urlTimer = 0;
+  disposer.add(() => window.clearTimeout(urlTimer));
+  const writeUrl = (): void => {
+    if (urlTimer) return;
+    urlTimer = window.setTimeout(() => {
+      urlTimer = 0;
+      const s = store.get();
+      if (s.playing) return;
+      const params = pathsParams(s);
+      const key = JSON.stringify(params);
+      if (key === written) return;
+      written = key;
+      context.setParams(params);
+    }, URL_DELAY_MS);
   };
 
   const sync = (s: PathsState): void => {
@@ -175,7 +186,7 @@ export function mountPaths(
     steps.show(s);
     frenet.show(s);
     if (figure.view.threeViews() !== s.threeViews) figure.view.setThreeViews(s.threeViews);
-    writeUrl(s);
+    writeUrl();
   };
   sync(store.get());
   disposer.add(store.subscribe((s) => sync(s)));

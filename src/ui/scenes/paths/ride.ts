@@ -74,7 +74,37 @@ export function speedProfile(path: SpacePath, count = 241): Float64Array {
   return out;
 }
 
-/** Where a ride is at `count` equal steps of time over the loop (the beads). */
+/**
+ * Where a ride is at `count` equal steps of time over the loop (the beads), for the picture: at
+ * constant speed each bead's t is read from the segment's arc-length table, linearly between
+ * its samples (32 a segment) instead of by bisection to the last bit — 100 times cheaper, a drag
+ * redraws them every frame, and within a thousandth of the loop's length (tests/ui/paths.test.ts).
+ */
 export function equalSteps(path: SpacePath, mode: RideMode, count: number): Vec3[] {
-  return Array.from({ length: count }, (_, i) => rideAt(path, mode, i / count).point);
+  const n = path.segments.length;
+  return Array.from({ length: count }, (_, i) => {
+    const phi = i / count;
+    let k: number;
+    let t: number;
+    if (mode === 'constant-dt') {
+      k = Math.min(n - 1, Math.floor(phi * n));
+      t = phi * n - k;
+    } else {
+      const s = phi * path.length;
+      k = 0;
+      while (k < n - 1 && path.offsets[k + 1]! <= s) k++;
+      t = tableParameter(path.tables[k]!, s - path.offsets[k]!);
+    }
+    return path.curves[k]!.jet(t).point;
+  });
+}
+
+/** t at arc length s, linearly between the table's samples. */
+function tableParameter(table: SpacePath['tables'][number], s: number): number {
+  const { lengths, parameters } = table;
+  let j = 0;
+  while (j < lengths.length - 2 && lengths[j + 1]! <= s) j++;
+  const span = lengths[j + 1]! - lengths[j]!;
+  const f = span > 0 ? Math.min(1, Math.max(0, (s - lengths[j]!) / span)) : 0;
+  return parameters[j]! + f * (parameters[j + 1]! - parameters[j]!);
 }

@@ -7,11 +7,17 @@ import type { RideMode, SpacePath } from '../../../math';
 import { formatDecimal } from '../../../math';
 import { GEOMETRY_DASHES } from '../../../render/palette';
 import type { SpeedPlotData } from '../../../render/speedPlot';
-import { drawSpeedPlot } from '../../../render/speedPlot';
+import {
+  drawSpeedPlot,
+  drawSpeedPlotBackdrop,
+  drawSpeedPlotLines,
+  speedPlotBox,
+} from '../../../render/speedPlot';
 import { createSurface } from '../../../render/surface';
 import { Disposer, h } from '../../kit/dom';
 import { registerFigurePart } from '../../kit/exportSources';
 import type { FigureTheme } from '../../kit/figureTheme';
+import { createBackdropCache } from '../../parts/backdropCache';
 import type { Glyph } from './ride';
 import { RIDE_MODES, RIDE_NAMES, RIDE_SECONDS, speedProfile } from './ride';
 
@@ -82,10 +88,28 @@ export function createSpeedPanel(theme: FigureTheme): SpeedPanel {
       last &&
       drawSpeedPlot(pen, surface.width, surface.height, theme.current(), data(last.path, last.at)),
   });
+  // The grid, axes and labels change with the size, the theme and the speeds' range only.
+  const backdrop = createBackdropCache();
+  disposer.add(() => backdrop.destroy());
   function paint(): void {
     if (!last || surface.width < 2) return;
     const pen = surface.begin();
-    drawSpeedPlot(pen, surface.width, surface.height, theme.current(), data(last.path, last.at));
+    const th = theme.current();
+    const d = data(last.path, last.at);
+    const { width, height } = surface;
+    const box = speedPlotBox(width, height, th, d);
+    const key = JSON.stringify([
+      box,
+      d.segments,
+      d.colors,
+      th.background,
+      th.fontSize,
+      th.strokeScale,
+    ]);
+    backdrop.paint(pen, key, surface.dpr, (p) =>
+      drawSpeedPlotBackdrop(p, width, height, th, d, box),
+    );
+    drawSpeedPlotLines(pen, th, d, box);
   }
   disposer.add(theme.onChange(() => paint()));
 
