@@ -131,7 +131,7 @@ interface HandleSpot {
   readonly height: number;
 }
 
-/** Every handle of every visible plane (app and figures), where it is on its canvas. */
+/** Every handle of every visible plane and 3D view (app and figures), where it is on its canvas. */
 function handleSpots(page: Page): Promise<HandleSpot[]> {
   return page.evaluate(() => {
     const roots: ParentNode[] = [document];
@@ -139,7 +139,8 @@ function handleSpots(page: Page): Promise<HandleSpot[]> {
       if (el.shadowRoot) roots.push(el.shadowRoot);
     }
     return roots.flatMap((root) =>
-      [...root.querySelectorAll<HTMLElement>('.plane')]
+      // The planes, and each view of a 3D view (its stage holds a canvas and handle buttons).
+      [...root.querySelectorAll<HTMLElement>('.plane, .space-stage')]
         .filter((plane) => plane.getClientRects().length > 0)
         .flatMap((plane) => {
           const canvas = plane.querySelector('canvas')!.getBoundingClientRect();
@@ -175,7 +176,7 @@ async function fitAll(page: Page): Promise<void> {
       if (el.shadowRoot) roots.push(el.shadowRoot);
     }
     for (const root of roots) {
-      for (const b of root.querySelectorAll<HTMLButtonElement>('.plane .fit-button')) {
+      for (const b of root.querySelectorAll<HTMLButtonElement>('.plane .fit-button, .space-fit')) {
         if (b.getClientRects().length > 0) b.click();
       }
     }

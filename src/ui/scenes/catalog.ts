@@ -37,8 +37,7 @@ export const SCENE_CATALOG: readonly SceneEntry[] = [
   {
     id: 'paths',
     title: 'Movement paths',
-    summary:
-      'A path of C1 segments in space and a dart riding it: constant dt against constant speed, and why equal steps of t are not equal steps along the curve.',
+    summary: 'C1 segments in space and two darts riding them: constant dt against constant speed.',
     load: () => import('./paths').then((m) => m.pathsScene),
   },
   {

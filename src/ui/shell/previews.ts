@@ -2,18 +2,21 @@
  * Small honest previews for the table of contents, each drawn from the math
  * core in the manner of its scene (not screenshots, so they never go stale).
  */
-import type { Vec2 } from '../../math';
+import type { Vec2, Vec3 } from '../../math';
 import {
   basis,
   bernstein,
   blendingValues,
   coefficients,
   deCasteljau,
+  defaultFlightPath,
   evaluate,
   geometryMatrix,
+  geometryMatrix3,
   naturalSpline,
   sampleCurve,
 } from '../../math';
+import { defaultOrbitCamera, fitOrbitCamera, projector } from '../../render/camera3d';
 import { GEOMETRY_COLORS } from '../../render/palette';
 
 const INK = '#1c2330';
@@ -72,6 +75,28 @@ const BEZ: readonly Vec2[] = [
   [1, 0.15],
 ];
 
+/**
+ * The default flight in the 3D view's standard view: its shadow on the ground, the loop, and
+ * dots at equal steps of t (bunched where the path is slow). Evaluated segment by segment and
+ * projected by camera3d, as the scene does; none of the scene's arc-length machinery, so the
+ * contents page stays small.
+ */
+function drawPathsPreview(ctx: CanvasRenderingContext2D, w: number, h: number): void {
+  const points: Vec3[] = [];
+  for (const segment of defaultFlightPath()) {
+    const c = coefficients(basis('bezier').matrix, geometryMatrix3(segment.geometry));
+    for (let i = 0; i < 24; i++) points.push(evaluate(c, i / 24) as unknown as Vec3);
+  }
+  points.push(points[0]!);
+  const shadow = points.map((p): Vec3 => [p[0], p[1], 0]);
+  const cam = fitOrbitCamera(defaultOrbitCamera(w, h), [...points, ...shadow], 10);
+  const at = projector(cam);
+  const screen = (p: Vec3): Vec2 => [at(p).x, at(p).y];
+  polyline(ctx, shadow.map(screen), FAINT, 2);
+  polyline(ctx, points.map(screen), INK, 3);
+  points.forEach((p, i) => i % 6 === 0 && dot(ctx, screen(p), GEOMETRY_COLORS[1], 3));
+}
+
 const DRAW: Record<string, Draw> = {
   spline(ctx, w, h) {
     const to = box(w, h);
@@ -99,6 +124,7 @@ const DRAW: Record<string, Draw> = {
     polyline(ctx, [to(0.62, -0.05), to(0.62, 1.05)], GEOMETRY_COLORS[1], 2, [4, 4]);
     dot(ctx, to(0.5 + 0.32 * Math.cos(1), 0.5 + 0.42 * Math.sin(1)), GEOMETRY_COLORS[0], 5);
   },
+  paths: drawPathsPreview,
   cubic(ctx, w, h) {
     const to = box(w, h);
     polyline(ctx, cubic('bezier', BEZ, to), INK, 3);

@@ -15,7 +15,7 @@ import { PATHS_HISTORY, parsePathsParams } from './pathState';
 
 export const PATHS_TITLE = 'Movement paths';
 export const PATHS_SUMMARY =
-  'A path of C1 segments in space and a dart riding it: constant dt against constant speed, and why equal steps of t are not equal steps along the curve.';
+  'C1 segments in space and two darts riding them: constant dt against constant speed.';
 
 /**
  * What every scene's entry does, in one place (the scene kit will take it over): read the URL,

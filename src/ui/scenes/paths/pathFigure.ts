@@ -7,6 +7,7 @@ import type { FrenetFrame3, SpacePath, Vec3 } from '../../../math';
 import { add3, formatDecimal, scale3 } from '../../../math';
 import type { FrenetPicture, PathPicture } from '../../../render/pathRide';
 import { drawFrenet, drawPath } from '../../../render/pathRide';
+import type { SpaceFrame } from '../../../render/space';
 import { glyphItem } from '../../../render/space';
 import { Disposer, h } from '../../kit/dom';
 import type { FigureTheme } from '../../kit/figureTheme';
@@ -23,6 +24,12 @@ import { rideColor } from './speedPanel';
 const BEADS = 24;
 /** A dart's length on the screen, px (more with projector strokes). */
 const DART_PX = 40;
+/** A dart's size in a view: smaller in a small one (a phone's draughtsman's views). */
+function dartSize(frame: SpaceFrame): number {
+  const room = Math.min(frame.camera.width, frame.camera.height) / 420;
+  return DART_PX * Math.sqrt(frame.theme.strokeScale) * Math.min(1, Math.max(0.55, room));
+}
+
 /** Samples of each segment in the drawn loop. */
 const SAMPLES_PER_SEGMENT = 64;
 
@@ -172,7 +179,7 @@ export function createPathFigure(
           g.sample.point,
           g.pose ?? { forward: [1, 0, 0], right: [0, -1, 0], top: [0, 0, 1] },
           rideColor(theme, g.mode),
-          DART_PX * Math.sqrt(frame.theme.strokeScale),
+          dartSize(frame),
         ),
       ),
     dropPoints: () =>
