@@ -298,6 +298,29 @@ test.describe('screen readers', () => {
     );
   });
 
+  test('the movement path states its joints in three coordinates and the view; axe passes with four views and the frame', async ({
+    page,
+  }) => {
+    await openApp(page, 'scene=paths&views=1&frame=1&path=0,0,1,1,1,0;4,0,2,0,2,1;2,4,3,-2,0,0');
+    const d = page.locator('.space-description');
+    await expect(d).toHaveAttribute('role', 'status');
+    await expect(d).toContainText(
+      'Seen perspective, from the front left, 30° above the ground; beside it the top (x, y), front (x, z) and side (y, z) views.',
+    );
+    await expect(d).toContainText('with joints P1 = (0, 0, 1), P4 = (4, 0, 2), P7 = (2, 4, 3).');
+    await expect(page.locator('.space-stage-main')).toHaveAccessibleDescription(/P4 = \(4, 0, 2\)/);
+    await expect(page.locator('.space-stage-main [data-handle="P2"]')).toHaveAccessibleName(
+      'P2, the handle after joint P1, at (1, 1, 1)',
+    );
+    await expect(page.locator('.space-stage-top [data-handle="P2"]')).toHaveAccessibleName(
+      'P2, the handle after joint P1, at (1, 1, 1) in the top view',
+    );
+    const found: string[] = [];
+    await settled(page);
+    await check(page, 'paths with four views and the Frenet frame', found);
+    expect(found, found.join('\n')).toEqual([]);
+  });
+
   test('a keyboard move is described after a pause, a drag on release, never on every move', async ({
     page,
   }) => {
