@@ -16,6 +16,7 @@ import {
   pathsParams,
   segmentsOf,
 } from '../../src/ui/scenes/paths/pathState';
+import { quote } from '../../src/ui/kit/urlState';
 import {
   RIDE_SECONDS,
   equalSteps,
@@ -140,6 +141,55 @@ describe('the URL', () => {
     }
     const long = parsePathsParams(q(`path=${'1,'.repeat(2000)}`));
     expect(long.messages[0]).toContain('far too long');
+  });
+
+  it('refuses any bad value of one key alone, naming and quoting it, and applies the rest', () => {
+    const valid = {
+      path: '0,0,1,1,1,0;4,0,2,0,2,1;2,4,3,-2,0,0',
+      at: '0.5',
+      frame: '1',
+      steps: '0',
+      views: '1',
+    };
+    const good = parsePathsParams(q(new URLSearchParams(valid).toString()));
+    expect(good.messages).toEqual([]);
+    const bad = fc.oneof(
+      fc.string({ unit: 'binary', maxLength: 40 }),
+      fc.constantFrom(
+        'NaN',
+        'Infinity',
+        '1e999',
+        '',
+        ' ',
+        '0x1',
+        '<script>',
+        '1,2;3,4',
+        '2',
+        '-0.1',
+      ),
+    );
+    fc.assert(
+      fc.property(fc.constantFrom(...Object.keys(valid)), bad, (key, value) => {
+        const params = new URLSearchParams(valid);
+        params.set(key, value);
+        const parsed = parsePathsParams(params);
+        if (parsed.messages.length === 0) return; // a value that happens to be valid ("0")
+        expect(parsed.messages).toHaveLength(1);
+        expect(parsed.messages[0]).toContain(`${key}=`);
+        expect(parsed.messages[0]).toContain(quote(value));
+        // The refused key falls back to its default; every other key keeps its value.
+        const base = defaultPathsState();
+        const field = {
+          path: 'joints',
+          at: 'at',
+          frame: 'showFrame',
+          steps: 'showSteps',
+          views: 'threeViews',
+        }[key] as keyof typeof base;
+        expect(parsed.value).toEqual({ ...good.value, [field]: base[field] });
+      }),
+      { numRuns: 500 },
+    );
   });
 
   it('builds each joints array’s path once, as the math core’s spacePath does', () => {
