@@ -175,6 +175,24 @@ async function labVisibility(page) {
 }
 
 /**
+ * `moves` pointer moves at `rate` a second along a loop of 140 × 100 px that starts and ends at
+ * (cx, cy), once every 2.5 s: sent on the clock, not after the previous one is acknowledged, as a
+ * real mouse does (the browser keeps their order).
+ */
+async function loopMoves(page, cx, cy, moves, rate) {
+  const interval = 1000 / rate;
+  const t0 = Date.now();
+  const sent = [];
+  for (let i = 1; i <= moves; i++) {
+    const wait = t0 + i * interval - Date.now();
+    if (wait > 1) await sleep(wait);
+    const a = (2 * Math.PI * i) / (2.5 * rate);
+    sent.push(page.mouse.move(cx + 70 * Math.sin(a), cy + 50 * (1 - Math.cos(a))));
+  }
+  await Promise.all(sent);
+}
+
+/**
  * A scripted drag of handle P2 in the lab: `moves` pointer moves at `rate` a second along a
  * loop, by page.mouse (real input events through the browser). naive: every matrix typeset
  * again on every update.
@@ -204,19 +222,7 @@ export async function dragRun(browser, base, { naive, moves, rate }) {
     }));
     await page.mouse.down();
     await page.evaluate(() => window.__benchRec.startFrames());
-    const interval = 1000 / rate;
-    const t0 = Date.now();
-    // Sent on the clock, not after the previous one is acknowledged, as a real mouse does; the
-    // browser keeps their order.
-    const sent = [];
-    for (let i = 1; i <= moves; i++) {
-      const wait = t0 + i * interval - Date.now();
-      if (wait > 1) await sleep(wait);
-      // A loop of 140 × 100 px that starts and ends at the handle, once every 2.5 s.
-      const a = (2 * Math.PI * i) / (2.5 * rate);
-      sent.push(page.mouse.move(cx + 70 * Math.sin(a), cy + 50 * (1 - Math.cos(a))));
-    }
-    await Promise.all(sent);
+    await loopMoves(page, cx, cy, moves, rate);
     await sleep(100);
     await page.mouse.up();
     const rec = await page.evaluate((b) => {
@@ -434,16 +440,7 @@ export async function spaceDragRun(browser, base, { gesture, moves, rate }) {
     const from = await page.evaluate(() => performance.now());
     await page.mouse.down();
     await page.evaluate(() => window.__benchRec.startFrames());
-    const interval = 1000 / rate;
-    const t0 = Date.now();
-    const sent = [];
-    for (let i = 1; i <= moves; i++) {
-      const wait = t0 + i * interval - Date.now();
-      if (wait > 1) await sleep(wait);
-      const a = (2 * Math.PI * i) / (2.5 * rate);
-      sent.push(page.mouse.move(cx + 70 * Math.sin(a), cy + 50 * (1 - Math.cos(a))));
-    }
-    await Promise.all(sent);
+    await loopMoves(page, cx, cy, moves, rate);
     await sleep(100);
     await page.mouse.up();
     const rec = await page.evaluate(() => {

@@ -173,6 +173,8 @@ test.describe('the 3D view', () => {
       .evaluateAll((bs) => bs.map((b) => (b as HTMLElement).dataset.handle!));
     const points = async () => Promise.all(labels.map((l) => world(page, 'main', l)));
     const before = await points();
+    // The scene writes its state into the URL a moment after it opens.
+    await expect.poll(() => new URL(page.url()).searchParams.get('path')).not.toBeNull();
     const url = new URL(page.url()).searchParams.get('path');
     const cam = await camera(page, 'main');
     const box = (await stage(page, 'main').locator('canvas').boundingBox())!;

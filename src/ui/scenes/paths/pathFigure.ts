@@ -9,7 +9,7 @@ import type { FrenetPicture, PathPicture } from '../../../render/pathRide';
 import { drawFrenet, drawPath } from '../../../render/pathRide';
 import type { SpaceFrame } from '../../../render/space';
 import { glyphItem } from '../../../render/space';
-import { Disposer, h } from '../../kit/dom';
+import { h } from '../../kit/dom';
 import type { FigureTheme } from '../../kit/figureTheme';
 import type { Store } from '../../kit/store';
 import type { SpaceHandle, SpaceView } from '../../parts/spaceView';
@@ -29,6 +29,9 @@ function dartSize(frame: SpaceFrame): number {
   const room = Math.min(frame.camera.width, frame.camera.height) / 420;
   return DART_PX * Math.sqrt(frame.theme.strokeScale) * Math.min(1, Math.max(0.55, room));
 }
+
+/** A dart where the path stops (no direction): level, pointing along x. */
+const LEVEL = { forward: [1, 0, 0], right: [0, -1, 0], top: [0, 0, 1] } as const;
 
 /** Samples of each segment in the drawn loop. */
 const SAMPLES_PER_SEGMENT = 64;
@@ -101,12 +104,84 @@ function frenetPicture(frame: FrenetFrame3, theme: FigureTheme): FrenetPicture {
   };
 }
 
+/** The loop's handles as the 3D view shows them: joints as discs, handles as quiet diamonds. */
+function pathHandles(joints: readonly PathJoint[], theme: FigureTheme): SpaceHandle[] {
+  const th = theme.current();
+  return Array.from({ length: 3 * joints.length }, (_, i) => {
+    const { joint, role } = handleRole(i, joints.length);
+    const position = handlePosition(joints, i);
+    const at = handleLabel(3 * joint);
+    const what =
+      role === 'joint'
+        ? 'a joint'
+        : `the handle ${role === 'out' ? 'after' : 'before'} joint ${at}`;
+    return {
+      label: handleLabel(i),
+      position,
+      color: role === 'joint' ? th.geometry[0]! : th.geometry[3]!,
+      shape: role === 'joint' ? 'point' : 'tangent',
+      quiet: role !== 'joint',
+      description: `${handleLabel(i)}, ${what}, at ${fmtPoint3(position)}`,
+    };
+  });
+}
+
+/** What the live region says after a move: the point, and what the C1 rule moved with it. */
+function announceMove(joints: readonly PathJoint[], index: number): string {
+  const { role } = handleRole(index, joints.length);
+  const moved = `${handleLabel(index)} moved to ${fmtPoint3(handlePosition(joints, index))}`;
+  if (role === 'joint') return `${moved}; its handles came along.`;
+  const count = 3 * joints.length;
+  const mirror = ((role === 'out' ? index + 1 : index - 1) + count) % count;
+  return `${moved}; ${handleLabel(mirror)} mirrored to ${fmtPoint3(handlePosition(joints, mirror))}.`;
+}
+
+/** The figure in words: the loop, its joints in three coordinates, and where the darts are. */
+function describePath(joints: readonly PathJoint[], glyphs: readonly Glyph[]): string {
+  const path = pathOf(joints);
+  const points = joints.map((j, k) => `${handleLabel(3 * k)} = ${fmtPoint3(j.point)}`).join(', ');
+  const darts = glyphs
+    .map((g) => `the ${RIDE_NAMES[g.mode]} dart at ${fmtPoint3(g.sample.point)}`)
+    .join(', ');
+  return `A loop of ${joints.length} Bezier segments in space joined C1, ${formatDecimal(path.length)} units long, with joints ${points}. Now ${darts}.`;
+}
+
+/** The picture's lines: the loop, its arms, the beads and (on request) the Frenet frame. */
+function pathPicture(s: PathsState, glyphs: readonly Glyph[], theme: FigureTheme): PathPicture {
+  const d = derive(s.joints, pathOf(s.joints));
+  const speed = glyphs.find((g) => g.mode === 'constant-speed');
+  return {
+    samples: d.samples,
+    arms: d.arms,
+    beads: s.showSteps
+      ? RIDE_MODES.map((m) => ({
+          points: d.beads[m]!,
+          color: rideColor(theme, m),
+          hollow: m === 'constant-dt',
+        }))
+      : [],
+    frenet: s.showFrame && speed ? frenetPicture(speed.sample.frame, theme) : undefined,
+  };
+}
+
+/** The legend under the figure, the rides' words in their colours. */
+function pathLegend(): HTMLElement {
+  const legend = h('p', { class: 'curve-legend paths-legend' });
+  legend.append(
+    'Discs: the joints; diamonds: their handles, mirrored through the joint (C1). ',
+    h('span', { class: 'paths-key dt', text: 'Rings and the orange dart: constant dt' }),
+    '; ',
+    h('span', { class: 'paths-key speed', text: 'dots and the green dart: constant speed' }),
+    ', each at 24 equal steps of time. Shift-drag moves a point up and down; drag the background to turn the view.',
+  );
+  return legend;
+}
+
 export function createPathFigure(
   store: Store<PathsState>,
   theme: FigureTheme,
   onThreeViews: (on: boolean) => void,
 ): PathFigure {
-  const disposer = new Disposer();
   let glyphCache: { state?: PathsState; glyphs: readonly Glyph[] } = { glyphs: [] };
   const glyphs = (): readonly Glyph[] => {
     const s = store.get();
@@ -116,59 +191,21 @@ export function createPathFigure(
     }
     return glyphCache.glyphs;
   };
-  const picture = (): PathPicture => {
-    const s = store.get();
-    const d = derive(s.joints, pathOf(s.joints));
-    const speed = glyphs().find((g) => g.mode === 'constant-speed');
-    return {
-      samples: d.samples,
-      arms: d.arms,
-      beads: s.showSteps
-        ? RIDE_MODES.map((m) => ({
-            points: d.beads[m]!,
-            color: rideColor(theme, m),
-            hollow: m === 'constant-dt',
-          }))
-        : [],
-      frenet: s.showFrame && speed ? frenetPicture(speed.sample.frame, theme) : undefined,
-    };
-  };
-  const handles = (): SpaceHandle[] => {
-    const { joints } = store.get();
-    const th = theme.current();
-    return Array.from({ length: 3 * joints.length }, (_, i) => {
-      const { joint, role } = handleRole(i, joints.length);
-      const position = handlePosition(joints, i);
-      const at = handleLabel(3 * joint);
-      const what =
-        role === 'joint'
-          ? 'a joint'
-          : `the handle ${role === 'out' ? 'after' : 'before'} joint ${at}`;
-      return {
-        label: handleLabel(i),
-        position,
-        color: role === 'joint' ? th.geometry[0]! : th.geometry[3]!,
-        shape: role === 'joint' ? 'point' : 'tangent',
-        quiet: role !== 'joint',
-        description: `${handleLabel(i)}, ${what}, at ${fmtPoint3(position)}`,
-      };
-    });
-  };
+  const handles = (): SpaceHandle[] => pathHandles(store.get().joints, theme);
   const view = createSpaceView({
     label: 'Movement path',
     theme,
     threeViews: store.get().threeViews,
     onThreeViews,
     handles,
-    moveHandle(index, to) {
-      store.set((s) => ({ ...s, joints: moveHandle(s.joints, index, to) }));
-    },
+    moveHandle: (index, to) =>
+      store.set((s) => ({ ...s, joints: moveHandle(s.joints, index, to) })),
     beginDrag() {
       const before = store.get().joints;
       return () => store.set((s) => ({ ...s, joints: before }));
     },
     draw(pen, frame) {
-      const p = picture();
+      const p = pathPicture(store.get(), glyphs(), theme);
       drawPath(pen, frame, p);
       if (p.frenet) drawFrenet(pen, frame, p.frenet);
     },
@@ -177,7 +214,7 @@ export function createPathFigure(
         glyphItem(
           frame,
           g.sample.point,
-          g.pose ?? { forward: [1, 0, 0], right: [0, -1, 0], top: [0, 0, 1] },
+          g.pose ?? LEVEL,
           rideColor(theme, g.mode),
           dartSize(frame),
         ),
@@ -185,51 +222,28 @@ export function createPathFigure(
     dropPoints: () =>
       glyphs().map((g) => ({ position: g.sample.point, color: rideColor(theme, g.mode) })),
     fitPoints() {
-      const s = store.get();
-      const d = derive(s.joints, pathOf(s.joints));
+      const d = derive(store.get().joints, pathOf(store.get().joints));
       const pts: Vec3[] = handles().map((hd) => hd.position);
       for (let i = 0; i < d.samples.length; i += 24)
         pts.push([d.samples[i]!, d.samples[i + 1]!, d.samples[i + 2]!]);
       return pts;
     },
-    announce(index) {
-      const { joints } = store.get();
-      const { joint, role } = handleRole(index, joints.length);
-      const moved = `${handleLabel(index)} moved to ${fmtPoint3(handlePosition(joints, index))}`;
-      if (role === 'joint') return `${moved}; its handles came along.`;
-      const mirror = role === 'out' ? index + 1 : index - 1;
-      const m = ((mirror % (3 * joints.length)) + 3 * joints.length) % (3 * joints.length);
-      void joint;
-      return `${moved}; ${handleLabel(m)} mirrored to ${fmtPoint3(handlePosition(joints, m))}.`;
-    },
-    describe() {
-      const s = store.get();
-      const path = pathOf(s.joints);
-      const joints = s.joints
-        .map((j, k) => `${handleLabel(3 * k)} = ${fmtPoint3(j.point)}`)
-        .join(', ');
-      const darts = glyphs()
-        .map((g) => `the ${RIDE_NAMES[g.mode]} dart at ${fmtPoint3(g.sample.point)}`)
-        .join(', ');
-      return `A loop of ${s.joints.length} Bezier segments in space joined C1, ${formatDecimal(path.length)} units long, with joints ${joints}. Now ${darts}.`;
-    },
+    announce: (index) => announceMove(store.get().joints, index),
+    describe: () => describePath(store.get().joints, glyphs()),
   });
-  const legend = h('p', { class: 'curve-legend paths-legend' });
-  legend.append(
-    'Discs: the joints; diamonds: their handles, mirrored through the joint (C1). ',
-    h('span', { class: 'paths-key dt', text: 'Rings and the orange dart: constant dt' }),
-    '; ',
-    h('span', { class: 'paths-key speed', text: 'dots and the green dart: constant speed' }),
-    ', each at 24 equal steps of time. Shift-drag moves a point up and down; drag the background to turn the view.',
+  const element = h(
+    'figure',
+    { class: 'part paths-figure' },
+    view.element,
+    pathLegend(),
+    view.live,
   );
-  const element = h('figure', { class: 'part paths-figure' }, view.element, legend, view.live);
   return {
     element,
     view,
     glyphs,
     render: () => view.render(),
     destroy() {
-      disposer.dispose();
       view.destroy();
       element.remove();
     },

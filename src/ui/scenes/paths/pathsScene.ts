@@ -110,6 +110,58 @@ function toggle(
   return { label, show: (s: PathsState) => (input.checked = s[key]) };
 }
 
+/** The URL follows a drag once it settles, not on every frame (and a ride's time when it stops). */
+function urlWriter(
+  store: Store<PathsState>,
+  context: SceneContext,
+  disposer: Disposer,
+): () => void {
+  let written = '';
+  let timer = 0;
+  disposer.add(() => window.clearTimeout(timer));
+  return () => {
+    if (timer) return;
+    timer = window.setTimeout(() => {
+      timer = 0;
+      const s = store.get();
+      if (s.playing) return;
+      const params = pathsParams(s);
+      const key = JSON.stringify(params);
+      if (key === written) return;
+      written = key;
+      context.setParams(params);
+    }, URL_DELAY_MS);
+  };
+}
+
+/** The scene's frame: its title, what to notice, and Reset (the three views stay as they are). */
+function pathsFrame(store: Store<PathsState>, history: UndoHistory, refit: () => void) {
+  return createSceneFrame({
+    title: 'Movement paths',
+    history,
+    intro: [
+      'A camera or an object flying through a scene follows a path of cubic segments in space, $\\mathbf{Q}(t) = [x(t)\\ y(t)\\ z(t)]$, joined $C^1$. Two darts ride this one in the same 12 seconds: the orange one steps $t$ evenly (constant $dt$), the green one steps the distance along the path evenly (constant speed).',
+      "Equal steps of $t$ are not equal steps along the curve: where the control points lie far apart the orange dart races, where they bunch it crawls — the speed $|\\mathbf{Q}'(t)|$ changes. Drag the joints and handles and watch both.",
+    ],
+    onReset: () => {
+      store.set((s) => ({ ...defaultPathsState(), threeViews: s.threeViews }));
+      requestAnimationFrame(refit);
+    },
+  });
+}
+
+/** The rule that keeps the path C1, in the lecture's numbering. */
+function c1Panel(): HTMLElement {
+  return h(
+    'section',
+    { class: 'part paths-why' },
+    h('h2', { class: 'part-title', text: 'C1 at every joint' }),
+    texParagraph(
+      'Number the control points along the loop as the lecture does: $P_1 \\dots P_4$, then $P_4 \\dots P_7$, …. Each joint keeps its two handles mirrored through it, $P_5 = 2P_4 - P_3$, so the velocities meet: $3(P_4 - P_3) = 3(P_5 - P_4)$. Drag a joint and its handles come along; drag a handle and its mirror follows.',
+    ),
+  );
+}
+
 export function mountPaths(
   host: HTMLElement,
   context: SceneContext,
@@ -121,60 +173,20 @@ export function mountPaths(
   const figure = createPathFigure(store, theme, (on) =>
     store.set((s) => ({ ...s, threeViews: on })),
   );
-  disposer.add(() => figure.destroy());
-  const frame = createSceneFrame({
-    title: 'Movement paths',
-    history,
-    intro: [
-      'A camera or an object flying through a scene follows a path of cubic segments in space, $\\mathbf{Q}(t) = [x(t)\\ y(t)\\ z(t)]$, joined $C^1$. Two darts ride this one in the same 12 seconds: the orange one steps $t$ evenly (constant $dt$), the green one steps the distance along the path evenly (constant speed).',
-      "Equal steps of $t$ are not equal steps along the curve: where the control points lie far apart the orange dart races, where they bunch it crawls — the speed $|\\mathbf{Q}'(t)|$ changes. Drag the joints and handles and watch both.",
-    ],
-    onReset: () => {
-      store.set((s) => ({ ...defaultPathsState(), threeViews: s.threeViews }));
-      requestAnimationFrame(() => figure.view.fit());
-    },
-  });
+  const speed = createSpeedPanel(theme);
+  disposer.add(() => (figure.destroy(), speed.destroy()));
+  const frame = pathsFrame(store, history, () => figure.view.fit());
   frame.element.classList.add('paths-scene');
   const time = createTimeControl(store, disposer);
   const steps = toggle(store, disposer, 'Equal steps', 'showSteps');
   const frenet = toggle(store, disposer, 'Frenet frame', 'showFrame');
   addControl(frame, time.element, steps.label, frenet.label);
   createPlayer(store, disposer);
-
-  const speed = createSpeedPanel(theme);
-  disposer.add(() => speed.destroy());
   const framePanel = createFramePanel();
-  const why = h(
-    'section',
-    { class: 'part paths-why' },
-    h('h2', { class: 'part-title', text: 'C1 at every joint' }),
-    texParagraph(
-      'Number the control points along the loop as the lecture does: $P_1 \\dots P_4$, then $P_4 \\dots P_7$, …. Each joint keeps its two handles mirrored through it, $P_5 = 2P_4 - P_3$, so the velocities meet: $3(P_4 - P_3) = 3(P_5 - P_4)$. Drag a joint and its handles come along; drag a handle and its mirror follows.',
-    ),
-  );
-  const side = h('div', { class: 'paths-side' }, speed.element, framePanel.element, why);
-  const grid = h('div', { class: 'paths-grid' }, figure.element, side);
-  frame.body.append(grid);
+  const side = h('div', { class: 'paths-side' }, speed.element, framePanel.element, c1Panel());
+  frame.body.append(h('div', { class: 'paths-grid' }, figure.element, side));
   host.append(frame.element);
-
-  // The URL follows a drag once it settles, not on every frame (and the time of a ride that
-  // plays when it stops).
-  let written = '';
-  let urlTimer = 0;
-  disposer.add(() => window.clearTimeout(urlTimer));
-  const writeUrl = (): void => {
-    if (urlTimer) return;
-    urlTimer = window.setTimeout(() => {
-      urlTimer = 0;
-      const s = store.get();
-      if (s.playing) return;
-      const params = pathsParams(s);
-      const key = JSON.stringify(params);
-      if (key === written) return;
-      written = key;
-      context.setParams(params);
-    }, URL_DELAY_MS);
-  };
+  const writeUrl = urlWriter(store, context, disposer);
 
   const sync = (s: PathsState): void => {
     figure.render();

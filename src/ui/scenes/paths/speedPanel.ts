@@ -41,11 +41,22 @@ const profileOf = (path: SpacePath): Float64Array => {
   return p;
 };
 
-export function createSpeedPanel(theme: FigureTheme): SpeedPanel {
-  const disposer = new Disposer();
-  const canvas = h('canvas', { class: 'plot-canvas paths-speed-canvas', 'aria-hidden': 'true' });
-  const stage = h('div', { class: 'paths-speed-stage' }, canvas);
-  const readouts = RIDE_MODES.map((mode) => {
+/** What the plot draws for a path at the ride's time. */
+function plotData(theme: FigureTheme, path: SpacePath, at: number): SpeedPlotData {
+  return {
+    dt: profileOf(path),
+    constant: path.length / RIDE_SECONDS,
+    at,
+    seconds: RIDE_SECONDS,
+    segments: path.segments.length,
+    colors: { dt: rideColor(theme, 'constant-dt'), constant: rideColor(theme, 'constant-speed') },
+    dtDash: DT_DASH,
+  };
+}
+
+/** One line per dart: its speed now (in `data-speed` too), and where it is along the loop. */
+function createReadouts() {
+  const rows = RIDE_MODES.map((mode) => {
     const value = h('output', { class: 'paths-speed-value', 'aria-live': 'off' });
     const detail = h('span', { class: 'paths-speed-detail' });
     const row = h(
@@ -60,33 +71,55 @@ export function createSpeedPanel(theme: FigureTheme): SpeedPanel {
     );
     return { mode, row, value, detail };
   });
+  return {
+    elements: rows.map((r) => r.row),
+    show(path: SpacePath, glyphs: readonly Glyph[]): void {
+      for (const r of rows) {
+        const g = glyphs.find((x) => x.mode === r.mode);
+        if (!g) continue;
+        r.value.textContent = `${formatDecimal(g.speed)} units/s`;
+        r.row.dataset.speed = String(g.speed);
+        r.row.dataset.distance = String(g.sample.s);
+        r.detail.textContent = `(${formatDecimal(g.sample.s)} of ${formatDecimal(path.length)} units along, t = ${formatDecimal(g.sample.t)} in segment ${g.sample.segment + 1})`;
+      }
+    },
+  };
+}
+
+/** The sentence under the readouts: how far the constant-dt speed swings. */
+function summaryOf(path: SpacePath): string {
+  const profile = profileOf(path);
+  const [slowest, fastest] = [Math.min(...profile), Math.max(...profile)];
+  return `At constant dt the speed runs from ${formatDecimal(slowest)} to ${formatDecimal(fastest)} units/s; at constant speed it stays ${formatDecimal(path.length / RIDE_SECONDS)} units/s. Both darts take ${RIDE_SECONDS} s for the loop of ${formatDecimal(path.length)} units.`;
+}
+
+export function createSpeedPanel(theme: FigureTheme): SpeedPanel {
+  const disposer = new Disposer();
+  const canvas = h('canvas', { class: 'plot-canvas paths-speed-canvas', 'aria-hidden': 'true' });
+  const readouts = createReadouts();
   const summary = h('p', { class: 'paths-speed-summary' });
   const element = h(
     'section',
     { class: 'part paths-speed', 'aria-labelledby': 'paths-speed-title' },
     h('h2', { class: 'part-title', id: 'paths-speed-title', text: 'Speed over one loop' }),
-    stage,
-    ...readouts.map((r) => r.row),
+    h('div', { class: 'paths-speed-stage' }, canvas),
+    ...readouts.elements,
     summary,
   );
-
   let last: { path: SpacePath; at: number } | undefined;
-  const data = (path: SpacePath, at: number): SpeedPlotData => ({
-    dt: profileOf(path),
-    constant: path.length / RIDE_SECONDS,
-    at,
-    seconds: RIDE_SECONDS,
-    segments: path.segments.length,
-    colors: { dt: rideColor(theme, 'constant-dt'), constant: rideColor(theme, 'constant-speed') },
-    dtDash: DT_DASH,
-  });
   const surface = createSurface(canvas, () => paint());
   disposer.add(() => surface.destroy());
   registerFigurePart(canvas, {
     size: () => ({ width: surface.width, height: surface.height }),
     draw: (pen) =>
       last &&
-      drawSpeedPlot(pen, surface.width, surface.height, theme.current(), data(last.path, last.at)),
+      drawSpeedPlot(
+        pen,
+        surface.width,
+        surface.height,
+        theme.current(),
+        plotData(theme, last.path, last.at),
+      ),
   });
   // The grid, axes and labels change with the size, the theme and the speeds' range only.
   const backdrop = createBackdropCache();
@@ -95,7 +128,7 @@ export function createSpeedPanel(theme: FigureTheme): SpeedPanel {
     if (!last || surface.width < 2) return;
     const pen = surface.begin();
     const th = theme.current();
-    const d = data(last.path, last.at);
+    const d = plotData(theme, last.path, last.at);
     const { width, height } = surface;
     const box = speedPlotBox(width, height, th, d);
     const key = JSON.stringify([
@@ -119,21 +152,8 @@ export function createSpeedPanel(theme: FigureTheme): SpeedPanel {
     show(path, at, glyphs) {
       last = { path, at };
       paint();
-      for (const r of readouts) {
-        const g = glyphs.find((x) => x.mode === r.mode);
-        if (!g) continue;
-        r.value.textContent = `${formatDecimal(g.speed)} units/s`;
-        r.row.dataset.speed = String(g.speed);
-        r.row.dataset.distance = String(g.sample.s);
-        r.detail.textContent = `(${formatDecimal(g.sample.s)} of ${formatDecimal(path.length)} units along, t = ${formatDecimal(g.sample.t)} in segment ${g.sample.segment + 1})`;
-      }
-      if (path !== shownPath) {
-        shownPath = path;
-        const profile = profileOf(path);
-        const slowest = Math.min(...profile);
-        const fastest = Math.max(...profile);
-        summary.textContent = `At constant dt the speed runs from ${formatDecimal(slowest)} to ${formatDecimal(fastest)} units/s; at constant speed it stays ${formatDecimal(path.length / RIDE_SECONDS)} units/s. Both darts take ${RIDE_SECONDS} s for the loop of ${formatDecimal(path.length)} units.`;
-      }
+      readouts.show(path, glyphs);
+      if (path !== shownPath) summary.textContent = summaryOf((shownPath = path));
     },
     destroy() {
       disposer.dispose();

@@ -1,0 +1,158 @@
+/**
+ * Painting one view of the 3D view, and keeping its handle buttons on the picture: the backdrop
+ * (kept as a bitmap while it stays the same), the drop lines, the figure's own lines, the
+ * handles and the figure's marks in depth order, the names over them, and the view's name.
+ */
+import type { OrbitCamera, ScreenPoint } from '../../render/camera3d';
+import { project } from '../../render/camera3d';
+import type { Pen } from '../../render/pen';
+import type { Ground, SpaceLabel, SpaceViewKind } from '../../render/space';
+import {
+  drawDropLines,
+  drawInDepthOrder,
+  drawLabels,
+  drawSpaceBackdrop,
+  drawViewName,
+  groundFor,
+  markItem,
+  spaceFrame,
+} from '../../render/space';
+import type { FigureTheme } from '../kit/figureTheme';
+import { textWidth } from '../kit/textWidth';
+import type { SpaceViewId } from './spaceMoves';
+import type { SpaceHandle, SpaceViewOptions, Stage } from './spaceStage';
+import { VIEW_NAMES, fmtPoint3 } from './spaceStage';
+
+export interface SpacePainter {
+  /**
+   * Draws view `s` with `cam` onto `pen`; `screen` is the view's own canvas (the backdrop may then
+   * come from its bitmap). Returns the handles' screen points, for picking.
+   */
+  paint(
+    pen: Pen,
+    s: Stage,
+    cam: OrbitCamera,
+    handles: readonly SpaceHandle[],
+    screen?: CanvasRenderingContext2D,
+  ): ScreenPoint[];
+  /** Gives each handle of view `s` its button, named and placed on the picture. */
+  syncButtons(s: Stage, handles: readonly SpaceHandle[], cam: OrbitCamera): void;
+}
+
+export interface PainterContext {
+  readonly options: SpaceViewOptions;
+  readonly theme: FigureTheme;
+  /** A point is in hand: the ground keeps its lines under the pointer. */
+  holding(): boolean;
+  emphasis(view: SpaceViewId): (index: number) => 'none' | 'hover' | 'active';
+  /** Whether the draughtsman's views are shown (the 3D view is then named too). */
+  threeViews(): boolean;
+  createButton(s: Stage, index: number): HTMLButtonElement;
+}
+
+/** What painting remembers between frames: the ground (kept while a point is in hand), label widths. */
+interface PaintMemory {
+  ground?: Ground;
+  measure(text: string, font: string): number;
+}
+
+function paintView(
+  ctx: PainterContext,
+  memory: PaintMemory,
+  pen: Pen,
+  s: Stage,
+  cam: OrbitCamera,
+  handles: readonly SpaceHandle[],
+  screen?: CanvasRenderingContext2D,
+): ScreenPoint[] {
+  const { options } = ctx;
+  const th = ctx.theme.current();
+  const kind: SpaceViewKind = s.id === 'main' ? 'orbit' : s.id;
+  const frame = spaceFrame(kind, cam, th, memory.measure);
+  // The ground stays put while a point is in hand (its lines would jump under the pointer).
+  if (!memory.ground || !ctx.holding()) memory.ground = groundFor(options.fitPoints());
+  const g = memory.ground;
+  if (screen) {
+    const look = [th.background, th.gridMinor, th.gridMajor, th.axis, th.label, th.fontSize];
+    const key = JSON.stringify([cam, g, look, th.fontFamily, th.strokeScale]);
+    s.backdrop.paint(screen, key, s.surface?.dpr ?? 1, (p) => drawSpaceBackdrop(p, frame, g));
+  } else drawSpaceBackdrop(pen, frame, g);
+  drawDropLines(pen, frame, [
+    ...handles.map((hd) => ({ position: hd.position, color: hd.color })),
+    ...(options.dropPoints?.() ?? []),
+  ]);
+  options.draw(pen, frame);
+  const emphasis = ctx.emphasis(s.id);
+  const labels: SpaceLabel[] = [];
+  const items = handles.map((hd, i) => {
+    const e = emphasis(i);
+    const mark = {
+      position: hd.position,
+      label: hd.label,
+      color: hd.color,
+      shape: hd.shape,
+      emphasis: e,
+      unlabelled: hd.quiet === true && e === 'none',
+    };
+    return markItem(frame, mark, labels);
+  });
+  drawInDepthOrder(pen, frame, [...items, ...(options.marks?.(frame) ?? [])]);
+  drawLabels(pen, frame, labels);
+  if (s.id !== 'main') drawViewName(pen, frame, VIEW_NAMES[s.id]);
+  else if (ctx.threeViews()) drawViewName(pen, frame, VIEW_NAMES.main);
+  return handles.map((hd) => frame.project(hd.position));
+}
+
+function syncButtons(
+  ctx: PainterContext,
+  s: Stage,
+  handles: readonly SpaceHandle[],
+  cam: OrbitCamera,
+): void {
+  while (s.buttons.length > handles.length) {
+    s.buttons.pop()?.remove();
+    s.shown.pop();
+  }
+  while (s.buttons.length < handles.length) {
+    const b = ctx.createButton(s, s.buttons.length);
+    s.layer.append(b);
+    s.buttons.push(b);
+    s.shown.push({ name: '', transform: '', world: '', color: '' });
+  }
+  const where = s.id === 'main' ? '' : ` in the ${s.id} view`;
+  handles.forEach((hd, i) => {
+    const b = s.buttons[i]!;
+    const was = s.shown[i]!;
+    if (b.dataset.handle !== hd.label) b.dataset.handle = hd.label;
+    if (was.color !== hd.color) b.style.setProperty('--handle-color', (was.color = hd.color));
+    const name = `${hd.description ?? `${hd.label} at ${fmtPoint3(hd.position)}`}${where}`;
+    if (was.name !== name) b.setAttribute('aria-label', (was.name = name));
+    // The exact coordinates, for tests and for authors reading the page.
+    const world = hd.position.join(',');
+    if (was.world !== world) b.dataset.world = was.world = world;
+    const p = project(cam, hd.position);
+    const ok = p.visible && Number.isFinite(p.x) && Number.isFinite(p.y);
+    const transform = `translate(${ok ? p.x : -9999}px, ${ok ? p.y : -9999}px)`;
+    if (was.transform !== transform) b.style.transform = was.transform = transform;
+  });
+}
+
+export function createSpacePainter(ctx: PainterContext): SpacePainter {
+  // Labels are measured once per text and font: a drag redraws every name in every view.
+  const widths = new Map<string, number>();
+  const memory: PaintMemory = {
+    measure(text, font) {
+      const key = `${font}|${text}`;
+      let w = widths.get(key);
+      if (w === undefined) {
+        if (widths.size > 512) widths.clear();
+        widths.set(key, (w = textWidth(text, font)));
+      }
+      return w;
+    },
+  };
+  return {
+    paint: (pen, s, cam, handles, screen) => paintView(ctx, memory, pen, s, cam, handles, screen),
+    syncButtons: (s, handles, cam) => syncButtons(ctx, s, handles, cam),
+  };
+}
