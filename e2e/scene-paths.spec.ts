@@ -5,7 +5,8 @@
  * parts are refused politely; the Frenet panel gives the frame, or says why it has none.
  */
 import type { Page } from '@playwright/test';
-import { UNDEFINED_WHY, pathJet, spacePath } from '../src/math';
+import { pathJet, spacePath } from '../src/math';
+import { UNDEFINED_WHY } from '../src/math/frenet';
 import type { Vec3 } from '../src/math';
 import { defaultJoints, segmentsOf } from '../src/ui/scenes/paths/pathState';
 import { expect, openApp, settled, sharedPageTest as test } from './fixtures';

@@ -1,13 +1,13 @@
 /** The registry of bases every view uses: one frame Q(t) = T · M · G for all of them. */
 
-import type { RationalMatrix } from './rational';
-import { identityExact, toNumbers } from './rationalMatrix';
-import { freezeMatrix } from './matrix';
-import type { Matrix } from './matrix';
-import { hermiteBasis } from './hermite';
-import { bezierBasis, hermiteFromBezier } from './bezier';
-import { catmullRomBasis, hermiteFromCatmullRom } from './catmullRom';
-import { bsplineBasis, hermiteFromBSpline } from './bspline';
+import type { RationalMatrix } from './rational.js';
+import { identityExact, toNumbers } from './rationalMatrix.js';
+import { freezeMatrix } from './matrix.js';
+import type { Matrix } from './matrix.js';
+import { hermiteBasis } from './hermite.js';
+import { bezierBasis, hermiteFromBezier } from './bezier.js';
+import { catmullRomBasis, hermiteFromCatmullRom } from './catmullRom.js';
+import { bsplineBasis, hermiteFromBSpline } from './bspline.js';
 
 /** The bases the app knows, in the order a picker lists them (also the URL's `basis=` values). */
 export type BasisId = 'hermite' | 'bezier' | 'catmull-rom' | 'bspline';
@@ -97,6 +97,9 @@ const memo = new Map<BasisId, Basis>();
 export function basis(id: BasisId): Basis {
   let found = memo.get(id);
   if (found === undefined) {
+    // A caller without the types (plain JavaScript, a URL) learns the names, not "undefined".
+    if (!isBasisId(id))
+      throw new RangeError(`no basis "${String(id)}": the bases are ${BASIS_IDS.join(', ')}`);
     const definition = DEFINITIONS[id];
     const exact = freezeMatrix(definition.exact());
     found = Object.freeze({

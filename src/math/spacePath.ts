@@ -11,15 +11,15 @@
  * jump: the frame there is the next segment's).
  */
 
-import type { BasisId } from './basisMatrix';
-import type { GeometryVector3 } from './geometryVector';
-import type { Jet3, ParametricCurve3 } from './parametricCurve';
-import { segmentCurve3 } from './parametricCurve';
-import type { ArcLengthTable } from './arcLength';
-import { ARC_LENGTH_TABLE_INTERVALS, arcLengthTable, lengthAt, parameterAt } from './arcLength';
-import type { FrenetFrame3 } from './frenet';
-import { frenetFromJet3 } from './frenet';
-import type { Vec3 } from './vector3';
+import type { BasisId } from './basisMatrix.js';
+import type { GeometryVector3 } from './geometryVector.js';
+import type { Jet3, ParametricCurve3 } from './parametricCurve.js';
+import { segmentCurve3 } from './parametricCurve.js';
+import type { ArcLengthTable } from './arcLength.js';
+import { ARC_LENGTH_TABLE_INTERVALS, arcLengthTable, lengthAt, parameterAt } from './arcLength.js';
+import type { FrenetFrame3 } from './frenet.js';
+import { frenetFromJet3 } from './frenet.js';
+import type { Vec3 } from './vector3.js';
 
 /** One segment of a space path, in its own basis. */
 export interface Segment3 {

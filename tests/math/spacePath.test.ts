@@ -1,11 +1,9 @@
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import {
-  ARC_LENGTH_TOLERANCE,
   Rational,
   arcLength,
   basis,
-  defaultFlightPath,
   equalsExact,
   length3,
   multiplyExact,
@@ -20,6 +18,8 @@ import {
 } from '../../src/math';
 import type { RationalMatrix, Segment3, Vec3 } from '../../src/math';
 import { RUNS, expectClose, parameter, point3 } from './support';
+import { ARC_LENGTH_TOLERANCE } from '../../src/math/arcLength.js';
+import { defaultFlightPath } from '../../src/math/spacePath.js';
 
 const TOL = ARC_LENGTH_TOLERANCE;
 

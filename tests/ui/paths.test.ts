@@ -2,7 +2,8 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import type { Vec3 } from '../../src/math';
-import { defaultFlightPath, pathJet, spacePath } from '../../src/math';
+import { pathJet, spacePath } from '../../src/math';
+import { defaultFlightPath } from '../../src/math/spacePath';
 import type { PathJoint } from '../../src/ui/scenes/paths/pathState';
 import {
   defaultJoints,

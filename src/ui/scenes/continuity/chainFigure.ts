@@ -4,7 +4,7 @@
  * steps of t so speed can be seen standing still, and the point Q(t) with its velocity.
  */
 import type { GeometryVector, Vec2 } from '../../../math';
-import { formatDecimal } from '../../../math';
+import { formatDecimal, formatPoint } from '../../../math';
 import type { Camera } from '../../../render/camera';
 import { screenToWorld, worldToScreen } from '../../../render/camera';
 import type { Theme } from '../../../render/palette';
@@ -13,8 +13,8 @@ import type { Pen } from '../../../render/pen';
 import { drawArrow, drawMovingPoint, haloText } from '../../../render/shapes';
 import { h } from '../../kit/dom';
 import type { Plane, PlaneHandle } from '../../parts/plane';
-import { createPlane, fmtPoint } from '../../parts/plane';
-import { theme } from '../../kit/settings';
+import { createPlane } from '../../parts/plane';
+import type { FigureTheme } from '../../kit/figureTheme';
 import type { Store } from '../../kit/store';
 import type { ChainCurves } from './chainCurves';
 import type { ChainState, HandleRef } from './chainState';
@@ -34,7 +34,7 @@ const SEGMENT_COLORS_LIGHT = ['#0072B2', '#D55E00'] as const;
 const SEGMENT_COLORS_DARK = ['#56B4E9', '#E69F00'] as const;
 export const JOINT_COLOR = '#009E73';
 
-export function segmentColor(k: number, th: Theme = theme()): string {
+export function segmentColor(k: number, th: Theme): string {
   const dark = th.background === DARK_THEME.background;
   return (dark ? SEGMENT_COLORS_DARK : SEGMENT_COLORS_LIGHT)[k % 2]!;
 }
@@ -59,6 +59,8 @@ export interface ChainFigure {
 export interface ChainFigureOptions {
   /** What the live region adds after "P3 moved to (x, y).": the joint's levels. */
   describeJoint(): string;
+  /** The scheme the figure draws in (the scene's). */
+  readonly theme: FigureTheme;
 }
 
 const LEGENDS: Record<ChainState['basis'], string> = {
@@ -106,10 +108,10 @@ export function createChainFigure(
         color: ref.joint >= 0 ? JOINT_COLOR : segmentColor(k, th),
         shape: tangent ? 'tangent' : 'point',
         description: tangent
-          ? `Tangent ${label} = ${fmtPoint(g[ref.row as 0])}, handle`
+          ? `Tangent ${label} = ${formatPoint(g[ref.row as 0])}, handle`
           : ref.joint >= 0
-            ? `Joint ${label} at ${fmtPoint(position)}`
-            : `${label} at ${fmtPoint(position)}`,
+            ? `Joint ${label} at ${formatPoint(position)}`
+            : `${label} at ${formatPoint(position)}`,
       });
     }
     return out;
@@ -151,7 +153,7 @@ export function createChainFigure(
   function syncHandles(s: ChainState): void {
     const n = s.segments.length;
     const joined = s.level !== 'none';
-    const th = theme();
+    const th = options.theme.current();
     const key = `${s.basis}/${n}/${joined}/${th.background}`;
     let rebuild = false;
     if (key !== layoutKey) {
@@ -188,6 +190,7 @@ export function createChainFigure(
   }
 
   const plane = createPlane({
+    theme: options.theme,
     label:
       'Joined segments: drag any control point, or focus one with Tab and move it with the arrow keys',
     handles() {
@@ -229,7 +232,7 @@ export function createChainFigure(
     announce(index) {
       const hd = handles[index];
       if (!hd) return '';
-      return `${hd.label} moved to ${fmtPoint(hd.position)}. ${options.describeJoint()}`;
+      return `${hd.label} moved to ${formatPoint(hd.position)}. ${options.describeJoint()}`;
     },
   });
 
@@ -298,7 +301,7 @@ export function describeChain(s: ChainState, curves: ChainCurves, joint: string)
       .slice(0, n)
       .map(
         (g, k) =>
-          `segment ${k + 1}: ${g.map((p, r) => `${rowLabel(s.basis, k, r)} = ${fmtPoint(p)}`).join(', ')}`,
+          `segment ${k + 1}: ${g.map((p, r) => `${rowLabel(s.basis, k, r)} = ${formatPoint(p)}`).join(', ')}`,
       );
     parts.push(rows.join('; '));
   }
@@ -306,7 +309,7 @@ export function describeChain(s: ChainState, curves: ChainCurves, joint: string)
   if (n > 0) {
     const { segment, u } = locate(s.t, n);
     curves.at(segment, u, 0, described);
-    text += ` Q(${formatDecimal(s.t)}) = ${fmtPoint([described[0]!, described[1]!])}, on segment ${segment + 1} at its own t = ${formatDecimal(u)}.`;
+    text += ` Q(${formatDecimal(s.t)}) = ${formatPoint(described)}, on segment ${segment + 1} at its own t = ${formatDecimal(u)}.`;
   }
   return text;
 }

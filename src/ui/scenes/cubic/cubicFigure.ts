@@ -4,13 +4,13 @@
  * at Q(t), and the velocity Q'(t) = T'·C as an arrow at the moving point.
  */
 import type { Vec2 } from '../../../math';
-import { evaluate, formatDecimal, sampleCurve, velocity } from '../../../math';
+import { evaluate, formatDecimal, formatPoint, sampleCurve, velocity } from '../../../math';
 import { worldToScreen } from '../../../render/camera';
 import { GEOMETRY_DASHES } from '../../../render/palette';
 import { drawArrow, drawMovingPoint, haloText, strokeSamples } from '../../../render/shapes';
 import { Disposer, h } from '../../kit/dom';
-import { createPlane, fmtPoint } from '../../parts/plane';
-import { theme } from '../../kit/settings';
+import { createPlane } from '../../parts/plane';
+import type { FigureTheme } from '../../kit/figureTheme';
 import type { Store } from '../../kit/store';
 import type { CubicState } from './state';
 import { CHAIN, ROW_NAMES, chainTips, moveTip, weightedTips } from './state';
@@ -26,7 +26,7 @@ export const TIP_LABELS = ['d', '+c', '+b', '+a'] as const;
 
 const SAMPLES = 201;
 
-export function createCubicFigure(store: Store<CubicState>): CubicFigure {
+export function createCubicFigure(store: Store<CubicState>, theme: FigureTheme): CubicFigure {
   const disposer = new Disposer();
   const samples = new Float64Array(SAMPLES * 2);
   let sampled: CubicState['c'] | undefined;
@@ -39,6 +39,7 @@ export function createCubicFigure(store: Store<CubicState>): CubicFigure {
   };
 
   const plane = createPlane({
+    theme,
     label:
       'The cubic Q(t) = T·C: drag the tips of the rows d, c, b, a, or focus one and use the arrow keys',
     handles() {
@@ -50,12 +51,12 @@ export function createCubicFigure(store: Store<CubicState>): CubicFigure {
         return {
           label: TIP_LABELS[link]!,
           position,
-          color: theme().geometry[i] ?? '#333',
+          color: theme.current().geometry[i] ?? '#333',
           shape: link === 0 ? 'point' : 'tangent',
           description:
             link === 0
-              ? `d = Q(0) at ${fmtPoint(position)}`
-              : `Tip of ${name} = ${fmtPoint(row)}, at ${fmtPoint(position)}`,
+              ? `d = Q(0) at ${formatPoint(position)}`
+              : `Tip of ${name} = ${formatPoint(row)}, at ${formatPoint(position)}`,
         };
       });
     },
@@ -148,15 +149,15 @@ export function createCubicFigure(store: Store<CubicState>): CubicFigure {
     announce(link) {
       const s = store.get();
       const i = CHAIN[link] ?? 3;
-      return `${ROW_NAMES[i]} is now ${fmtPoint([s.c[i]?.[0] ?? 0, s.c[i]?.[1] ?? 0])}`;
+      return `${ROW_NAMES[i]} is now ${formatPoint([s.c[i]?.[0] ?? 0, s.c[i]?.[1] ?? 0])}`;
     },
     describe() {
       const s = store.get();
       const rows = ROW_NAMES.map(
-        (n, i) => `${n} = ${fmtPoint([s.c[i]?.[0] ?? 0, s.c[i]?.[1] ?? 0])}`,
+        (n, i) => `${n} = ${formatPoint([s.c[i]?.[0] ?? 0, s.c[i]?.[1] ?? 0])}`,
       );
       const q = evaluate(s.c, s.t) as unknown as Vec2;
-      return `Cubic in the power basis with rows ${rows.join(', ')}. Q(${formatDecimal(s.t)}) = ${fmtPoint(q)}.`;
+      return `Cubic in the power basis with rows ${rows.join(', ')}. Q(${formatDecimal(s.t)}) = ${formatPoint(q)}.`;
     },
   });
 

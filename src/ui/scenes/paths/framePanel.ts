@@ -4,7 +4,8 @@
  * stops, or runs straight — the panel says why, in the math core's own sentence (UNDEFINED_WHY).
  */
 import type { Defined, FrenetFrame3, Vec3 } from '../../../math';
-import { UNDEFINED_WHY, formatDecimal } from '../../../math';
+import { formatDecimal } from '../../../math';
+import { UNDEFINED_WHY } from '../../../math/frenet';
 import { h } from '../../kit/dom';
 import { fmtPoint3 } from '../../parts/spaceView';
 

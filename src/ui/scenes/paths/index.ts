@@ -4,37 +4,25 @@
  * distance evenly (constant speed) — with their speeds over the loop, so the student sees that
  * equal steps of t are not equal steps along the curve; the Frenet frame and the curvature at the
  * constant-speed dart on request. The path is dragged in the 3D view (parts/spaceView.ts); its
- * state and URL are pathState.ts, the rides ride.ts.
+ * state and URL are pathState.ts, the rides ride.ts, the body pathsScene.ts.
  */
 import './paths.css';
-import type { Scene, SceneContext, SceneInstance } from '../../kit/scene';
-import { createStore } from '../../kit/store';
-import { storeHistory } from '../../kit/undo';
-import { mountPaths } from './pathsScene';
-import { PATHS_HISTORY, parsePathsParams } from './pathState';
+import { defineScene } from '../../kit/scene';
+import { buildPaths } from './pathsScene';
+import type { PathsState } from './pathState';
+import { PATHS_HISTORY, defaultPathsState, parsePathsParams, pathsParams } from './pathState';
 
-export const PATHS_TITLE = 'Movement paths';
-export const PATHS_SUMMARY =
-  'C1 segments in space and two darts riding them: constant dt against constant speed.';
-
-/**
- * What every scene's entry does, in one place (the scene kit will take it over): read the URL,
- * say what was ignored, make the store and its history, build the scene, and take it all down.
- */
-function mount(host: HTMLElement, context: SceneContext): SceneInstance {
-  const parsed = parsePathsParams(context.params);
-  context.notify(parsed.messages);
-  const store = createStore(parsed.value);
-  const history = storeHistory(store, PATHS_HISTORY);
-  const scene = mountPaths(host, context, store, history);
-  return {
-    history,
-    destroy() {
-      scene.destroy();
-      history.destroy();
-      store.destroy();
-    },
-  };
-}
-
-export const pathsScene: Scene = { id: 'paths', title: PATHS_TITLE, summary: PATHS_SUMMARY, mount };
+export const scene = defineScene<PathsState, PathsState['joints']>({
+  intro: [
+    'A camera or an object flying through a scene follows a path of cubic segments in space, $\\mathbf{Q}(t) = [x(t)\\ y(t)\\ z(t)]$, joined $C^1$. Two darts ride this one in the same 12 seconds: the orange one steps $t$ evenly (constant $dt$), the green one steps the distance along the path evenly (constant speed).',
+    "Equal steps of $t$ are not equal steps along the curve: where the control points lie far apart the orange dart races, where they bunch it crawls — the speed $|\\mathbf{Q}'(t)|$ changes. Drag the joints and handles and watch both.",
+  ],
+  parse: parsePathsParams,
+  // Reset puts the path back; the three views stay as they are.
+  defaults: (s) => ({ ...defaultPathsState(), threeViews: s.threeViews }),
+  params: pathsParams,
+  // A drag writes the URL once it settles, not on every frame.
+  paramsDelayMs: 200,
+  history: PATHS_HISTORY,
+  build: buildPaths,
+});

@@ -15,7 +15,8 @@
  * `views=1` the top, front and side views. Parsing never throws.
  */
 import type { ArcLengthTable, ParametricCurve3, Segment3, SpacePath, Vec3 } from '../../../math';
-import { add3, arcLengthTable, defaultFlightPath, segmentCurve3, sub3 } from '../../../math';
+import { add3, arcLengthTable, segmentCurve3, sub3 } from '../../../math';
+import { defaultFlightPath } from '../../../math/spacePath';
 import { MAX_MAGNITUDE } from '../../kit/numberInput';
 import type { StoreHistoryOptions } from '../../kit/undo';
 import type { Parsed } from '../../kit/urlState';

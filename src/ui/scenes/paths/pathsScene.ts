@@ -3,23 +3,18 @@
  * shown), the path in the 3D view, the speed panel and the Frenet panel, and the URL.
  */
 import { formatDecimal } from '../../../math';
-import { Disposer, h } from '../../kit/dom';
-import { APP_THEME } from '../../kit/figureTheme';
-import type { SceneContext } from '../../kit/scene';
-import { addControl, createSceneFrame } from '../../kit/sceneFrame';
+import type { Disposer } from '../../kit/dom';
+import { h } from '../../kit/dom';
+import type { SceneBuilt, SceneKit } from '../../kit/scene';
 import { bindSliderKeys } from '../../kit/sliderKeys';
 import type { Store } from '../../kit/store';
 import { texParagraph } from '../../kit/texText';
-import type { UndoHistory } from '../../kit/undoHistory';
 import { createFramePanel } from './framePanel';
 import { createPathFigure } from './pathFigure';
 import type { PathsState } from './pathState';
-import { defaultPathsState, pathOf, pathsParams } from './pathState';
+import { pathOf } from './pathState';
 import { RIDE_SECONDS } from './ride';
 import { createSpeedPanel } from './speedPanel';
-
-/** How long the URL waits after a change: a drag writes it once it settles. */
-const URL_DELAY_MS = 200;
 
 /** Plays the ride: the time runs at one loop per RIDE_SECONDS, round and round. */
 function createPlayer(store: Store<PathsState>, disposer: Disposer): void {
@@ -110,46 +105,6 @@ function toggle(
   return { label, show: (s: PathsState) => (input.checked = s[key]) };
 }
 
-/** The URL follows a drag once it settles, not on every frame (and a ride's time when it stops). */
-function urlWriter(
-  store: Store<PathsState>,
-  context: SceneContext,
-  disposer: Disposer,
-): () => void {
-  let written = '';
-  let timer = 0;
-  disposer.add(() => window.clearTimeout(timer));
-  return () => {
-    if (timer) return;
-    timer = window.setTimeout(() => {
-      timer = 0;
-      const s = store.get();
-      if (s.playing) return;
-      const params = pathsParams(s);
-      const key = JSON.stringify(params);
-      if (key === written) return;
-      written = key;
-      context.setParams(params);
-    }, URL_DELAY_MS);
-  };
-}
-
-/** The scene's frame: its title, what to notice, and Reset (the three views stay as they are). */
-function pathsFrame(store: Store<PathsState>, history: UndoHistory, refit: () => void) {
-  return createSceneFrame({
-    title: 'Movement paths',
-    history,
-    intro: [
-      'A camera or an object flying through a scene follows a path of cubic segments in space, $\\mathbf{Q}(t) = [x(t)\\ y(t)\\ z(t)]$, joined $C^1$. Two darts ride this one in the same 12 seconds: the orange one steps $t$ evenly (constant $dt$), the green one steps the distance along the path evenly (constant speed).',
-      "Equal steps of $t$ are not equal steps along the curve: where the control points lie far apart the orange dart races, where they bunch it crawls — the speed $|\\mathbf{Q}'(t)|$ changes. Drag the joints and handles and watch both.",
-    ],
-    onReset: () => {
-      store.set((s) => ({ ...defaultPathsState(), threeViews: s.threeViews }));
-      requestAnimationFrame(refit);
-    },
-  });
-}
-
 /** The rule that keeps the path C1, in the lecture's numbering. */
 function c1Panel(): HTMLElement {
   return h(
@@ -162,31 +117,21 @@ function c1Panel(): HTMLElement {
   );
 }
 
-export function mountPaths(
-  host: HTMLElement,
-  context: SceneContext,
-  store: Store<PathsState>,
-  history: UndoHistory,
-): { destroy(): void } {
-  const disposer = new Disposer();
-  const theme = APP_THEME;
-  const figure = createPathFigure(store, theme, (on) =>
-    store.set((s) => ({ ...s, threeViews: on })),
+export function buildPaths(kit: SceneKit<PathsState>): SceneBuilt {
+  const { store, disposer, theme, frame } = kit;
+  const figure = kit.own(
+    createPathFigure(store, theme, (on) => store.set((s) => ({ ...s, threeViews: on }))),
   );
-  const speed = createSpeedPanel(theme);
-  disposer.add(() => (figure.destroy(), speed.destroy()));
-  const frame = pathsFrame(store, history, () => figure.view.fit());
+  const speed = kit.own(createSpeedPanel(theme));
   frame.element.classList.add('paths-scene');
   const time = createTimeControl(store, disposer);
   const steps = toggle(store, disposer, 'Equal steps', 'showSteps');
   const frenet = toggle(store, disposer, 'Frenet frame', 'showFrame');
-  addControl(frame, time.element, steps.label, frenet.label);
+  kit.controls(time.element, steps.label, frenet.label);
   createPlayer(store, disposer);
   const framePanel = createFramePanel();
   const side = h('div', { class: 'paths-side' }, speed.element, framePanel.element, c1Panel());
   frame.body.append(h('div', { class: 'paths-grid' }, figure.element, side));
-  host.append(frame.element);
-  const writeUrl = urlWriter(store, context, disposer);
 
   const sync = (s: PathsState): void => {
     figure.render();
@@ -198,14 +143,8 @@ export function mountPaths(
     steps.show(s);
     frenet.show(s);
     if (figure.view.threeViews() !== s.threeViews) figure.view.setThreeViews(s.threeViews);
-    writeUrl();
   };
   sync(store.get());
   disposer.add(store.subscribe((s) => sync(s)));
-  return {
-    destroy() {
-      disposer.dispose();
-      frame.element.remove();
-    },
-  };
+  return { fit: () => figure.view.fit() };
 }
