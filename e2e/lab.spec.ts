@@ -608,7 +608,7 @@ test.describe('URL robustness', () => {
       .evaluateAll((cards) => cards.map((c) => c.getAttribute('data-scene')));
     expect(ids[0]).toBe('spline');
     expect(ids.at(-1)).toBe('lab');
-    expect(ids).toHaveLength(11);
+    expect(ids).toHaveLength(12);
     // The lab is one click away and opens with its defaults.
     await page.getByRole('link', { name: 'Open the lab' }).click();
     await expect(page.locator('.scene-host')).toHaveAttribute('data-scene', 'lab');

@@ -59,6 +59,10 @@ function attributeTable(): HTMLElement {
     ],
     ['t', 'The parameter, 0 to 1.'],
     [
+      'dim',
+      'The lab only: 3 shows the curve in space, with g=x1,y1,z1;…;x4,y4,z4 and G, C 4×3 (the whole lab scene). Default 2.',
+    ],
+    [
       'parts',
       `Which parts of a single-curve figure show: ${PART_NAMES.join(', ')}. Default: all but table.`,
     ],

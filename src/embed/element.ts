@@ -17,7 +17,15 @@ import type { CurveView } from '../ui/parts/curveView';
 import { h } from '../ui/kit/dom';
 import type { OwnTheme } from '../ui/kit/figureTheme';
 import { createOwnTheme } from '../ui/kit/figureTheme';
-import { figurePng, figureSvg, sceneTex } from '../ui/shell/export';
+import type { Picture } from '../ui/shell/export';
+import {
+  figurePng,
+  figureSvg,
+  picturePng,
+  pictureSvg,
+  scenePicture,
+  sceneTex,
+} from '../ui/shell/export';
 import { SCENE_CATALOG, sceneEntry } from '../ui/scenes/catalog';
 import { sceneDefinition } from '../ui/scenes/all';
 import type { Notices } from '../ui/kit/notices';
@@ -53,9 +61,19 @@ export interface CurvesFigureDetail {
   readonly params: Readonly<Record<string, string>>;
 }
 
-const OBSERVED = ['scene', 'basis', 'g', 't', 'parts', 'projector', 'theme', 'params'] as const;
+const OBSERVED = [
+  'scene',
+  'basis',
+  'g',
+  't',
+  'dim',
+  'parts',
+  'projector',
+  'theme',
+  'params',
+] as const;
 type Observed = (typeof OBSERVED)[number];
-const CURVE_KEYS = ['basis', 'g', 't'] as const;
+const CURVE_KEYS = ['basis', 'g', 't', 'dim'] as const;
 
 type Mounted =
   | { readonly kind: 'curve'; readonly scene: string; readonly figure: CurveFigure }
@@ -217,15 +235,20 @@ export class CurvesFigureElement extends HTMLElement {
   /** The curve view as a PNG at `scale`× (2 by default). */
   toPNG(scale = 2): Promise<Blob> {
     const view = this.#curveView();
-    if (!view) return Promise.reject(new Error(this.#noPicture()));
-    return figurePng(view, scale);
+    if (view) return figurePng(view, scale);
+    const picture = this.#scenePicture();
+    if (picture) return picturePng(picture, scale);
+    return Promise.reject(new Error(this.#noPicture()));
   }
 
   /** The curve view as an SVG document (vector, with its handles). */
   toSVG(): string {
     const view = this.#curveView();
-    if (!view) throw new Error(this.#noPicture());
-    return figureSvg(view, `Curves Lab — ${this.#detail.scene}`);
+    const title = `Curves Lab — ${this.#detail.scene}`;
+    if (view) return figureSvg(view, title);
+    const picture = this.#scenePicture();
+    if (picture) return pictureSvg(picture, title);
+    throw new Error(this.#noPicture());
   }
 
   /**
@@ -243,6 +266,11 @@ export class CurvesFigureElement extends HTMLElement {
     if (m?.kind !== 'curve') return undefined;
     m.figure.store.flush();
     return m.figure.view;
+  }
+
+  /** A whole scene's figures as they are drawn now (the lab in 3D: its views as turned). */
+  #scenePicture(): Picture | undefined {
+    return this.#mounted?.kind === 'scene' ? scenePicture(this.#shadow) : undefined;
   }
 
   #noPicture(): string {
@@ -283,7 +311,9 @@ export class CurvesFigureElement extends HTMLElement {
       const value = this.getAttribute(key);
       if (value !== null) params.set(key, value);
     }
-    if (isCurveScene(scene)) this.#mountCurve(scene, params);
+    // The lab in space is the lab scene whole (its 3D view, G's z inputs, the 4×3 matrices).
+    const inSpace = scene === 'lab' && params.get('dim') === '3';
+    if (isCurveScene(scene) && !inSpace) this.#mountCurve(scene, params);
     else this.#mountScene(scene, params);
 
     this.#ready = new Promise((resolve) => {
@@ -364,6 +394,9 @@ export class CurvesFigureElement extends HTMLElement {
     }
     this.#reflecting = true;
     try {
+      // The lab taken back into the plane writes no dim: the attribute goes with it.
+      if (this.#mounted?.kind === 'scene' && detail.params.dim === undefined)
+        this.removeAttribute('dim');
       for (const [key, value] of Object.entries(set)) {
         if (this.getAttribute(key) !== value) this.setAttribute(key, value);
       }

@@ -14,7 +14,7 @@ import { showDocs } from './docsPage';
 
 defineCurvesFigure();
 
-const PAGE_KEYS = ['scene', 'basis', 'g', 't', 'parts', 'theme'] as const;
+const PAGE_KEYS = ['scene', 'basis', 'g', 't', 'dim', 'parts', 'theme'] as const;
 
 /** Posts the page's content height to the parent frame now and whenever `target` resizes. */
 export function reportHeight(target: HTMLElement): () => void {

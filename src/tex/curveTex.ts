@@ -7,8 +7,7 @@ import type { Matrix } from '../math/matrix';
 import type { RationalMatrix } from '../math/rational';
 import type { BasisId } from '../math/basisMatrix';
 import { basis } from '../math/basisMatrix';
-import type { GeometryVector } from '../math/geometryVector';
-import { geometryMatrix } from '../math/geometryVector';
+import type { GeometryVector, GeometryVector3 } from '../math/geometryVector';
 import { coefficients, evaluate, powers } from '../math/curve';
 import { formatDecimal } from '../math/format';
 import type { TexEquation } from './latex';
@@ -41,9 +40,14 @@ export function exactTex(m: RationalMatrix, columnColors?: Colors): string {
   return bmatrix(exactCells(m), { columnColors });
 }
 
+/** G as a matrix (fresh arrays): 4×2 in the plane, 4×3 in space. */
+export function geometryColumns(g: GeometryVector | GeometryVector3): Matrix {
+  return g.map((row) => [...row]);
+}
+
 /** G as a matrix of decimals, each row in its colour. */
-export function geometryTex(g: GeometryVector, rowColors?: Colors): string {
-  return bmatrix(decimalCells(geometryMatrix(g)), { rowColors });
+export function geometryTex(g: GeometryVector | GeometryVector3, rowColors?: Colors): string {
+  return bmatrix(decimalCells(geometryColumns(g)), { rowColors });
 }
 
 /** One curve at one t: what a matrix panel shows. */
@@ -53,13 +57,18 @@ export interface CurveAt {
   readonly t: number;
 }
 
+/** The same in space: G is 4×3. */
+export interface CurveAt3 extends Omit<CurveAt, 'geometry'> {
+  readonly geometry: GeometryVector3;
+}
+
 /**
  * A curve's matrices: T(t), M, G, C = M·G and Q(t) = T·C, the rows of G and the columns of M
  * in `colors` (the print colours for the TeX export).
  */
-export function curveEquations(s: CurveAt, colors: Colors): TexEquation[] {
+export function curveEquations(s: CurveAt | CurveAt3, colors: Colors): TexEquation[] {
   const b = basis(s.basis);
-  const c = coefficients(b.matrix, geometryMatrix(s.geometry));
+  const c = coefficients(b.matrix, geometryColumns(s.geometry));
   const t = formatDecimal(s.t);
   const [m, g] = [bold('M', b.symbol), bold('G', b.symbol)];
   return [
@@ -79,6 +88,8 @@ export function curveEquations(s: CurveAt, colors: Colors): TexEquation[] {
 export const COEFFICIENT_ROWS_TEX = '\\text{rows } a, b, c, d';
 /** The caption under Q(t): its two coordinates. */
 export const POINT_ROW_TEX = '[\\,x \\;\\; y\\,]';
+/** The caption under Q(t) in space: its three coordinates. */
+export const POINT_ROW_3_TEX = '[\\,x \\;\\; y \\;\\; z\\,]';
 
 /** The matrix panel's left-hand sides and captions for the basis whose subscript is `sub`. */
 export function curvePanelTex(sub: string): Record<'q' | 'c' | 'qc' | 'm' | 'g', string> {

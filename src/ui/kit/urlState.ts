@@ -3,7 +3,7 @@
  * Parsing never throws: each malformed part falls back to its default and
  * yields a polite message naming what was ignored. Pure: runs in Node.
  */
-import type { BasisId, GeometryVector, Vec2 } from '../../math';
+import type { BasisId, GeometryVector } from '../../math';
 import { BASIS_IDS, isBasisId } from '../../math';
 import { MAX_MAGNITUDE } from './numberInput';
 
@@ -103,26 +103,44 @@ export function parseCurveParams(params: URLSearchParams): Parsed<CurveParams> {
 function parseGeometry(
   raw: string,
 ): { ok: true; value: GeometryVector } | { ok: false; why: string } {
-  if (raw.length > 400) return { ok: false, why: 'it is far too long.' };
+  const rows = parseGeometryRows(raw, 2);
+  return rows.ok ? { ok: true, value: rows.value as unknown as GeometryVector } : rows;
+}
+
+const COORDINATES = { 2: 'two numbers, x,y', 3: 'three numbers, x,y,z' } as const;
+
+/**
+ * The four rows of `g`, each `columns` numbers (x,y in the plane; x,y,z in space, `dim=3`), or
+ * why not, in words for the message.
+ */
+export function parseGeometryRows(
+  raw: string,
+  columns: 2 | 3,
+): { ok: true; value: readonly number[][] } | { ok: false; why: string } {
+  if (raw.length > 200 * columns) return { ok: false, why: 'it is far too long.' };
   const rows = raw.split(';');
   if (rows.length !== 4)
     return { ok: false, why: `it needs 4 points separated by “;”, and has ${rows.length}.` };
-  const points: Vec2[] = [];
+  const points: number[][] = [];
   for (const [i, row] of rows.entries()) {
     const parts = row.split(',');
-    if (parts.length !== 2) return { ok: false, why: `point ${i + 1} needs two numbers, x,y.` };
+    if (parts.length !== columns)
+      return { ok: false, why: `point ${i + 1} needs ${COORDINATES[columns]}.` };
     const nums = parts.map(readUrlNumber);
     if (!nums.every(Number.isFinite))
-      return { ok: false, why: `point ${i + 1} is not two finite numbers.` };
+      return {
+        ok: false,
+        why: `point ${i + 1} is not ${columns === 2 ? 'two' : 'three'} finite numbers.`,
+      };
     if (nums.some((n) => Math.abs(n) > MAX_MAGNITUDE)) {
       return {
         ok: false,
         why: `point ${i + 1} lies beyond ±${MAX_MAGNITUDE.toLocaleString('en')}.`,
       };
     }
-    points.push([nums[0]! === 0 ? 0 : nums[0]!, nums[1]! === 0 ? 0 : nums[1]!]);
+    points.push(nums.map((n) => (n === 0 ? 0 : n)));
   }
-  return { ok: true, value: points as unknown as GeometryVector };
+  return { ok: true, value: points };
 }
 
 /**

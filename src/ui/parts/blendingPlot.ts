@@ -36,10 +36,10 @@ function plotData(id: BasisId): BlendingSamples {
 }
 
 /** The plot of one basis's blending functions; `basisOf` picks which (the figure's own, or a fixed one to compare). */
-export function createBlendingPlot(
-  store: Store<CurveFigureState>,
+export function createBlendingPlot<S extends CurveFigureState>(
+  store: Store<S>,
   figureTheme: FigureTheme,
-  basisOf: (s: CurveFigureState) => BasisId = (s) => s.basis,
+  basisOf: (s: S) => BasisId = (s) => s.basis,
 ): BlendingPlot {
   const disposer = new Disposer();
   const theme = (): ReturnType<FigureTheme['current']> => figureTheme.current();

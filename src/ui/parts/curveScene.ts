@@ -83,8 +83,8 @@ export function parseCurveScene(
 }
 
 /** A labelled checkbox bound to a boolean of the state. */
-export function stateCheckbox(
-  store: Store<CurveFigureState>,
+export function stateCheckbox<S extends CurveFigureState>(
+  store: Store<S>,
   disposer: Disposer,
   text: string,
   key: 'showVelocity' | 'showHull',

@@ -95,8 +95,8 @@ export function describeCurve(s: CurveFigureState): string {
   return `${b.name} curve with ${rows}. Q(${formatDecimal(s.t)}) = ${formatPoint(q)}.`;
 }
 
-export function createCurveView(
-  store: Store<CurveFigureState>,
+export function createCurveView<S extends CurveFigureState>(
+  store: Store<S>,
   options: CurveViewOptions,
 ): CurveView {
   const figureTheme = options.theme;

@@ -25,44 +25,65 @@ export interface CurveWorkbench {
 /** The other family to compare with: Hermite against Bernstein, and vice versa. */
 export const compareBasis = (id: BasisId): BasisId => (id === 'hermite' ? 'bezier' : 'hermite');
 
-export function createCurveWorkbench(
-  store: Store<CurveFigureState>,
+/** The blending plot, and on request the other family's beside it. */
+export interface BlendingPlots {
+  readonly element: HTMLElement;
+  setCompare(on: boolean): void;
+  destroy(): void;
+}
+
+export function createBlendingPlots<S extends CurveFigureState>(
+  store: Store<S>,
+  theme: FigureTheme,
+): BlendingPlots {
+  const plot = createBlendingPlot(store, theme);
+  const element = h('div', { class: 'plots' }, plot.element);
+  let comparePlot: BlendingPlot | undefined;
+  return {
+    element,
+    setCompare(on) {
+      if (on && !comparePlot) {
+        comparePlot = createBlendingPlot(store, theme, (s) => compareBasis(s.basis));
+        element.append(comparePlot.element);
+      } else if (!on && comparePlot) {
+        comparePlot.destroy();
+        comparePlot = undefined;
+      }
+      element.classList.toggle('comparing', on);
+    },
+    destroy() {
+      comparePlot?.destroy();
+      plot.destroy();
+    },
+  };
+}
+
+export function createCurveWorkbench<S extends CurveFigureState>(
+  store: Store<S>,
   theme: FigureTheme,
 ): CurveWorkbench {
   const curve = createCurveView(store, {
     label: `${basis(store.get().basis).name} curve: drag the handles, or focus one and use the arrow keys`,
     theme,
   });
-  const plot = createBlendingPlot(store, theme);
-  const plots = h('div', { class: 'plots' }, plot.element);
-  let comparePlot: BlendingPlot | undefined;
+  const plots = createBlendingPlots(store, theme);
   const matrices = createMatrixPanel(store, theme);
   const table = createGeometryTable(store);
   const element = h(
     'div',
     { class: 'lab-grid' },
     h('div', { class: 'area-curve' }, curve.element),
-    h('div', { class: 'area-side' }, plots),
+    h('div', { class: 'area-side' }, plots.element),
     h('div', { class: 'area-table' }, table.element),
     h('div', { class: 'area-matrices' }, matrices.element),
   );
   return {
     element,
     curve,
-    setCompare(on) {
-      if (on && !comparePlot) {
-        comparePlot = createBlendingPlot(store, theme, (s) => compareBasis(s.basis));
-        plots.append(comparePlot.element);
-      } else if (!on && comparePlot) {
-        comparePlot.destroy();
-        comparePlot = undefined;
-      }
-      plots.classList.toggle('comparing', on);
-    },
+    setCompare: (on) => plots.setCompare(on),
     destroy() {
-      comparePlot?.destroy();
       curve.destroy();
-      plot.destroy();
+      plots.destroy();
       matrices.destroy();
       table.destroy();
       element.remove();

@@ -15,25 +15,46 @@ export interface GeometryTable {
   destroy(): void;
 }
 
-export function createGeometryTable(store: Store<CurveFigureState>): GeometryTable {
+/** A table's G in space: its rows of x, y, z, and the state with one number changed. */
+export interface SpaceRows<S> {
+  read(s: S): readonly (readonly number[])[];
+  write(s: S, row: number, col: number, value: number): S;
+}
+
+/** The plane's G: x and y a row. */
+const PLANE_ROWS: SpaceRows<CurveFigureState> = {
+  read: (s) => s.geometry,
+  write(s, row, col, value) {
+    const old = s.geometry[row as 0]!;
+    const next: Vec2 = col === 0 ? [value, old[1]] : [old[0], value];
+    return withRow(s, row, next);
+  },
+};
+
+/** G's table: x and y a row in the plane; given `space`, x, y and z ("P1 z"). */
+export function createGeometryTable<S extends CurveFigureState>(
+  store: Store<S>,
+  space?: SpaceRows<S>,
+): GeometryTable {
+  const rows = (space ?? PLANE_ROWS) as SpaceRows<S>;
+  const axes = space ? ['x', 'y', 'z'] : ['x', 'y'];
   const rowLabel = (row: number): string =>
     basis(store.get().basis).labels[row as 0 | 1 | 2 | 3] ?? `G${row + 1}`;
   const grid = createNumberGrid({
     className: 'geometry-vector',
     caption: '',
     rows: 4,
+    columns: axes,
     rowHeader: (row) => [rowLabel(row)],
     rowColor: (row) => `var(--geometry-${row})`,
-    label: (row, col) => `${rowLabel(row)} ${col === 0 ? 'x' : 'y'}`,
-    read: (row, col) => store.get().geometry[row as 0]![col],
+    label: (row, col) => `${rowLabel(row)} ${axes[col]}`,
+    read: (row, col) => rows.read(store.get())[row]![col]!,
     write(row, col, value) {
       const s = store.get();
-      const old = s.geometry[row as 0]!;
-      const next: Vec2 = col === 0 ? [value, old[1]] : [old[0], value];
-      if (next[0] !== old[0] || next[1] !== old[1]) store.set(withRow(s, row, next));
+      if (rows.read(s)[row]![col] !== value) store.set(rows.write(s, row, col, value));
     },
   });
-  const caption = (s: CurveFigureState): void => {
+  const caption = (s: S): void => {
     grid.caption.textContent = `Geometry vector G (${basis(s.basis).name})`;
   };
   caption(store.get());
@@ -42,7 +63,7 @@ export function createGeometryTable(store: Store<CurveFigureState>): GeometryTab
       caption(s);
       grid.relabel();
     }
-    if (s.geometry !== prev.geometry || s.basis !== prev.basis) grid.show();
+    if (rows.read(s) !== rows.read(prev) || s.basis !== prev.basis) grid.show();
   });
 
   return {

@@ -4,20 +4,22 @@
  * Rows of G and columns of M wear their geometry row's colour.
  */
 import type { Basis } from '../../math';
-import { basis, evaluate, geometryMatrix } from '../../math';
+import { basis, coefficients, evaluate } from '../../math';
+import type { Matrix } from '../../math';
 import { GEOMETRY_COLORS } from '../../render/palette';
+import type { CurveAt, CurveAt3 } from '../../tex/curveTex';
 import {
   COEFFICIENT_ROWS_TEX,
+  POINT_ROW_3_TEX,
   POINT_ROW_TEX,
   curveEquations,
+  geometryColumns,
   curvePanelTex,
   decimalCells,
   exactTex,
   powersCells,
 } from '../../tex/curveTex';
 import { labelColumnTex } from '../../tex/names';
-import type { CurveFigureState } from './curveState';
-import { derive } from './curveState';
 import { Disposer, h } from '../kit/dom';
 import { registerTexSource } from '../kit/exportSources';
 import { LiveMatrix, LiveTex, renderTex } from '../kit/katexView';
@@ -82,8 +84,13 @@ function panelView() {
   return { element, captions, f, rowLabels, lhs };
 }
 
-/** Names the products and captions after basis `b`, G's rows in `colors`. */
-function relabel(view: ReturnType<typeof panelView>, b: Basis, colors: readonly string[]): void {
+/** Names the products and captions after basis `b`, G's rows in `colors`, Q's `columns`. */
+function relabel(
+  view: ReturnType<typeof panelView>,
+  b: Basis,
+  colors: readonly string[],
+  columns: number,
+): void {
   const tex = curvePanelTex(b.symbol);
   renderTex(view.lhs.q, tex.q);
   renderTex(view.lhs.c, tex.c);
@@ -92,32 +99,59 @@ function relabel(view: ReturnType<typeof panelView>, b: Basis, colors: readonly 
   renderTex(view.captions.M, tex.m);
   renderTex(view.captions.G, tex.g);
   renderTex(view.captions.C, COEFFICIENT_ROWS_TEX);
-  renderTex(view.captions.Q, POINT_ROW_TEX);
+  renderTex(view.captions.Q, columns === 3 ? POINT_ROW_3_TEX : POINT_ROW_TEX);
   renderTex(view.rowLabels, labelColumnTex(b.labels, colors));
 }
 
-export function createMatrixPanel(
-  store: Store<CurveFigureState>,
+/**
+ * The panel of a store's curve; `curveOf` reads it from the state (the state itself by
+ * default), G 4×2 in the plane or 4×3 in space (the lab in 3D): C is then 4×3 and Q(t) 1×3.
+ */
+export function createMatrixPanel<S extends CurveAt>(
+  store: Store<S>,
   figureTheme: FigureTheme,
+): MatrixPanel;
+export function createMatrixPanel<S>(
+  store: Store<S>,
+  figureTheme: FigureTheme,
+  curveOf: (s: S) => CurveAt | CurveAt3,
+): MatrixPanel;
+export function createMatrixPanel<S>(
+  store: Store<S>,
+  figureTheme: FigureTheme,
+  curveOf: (s: S) => CurveAt | CurveAt3 = (s) => s as unknown as CurveAt,
 ): MatrixPanel {
   const disposer = new Disposer();
   const view = panelView();
   const { element, f } = view;
   // The TeX export, from the state, in the print colours (a page is white, whatever the scheme).
-  registerTexSource(element, () => curveEquations(store.get(), GEOMETRY_COLORS));
+  registerTexSource(element, () => curveEquations(curveOf(store.get()), GEOMETRY_COLORS));
 
-  let shownBasis = '';
-  function update(s: CurveFigureState): void {
+  // C = M·G changes with the basis or G only, not with t (G is immutable: kept by identity).
+  let made: { basis?: string; geometry?: object; c: Matrix } = { c: [] };
+  const coefficientsOf = (s: CurveAt | CurveAt3): Matrix => {
+    if (made.basis !== s.basis || made.geometry !== s.geometry)
+      made = {
+        basis: s.basis,
+        geometry: s.geometry,
+        c: coefficients(basis(s.basis).matrix, geometryColumns(s.geometry)),
+      };
+    return made.c;
+  };
+  let shown = '';
+  function update(state: S): void {
+    const s = curveOf(state);
     const b = basis(s.basis);
     const colors = figureTheme.current().geometry;
-    if (b.id !== shownBasis) {
-      shownBasis = b.id;
-      relabel(view, b, colors);
+    const columns = s.geometry[0].length;
+    if (`${b.id} ${columns}` !== shown) {
+      shown = `${b.id} ${columns}`;
+      relabel(view, b, colors, columns);
     }
-    const { c } = derive(s);
+    const c = coefficientsOf(s);
     f.T.live.set(powersCells(s.t));
     f.M.live.set(exactTex(b.exact, colors));
-    f.G.live.set(decimalCells(geometryMatrix(s.geometry)), { rowColors: colors });
+    f.G.live.set(decimalCells(geometryColumns(s.geometry)), { rowColors: colors });
     f.C.live.set(decimalCells(c));
     f.Q.live.set(decimalCells([evaluate(c, s.t)]));
   }
@@ -126,7 +160,7 @@ export function createMatrixPanel(
   disposer.add(store.subscribe((s) => update(s)));
   disposer.add(
     figureTheme.onChange(() => {
-      shownBasis = '';
+      shown = '';
       update(store.get());
     }),
   );

@@ -1,5 +1,5 @@
 /**
- * A table of four rows by x and y number fields — the geometry vector G, the coefficient
+ * A table of four rows by x and y (or x, y and z) number fields — the geometry vector G, the coefficient
  * matrix C, the constraints' G — two-way with dragging: the state's numbers are written in
  * (never into the field being typed in), and each field refuses, clamps and explains through
  * bindNumberField, so every such table behaves alike.
@@ -13,14 +13,16 @@ export interface NumberGridOptions {
   readonly className: string;
   readonly caption: string;
   readonly rows: number;
+  /** The columns' names (default x and y; the lab in 3D adds z). */
+  readonly columns?: readonly string[];
   /** The row header's content (after its colour swatch), and the row's colour. */
   rowHeader(row: number): (Node | string)[];
   rowColor(row: number): string;
   /** "P1 x", "a y", "G3 x": the field's accessible name and its name in messages. */
-  label(row: number, col: 0 | 1): string;
+  label(row: number, col: number): string;
   /** The number in use, and a new one typed. */
-  read(row: number, col: 0 | 1): number;
-  write(row: number, col: 0 | 1, value: number): void;
+  read(row: number, col: number): number;
+  write(row: number, col: number, value: number): void;
 }
 
 export interface NumberGrid {
@@ -40,8 +42,9 @@ export function createNumberGrid(options: NumberGridOptions): NumberGrid {
   const peers = new RowMessages();
   const messageRows = Array.from({ length: options.rows }, () => peers.row(3));
   const headers: HTMLTableCellElement[] = [];
+  const columns = options.columns ?? ['x', 'y'];
   const inputs = Array.from({ length: options.rows }, (_, row) =>
-    ([0, 1] as const).map((col) => {
+    columns.map((_name, col) => {
       const { message } = messageRows[row]!;
       const input = h('input', {
         type: 'text',
@@ -74,10 +77,7 @@ export function createNumberGrid(options: NumberGridOptions): NumberGrid {
       const th = h('th', { scope: 'row' });
       th.style.setProperty('--row-color', options.rowColor(row));
       headers.push(th);
-      return [
-        h('tr', {}, th, h('td', {}, cells[0]!), h('td', {}, cells[1]!)),
-        messageRows[row]!.row,
-      ];
+      return [h('tr', {}, th, ...cells.map((input) => h('td', {}, input))), messageRows[row]!.row];
     }),
   );
   const caption = h('caption', { class: 'part-title', text: options.caption });
@@ -92,8 +92,7 @@ export function createNumberGrid(options: NumberGridOptions): NumberGrid {
         'tr',
         {},
         h('th', { scope: 'col', text: 'Row' }),
-        h('th', { scope: 'col', text: 'x' }),
-        h('th', { scope: 'col', text: 'y' }),
+        ...columns.map((name) => h('th', { scope: 'col', text: name })),
       ),
     ),
     body,
@@ -108,9 +107,7 @@ export function createNumberGrid(options: NumberGridOptions): NumberGrid {
       ),
     );
     inputs.forEach((cells, row) =>
-      cells.forEach((input, col) =>
-        input.setAttribute('aria-label', options.label(row, col as 0 | 1)),
-      ),
+      cells.forEach((input, col) => input.setAttribute('aria-label', options.label(row, col))),
     );
   }
 
@@ -120,7 +117,7 @@ export function createNumberGrid(options: NumberGridOptions): NumberGrid {
       cells.forEach((input, col) => {
         if (only && input !== only) return;
         if (!force && input.matches(':focus')) return;
-        const text = formatDecimal(options.read(row, col as 0 | 1));
+        const text = formatDecimal(options.read(row, col));
         if (input.value !== text) input.value = text;
       }),
     );

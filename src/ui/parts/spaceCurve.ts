@@ -5,6 +5,7 @@
  * GeometryVector3, t }` (SpaceCurveState): the lab's 3D mode mounts it as the 2D lab mounts
  * curveView.
  */
+import type { GeometryVector3 } from '../../math';
 import { basis, formatDecimal } from '../../math';
 import type { SpaceCurvePicture } from '../../render/spaceCurve';
 import { drawSpaceCurve, spaceCurveMarks } from '../../render/spaceCurve';
@@ -16,6 +17,12 @@ import type { SpaceCurveState } from './spaceCurveState';
 import { deriveSpaceCurve, moveSpaceHandle, spaceCurveAt, spaceHandlesOf } from './spaceCurveState';
 import type { SpaceView } from './spaceView';
 import { createSpaceView, fmtPoint3 } from './spaceView';
+
+/** How a state holds its curve in space: the lab keeps G's z column beside the plane's G. */
+export interface SpaceCurveLens<S> {
+  read(s: S): SpaceCurveState;
+  withGeometry(s: S, g: GeometryVector3): S;
+}
 
 export interface SpaceCurveViewOptions {
   /** Accessible name of the figure (default "Space curve"). */
@@ -69,14 +76,29 @@ export function spaceCurvePicture(
 
 export function createSpaceCurveView<S extends SpaceCurveState>(
   store: Store<S>,
+  options?: SpaceCurveViewOptions,
+): SpaceCurveView;
+export function createSpaceCurveView<S>(
+  store: Store<S>,
+  options: SpaceCurveViewOptions,
+  lens: SpaceCurveLens<S>,
+): SpaceCurveView;
+export function createSpaceCurveView<S>(
+  store: Store<S>,
   options: SpaceCurveViewOptions = {},
+  lens: SpaceCurveLens<S> = {
+    read: (s) => s as unknown as SpaceCurveState,
+    withGeometry: (s, geometry) => ({ ...s, geometry }),
+  },
 ): SpaceCurveView {
   const disposer = new Disposer();
+  const curve = (): SpaceCurveState => lens.read(store.get());
   const figureTheme = options.theme ?? APP_THEME;
   const colors = () => figureTheme.current().geometry;
   let picture: { state?: S; value?: SpaceCurvePicture } = {};
   const pictureOf = (s: S): SpaceCurvePicture => {
-    if (picture.state !== s) picture = { state: s, value: spaceCurvePicture(s, colors()) };
+    if (picture.state !== s)
+      picture = { state: s, value: spaceCurvePicture(lens.read(s), colors()) };
     return picture.value!;
   };
   const view = createSpaceView({
@@ -85,7 +107,7 @@ export function createSpaceCurveView<S extends SpaceCurveState>(
     threeViews: options.threeViews,
     onThreeViews: options.onThreeViews,
     handles() {
-      const s = store.get();
+      const s = curve();
       return spaceHandlesOf(s.basis, s.geometry).map((hd) => ({
         label: hd.label,
         position: hd.position,
@@ -98,11 +120,14 @@ export function createSpaceCurveView<S extends SpaceCurveState>(
       }));
     },
     moveHandle(index, to) {
-      store.set((s) => ({ ...s, geometry: moveSpaceHandle(s.basis, s.geometry, index, to) }));
+      store.set((state) => {
+        const s = lens.read(state);
+        return lens.withGeometry(state, moveSpaceHandle(s.basis, s.geometry, index, to));
+      });
     },
     beginDrag() {
-      const before = store.get().geometry;
-      return () => store.set((s) => ({ ...s, geometry: before }));
+      const before = curve().geometry;
+      return () => store.set((s) => lens.withGeometry(s, before));
     },
     draw: (pen, frame) => drawSpaceCurve(pen, frame, pictureOf(store.get())),
     marks: (frame) => spaceCurveMarks(frame, pictureOf(store.get())),
@@ -110,7 +135,7 @@ export function createSpaceCurveView<S extends SpaceCurveState>(
       { position: pictureOf(store.get()).point, color: figureTheme.current().point },
     ],
     fitPoints() {
-      const s = store.get();
+      const s = curve();
       const { samples } = deriveSpaceCurve(s);
       const pts = spaceHandlesOf(s.basis, s.geometry).map((hd) => hd.position);
       for (let i = 0; i < samples.length; i += 24)
@@ -118,10 +143,10 @@ export function createSpaceCurveView<S extends SpaceCurveState>(
       return pts;
     },
     announce(index) {
-      const s = store.get();
+      const s = curve();
       return `${basis(s.basis).labels[index as 0]} moved to ${fmtPoint3(s.geometry[index as 0])}`;
     },
-    describe: () => describeSpaceCurve(store.get()),
+    describe: () => describeSpaceCurve(curve()),
   });
   const legend = h('p', {
     class: 'curve-legend',
@@ -130,7 +155,7 @@ export function createSpaceCurveView<S extends SpaceCurveState>(
   const element = h('figure', { class: 'part space-curve-view' }, view.element, legend, view.live);
   disposer.add(
     store.subscribe((s, prev) => {
-      if (s.basis !== prev.basis) view.keepInView();
+      if (lens.read(s).basis !== lens.read(prev).basis) view.keepInView();
       else view.render();
     }),
   );

@@ -33,7 +33,7 @@ export function createGeometryRows(store: Store<ConstraintsState>): GeometryRows
     ],
     rowColor: (row) => GEOMETRY_COLORS[row] ?? '#333',
     label: (row, col) => `G${row + 1} ${col === 0 ? 'x' : 'y'}`,
-    read: (row, col) => store.get().geometry[row as 0][col],
+    read: (row, col) => store.get().geometry[row as 0][col]!,
     write(row, col, value) {
       const s = store.get();
       const old = s.geometry[row as 0];
