@@ -321,6 +321,29 @@ test.describe('screen readers', () => {
     expect(found, found.join('\n')).toEqual([]);
   });
 
+  test('the lab in 3D states G in three coordinates and the view; its handles are named; axe passes', async ({
+    page,
+  }) => {
+    await openApp(page, 'scene=lab&dim=3&basis=hermite&g=0,0,0;4,0,1;3,6,2;3,-6,0&t=0.5');
+    const d = page.locator('.space-description');
+    await expect(d).toContainText(
+      'Hermite curve in space with P1 = (0, 0, 0), P4 = (4, 0, 1), R1 = (3, 6, 2), R4 = (3, -6, 0).',
+    );
+    await expect(d).toContainText('Seen perspective, from the front left, 30° above the ground');
+    await expect(page.locator('.space-stage-main [data-handle="P4"]')).toHaveAccessibleName(
+      'P4 at (4, 0, 1)',
+    );
+    await expect(page.getByRole('group', { name: 'Dimension' })).toBeVisible();
+    await expect(page.getByLabel('R1 z', { exact: true })).toHaveValue('2');
+    const found: string[] = [];
+    await settled(page);
+    await check(page, 'the lab in 3D', found);
+    await page.getByLabel('Top, front, side').check();
+    await settled(page);
+    await check(page, 'the lab in 3D with four views', found);
+    expect(found, found.join('\n')).toEqual([]);
+  });
+
   test('a keyboard move is described after a pause, a drag on release, never on every move', async ({
     page,
   }) => {

@@ -10,6 +10,8 @@ import { expect, openApp, test } from './fixtures';
 import { SCENE_ORDER } from './sceneOrder';
 
 const LAB = 'scene=lab&basis=bezier&g=0,0;1,3;5,4;6,1&t=0.3';
+/** The same curve in space (issue 18): the lab in 3D. */
+const LAB_3D = 'scene=lab&dim=3&basis=bezier&g=0,0,0;1,3,2;5,4,4;6,1,1&t=0.3';
 
 async function settle(page: import('@playwright/test').Page): Promise<void> {
   await page.evaluate(() => document.fonts.ready);
@@ -36,6 +38,23 @@ test.describe('reference screenshots', () => {
     await settle(page);
     await expect(page).toHaveScreenshot('lab-projector.png');
   });
+
+  test('lab in 3D, desktop 1280×800', async ({ page }) => {
+    await page.setViewportSize({ width: 1280, height: 800 });
+    await openApp(page, LAB_3D);
+    await settle(page);
+    await expect(page).toHaveScreenshot('lab-3d-desktop.png');
+  });
+
+  test('lab in 3D, projector 1920×1080', async ({ page }) => {
+    await page.addInitScript(() =>
+      localStorage.setItem('curves-lab:settings', '{"projector":true}'),
+    );
+    await page.setViewportSize({ width: 1920, height: 1080 });
+    await openApp(page, LAB_3D);
+    await settle(page);
+    await expect(page).toHaveScreenshot('lab-3d-projector.png');
+  });
 });
 
 test.describe('reference screenshots on a phone', () => {
@@ -49,6 +68,11 @@ test.describe('reference screenshots on a phone', () => {
     await openApp(page, LAB);
     await settle(page);
     await expect(page).toHaveScreenshot('lab-phone.png', { fullPage: true });
+  });
+  test('lab in 3D, phone 390×844', async ({ page }) => {
+    await openApp(page, LAB_3D);
+    await settle(page);
+    await expect(page).toHaveScreenshot('lab-3d-phone.png', { fullPage: true });
   });
 });
 
