@@ -163,6 +163,42 @@ test.describe('the lab in 3D', () => {
     expect(await readNumbers(page, 'G')).toEqual(g);
   });
 
+  test('Fit view frames every handle again after a zoom; Reset puts back the curve in space', async ({
+    page,
+  }) => {
+    await openApp(page, `scene=lab&dim=3&basis=hermite&g=0,0,0;4,0,1;3,6,2;3,-6,0&t=0.5`);
+    const box = (await stage(page, 'main').locator('canvas').boundingBox())!;
+    await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+    for (let i = 0; i < 6; i++) await page.mouse.wheel(0, -400);
+    await settled(page);
+    const inside = async () => {
+      const cam = await camera(page, 'main');
+      const g = await readNumbers(page, 'G');
+      // P1, P4 and the tangent tips a third along R1 and R4, as drawn.
+      const tips: Vec3[] = [
+        g[0] as Vec3,
+        g[1] as Vec3,
+        g[0]!.map((v, j) => v + g[2]![j]! / 3) as Vec3,
+        g[1]!.map((v, j) => v - g[3]![j]! / 3) as Vec3,
+      ];
+      return tips.every((p) => {
+        const at = project(cam, p);
+        return at.x > 0 && at.y > 0 && at.x < cam.width && at.y < cam.height;
+      });
+    };
+    expect(await inside()).toBe(false);
+    await page.getByRole('button', { name: 'Fit view' }).click();
+    await settled(page);
+    expect(await inside()).toBe(true);
+    // Reset keeps the basis and the dimension: the default curve, converted, in space.
+    await page.getByRole('button', { name: 'Reset', exact: true }).click();
+    await settled(page);
+    await expect(page.locator('.lab-dim [data-dim="3"]')).toHaveAttribute('aria-pressed', 'true');
+    const expected = convertGeometry('bezier', 'hermite', SPACE_ROWS as never) as unknown as Vec3[];
+    const g = await expectProduct(page, 'hermite', 0.3);
+    g.forEach((row, i) => row.forEach((v, j) => expect(v).toBeCloseTo(expected[i]![j]!, 2)));
+  });
+
   test('switching the basis keeps the shape in space; 2D and back keeps the heights', async ({
     page,
   }) => {
