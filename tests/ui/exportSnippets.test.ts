@@ -35,6 +35,16 @@ describe('embed snippets', () => {
     );
   });
 
+  it('writes the lab in space with its dim attribute (issue 18), as the element reads it', () => {
+    const params = { basis: 'bezier', g: '0,0,0;1,3,2;5,4,4;6,1,1', t: '0.3', dim: '3' };
+    expect(componentSnippet({ scene: 'lab', params }, 'c.js')).toContain(
+      '<curves-figure scene="lab" basis="bezier" g="0,0,0;1,3,2;5,4,4;6,1,1" t="0.3" dim="3"></curves-figure>',
+    );
+    expect(embedQuery({ scene: 'lab', params })).toBe(
+      'scene=lab&basis=bezier&g=0,0,0;1,3,2;5,4,4;6,1,1&t=0.3&dim=3',
+    );
+  });
+
   it('escapes attribute values', () => {
     expect(componentSnippet({ scene: 'a"b<c' }, 's.js')).toContain('scene="a&quot;b&lt;c"');
   });

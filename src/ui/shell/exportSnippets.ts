@@ -27,7 +27,8 @@ export interface EmbedSpec {
 /** The message type the iframe posts to its parent with its content height. */
 export const HEIGHT_MESSAGE = 'curves-lab:height';
 
-const CURVE_ATTRIBUTES = ['basis', 'g', 't'] as const;
+// dim: the lab in space (dim="3", G in three columns).
+const CURVE_ATTRIBUTES = ['basis', 'g', 't', 'dim'] as const;
 
 function attr(value: string): string {
   return value.replace(/&/g, '&amp;').replace(/"/g, '&quot;').replace(/</g, '&lt;');
