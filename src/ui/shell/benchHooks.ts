@@ -1,8 +1,8 @@
 /**
  * Hooks for `npm run bench` (scripts/bench.mjs). A built bundle cannot be
- * imported from the page, so with `?bench=1` in the URL this module puts the
- * store's frame probe, the typeset counters and the naive switch on `window`.
- * Without that parameter it does nothing at all: students never pay for it.
+ * imported from the page, so with `?bench=1` in the URL main.ts loads this module and
+ * puts the store's frame probe, the typeset counters and the naive switch on `window`.
+ * Without that parameter it is never loaded: students never pay for it.
  */
 import { texMode, texStats } from '../kit/katexView';
 import { frameProbe, type FrameProbe } from '../kit/store';
@@ -22,10 +22,13 @@ declare global {
   }
 }
 
-if (
-  typeof window !== 'undefined' &&
-  new URLSearchParams(window.location.search).get('bench') === '1'
-) {
+/**
+ * Puts the hooks on `window` (main.ts calls it with `?bench=1`). A function, not a top-level
+ * statement: package.json declares the code free of side effects (for the math library), so
+ * the build drops a module's top-level work when nothing of it is used — the bench found
+ * `window.__curvesLabBench` missing after that line landed.
+ */
+export function installBenchHooks(): void {
   window.__curvesLabBench = {
     frameProbe,
     texStats,
