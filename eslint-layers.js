@@ -33,7 +33,8 @@ const ALLOWED = {
   'ui/scenes/catalog.ts': ['ui/kit', 'ui/scene'],
   // The eager list is keyed by the catalogue's ids (a type), so it lists exactly its scenes.
   'ui/scenes/all.ts': ['ui/kit', 'ui/scene', 'ui/scenes/catalog.ts'],
-  'ui/shell': [...BASE, 'tex', 'render', 'ui/kit', 'ui/parts', 'ui/scenes/catalog.ts'],
+  // practice: the print view lays out practice sheets from the core alone (print/practiceSheet.ts).
+  'ui/shell': [...BASE, 'tex', 'render', 'practice', 'ui/kit', 'ui/parts', 'ui/scenes/catalog.ts'],
   embed: [
     ...BASE,
     'styles.css',

@@ -17,15 +17,9 @@ import type { CurveView } from '../ui/parts/curveView';
 import { h } from '../ui/kit/dom';
 import type { OwnTheme } from '../ui/kit/figureTheme';
 import { createOwnTheme } from '../ui/kit/figureTheme';
-import type { Picture } from '../ui/shell/export';
-import {
-  figurePng,
-  figureSvg,
-  picturePng,
-  pictureSvg,
-  scenePicture,
-  sceneTex,
-} from '../ui/shell/export';
+import type { Picture } from '../render/picture';
+import { pictureSvg } from '../render/picture';
+import { figurePng, figureSvg, picturePng, scenePicture, sceneTex } from '../ui/shell/export';
 import { SCENE_CATALOG, sceneEntry } from '../ui/scenes/catalog';
 import { sceneDefinition } from '../ui/scenes/all';
 import type { Notices } from '../ui/kit/notices';

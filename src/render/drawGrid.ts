@@ -39,6 +39,50 @@ export function gridSpacing(scale: number, theme: Theme): number {
   return gridStep(scale, 56 + theme.fontSize * 2);
 }
 
+/** The minor lines at a fifth of `step`, then the major ones at `step`, pixel-aligned. */
+function drawGridLines(pen: Pen, cam: Camera, theme: Theme, step: number): void {
+  const [left, top] = screenToWorld(cam, 0, 0);
+  const [right, bottom] = screenToWorld(cam, cam.width, cam.height);
+  pen.lineWidth = 1;
+  pen.setLineDash([]);
+  for (let pass = 0; pass < 2; pass++) {
+    pen.strokeStyle = pass === 0 ? theme.gridMinor : theme.gridMajor;
+    pen.beginPath();
+    const sub = pass === 0 ? 5 : 1;
+    const s = step / sub;
+    for (let i = Math.ceil(left / s); i <= Math.floor(right / s); i++) {
+      if (pass === 0 && i % sub === 0) continue;
+      const sx = Math.round(worldToScreen(cam, i * s, 0)[0]) + 0.5;
+      pen.moveTo(sx, 0);
+      pen.lineTo(sx, cam.height);
+    }
+    for (let i = Math.ceil(bottom / s); i <= Math.floor(top / s); i++) {
+      if (pass === 0 && i % sub === 0) continue;
+      const sy = Math.round(worldToScreen(cam, 0, i * s)[1]) + 0.5;
+      pen.moveTo(0, sy);
+      pen.lineTo(cam.width, sy);
+    }
+    pen.stroke();
+  }
+}
+
+/** The axes through the origin, where they are in view. */
+function drawAxes(pen: Pen, cam: Camera, theme: Theme): void {
+  const [originX, originY] = worldToScreen(cam, 0, 0);
+  pen.strokeStyle = theme.axis;
+  pen.lineWidth = 1.25 * theme.strokeScale;
+  pen.beginPath();
+  if (originY >= 0 && originY <= cam.height) {
+    pen.moveTo(0, Math.round(originY) + 0.5);
+    pen.lineTo(cam.width, Math.round(originY) + 0.5);
+  }
+  if (originX >= 0 && originX <= cam.width) {
+    pen.moveTo(Math.round(originX) + 0.5, 0);
+    pen.lineTo(Math.round(originX) + 0.5, cam.height);
+  }
+  pen.stroke();
+}
+
 /** The grid's gap from the canvas edge and the axes to their labels, CSS px. */
 const PAD = 4;
 
@@ -89,45 +133,13 @@ export function drawGrid(
   pen.save();
   pen.fillStyle = theme.background;
   pen.fillRect(0, 0, cam.width, cam.height);
-  pen.lineWidth = 1;
-  pen.setLineDash([]);
-  for (let pass = 0; pass < 2; pass++) {
-    pen.strokeStyle = pass === 0 ? theme.gridMinor : theme.gridMajor;
-    pen.beginPath();
-    const sub = pass === 0 ? 5 : 1;
-    const s = step / sub;
-    for (let i = Math.ceil(left / s); i <= Math.floor(right / s); i++) {
-      if (pass === 0 && i % sub === 0) continue;
-      const sx = Math.round(worldToScreen(cam, i * s, 0)[0]) + 0.5;
-      pen.moveTo(sx, 0);
-      pen.lineTo(sx, cam.height);
-    }
-    for (let i = Math.ceil(bottom / s); i <= Math.floor(top / s); i++) {
-      if (pass === 0 && i % sub === 0) continue;
-      const sy = Math.round(worldToScreen(cam, 0, i * s)[1]) + 0.5;
-      pen.moveTo(0, sy);
-      pen.lineTo(cam.width, sy);
-    }
-    pen.stroke();
-  }
+  drawGridLines(pen, cam, theme, step);
+  drawAxes(pen, cam, theme);
 
-  // Axes, and labels pinned to the view's edge when an axis is off-screen.
+  // Tick labels, pinned to the view's edge when an axis is off-screen.
   const [originX, originY] = worldToScreen(cam, 0, 0);
   const pad = PAD;
   const { axisX, axisY } = axesAt(cam);
-  pen.strokeStyle = theme.axis;
-  pen.lineWidth = 1.25 * theme.strokeScale;
-  pen.beginPath();
-  if (originY >= 0 && originY <= cam.height) {
-    pen.moveTo(0, Math.round(originY) + 0.5);
-    pen.lineTo(cam.width, Math.round(originY) + 0.5);
-  }
-  if (originX >= 0 && originX <= cam.width) {
-    pen.moveTo(Math.round(originX) + 0.5, 0);
-    pen.lineTo(Math.round(originX) + 0.5, cam.height);
-  }
-  pen.stroke();
-
   pen.fillStyle = theme.label;
   pen.font = `${theme.fontSize}px ${theme.fontFamily}`;
   const labelY = Math.min(Math.max(axisY + pad, pad), cam.height - theme.fontSize - pad);

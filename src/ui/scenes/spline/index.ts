@@ -25,7 +25,7 @@ import {
   splineParams,
 } from './ducks';
 import { createReadout } from './readout';
-import { COMB_COLOR } from './strip';
+import { COMB_COLOR } from '../../../render/pictures/splineStrip';
 
 export const scene = defineScene({
   intro: [
