@@ -337,6 +337,52 @@ test.describe('screen readers', () => {
     );
   });
 
+  test('the movement path states its joints in three coordinates and the view; axe passes with four views and the frame', async ({
+    page,
+  }) => {
+    await openApp(page, 'scene=paths&views=1&frame=1&path=0,0,1,1,1,0;4,0,2,0,2,1;2,4,3,-2,0,0');
+    const d = page.locator('.space-description');
+    await expect(d).toHaveAttribute('role', 'status');
+    await expect(d).toContainText(
+      'Seen perspective, from the front left, 30° above the ground; beside it the top (x, y), front (x, z) and side (y, z) views.',
+    );
+    await expect(d).toContainText('with joints P1 = (0, 0, 1), P4 = (4, 0, 2), P7 = (2, 4, 3).');
+    await expect(page.locator('.space-stage-main')).toHaveAccessibleDescription(/P4 = \(4, 0, 2\)/);
+    await expect(page.locator('.space-stage-main [data-handle="P2"]')).toHaveAccessibleName(
+      'P2, the handle after joint P1, at (1, 1, 1)',
+    );
+    await expect(page.locator('.space-stage-top [data-handle="P2"]')).toHaveAccessibleName(
+      'P2, the handle after joint P1, at (1, 1, 1) in the top view',
+    );
+    const found: string[] = [];
+    await settled(page);
+    await check(page, 'paths with four views and the Frenet frame', found);
+    expect(found, found.join('\n')).toEqual([]);
+  });
+
+  test('the lab in 3D states G in three coordinates and the view; its handles are named; axe passes', async ({
+    page,
+  }) => {
+    await openApp(page, 'scene=lab&dim=3&basis=hermite&g=0,0,0;4,0,1;3,6,2;3,-6,0&t=0.5');
+    const d = page.locator('.space-description');
+    await expect(d).toContainText(
+      'Hermite curve in space with P1 = (0, 0, 0), P4 = (4, 0, 1), R1 = (3, 6, 2), R4 = (3, -6, 0).',
+    );
+    await expect(d).toContainText('Seen perspective, from the front left, 30° above the ground');
+    await expect(page.locator('.space-stage-main [data-handle="P4"]')).toHaveAccessibleName(
+      'P4 at (4, 0, 1)',
+    );
+    await expect(page.getByRole('group', { name: 'Dimension' })).toBeVisible();
+    await expect(page.getByLabel('R1 z', { exact: true })).toHaveValue('2');
+    const found: string[] = [];
+    await settled(page);
+    await check(page, 'the lab in 3D', found);
+    await page.getByLabel('Top, front, side').check();
+    await settled(page);
+    await check(page, 'the lab in 3D with four views', found);
+    expect(found, found.join('\n')).toEqual([]);
+  });
+
   test('a keyboard move is described after a pause, a drag on release, never on every move', async ({
     page,
   }) => {

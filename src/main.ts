@@ -14,7 +14,11 @@ if (root) {
   const view = params.get('view');
   if (view === 'print' || view === 'handout')
     void import('./ui/shell/print/printPage').then((m) => m.createPrintPage(root));
-  else if (benching) void import('./ui/shell/benchHooks').then(() => createApp(root));
+  else if (benching)
+    void import('./ui/shell/benchHooks').then((hooks) => {
+      hooks.installBenchHooks();
+      createApp(root);
+    });
   else createApp(root);
   // The offline copy's precache (every scene, every font) must not compete with the first
   // scene for the network and the CPU: register the worker once that scene is ready.

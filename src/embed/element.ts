@@ -18,7 +18,9 @@ import type { CurveView } from '../ui/parts/curveView';
 import { h } from '../ui/kit/dom';
 import type { OwnTheme } from '../ui/kit/figureTheme';
 import { createOwnTheme } from '../ui/kit/figureTheme';
-import { figurePng, figureSvg, sceneTex } from '../ui/shell/export';
+import type { Picture } from '../render/picture';
+import { pictureSvg } from '../render/picture';
+import { figurePng, figureSvg, picturePng, scenePicture, sceneTex } from '../ui/shell/export';
 import { SCENE_CATALOG, sceneEntry } from '../ui/scenes/catalog';
 import { sceneDefinition } from '../ui/scenes/all';
 import type { Notices } from '../ui/kit/notices';
@@ -59,6 +61,7 @@ const OBSERVED = [
   'basis',
   'g',
   't',
+  'dim',
   'parts',
   'projector',
   'theme',
@@ -69,7 +72,7 @@ const OBSERVED = [
   'item',
 ] as const;
 type Observed = (typeof OBSERVED)[number];
-const CURVE_KEYS = ['basis', 'g', 't'] as const;
+const CURVE_KEYS = ['basis', 'g', 't', 'dim'] as const;
 /** The practice scene's state as attributes of their own: `scene="practice" kind="…" seed="7"`. */
 const PRACTICE_KEYS = ['kind', 'seed', 'set', 'item'] as const;
 /** The URL keys a figure writes as attributes; a whole scene's others go into `params`. */
@@ -235,15 +238,20 @@ export class CurvesFigureElement extends HTMLElement {
   /** The curve view as a PNG at `scale`× (2 by default). */
   toPNG(scale = 2): Promise<Blob> {
     const view = this.#curveView();
-    if (!view) return Promise.reject(new Error(this.#noPicture()));
-    return figurePng(view, scale);
+    if (view) return figurePng(view, scale);
+    const picture = this.#scenePicture();
+    if (picture) return picturePng(picture, scale);
+    return Promise.reject(new Error(this.#noPicture()));
   }
 
   /** The curve view as an SVG document (vector, with its handles). */
   toSVG(): string {
     const view = this.#curveView();
-    if (!view) throw new Error(this.#noPicture());
-    return figureSvg(view, `Curves Lab — ${this.#detail.scene}`);
+    const title = `Curves Lab — ${this.#detail.scene}`;
+    if (view) return figureSvg(view, title);
+    const picture = this.#scenePicture();
+    if (picture) return pictureSvg(picture, title);
+    throw new Error(this.#noPicture());
   }
 
   /**
@@ -261,6 +269,11 @@ export class CurvesFigureElement extends HTMLElement {
     if (m?.kind !== 'curve') return undefined;
     m.figure.store.flush();
     return m.figure.view;
+  }
+
+  /** A whole scene's figures as they are drawn now (the lab in 3D: its views as turned). */
+  #scenePicture(): Picture | undefined {
+    return this.#mounted?.kind === 'scene' ? scenePicture(this.#shadow) : undefined;
   }
 
   #noPicture(): string {
@@ -301,7 +314,9 @@ export class CurvesFigureElement extends HTMLElement {
       const value = this.getAttribute(key);
       if (value !== null) params.set(key, value);
     }
-    if (isCurveScene(scene)) this.#mountCurve(scene, params);
+    // The lab in space is the lab scene whole (its 3D view, G's z inputs, the 4×3 matrices).
+    const inSpace = scene === 'lab' && params.get('dim') === '3';
+    if (isCurveScene(scene) && !inSpace) this.#mountCurve(scene, params);
     else this.#mountScene(scene, params);
 
     this.#ready = new Promise((resolve) => {
@@ -382,6 +397,9 @@ export class CurvesFigureElement extends HTMLElement {
     }
     this.#reflecting = true;
     try {
+      // The lab taken back into the plane writes no dim: the attribute goes with it.
+      if (this.#mounted?.kind === 'scene' && detail.params.dim === undefined)
+        this.removeAttribute('dim');
       for (const [key, value] of Object.entries(set)) {
         if (this.getAttribute(key) !== value) this.setAttribute(key, value);
       }

@@ -3,7 +3,7 @@
  * core in the manner of its scene (not screenshots, so they never go stale).
  * Each is drawn in a `w` × `h` box of CSS px; the page scales the canvas for its pixel ratio.
  */
-import type { Vec2 } from '../math';
+import type { Vec2, Vec3 } from '../math';
 import {
   basis,
   bernstein,
@@ -13,10 +13,13 @@ import {
   deCasteljau,
   evaluate,
   geometryMatrix,
+  geometryMatrix3,
   hermiteConstraints,
   naturalSpline,
   sampleCurve,
 } from '../math';
+import { defaultFlightPath } from '../math/spacePath';
+import { defaultOrbitCamera, fitOrbitCamera, projector } from './camera3d';
 import { GEOMETRY_COLORS } from './palette';
 import type { Pen } from './pen';
 import { pathThrough } from './shapes';
@@ -76,6 +79,28 @@ const BEZ: readonly Vec2[] = [
   [1, 0.15],
 ];
 
+/**
+ * The default flight in the 3D view's standard view: its shadow on the ground, the loop, and
+ * dots at equal steps of t (bunched where the path is slow). Evaluated segment by segment and
+ * projected by camera3d, as the scene does; none of the scene's arc-length machinery, so the
+ * contents page stays small.
+ */
+function drawPathsPreview(pen: Pen, w: number, h: number): void {
+  const points: Vec3[] = [];
+  for (const segment of defaultFlightPath()) {
+    const c = coefficients(basis('bezier').matrix, geometryMatrix3(segment.geometry));
+    for (let i = 0; i < 24; i++) points.push(evaluate(c, i / 24) as unknown as Vec3);
+  }
+  points.push(points[0]!);
+  const shadow = points.map((p): Vec3 => [p[0], p[1], 0]);
+  const cam = fitOrbitCamera(defaultOrbitCamera(w, h), [...points, ...shadow], 10);
+  const at = projector(cam);
+  const screen = (p: Vec3): Vec2 => [at(p).x, at(p).y];
+  polyline(pen, shadow.map(screen), FAINT, 2);
+  polyline(pen, points.map(screen), INK, 3);
+  points.forEach((p, i) => i % 6 === 0 && dot(pen, screen(p), GEOMETRY_COLORS[1], 3));
+}
+
 const DRAW: Record<string, Draw> = {
   spline(pen, w, h) {
     const to = box(w, h);
@@ -103,6 +128,7 @@ const DRAW: Record<string, Draw> = {
     polyline(pen, [to(0.62, -0.05), to(0.62, 1.05)], GEOMETRY_COLORS[1], 2, [4, 4]);
     dot(pen, to(0.5 + 0.32 * Math.cos(1), 0.5 + 0.42 * Math.sin(1)), GEOMETRY_COLORS[0], 5);
   },
+  paths: drawPathsPreview,
   cubic(pen, w, h) {
     const to = box(w, h);
     polyline(pen, cubic('bezier', BEZ, to), INK, 3);

@@ -83,10 +83,10 @@ function showWeights(legendValues: HTMLElement[], cursor: HTMLElement, id: Basis
 }
 
 /** The plot of one basis's blending functions; `basisOf` picks which (the figure's own, or a fixed one to compare). */
-export function createBlendingPlot(
-  store: Store<CurveFigureState>,
+export function createBlendingPlot<S extends CurveFigureState>(
+  store: Store<S>,
   figureTheme: FigureTheme,
-  basisOf: (s: CurveFigureState) => BasisId = (s) => s.basis,
+  basisOf: (s: S) => BasisId = (s) => s.basis,
 ): BlendingPlot {
   const disposer = new Disposer();
   const theme = (): ReturnType<FigureTheme['current']> => figureTheme.current();
@@ -144,8 +144,7 @@ export function createBlendingPlot(
     setT: (next) => store.set((s) => ({ ...s, playing: false, t: next(s.t) })),
   });
 
-  const changed = (s: CurveFigureState, p: CurveFigureState): boolean =>
-    s.t !== p.t || basisOf(s) !== basisOf(p);
+  const changed = (s: S, p: S): boolean => s.t !== p.t || basisOf(s) !== basisOf(p);
   disposer.add(store.subscribe((s, p) => (changed(s, p) ? draw() : undefined)));
   disposer.add(
     figureTheme.onChange(() => {

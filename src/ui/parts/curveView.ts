@@ -119,8 +119,8 @@ function legendText(s: CurveFigureState, own: CurveViewOptions['legend']): strin
   return LEGENDS[s.basis] + (s.showVelocity ? velocity : '');
 }
 
-export function createCurveView(
-  store: Store<CurveFigureState>,
+export function createCurveView<S extends CurveFigureState>(
+  store: Store<S>,
   options: CurveViewOptions,
 ): CurveView {
   const figureTheme = options.theme;

@@ -8,6 +8,7 @@ import type { SceneDefinition } from '../kit/scene';
 import type { SceneId } from './catalog';
 import { scene as spline } from './spline';
 import { scene as representations } from './representations';
+import { scene as paths } from './paths';
 import { scene as cubic } from './cubic';
 import { scene as constraints } from './constraints';
 import { scene as hermite } from './hermite';
@@ -22,6 +23,7 @@ import { scene as lab } from './lab';
 const DEFINITIONS: Readonly<Record<SceneId, SceneDefinition>> = {
   spline,
   representations,
+  paths,
   cubic,
   constraints,
   hermite,

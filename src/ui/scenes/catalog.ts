@@ -31,6 +31,12 @@ const CATALOG = [
     load: () => import('./representations').then((m) => m.scene),
   },
   {
+    id: 'paths',
+    title: 'Movement paths',
+    summary: 'C1 segments in space and two darts riding them: constant dt against constant speed.',
+    load: () => import('./paths').then((m) => m.scene),
+  },
+  {
     id: 'cubic',
     title: 'The cubic in the power basis',
     summary:
