@@ -3,6 +3,7 @@
 // input events, store flushes, frames and long tasks with performance.now().
 import { chromium } from '@playwright/test';
 import { chromiumArgs } from '../scripts/chromium-args.mjs';
+import { worstInteraction } from './interactions.mjs';
 import { quantile } from './stats.mjs';
 
 export { chromiumArgs };
@@ -25,7 +26,7 @@ export async function launch(executablePath) {
 
 /** Runs in the page before the app: the recorder. Kept free of outside references. */
 function recorder() {
-  const rec = { inputs: [], flushes: [], callbacks: [], frames: [], longTasks: [] };
+  const rec = { inputs: [], flushes: [], callbacks: [], frames: [], longTasks: [], events: [] };
   window.__benchRec = rec;
   // Every animation-frame callback's frame time and end: a frame's work may go on after the
   // store's flush (a figure that draws in its own callback).
@@ -62,6 +63,17 @@ function recorder() {
   } catch {
     // No long-task timing in this browser: the count stays 0 and the bench says so.
     rec.noLongTasks = true;
+  }
+  // Event Timing: each input event's time from its timeStamp to the next paint after its
+  // handlers; the lowest threshold the API allows (16 ms, durations in steps of 8 ms).
+  try {
+    new PerformanceObserver((list) => {
+      for (const e of list.getEntries()) {
+        rec.events.push([e.name, e.interactionId ?? 0, e.startTime, e.duration]);
+      }
+    }).observe({ type: 'event', durationThreshold: 16, buffered: true });
+  } catch {
+    rec.noEventTiming = true;
   }
   let api;
   Object.defineProperty(window, '__curvesLabBench', {
@@ -286,6 +298,18 @@ export async function startupRun(browser, base, path) {
   }
 }
 
+/** The scenes the built app lists in its scene menu (src/ui/scenes/catalog.ts), in order. */
+export async function sceneIds(browser, base) {
+  const { page, context } = await openPage(browser, base, { bench: false });
+  try {
+    return await page.$$eval('.scene-select option', (options) =>
+      options.map((o) => o.value).filter((v) => v !== ''),
+    );
+  } finally {
+    await context.close();
+  }
+}
+
 /**
  * A scene with n points or segments, from its URL: `moves` small pointer moves of the handle
  * near the middle of the figure, each left to render before the next; the time from each move
@@ -352,6 +376,56 @@ export async function sceneRun(browser, base, { query, moves }) {
       median: quantile(samples.work, 0.5),
       samples,
       handle: state.at.label,
+      errors,
+    };
+  } finally {
+    await context.close();
+  }
+}
+
+/**
+ * Interaction to next paint in the lab (Event Timing, bench/interactions.mjs): a drag of P2
+ * (two seconds of moves at 60 a second; its interaction is the pointerdown and pointerup), then
+ * `switches` basis switches from the keyboard (the basis menu focused, ↓ or ↑), each left to
+ * paint before the next. Returns the drag's latency and the worst switch's.
+ */
+export async function interactionRun(browser, base, { switches = 3 } = {}) {
+  const { page, context, errors } = await openPage(browser, `${base}?scene=lab&bench=1`);
+  try {
+    if (await page.evaluate(() => window.__benchRec.noEventTiming)) {
+      return { ok: false, why: 'no Event Timing in this browser' };
+    }
+    const box = await page.locator('[data-handle="P2"]').boundingBox();
+    if (!box) throw new Error('no [data-handle="P2"] in the lab');
+    const cx = box.x + box.width / 2;
+    const cy = box.y + box.height / 2;
+    await page.mouse.move(cx, cy);
+    await sleep(100);
+    const dragFrom = await page.evaluate(() => performance.now());
+    await page.mouse.down();
+    for (let i = 1; i <= 120; i++) {
+      const a = (2 * Math.PI * i) / 120;
+      await page.mouse.move(cx + 70 * Math.sin(a), cy + 50 * (1 - Math.cos(a)));
+      await sleep(1000 / 60);
+    }
+    await page.mouse.up();
+    await sleep(300);
+    const switchFrom = await page.evaluate(() => performance.now());
+    await page.focus('#lab-basis');
+    const bases = [];
+    for (let i = 0; i < switches; i++) {
+      await page.keyboard.press(i % 2 === 0 ? 'ArrowDown' : 'ArrowUp');
+      await sleep(400);
+      bases.push(await page.$eval('#lab-basis', (s) => s.value));
+    }
+    // Event Timing reports an entry after its paint: let the last one arrive.
+    await sleep(300);
+    const events = await page.evaluate(() => window.__benchRec.events);
+    return {
+      ok: true,
+      drag: worstInteraction(events, 'pointerdown', dragFrom, switchFrom),
+      basis: worstInteraction(events, 'keydown', switchFrom),
+      bases,
       errors,
     };
   } finally {

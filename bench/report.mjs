@@ -4,6 +4,9 @@ const kB = (bytes) => `${(bytes / 1000).toFixed(1)} kB`;
 const ms = (x) => (Number.isFinite(x) ? `${x < 10 ? x.toFixed(2) : x.toFixed(1)} ms` : '—');
 const times = (x) =>
   Number.isFinite(x) ? `${x < 1 ? x.toPrecision(2) : x < 10 ? x.toFixed(2) : x.toFixed(1)}×` : '—';
+/** An INP figure: Event Timing reports nothing under 16 ms, so such runs read "≤ 16 ms". */
+const inp = (s, underFloor) =>
+  `${s.median <= 16 && underFloor ? '≤ 16 ms' : ms(s.median)} (${ms(s.min)}–${ms(s.max)})`;
 const count = (x) => (Number.isFinite(x) ? String(Math.round(x)) : '—');
 const perSec = (x) => {
   if (!Number.isFinite(x)) return '—';
@@ -28,48 +31,114 @@ function growthSource(results, scene) {
   return ok ? { series: s, where: 'scene' } : { series: results.growth.math[scene], where: 'math' };
 }
 
+/** The scene whose median first render is slowest, and that median. */
+function slowestScene(scenes, key) {
+  let worst = { id: '—', ms: NaN };
+  for (const [id, f] of Object.entries(scenes ?? {})) {
+    const x = f[key].median;
+    if (!(x <= worst.ms)) worst = { id, ms: x };
+  }
+  return worst;
+}
+
+/** The targets of issues 6 and 20 that this run measured (a partial run measures fewer). */
 export function targetsOf(r) {
-  const spline = growthSource(r, 'spline');
-  const continuity = growthSource(r, 'continuity');
   const t = (name, target, measured, met) => ({ name, target, measured, met: Boolean(met) });
-  return [
-    t('dragUpdateMs.p95', '≤ 2 ms', ms(r.dragUpdateMs.p95.median), r.dragUpdateMs.p95.median <= 2),
-    t('naive / ours', '≥ 5×', times(r.naiveRatio.median), r.naiveRatio.median >= 5),
-    t(
-      'frames over one 60 Hz period (> 17.7 ms) after 1 s',
-      '0',
-      `${count(r.longFrames.framesOverPeriod.median)} (max ${count(r.longFrames.framesOverPeriod.max)})`,
-      r.longFrames.framesOverPeriod.max === 0,
-    ),
-    t('evalPerSec ours / bezier-js', '≥ 5×', times(r.evalPerSec.ratio), r.evalPerSec.ratio >= 5),
-    t(
-      `growth spline linear (${spline.where})`,
-      `t(1000)/t(100) ≤ ${LINEAR_FACTOR}`,
-      times(growthFactor(spline.series)),
-      growthFactor(spline.series) <= LINEAR_FACTOR,
-    ),
-    t(
-      `growth continuity linear (${continuity.where})`,
-      `t(1000)/t(100) ≤ ${LINEAR_FACTOR}`,
-      times(growthFactor(continuity.series)),
-      growthFactor(continuity.series) <= LINEAR_FACTOR,
-    ),
-    t(
-      `spline 1000 points (${spline.where})`,
-      '≤ 4 ms',
-      ms(spline.series[1000]?.median),
-      spline.series[1000]?.median <= 4,
-    ),
-    t('initial JS gzip', '≤ 120 kB', kB(r.bundle.js.gzip), r.bundle.js.gzip <= 120_000),
-    t('CSS gzip', '≤ 15 kB', kB(r.bundle.css.gzip), r.bundle.css.gzip <= 15_000),
-    t('fonts on first view', '≤ 80 kB', kB(r.bundle.fonts.raw), r.bundle.fonts.raw <= 80_000),
-    t(
-      'first complete render',
-      '≤ 300 ms',
-      ms(r.startup.firstRenderMs.median),
-      r.startup.firstRenderMs.median <= 300,
-    ),
-  ];
+  const out = [];
+  if (r.dragUpdateMs) {
+    const d = r.dragUpdateMs;
+    out.push(t('dragUpdateMs.median', '≤ 1 ms', ms(d.median.median), d.median.median <= 1));
+    out.push(t('dragUpdateMs.p95', '≤ 2 ms', ms(d.p95.median), d.p95.median <= 2));
+    out.push(t('naive / ours', '≥ 5×', times(r.naiveRatio.median), r.naiveRatio.median >= 5));
+    out.push(
+      t(
+        'frames over one 60 Hz period (> 17.7 ms) after 1 s',
+        '0',
+        `${count(r.longFrames.framesOverPeriod.median)} (max ${count(r.longFrames.framesOverPeriod.max)})`,
+        r.longFrames.framesOverPeriod.max === 0,
+      ),
+    );
+  }
+  if (r.interaction && !r.interaction.unavailable) {
+    const i = r.interaction;
+    out.push(t('INP of a drag', '≤ 50 ms', inp(i.dragMs, i.dragUnderFloor), i.dragMs.median <= 50));
+    out.push(
+      t(
+        'INP of a basis switch',
+        '≤ 50 ms',
+        inp(i.basisSwitchMs, i.basisUnderFloor),
+        i.basisSwitchMs.median <= 50,
+      ),
+    );
+  }
+  if (r.evalPerSec) {
+    out.push(
+      t('evalPerSec ours / bezier-js', '≥ 5×', times(r.evalPerSec.ratio), r.evalPerSec.ratio >= 5),
+    );
+  }
+  if (r.growth) {
+    const spline = growthSource(r, 'spline');
+    const continuity = growthSource(r, 'continuity');
+    for (const [name, g] of [
+      ['spline', spline],
+      ['continuity', continuity],
+    ]) {
+      out.push(
+        t(
+          `growth ${name} linear (${g.where})`,
+          `t(1000)/t(100) ≤ ${LINEAR_FACTOR}`,
+          times(growthFactor(g.series)),
+          growthFactor(g.series) <= LINEAR_FACTOR,
+        ),
+      );
+    }
+    out.push(
+      t(
+        `spline 1000 points (${spline.where})`,
+        '≤ 4 ms',
+        ms(spline.series[1000]?.median),
+        spline.series[1000]?.median <= 4,
+      ),
+    );
+  }
+  if (r.bundle) {
+    const b = r.bundle;
+    out.push(t('initial JS of the lab, gzip', '≤ 110 kB', kB(b.js.gzip), b.js.gzip <= 110_000));
+    out.push(t('CSS gzip', '≤ 15 kB', kB(b.css.gzip), b.css.gzip <= 15_000));
+    out.push(t('fonts on first view', '≤ 80 kB', kB(b.fonts.raw), b.fonts.raw <= 80_000));
+    const single = typeof b.curvesLabHtml === 'object' ? b.curvesLabHtml.gzip : NaN;
+    out.push(t('curves-lab.html gzip', '< 450 kB', kB(single), single < 450_000));
+  }
+  if (r.startup) {
+    const st = r.startup;
+    out.push(
+      t(
+        'first complete render, lab',
+        '≤ 250 ms',
+        ms(st.firstRenderMs.median),
+        st.firstRenderMs.median <= 250,
+      ),
+    );
+    const render = slowestScene(st.scenes, 'firstRenderMs');
+    out.push(
+      t(
+        'first complete render, every scene',
+        '≤ 300 ms',
+        `${ms(render.ms)} (${render.id})`,
+        render.ms <= 300,
+      ),
+    );
+    const fcp = slowestScene(st.scenes, 'firstContentfulPaintMs');
+    out.push(
+      t(
+        'first contentful paint, every scene',
+        '≤ 120 ms',
+        `${ms(fcp.ms)} (${fcp.id})`,
+        fcp.ms <= 120,
+      ),
+    );
+  }
+  return out;
 }
 
 function table(rows) {
@@ -95,24 +164,47 @@ const row = (label, s, fmt, baseline = '') => [
 ];
 
 export function printTable(r) {
-  const d = r.dragUpdateMs;
-  const n = r.naiveUpdateMs;
   const m = r.machine;
+  const loads = Object.entries(m.loadAverageByPart ?? {})
+    .map(([part, l]) => `${part} ${l.toFixed(1)}`)
+    .join(', ');
   console.log(
     `\nCurves Lab bench · ${r.date} · Node ${m.node} · Chromium ${m.chromium} · ${m.cpus} CPUs · ` +
-      `load average ${m.loadAverageBefore.toFixed(1)} → ${m.loadAverageAfter.toFixed(1)} · ${m.seconds.toFixed(0)} s`,
+      `load average ${m.loadAverageBefore.toFixed(1)} → ${m.loadAverageAfter.toFixed(1)} (max ${m.loadAverageMax.toFixed(1)}; ${loads}) · ` +
+      `${m.runs} runs of each browser figure · ${m.seconds.toFixed(0)} s`,
   );
-  if (m.loadAverageBefore > m.cpus || m.loadAverageAfter > m.cpus) {
+  if (m.loadAverageMax > m.cpus) {
     console.log(
-      `Warning: the machine was busy (load average above its ${m.cpus} CPUs): absolute times are inflated; the side-by-side ratios hold better.`,
+      `Warning: the machine was busy (load average above its ${m.cpus} CPUs): absolute times are inflated; the side-by-side ratios hold better. Not a run for the README's table.`,
     );
   }
+  if (m.runs < 5 || m.parts.length < 5) {
+    console.log(
+      `Note: ${m.runs < 5 ? `${m.runs} runs (the README's table takes 5 or more)` : `only ${m.parts.join(', ')}`}: a run for comparing, not for the table.`,
+    );
+  }
+  const rows = [['figure', 'median', 'min', 'max', 'baseline (median)']];
+  if (r.dragUpdateMs) dragRows(r, rows);
+  if (r.interaction) interactionRows(r.interaction, rows);
+  if (r.evalPerSec) evalRows(r, rows);
+  if (r.growth) growthRows(r, rows);
+  if (r.startup) startupRows(r.startup, rows);
+  console.log(`\n${table(rows)}`);
+  if (r.bundle) bundleLines(r);
+  if (r.growth) growthNotes(r);
+  console.log(
+    `\n${table([['target', 'goal', 'measured', 'met'], ...r.targets.map((t) => [t.name, t.target, t.measured, t.met ? 'met' : 'NOT met'])])}`,
+  );
+}
+
+function dragRows(r, rows) {
+  const d = r.dragUpdateMs;
+  const n = r.naiveUpdateMs;
   console.log(
     `Lab at 1280×800, ${d.movesPerRun} pointer moves of P2 sent at ${d.movesSentPerSec}/s ` +
       `(${d.movesPerSec.median.toFixed(0)}/s reached the page as separate events: the browser merges moves that wait for the same frame), ` +
       `${d.runs} runs each; curve, plot and five matrices in view: ${d.matricesVisible ? 'yes' : 'NO'}.`,
   );
-  const rows = [['figure', 'median', 'min', 'max', 'baseline (median)']];
   rows.push(row('drag update (work), median', d.median, ms, `naive ${ms(n.median.median)}`));
   rows.push(row('drag update (work), p95', d.p95, ms, `naive ${ms(n.p95.median)}`));
   rows.push(row('drag update (work), max', d.max, ms, `naive ${ms(n.max.median)}`));
@@ -178,6 +270,19 @@ export function printTable(r) {
   rows.push(
     row('long tasks > 50 ms', f.longTasks, count, `naive ${count(f.naiveLongTasks.median)}`),
   );
+}
+
+function interactionRows(i, rows) {
+  if (i.unavailable) {
+    rows.push(['interaction to next paint (n/a)', '—', '—', '—', i.unavailable]);
+    return;
+  }
+  const floor = (n) => (n ? `${n} of ${i.runs} runs under 16 ms (counted as 16)` : '');
+  rows.push(row('INP of a drag (pointerdown…pointerup)', i.dragMs, ms, floor(i.dragUnderFloor)));
+  rows.push(row('INP of a basis switch (keyboard)', i.basisSwitchMs, ms, floor(i.basisUnderFloor)));
+}
+
+function evalRows(r, rows) {
   const e = r.evalPerSec;
   rows.push(
     row(
@@ -204,6 +309,9 @@ export function printTable(r) {
     '',
     `round by round ${times(e.ratioPerRound?.median)}; sampleCurve ${times(e.ratioSampleCurve)}`,
   ]);
+}
+
+function growthRows(r, rows) {
   for (const scene of ['spline', 'continuity']) {
     for (const size of [10, 100, 1000]) {
       const s = r.growth.scene[scene][size];
@@ -214,13 +322,43 @@ export function printTable(r) {
       else rows.push(row(`${label}, update`, s, ms, `math-level ${ms(mathLevel.median)}`));
     }
   }
-  const st = r.startup;
-  rows.push(
-    row('first complete render', st.firstRenderMs, ms, `blank page ${ms(st.blankPageMs.median)}`),
-  );
-  rows.push(row('  first contentful paint', st.firstContentfulPaintMs, ms));
-  console.log(`\n${table(rows)}`);
+}
 
+function startupRows(st, rows) {
+  rows.push(
+    row(
+      'first complete render, lab',
+      st.firstRenderMs,
+      ms,
+      `blank page ${ms(st.blankPageMs.median)}`,
+    ),
+  );
+  rows.push(row('  first contentful paint, lab', st.firstContentfulPaintMs, ms));
+  const np = st.labWithoutPreloads;
+  if (np) {
+    rows.push(
+      row(
+        '  lab without the scene preloads (waterfall)',
+        np.firstRenderMs,
+        ms,
+        `FCP ${ms(np.firstContentfulPaintMs.median)}`,
+      ),
+    );
+  }
+  for (const [id, f] of Object.entries(st.scenes ?? {})) {
+    if (id === 'lab') continue;
+    rows.push(
+      row(
+        `first complete render, ${id}`,
+        f.firstRenderMs,
+        ms,
+        `FCP ${ms(f.firstContentfulPaintMs.median)}`,
+      ),
+    );
+  }
+}
+
+function bundleLines(r) {
   const b = r.bundle;
   const size = (s) =>
     `${kB(s.raw)} raw, ${kB(s.gzip)} gzip (${s.files} file${s.files === 1 ? '' : 's'})`;
@@ -237,6 +375,9 @@ export function printTable(r) {
   console.log(
     `  dist/curves-lab.html: ${typeof b.curvesLabHtml === 'string' ? b.curvesLabHtml : size(b.curvesLabHtml)}`,
   );
+}
+
+function growthNotes(r) {
   for (const scene of ['spline', 'continuity']) {
     for (const size of [10, 100, 1000]) {
       const s = r.growth.scene[scene][size];
@@ -244,8 +385,4 @@ export function printTable(r) {
         console.log(`  note: ${scene} ${size} not measured in the scene: ${s.unavailable}`);
     }
   }
-
-  console.log(
-    `\n${table([['target', 'goal', 'measured', 'met'], ...r.targets.map((t) => [t.name, t.target, t.measured, t.met ? 'met' : 'NOT met'])])}`,
-  );
 }

@@ -9,8 +9,12 @@ if (root) {
   // `npm run bench` needs its hooks on window before the first scene mounts; nobody else
   // pays for them (they pull in KaTeX, which the contents page does without).
   const benching = new URLSearchParams(location.search).get('bench') === '1';
-  if (benching) void import('./ui/shell/benchHooks').then(() => createApp(root));
-  else createApp(root);
+  if (benching) {
+    void import('./ui/shell/benchHooks').then((m) => {
+      m.installBenchHooks();
+      createApp(root);
+    });
+  } else createApp(root);
   // The offline copy's precache (every scene, every font) must not compete with the first
   // scene for the network and the CPU: register the worker once that scene is ready.
   void whenSceneReady().then(() => import('./embed/registerServiceWorker'));

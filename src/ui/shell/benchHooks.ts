@@ -1,8 +1,9 @@
 /**
  * Hooks for `npm run bench` (scripts/bench.mjs). A built bundle cannot be
- * imported from the page, so with `?bench=1` in the URL this module puts the
- * store's frame probe, the typeset counters and the naive switch on `window`.
- * Without that parameter it does nothing at all: students never pay for it.
+ * imported from the page, so with `?bench=1` in the URL src/main.ts loads this
+ * module and it puts the store's frame probe, the typeset counters and the
+ * naive switch on `window`. Without that parameter it is never loaded: students
+ * never pay for it.
  */
 import { texMode, texStats } from '../kit/katexView';
 import { frameProbe, type FrameProbe } from '../kit/store';
@@ -22,10 +23,12 @@ declare global {
   }
 }
 
-if (
-  typeof window !== 'undefined' &&
-  new URLSearchParams(window.location.search).get('bench') === '1'
-) {
+/**
+ * Puts the hooks on window. A function the entry calls, not a module's side effect: the
+ * package says `"sideEffects": false` (for the math library), so the bundler dropped a body
+ * that only ran on import, and the bench found no hooks.
+ */
+export function installBenchHooks(): void {
   window.__curvesLabBench = {
     frameProbe,
     texStats,
