@@ -18,6 +18,7 @@ import { join, relative, resolve, sep } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { build, defineConfig, type InlineConfig, type Plugin } from 'vite';
 import { viteSingleFile } from 'vite-plugin-singlefile';
+import { scenePreloads } from './scripts/vite-scene-preloads.mjs';
 
 const ROOT = fileURLToPath(new URL('.', import.meta.url));
 
@@ -293,7 +294,7 @@ function extraBuilds(): Plugin {
 export default defineConfig({
   // Relative asset URLs, so the static build works from any path (and from disk).
   base: './',
-  plugins: [katexWoff2Only(), extraBuilds(), immutableAssets()],
+  plugins: [katexWoff2Only(), scenePreloads(), extraBuilds(), immutableAssets()],
   build: {
     target: 'es2022',
     assetsInlineLimit: 0,

@@ -5,12 +5,10 @@
  * have arrived and run — so the fonts' download would start last and decide
  * the first complete render. The @font-face rules come with the app's CSS.
  */
-const EVERYDAY_FACES = [
-  '1em KaTeX_Main', // digits, brackets, operators
-  'bold 1em KaTeX_Main', // the bold matrix names
-  'italic 1em KaTeX_Math', // t, x, y
-  '1em KaTeX_Size1', // the tall brackets of a 4-row bmatrix
-];
+// The faces and their woff2 files (KaTeX's names, before the build's hash) are a JSON file so
+// that the build's scene preloads (scripts/vite-scene-preloads.mjs) read the same list: they
+// ask for these files with the entry, before any script runs.
+import EVERYDAY from './katexFaces.json';
 
 let asked = false;
 
@@ -18,5 +16,5 @@ export function loadKatexFonts(): void {
   if (asked || typeof document === 'undefined' || !document.fonts) return;
   asked = true;
   // A face that fails to load only means fallback glyphs: KaTeX still typesets.
-  for (const face of EVERYDAY_FACES) void document.fonts.load(face).catch(() => undefined);
+  for (const { face } of EVERYDAY) void document.fonts.load(face).catch(() => undefined);
 }

@@ -1,0 +1,139 @@
+/**
+ * No waterfall on a first visit (issue 20): Vite writes `<link rel=modulepreload>` for the
+ * entry's static imports only, so the scene a URL names (`?scene=bezier`, a dynamic import)
+ * used to be requested only once the entry had arrived and run, and its fonts only once it was
+ * typeset. This plugin writes, at build time, a map from each scene of src/ui/scenes/catalog.ts
+ * to the files its chunk needs beyond the entry's (JS, CSS, KaTeX's everyday woff2 faces), and a
+ * small classic script that the page runs before the entry: it reads `?scene=` and asks for that
+ * scene's files at once. It is a file of its own (`assets/scenePreload-<hash>.js`), not an inline
+ * script, so the strict CSP (`script-src 'self'`) still holds; `defer`, so it never holds up
+ * the parser, and still run before the entry (deferred and module scripts run in document order).
+ *
+ * What the script adds is what Vite's own preload helper would ask for when the entry imports
+ * the scene, so the helper finds the links and asks for nothing twice: modulepreload for JS;
+ * `preload as=style` for CSS (the helper then adds the real stylesheet and waits for it, so a
+ * scene never mounts unstyled); `preload as=font` with `crossorigin` for fonts (font requests
+ * are CORS requests).
+ *
+ * Only the app build uses it: the single file inlines every chunk, the embed is one module.
+ */
+import { createHash } from 'node:crypto';
+import EVERYDAY from '../src/ui/kit/katexFaces.json' with { type: 'json' };
+
+const EVERYDAY_FONT_FILES = EVERYDAY.map((f) => f.file);
+
+const SCENE_ENTRY = /\/src\/ui\/scenes\/([\w-]+)\/index\.ts$/;
+
+function chunksOf(bundle) {
+  const out = new Map();
+  for (const item of Object.values(bundle)) if (item.type === 'chunk') out.set(item.fileName, item);
+  return out;
+}
+
+/** The chunk and every chunk it imports statically, transitively. */
+function staticClosure(chunks, from) {
+  const seen = new Set();
+  const visit = (file) => {
+    if (seen.has(file)) return;
+    seen.add(file);
+    for (const next of chunks.get(file)?.imports ?? []) visit(next);
+  };
+  visit(from);
+  return seen;
+}
+
+const cssOf = (chunk) => [...(chunk?.viteMetadata?.importedCss ?? [])];
+
+/** The map, from a finished app bundle (its entry and the scenes' dynamic entries). */
+export function scenePreloadMap(bundle, fontFiles = EVERYDAY_FONT_FILES) {
+  const chunks = chunksOf(bundle);
+  const entry = [...chunks.values()].find((c) => c.isEntry);
+  if (!entry) throw new Error('scene preloads: the bundle has no entry chunk');
+  const loaded = staticClosure(chunks, entry.fileName);
+  const loadedCss = new Set([...loaded].flatMap((f) => cssOf(chunks.get(f))));
+  const fonts = fontFiles.map((stem) => {
+    const asset = Object.values(bundle).find(
+      (a) =>
+        a.type === 'asset' && a.fileName.endsWith('.woff2') && a.names.includes(`${stem}.woff2`),
+    );
+    if (!asset) throw new Error(`scene preloads: no ${stem}.woff2 in the bundle`);
+    return asset.fileName;
+  });
+  const map = {};
+  for (const chunk of chunks.values()) {
+    const id = chunk.isDynamicEntry ? SCENE_ENTRY.exec(chunk.facadeModuleId ?? '')?.[1] : undefined;
+    if (!id) continue;
+    const js = [...staticClosure(chunks, chunk.fileName)].filter((f) => !loaded.has(f));
+    const css = [...new Set(js.flatMap((f) => cssOf(chunks.get(f))))].filter(
+      (f) => !loadedCss.has(f),
+    );
+    map[id] = [...js, ...css, ...fonts];
+  }
+  return map;
+}
+
+/**
+ * The classic script the page runs before its entry. Files are named relative to the script
+ * (all of them sit in assets/ beside it), so the build works from any path, as `base: './'`
+ * promises.
+ */
+export function scenePreloadScript(map) {
+  const files = [...new Set(Object.values(map).flat())].sort();
+  const index = new Map(files.map((f, i) => [f, i]));
+  const scenes = Object.fromEntries(
+    Object.entries(map).map(([id, list]) => [id, list.map((f) => index.get(f))]),
+  );
+  const names = files.map((f) => f.slice(f.lastIndexOf('/') + 1));
+  return `// Curves Lab: the files of the scene in the URL, asked for with the entry (scripts/vite-scene-preloads.mjs).
+(function () {
+  var files = ${JSON.stringify(names)};
+  var scenes = ${JSON.stringify(scenes)};
+  var id = new URLSearchParams(location.search).get('scene');
+  var own = id !== null && Object.prototype.hasOwnProperty.call(scenes, id) ? scenes[id] : [];
+  var here = document.currentScript.src;
+  for (var i = 0; i < own.length; i++) {
+    var name = files[own[i]];
+    var link = document.createElement('link');
+    if (/\\.js$/.test(name)) link.rel = 'modulepreload';
+    else {
+      link.rel = 'preload';
+      link.as = /\\.css$/.test(name) ? 'style' : 'font';
+      if (link.as === 'font') link.type = 'font/woff2';
+    }
+    link.crossOrigin = '';
+    link.href = new URL(name, here).href;
+    document.head.appendChild(link);
+  }
+})();
+`;
+}
+
+/** @returns {import('vite').Plugin} */
+export function scenePreloads() {
+  return {
+    name: 'curves-lab:scene-preloads',
+    apply: 'build',
+    generateBundle: {
+      // After vite:build-html has written index.html into the bundle.
+      order: 'post',
+      handler(_options, bundle) {
+        const html = bundle['index.html'];
+        if (!html || html.type !== 'asset') return;
+        const map = scenePreloadMap(bundle);
+        for (const list of Object.values(map)) {
+          const outside = list.find((f) => !f.startsWith('assets/') || f.includes('/', 7));
+          if (outside) throw new Error(`scene preloads: ${outside} is not directly in assets/`);
+        }
+        const source = scenePreloadScript(map);
+        const hash = createHash('sha256').update(source).digest('base64url').slice(0, 8);
+        const fileName = `assets/scenePreload-${hash}.js`;
+        this.emitFile({ type: 'asset', fileName, source });
+        const tag = `<script defer src="./${fileName}"></script>\n    `;
+        const page = String(html.source);
+        const at = page.indexOf('<script type="module"');
+        if (at < 0) throw new Error('scene preloads: index.html has no module script');
+        html.source = page.slice(0, at) + tag + page.slice(at);
+      },
+    },
+  };
+}

@@ -1,0 +1,73 @@
+/**
+ * The build's scene preloads (scripts/vite-scene-preloads.mjs): from a bundle, the files each
+ * scene's chunk needs beyond what the entry loads, and the script that asks for them.
+ */
+import { describe, expect, it } from 'vitest';
+import type { Rolldown } from 'vite';
+import { scenePreloadMap, scenePreloadScript } from '../../scripts/vite-scene-preloads.mjs';
+
+const chunk = (
+  fileName: string,
+  imports: string[],
+  extra: { isEntry?: boolean; scene?: string; css?: string[] } = {},
+) => ({
+  type: 'chunk',
+  fileName,
+  imports,
+  isEntry: extra.isEntry ?? false,
+  isDynamicEntry: extra.scene !== undefined,
+  facadeModuleId: extra.scene ? `/repo/src/ui/scenes/${extra.scene}/index.ts` : null,
+  viteMetadata: { importedCss: new Set(extra.css ?? []), importedAssets: new Set() },
+});
+const font = (stem: string) => ({
+  type: 'asset',
+  fileName: `assets/${stem}-h4sh.woff2`,
+  names: [`${stem}.woff2`],
+});
+
+// The entry imports the store; the lab and the bezier scene share KaTeX's chunk, which the
+// entry does not load; bezier has a stylesheet of its own.
+const BUNDLE = Object.fromEntries(
+  [
+    chunk('assets/index-1.js', ['assets/store-2.js'], { isEntry: true, css: ['assets/index.css'] }),
+    chunk('assets/store-2.js', []),
+    chunk('assets/scene-3.js', ['assets/store-2.js'], { css: ['assets/index.css'] }),
+    chunk('assets/lab-4.js', ['assets/scene-3.js', 'assets/store-2.js'], { scene: 'lab' }),
+    chunk('assets/bezier-5.js', ['assets/scene-3.js'], {
+      scene: 'bezier',
+      css: ['assets/bezier.css'],
+    }),
+    chunk('assets/benchHooks-6.js', ['assets/store-2.js']),
+    font('KaTeX_Main-Regular'),
+    font('KaTeX_Size1-Regular'),
+  ].map((item) => [item.fileName, item]),
+) as unknown as Rolldown.OutputBundle;
+
+describe('scenePreloadMap', () => {
+  it('lists each scene’s chunks, CSS and the fonts, without what the entry loads', () => {
+    expect(scenePreloadMap(BUNDLE, ['KaTeX_Main-Regular'])).toEqual({
+      lab: ['assets/lab-4.js', 'assets/scene-3.js', 'assets/KaTeX_Main-Regular-h4sh.woff2'],
+      bezier: [
+        'assets/bezier-5.js',
+        'assets/scene-3.js',
+        'assets/bezier.css',
+        'assets/KaTeX_Main-Regular-h4sh.woff2',
+      ],
+    });
+  });
+
+  it('refuses a font the bundle lacks rather than preloading nothing', () => {
+    expect(() => scenePreloadMap(BUNDLE, ['KaTeX_Fraktur-Bold'])).toThrow(/KaTeX_Fraktur-Bold/);
+  });
+});
+
+describe('scenePreloadScript', () => {
+  it('names each file once, relative to the script, and reads the scene from the URL', () => {
+    const source = scenePreloadScript(scenePreloadMap(BUNDLE, ['KaTeX_Size1-Regular']));
+    expect(source).toContain(
+      '["KaTeX_Size1-Regular-h4sh.woff2","bezier-5.js","bezier.css","lab-4.js","scene-3.js"]',
+    );
+    expect(source).toContain('{"lab":[3,4,0],"bezier":[1,4,2,0]}');
+    expect(source).toContain("get('scene')");
+  });
+});
