@@ -97,7 +97,7 @@ function recorder() {
   };
 }
 
-async function openPage(browser, url, { bench = true } = {}) {
+export async function openPage(browser, url, { bench = true } = {}) {
   const context = await browser.newContext({ viewport: VIEWPORT, deviceScaleFactor: 1 });
   const page = await context.newPage();
   const errors = [];
@@ -187,6 +187,24 @@ async function labVisibility(page) {
 }
 
 /**
+ * `moves` pointer moves at `rate` a second along a loop of 140 × 100 px that starts and ends at
+ * `at`, once every 2.5 s; the button is held by the caller. Sent on the clock, not after the
+ * previous one is acknowledged, as a real mouse does; the browser keeps their order.
+ */
+export async function dragLoop(page, at, { moves, rate }) {
+  const interval = 1000 / rate;
+  const t0 = Date.now();
+  const sent = [];
+  for (let i = 1; i <= moves; i++) {
+    const wait = t0 + i * interval - Date.now();
+    if (wait > 1) await sleep(wait);
+    const a = (2 * Math.PI * i) / (2.5 * rate);
+    sent.push(page.mouse.move(at.x + 70 * Math.sin(a), at.y + 50 * (1 - Math.cos(a))));
+  }
+  await Promise.all(sent);
+}
+
+/**
  * A scripted drag of handle P2 in the lab: `moves` pointer moves at `rate` a second along a
  * loop, by page.mouse (real input events through the browser). naive: every matrix typeset
  * again on every update.
@@ -216,19 +234,7 @@ export async function dragRun(browser, base, { naive, moves, rate }) {
     }));
     await page.mouse.down();
     await page.evaluate(() => window.__benchRec.startFrames());
-    const interval = 1000 / rate;
-    const t0 = Date.now();
-    // Sent on the clock, not after the previous one is acknowledged, as a real mouse does; the
-    // browser keeps their order.
-    const sent = [];
-    for (let i = 1; i <= moves; i++) {
-      const wait = t0 + i * interval - Date.now();
-      if (wait > 1) await sleep(wait);
-      // A loop of 140 × 100 px that starts and ends at the handle, once every 2.5 s.
-      const a = (2 * Math.PI * i) / (2.5 * rate);
-      sent.push(page.mouse.move(cx + 70 * Math.sin(a), cy + 50 * (1 - Math.cos(a))));
-    }
-    await Promise.all(sent);
+    await dragLoop(page, { x: cx, y: cy }, { moves, rate });
     await sleep(100);
     await page.mouse.up();
     const rec = await page.evaluate((b) => {
@@ -403,11 +409,7 @@ export async function interactionRun(browser, base, { switches = 3 } = {}) {
     await sleep(100);
     const dragFrom = await page.evaluate(() => performance.now());
     await page.mouse.down();
-    for (let i = 1; i <= 120; i++) {
-      const a = (2 * Math.PI * i) / 120;
-      await page.mouse.move(cx + 70 * Math.sin(a), cy + 50 * (1 - Math.cos(a)));
-      await sleep(1000 / 60);
-    }
+    await dragLoop(page, { x: cx, y: cy }, { moves: 120, rate: 60 });
     await page.mouse.up();
     await sleep(300);
     const switchFrom = await page.evaluate(() => performance.now());

@@ -6,12 +6,18 @@ import type { Polynomial } from './polynomial.js';
 /** At most 3 decimals, trailing zeros dropped, -0 as "0" ("2", "-0.5", "1.333"); "—" if not finite. */
 export function formatDecimal(x: number): string {
   if (!Number.isFinite(x)) return '—';
-  const text = x
-    .toFixed(3)
-    .replace(/(\.\d*?)0+$/, '$1')
-    .replace(/\.$/, '');
+  const text = x.toFixed(3);
+  // From 1e21 on, toFixed writes an exponent ("1e+21"): nothing to trim.
+  if (Math.abs(x) >= 1e21) return text;
+  // Trailing zeros and then the point dropped by hand: every matrix cell, table entry and label
+  // of a drag frame comes through here, and two regular expressions a call were the largest
+  // self time of the lab's frame (npm run bench:profile).
+  let end = text.length;
+  while (text.charCodeAt(end - 1) === 48) end--; // '0'
+  if (text.charCodeAt(end - 1) === 46) end--; // '.'
   // Anything that rounds to zero (-0, -0.0001) shows as a plain 0: a sign on nothing misleads.
-  return /^-0$/.test(text) ? '0' : text;
+  if (end === 2 && text.startsWith('-0')) return '0';
+  return end === text.length ? text : text.slice(0, end);
 }
 
 /**

@@ -109,3 +109,22 @@ describe('formatShowingSign and formatPrecise: sentences that agree with their n
     expect(formatPrecise(3)).toBe('3');
   });
 });
+
+describe('formatDecimal: the trim by hand writes what the regular expressions wrote', () => {
+  // The rule as it was first written, the reference for the faster trim.
+  const byRegex = (x: number): string => {
+    if (!Number.isFinite(x)) return '—';
+    const text = x
+      .toFixed(3)
+      .replace(/(\.\d*?)0+$/, '$1')
+      .replace(/\.$/, '');
+    return /^-0$/.test(text) ? '0' : text;
+  };
+
+  it('agrees on any double, huge and tiny ones included', () => {
+    fc.assert(fc.property(fc.double(), (x) => formatDecimal(x) === byRegex(x)));
+    for (const x of [0, -0, 1e21, -1e21, 1.5e30, 1e-7, -0.0005, 0.0005, 100, -100.5, 999.9995]) {
+      expect(formatDecimal(x), String(x)).toBe(byRegex(x));
+    }
+  });
+});

@@ -80,7 +80,6 @@ export class LiveMatrix {
 
   set(cells: readonly (readonly string[])[], options: MatrixTexOptions = {}): void {
     const key = `${cells.length}x${cells[0]?.length ?? 0}|${options.rowColors?.join() ?? ''}|${options.columnColors?.join() ?? ''}`;
-    const tex = bmatrix(cells, options);
     if (
       !texMode.naive &&
       key === this.layoutKey &&
@@ -95,14 +94,15 @@ export class LiveMatrix {
           this.writeCell(i, j, cell, options.rowColors?.[i] ?? options.columnColors?.[j]);
         }),
       );
+      // The TeX is built only for a change: most of a drag's frames leave most matrices alone.
       if (changed) {
-        if (this.annotation) this.annotation.textContent = tex;
+        if (this.annotation) this.annotation.textContent = bmatrix(cells, options);
         this.cells = cells.map((row) => [...row]);
       }
       return;
     }
     texStats.renders++;
-    renderTex(this.element, tex);
+    renderTex(this.element, bmatrix(cells, options));
     this.cells = cells.map((row) => [...row]);
     this.layoutKey = key;
     this.nodes = this.index(cells.length, cells[0]?.length ?? 0);
