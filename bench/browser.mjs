@@ -109,6 +109,26 @@ export async function openPage(browser, url, { bench = true } = {}) {
   return { page, context, errors };
 }
 
+/**
+ * The page's performance.now() step (5 µs when cross-origin isolated, 100 µs otherwise) and
+ * whether it is isolated: the resolution of every time the bench measures in the page.
+ */
+export async function pageTimer(page) {
+  return page.evaluate(() => {
+    let step = Infinity;
+    let last = performance.now();
+    for (let i = 0, seen = 0; i < 1e6 && seen < 20; i++) {
+      const t = performance.now();
+      if (t !== last) {
+        step = Math.min(step, t - last);
+        last = t;
+        seen++;
+      }
+    }
+    return { stepMs: step, crossOriginIsolated: window.crossOriginIsolated };
+  });
+}
+
 /** Input events a second that reached the page. */
 function moveRate(inputs) {
   if (inputs.length < 2) return NaN;
@@ -221,6 +241,7 @@ export async function dragRun(browser, base, { naive, moves, rate }) {
     if (!hooked)
       throw new Error('the page has no window.__curvesLabBench: is benchHooks imported?');
     const visible = await labVisibility(page);
+    const timer = await pageTimer(page);
     const box = await page.locator('[data-handle="P2"]').boundingBox();
     if (!box) throw new Error('no [data-handle="P2"] in the lab');
     const cx = box.x + box.width / 2;
@@ -257,6 +278,7 @@ export async function dragRun(browser, base, { naive, moves, rate }) {
     const longTasks = rec.longTasks.filter(([t]) => t >= rec.from && t <= rec.to);
     return {
       visible,
+      timer,
       samples,
       framesOver: late.filter((d) => d > 16.7).length,
       framesOverPeriod: late.filter((d) => d > FRAME_MS + RAF_JITTER_MS).length,

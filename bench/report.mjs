@@ -203,7 +203,8 @@ function dragRows(r, rows) {
   console.log(
     `Lab at 1280×800, ${d.movesPerRun} pointer moves of P2 sent at ${d.movesSentPerSec}/s ` +
       `(${d.movesPerSec.median.toFixed(0)}/s reached the page as separate events: the browser merges moves that wait for the same frame), ` +
-      `${d.runs} runs each; curve, plot and five matrices in view: ${d.matricesVisible ? 'yes' : 'NO'}.`,
+      `${d.runs} runs each; curve, plot and five matrices in view: ${d.matricesVisible ? 'yes' : 'NO'}; ` +
+      `the page's clock in steps of ${(d.timerStepMs * 1000).toFixed(0)} µs (cross-origin isolated: ${d.crossOriginIsolated ? 'yes' : 'NO'}).`,
   );
   rows.push(row('drag update (work), median', d.median, ms, `naive ${ms(n.median.median)}`));
   rows.push(row('drag update (work), p95', d.p95, ms, `naive ${ms(n.p95.median)}`));

@@ -3,6 +3,7 @@
 import { spawn } from 'node:child_process';
 import { createRequire } from 'node:module';
 import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
 import { build } from 'vite';
 
 const require = createRequire(import.meta.url);
@@ -35,7 +36,10 @@ export async function buildNodeBench(root, entry, outDir) {
   return join(outDir, 'node-math.mjs');
 }
 
-/** Starts `vite preview` of outDir on 127.0.0.1:port; resolves when it answers. */
+/**
+ * Starts `vite preview` of outDir on 127.0.0.1:port, cross-origin isolated
+ * (bench/vite.preview.config.mjs); resolves when it answers.
+ */
 export async function startPreview(root, outDir, port) {
   // Long URLs (1000 segments in `g`) need more than Node's default 16 kB of request header.
   const args = [
@@ -47,6 +51,8 @@ export async function startPreview(root, outDir, port) {
     '--port',
     String(port),
     '--strictPort',
+    '--config',
+    join(dirname(fileURLToPath(import.meta.url)), 'vite.preview.config.mjs'),
   ];
   args.push('--host', '127.0.0.1', '--bypass-lock', '--logLevel', 'warn');
   const child = spawn(process.execPath, args, { cwd: root, stdio: ['ignore', 'ignore', 'pipe'] });

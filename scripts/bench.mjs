@@ -106,6 +106,8 @@ try {
         cellWritesPerFrame: spread(runs.map((r) => r.cellUpdatesPerFrame)),
         movesPerSec: spread(runs.map((r) => r.movesPerSec)),
         matricesVisible: runs.every((r) => r.visible.allVisible),
+        timerStepMs: Math.max(...runs.map((r) => r.timer.stepMs)),
+        crossOriginIsolated: runs.every((r) => r.timer.crossOriginIsolated),
         pageErrors: runs.flatMap((r) => r.errors).slice(0, 5),
       };
     };
