@@ -1,7 +1,8 @@
 /**
  * One `vite build` makes every artefact of the static site (in `--outDir`):
  *
- * - the app (`index.html` + `assets/`) and its service worker (`sw.js`);
+ * - the app (`index.html` + `assets/`) and its service worker (`sw.js`), with
+ *   the URL's scene preloaded (scripts/vite-scene-preloads.mjs);
  * - `embed/curves-figure.js`: the `<curves-figure>` web component, one ES
  *   module, with KaTeX's woff2 fonts beside it in `embed/fonts/`;
  * - `embed.html` + `embed/curves-embed.js`: one figure for an iframe, as a
