@@ -1,7 +1,7 @@
 /**
- * The header's export actions: Embed, PNG, SVG and TeX (in colour or plain). On a wide
- * screen they are chips, TeX opening a small choice; on a phone (≤ 900 px) they sit in one
- * "Export" menu. Both are disclosures (a button with aria-expanded and the group it shows),
+ * The header's export actions: Embed, PNG, SVG, TeX (in colour or plain) and Print (the paper
+ * layout, print/livePrint.ts). On a wide screen they are chips, TeX opening a small choice; on
+ * a phone (≤ 900 px) they sit in one "Export" menu. Both are disclosures (a button with aria-expanded and the group it shows),
  * so they work by touch, by mouse and from the keyboard: Enter or Space opens, the arrow
  * keys move between the actions, Escape closes and returns to the button. An action that
  * cannot act says why: in its tooltip, in its accessible description, and in a notice
@@ -33,7 +33,7 @@ export interface ExportMenu {
   destroy(): void;
 }
 
-type Action = 'embed' | 'png' | 'svg' | 'tex' | 'tex-color' | 'tex-plain';
+type Action = 'embed' | 'png' | 'svg' | 'tex' | 'tex-color' | 'tex-plain' | 'print';
 
 let menuCounter = 0;
 
@@ -62,7 +62,15 @@ function reasons(
 ): Record<Action, string | undefined> {
   if (state === 'loading' || state === 'failed') {
     const why = state === 'loading' ? 'The scene is still loading.' : 'The scene did not load.';
-    return { embed: why, png: why, svg: why, tex: why, 'tex-color': why, 'tex-plain': why };
+    return {
+      embed: why,
+      png: why,
+      svg: why,
+      tex: why,
+      'tex-color': why,
+      'tex-plain': why,
+      print: why,
+    };
   }
   if (state === 'contents') {
     const picture = 'The contents have no figure to export: open a scene first.';
@@ -74,6 +82,7 @@ function reasons(
       tex,
       'tex-color': tex,
       'tex-plain': tex,
+      print: 'The contents have no paper layout: open a scene to print it.',
     };
   }
   const picture = hasFigureParts(state.root)
@@ -82,7 +91,15 @@ function reasons(
   const tex = hasTexSources(state.root)
     ? undefined
     : 'This scene shows no matrices, so there is no TeX to export.';
-  return { embed: undefined, png: picture, svg: picture, tex, 'tex-color': tex, 'tex-plain': tex };
+  return {
+    embed: undefined,
+    png: picture,
+    svg: picture,
+    tex,
+    'tex-color': tex,
+    'tex-plain': tex,
+    print: undefined,
+  };
 }
 
 /**
@@ -143,9 +160,89 @@ function disclosure(
   return { close };
 }
 
-export function createExportMenu(options: ExportMenuOptions): ExportMenu {
-  const disposer = new Disposer();
-  const id = `export-${++menuCounter}`;
+/** The one "Export" button a phone shows instead of the chips, opening `actionsId`. */
+function exportToggle(actionsId: string): HTMLButtonElement {
+  return h(
+    'button',
+    {
+      type: 'button',
+      class: 'chip export-toggle',
+      'aria-expanded': 'false',
+      'aria-controls': actionsId,
+      'aria-label': 'Export',
+    },
+    // The word where there is room for it; on the narrowest screens only "⋯".
+    h('span', { class: 'export-toggle-word', text: 'Export' }),
+    h('span', { class: 'caret', 'aria-hidden': 'true', text: '▾' }),
+    h('span', { class: 'export-toggle-icon', 'aria-hidden': 'true', text: '⋯' }),
+  );
+}
+
+/**
+ * An action that cannot act says why (`reason`): in its tooltip, in its accessible description
+ * (a span in `why` with `descriptionId`) and in its own words; one that can shows its title.
+ */
+function markBlocked(
+  button: HTMLButtonElement,
+  action: Action,
+  reason: string | undefined,
+  why: HTMLElement,
+  descriptionId: string,
+): void {
+  button.querySelector('.export-why')!.textContent = reason ?? '';
+  if (reason) {
+    // aria-disabled, not disabled: the button stays focusable, so its reason can be read.
+    button.setAttribute('aria-disabled', 'true');
+    why.append(h('span', { id: descriptionId, text: reason }));
+    button.setAttribute('aria-describedby', descriptionId);
+    button.title = reason;
+  } else {
+    button.removeAttribute('aria-disabled');
+    button.removeAttribute('aria-describedby');
+    const title = TITLES[action];
+    if (title) button.title = title;
+    else button.removeAttribute('title');
+  }
+}
+
+/** PNG, SVG or TeX of `target` through the export module `m`, and what became of it, said. */
+async function exportFile(
+  m: typeof import('./export'),
+  target: ExportTarget,
+  action: Action,
+  notify: ExportMenuOptions['notify'],
+): Promise<void> {
+  const scene = { id: target.id, title: target.title };
+  if (action === 'png' || action === 'svg') {
+    const done =
+      action === 'png'
+        ? await m.downloadScenePng(target.root, scene)
+        : m.downloadSceneSvg(target.root, scene);
+    if (!done) notify(['The figure is hidden: open its panel to export it.']);
+    return;
+  }
+  const colors = action === 'tex-plain' ? 'plain' : 'color';
+  const comments = [`Curves Lab — ${target.title}`, `Live: ${target.url()}`];
+  const how = await m.copySceneTex(target.root, scene, colors, comments);
+  if (how === 'none') return;
+  const what =
+    colors === 'plain'
+      ? 'LaTeX, plain (it needs amsmath)'
+      : 'LaTeX in colour (it needs amsmath and xcolor)';
+  notify([
+    how === 'copied'
+      ? `The matrices are on the clipboard as ${what}.`
+      : `The matrices were saved as a .tex file: ${what}.`,
+  ]);
+}
+
+/** The menu's chips: one button per action, the TeX pair in a group of its own. */
+function exportActions(id: string): {
+  buttons: Record<Action, HTMLButtonElement>;
+  texMenu: HTMLElement;
+  texChoices: HTMLElement;
+  actions: HTMLElement;
+} {
   const buttons: Record<Action, HTMLButtonElement> = {
     embed: actionButton('embed', 'Embed', 'Embed in a course page…', 'Embed in a course page'),
     png: actionButton('png', 'PNG', 'Download PNG image', 'Download PNG image of the figure'),
@@ -158,6 +255,7 @@ export function createExportMenu(options: ExportMenuOptions): ExportMenu {
       'Copy TeX in colour (xcolor)',
     ),
     'tex-plain': actionButton('tex-plain', 'Copy TeX, plain', 'Copy TeX, plain', 'Copy TeX, plain'),
+    print: actionButton('print', 'Print', 'Print (paper layout)', 'Print the paper layout'),
   };
   buttons.tex.classList.add('tex-toggle');
   buttons.tex.setAttribute('aria-controls', `${id}-tex`);
@@ -177,21 +275,47 @@ export function createExportMenu(options: ExportMenuOptions): ExportMenu {
     buttons.png,
     buttons.svg,
     texMenu,
+    buttons.print,
   );
-  const toggle = h(
-    'button',
-    {
-      type: 'button',
-      class: 'chip export-toggle',
-      'aria-expanded': 'false',
-      'aria-controls': `${id}-actions`,
-      'aria-label': 'Export',
+  return { buttons, texMenu, texChoices, actions };
+}
+
+type LivePrint = typeof import('./print/livePrint');
+
+/**
+ * Printing is composed on `beforeprint`, which cannot wait for code to arrive: its chunk is
+ * fetched once the first scene has been shown a while (the browser's menu and a phone's share
+ * sheet print too), and at once by the Print action.
+ */
+function printLoader(
+  disposer: Disposer,
+  current: () => ExportTarget | undefined,
+): { load(): Promise<LivePrint>; prefetch(): void } {
+  let printing: Promise<LivePrint> | undefined;
+  const load = (): Promise<LivePrint> =>
+    (printing ??= import('./print/livePrint').then((m) => {
+      m.installLivePrint(current);
+      return m;
+    }));
+  let printTimer = 0;
+  disposer.add(() => window.clearTimeout(printTimer));
+  return {
+    load,
+    prefetch() {
+      if (printing || printTimer) return;
+      printTimer = window.setTimeout(() => {
+        const idle = window.requestIdleCallback ?? ((fn: () => void) => window.setTimeout(fn, 0));
+        idle(() => void load());
+      }, PRINT_PREFETCH_MS);
     },
-    // The word where there is room for it; on the narrowest screens only "⋯".
-    h('span', { class: 'export-toggle-word', text: 'Export' }),
-    h('span', { class: 'caret', 'aria-hidden': 'true', text: '▾' }),
-    h('span', { class: 'export-toggle-icon', 'aria-hidden': 'true', text: '⋯' }),
-  );
+  };
+}
+
+export function createExportMenu(options: ExportMenuOptions): ExportMenu {
+  const disposer = new Disposer();
+  const id = `export-${++menuCounter}`;
+  const { buttons, texMenu, texChoices, actions } = exportActions(id);
+  const toggle = exportToggle(`${id}-actions`);
   // The reasons a disabled action gives: its accessible description.
   const why = h('div', { class: 'visually-hidden' });
   const element = h('div', { class: 'export-menu' }, toggle, actions, why);
@@ -206,28 +330,15 @@ export function createExportMenu(options: ExportMenuOptions): ExportMenu {
 
   function show(next: typeof state): void {
     state = next;
+    if (typeof next !== 'string') printing.prefetch();
     blocked = reasons(next);
     why.replaceChildren();
-    for (const [action, button] of Object.entries(buttons) as [Action, HTMLButtonElement][]) {
-      const reason = blocked[action];
-      const descriptionId = `${id}-why-${action}`;
-      button.querySelector('.export-why')!.textContent = reason ?? '';
-      if (reason) {
-        // aria-disabled, not disabled: the button stays focusable, so its reason can be read.
-        button.setAttribute('aria-disabled', 'true');
-        why.append(h('span', { id: descriptionId, text: reason }));
-        button.setAttribute('aria-describedby', descriptionId);
-        button.title = reason;
-      } else {
-        button.removeAttribute('aria-disabled');
-        button.removeAttribute('aria-describedby');
-        const title = TITLES[action];
-        if (title) button.title = title;
-        else button.removeAttribute('title');
-      }
-    }
+    for (const [action, button] of Object.entries(buttons) as [Action, HTMLButtonElement][])
+      markBlocked(button, action, blocked[action], why, `${id}-why-${action}`);
     if (blocked.tex) tex.close();
   }
+
+  const printing = printLoader(disposer, () => (typeof state === 'string' ? undefined : state));
 
   async function act(action: Action): Promise<void> {
     const target = state;
@@ -236,29 +347,12 @@ export function createExportMenu(options: ExportMenuOptions): ExportMenu {
       options.onEmbed(target);
       return;
     }
-    const m = await import('./export');
-    const scene = { id: target.id, title: target.title };
-    if (action === 'png' || action === 'svg') {
-      const done =
-        action === 'png'
-          ? await m.downloadScenePng(target.root, scene)
-          : m.downloadSceneSvg(target.root, scene);
-      if (!done) options.notify(['The figure is hidden: open its panel to export it.']);
+    if (action === 'print') {
+      await (await printing.load()).printComposed(target);
       return;
     }
-    const colors = action === 'tex-plain' ? 'plain' : 'color';
-    const comments = [`Curves Lab — ${target.title}`, `Live: ${target.url()}`];
-    const how = await m.copySceneTex(target.root, scene, colors, comments);
-    if (how === 'none') return;
-    const what =
-      colors === 'plain'
-        ? 'LaTeX, plain (it needs amsmath)'
-        : 'LaTeX in colour (it needs amsmath and xcolor)';
-    options.notify([
-      how === 'copied'
-        ? `The matrices are on the clipboard as ${what}.`
-        : `The matrices were saved as a .tex file: ${what}.`,
-    ]);
+    const m = await import('./export');
+    await exportFile(m, target, action, options.notify);
   }
 
   for (const [action, button] of Object.entries(buttons) as [Action, HTMLButtonElement][]) {
@@ -294,4 +388,8 @@ const TITLES: Partial<Record<Action, string>> = {
   tex: 'The matrices as LaTeX, in colour or plain',
   'tex-color': 'LaTeX with the colours of the page: needs amsmath and xcolor',
   'tex-plain': 'LaTeX without colour: needs amsmath only',
+  print: 'Print this scene as paper: vector figures, the matrices, a QR code to this state',
 };
+
+/** How long a scene is shown before the print code is fetched (after the first render's work). */
+const PRINT_PREFETCH_MS = 2500;

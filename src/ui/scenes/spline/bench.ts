@@ -1,14 +1,16 @@
 /**
- * The lofting bench: the strip through the ducks on a plane, each duck a handle to drag or
- * move by keys, the chosen duck ringed with the strip's velocity there.
+ * The lofting bench: the strip through the ducks on a plane (drawn by
+ * render/pictures/splineStrip.ts), each duck a handle to drag or move by keys, the chosen duck
+ * ringed with the strip's velocity there.
  */
 import type { Matrix, Vec2 } from '../../../math';
 import { evaluate, formatPoint, velocity } from '../../../math';
-import type { Camera } from '../../../render/camera';
-import { boundsOf, worldToScreen } from '../../../render/camera';
-import type { Theme } from '../../../render/palette';
-import type { Pen } from '../../../render/pen';
-import { drawArrow } from '../../../render/shapes';
+import { boundsOf } from '../../../render/camera';
+import {
+  createStripPainter,
+  drawChosenDuck,
+  duckColors,
+} from '../../../render/pictures/splineStrip';
 import type { FigureTheme } from '../../kit/figureTheme';
 import type { Store } from '../../kit/store';
 import { createPlane } from '../../parts/plane';
@@ -16,11 +18,6 @@ import type { Plane, PlaneHandle } from '../../parts/plane';
 import type { SplineState } from './ducks';
 import { duckLabel } from './ducks';
 import { duckSides, fmtVector } from './readout';
-import { createStripPainter } from './strip';
-
-/** Okabe–Ito blue and vermilion; their lighter kin on a dark page. */
-const duckColor = (dark: boolean): string => (dark ? '#56B4E9' : '#0072B2');
-const selectedColor = (dark: boolean): string => (dark ? '#E69F00' : '#D55E00');
 
 /** Up to this many ducks, the text alternative names each one. */
 const DESCRIBED_DUCKS = 12;
@@ -40,34 +37,12 @@ function describeSpline(s: SplineState, pieces: readonly Matrix[]): string {
   return `Natural cubic spline through ${n} ducks${list}. At duck ${duckLabel(s.selected)}, ${where}: Q = ${q}, Q′ = ${v}, Q″ = ${a}.`;
 }
 
-/** The chosen duck's ring, and the strip's velocity there. */
-function drawChosenDuck(
-  pen: Pen,
-  cam: Camera,
-  th: Theme,
-  s: SplineState,
-  ps: readonly Matrix[],
-): void {
-  const duck = s.ducks[s.selected];
-  if (!duck) return;
-  const k = th.strokeScale;
-  const [x, y] = worldToScreen(cam, duck[0], duck[1]);
-  pen.save();
-  pen.strokeStyle = selectedColor(th.dark);
-  pen.lineWidth = 2.5 * k;
-  pen.beginPath();
-  pen.arc(x, y, 13 * Math.sqrt(k) + 3, 0, Math.PI * 2);
-  pen.stroke();
-  pen.restore();
-  // The strip's velocity at the chosen duck (a third of it, as the curve view draws R).
-  const c = ps[s.selected] ?? ps[s.selected - 1];
-  if (c) {
-    const v = velocity(c, ps[s.selected] ? 0 : 1);
-    const tip = worldToScreen(cam, duck[0] + (v[0] ?? 0) / 3, duck[1] + (v[1] ?? 0) / 3);
-    // A halo keeps the arrow readable where it lies along the wood.
-    drawArrow(pen, [x, y], tip, th.background, 5 * k);
-    drawArrow(pen, [x, y], tip, th.velocity, 2.5 * k);
-  }
+/** The strip's velocity Q′ at duck i: where piece i starts, or the last piece ends. */
+function velocityAt(pieces: readonly Matrix[], i: number): Vec2 | undefined {
+  const c = pieces[i] ?? pieces[i - 1];
+  if (!c) return undefined;
+  const v = velocity(c, pieces[i] ? 0 : 1);
+  return [v[0] ?? 0, v[1] ?? 0];
 }
 
 export interface Bench {
@@ -94,10 +69,10 @@ export function createBench(
       const s = store.get();
       if (s !== handlesOf) {
         handlesOf = s;
-        const dark = theme.current().dark;
+        const colors = duckColors(theme.current());
         handles = s.ducks.map((d, i) => {
           const label = duckLabel(i);
-          const color = i === s.selected ? selectedColor(dark) : duckColor(dark);
+          const color = i === s.selected ? colors.chosen : colors.duck;
           const cached = handleCache.get(d);
           if (cached && cached.label === label && cached.color === color) return cached;
           const fresh = {
@@ -127,7 +102,8 @@ export function createBench(
       const s = store.get();
       const ps = piecesFor(s.ducks);
       painter.draw(pen, cam, th, ps, s.ducks, s.comb);
-      drawChosenDuck(pen, cam, th, s, ps);
+      const duck = s.ducks[s.selected];
+      if (duck) drawChosenDuck(pen, cam, th, duck, velocityAt(ps, s.selected));
     },
     describe: () => describeSpline(store.get(), piecesFor(store.get().ducks)),
     fitPoints() {

@@ -3,8 +3,8 @@
  * bottom band of its panel, where its curves are not — the top right as a rule, else further
  * left along the top (clear of the title), then along the bottom.
  */
-import type { Box } from '../../../render/labelPlacement';
-import type { ChainCurves } from './chainCurves';
+import type { Box } from '../labelPlacement';
+import type { ChainSamples } from '../pictures/chain';
 
 const value = new Float64Array(2);
 const other = new Float64Array(2);
@@ -53,7 +53,7 @@ export function placeVerdict(
  * it: x, y, the speed in the velocity panel, a joint's dashed line and its jump.
  */
 export function curvePixelsIn(
-  curves: ChainCurves,
+  curves: ChainSamples,
   box: Box,
   plot: {
     n: number;

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import type { Box } from '../../src/render/labelPlacement';
-import { placeVerdict } from '../../src/ui/scenes/continuity/verdictPlace';
+import { placeVerdict } from '../../src/render/plots/verdictPlace';
 
 const panel = { x0: 50, x1: 550, y0: 10, y1: 110 };
 
