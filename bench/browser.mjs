@@ -3,6 +3,7 @@
 // input events, store flushes, frames and long tasks with performance.now().
 import { chromium } from '@playwright/test';
 import { chromiumArgs } from '../scripts/chromium-args.mjs';
+import { worstInteraction } from './interactions.mjs';
 import { quantile } from './stats.mjs';
 
 export { chromiumArgs };
@@ -25,7 +26,7 @@ export async function launch(executablePath) {
 
 /** Runs in the page before the app: the recorder. Kept free of outside references. */
 function recorder() {
-  const rec = { inputs: [], flushes: [], callbacks: [], frames: [], longTasks: [] };
+  const rec = { inputs: [], flushes: [], callbacks: [], frames: [], longTasks: [], events: [] };
   window.__benchRec = rec;
   // Every animation-frame callback's frame time and end: a frame's work may go on after the
   // store's flush (a figure that draws in its own callback).
@@ -63,6 +64,17 @@ function recorder() {
     // No long-task timing in this browser: the count stays 0 and the bench says so.
     rec.noLongTasks = true;
   }
+  // Event Timing: each input event's time from its timeStamp to the next paint after its
+  // handlers; the lowest threshold the API allows (16 ms, durations in steps of 8 ms).
+  try {
+    new PerformanceObserver((list) => {
+      for (const e of list.getEntries()) {
+        rec.events.push([e.name, e.interactionId ?? 0, e.startTime, e.duration]);
+      }
+    }).observe({ type: 'event', durationThreshold: 16, buffered: true });
+  } catch {
+    rec.noEventTiming = true;
+  }
   let api;
   Object.defineProperty(window, '__curvesLabBench', {
     configurable: true,
@@ -85,7 +97,7 @@ function recorder() {
   };
 }
 
-async function openPage(browser, url, { bench = true } = {}) {
+export async function openPage(browser, url, { bench = true } = {}) {
   const context = await browser.newContext({ viewport: VIEWPORT, deviceScaleFactor: 1 });
   const page = await context.newPage();
   const errors = [];
@@ -95,6 +107,26 @@ async function openPage(browser, url, { bench = true } = {}) {
   await page.goto(url);
   await page.waitForSelector('html[data-ready="true"]', { timeout: 60_000 });
   return { page, context, errors };
+}
+
+/**
+ * The page's performance.now() step (5 µs when cross-origin isolated, 100 µs otherwise) and
+ * whether it is isolated: the resolution of every time the bench measures in the page.
+ */
+export async function pageTimer(page) {
+  return page.evaluate(() => {
+    let step = Infinity;
+    let last = performance.now();
+    for (let i = 0, seen = 0; i < 1e6 && seen < 20; i++) {
+      const t = performance.now();
+      if (t !== last) {
+        step = Math.min(step, t - last);
+        last = t;
+        seen++;
+      }
+    }
+    return { stepMs: step, crossOriginIsolated: window.crossOriginIsolated };
+  });
 }
 
 /** Input events a second that reached the page. */
@@ -176,10 +208,10 @@ async function labVisibility(page) {
 
 /**
  * `moves` pointer moves at `rate` a second along a loop of 140 × 100 px that starts and ends at
- * (cx, cy), once every 2.5 s: sent on the clock, not after the previous one is acknowledged, as a
- * real mouse does (the browser keeps their order).
+ * `at`, once every 2.5 s; the button is held by the caller. Sent on the clock, not after the
+ * previous one is acknowledged, as a real mouse does; the browser keeps their order.
  */
-async function loopMoves(page, cx, cy, moves, rate) {
+export async function dragLoop(page, at, { moves, rate }) {
   const interval = 1000 / rate;
   const t0 = Date.now();
   const sent = [];
@@ -187,7 +219,7 @@ async function loopMoves(page, cx, cy, moves, rate) {
     const wait = t0 + i * interval - Date.now();
     if (wait > 1) await sleep(wait);
     const a = (2 * Math.PI * i) / (2.5 * rate);
-    sent.push(page.mouse.move(cx + 70 * Math.sin(a), cy + 50 * (1 - Math.cos(a))));
+    sent.push(page.mouse.move(at.x + 70 * Math.sin(a), at.y + 50 * (1 - Math.cos(a))));
   }
   await Promise.all(sent);
 }
@@ -209,6 +241,7 @@ export async function dragRun(browser, base, { naive, moves, rate }) {
     if (!hooked)
       throw new Error('the page has no window.__curvesLabBench: is benchHooks imported?');
     const visible = await labVisibility(page);
+    const timer = await pageTimer(page);
     const box = await page.locator('[data-handle="P2"]').boundingBox();
     if (!box) throw new Error('no [data-handle="P2"] in the lab');
     const cx = box.x + box.width / 2;
@@ -222,7 +255,7 @@ export async function dragRun(browser, base, { naive, moves, rate }) {
     }));
     await page.mouse.down();
     await page.evaluate(() => window.__benchRec.startFrames());
-    await loopMoves(page, cx, cy, moves, rate);
+    await dragLoop(page, { x: cx, y: cy }, { moves, rate });
     await sleep(100);
     await page.mouse.up();
     const rec = await page.evaluate((b) => {
@@ -245,6 +278,7 @@ export async function dragRun(browser, base, { naive, moves, rate }) {
     const longTasks = rec.longTasks.filter(([t]) => t >= rec.from && t <= rec.to);
     return {
       visible,
+      timer,
       samples,
       framesOver: late.filter((d) => d > 16.7).length,
       framesOverPeriod: late.filter((d) => d > FRAME_MS + RAF_JITTER_MS).length,
@@ -287,6 +321,18 @@ export async function startupRun(browser, base, path) {
       () => performance.getEntriesByName('first-contentful-paint')[0]?.startTime ?? NaN,
     );
     return { ms, fcp, requests };
+  } finally {
+    await context.close();
+  }
+}
+
+/** The scenes the built app lists in its scene menu (src/ui/scenes/catalog.ts), in order. */
+export async function sceneIds(browser, base) {
+  const { page, context } = await openPage(browser, base, { bench: false });
+  try {
+    return await page.$$eval('.scene-select option', (options) =>
+      options.map((o) => o.value).filter((v) => v !== ''),
+    );
   } finally {
     await context.close();
   }
@@ -440,7 +486,7 @@ export async function spaceDragRun(browser, base, { gesture, moves, rate }) {
     const from = await page.evaluate(() => performance.now());
     await page.mouse.down();
     await page.evaluate(() => window.__benchRec.startFrames());
-    await loopMoves(page, cx, cy, moves, rate);
+    await dragLoop(page, { x: cx, y: cy }, { moves, rate });
     await sleep(100);
     await page.mouse.up();
     const rec = await page.evaluate(() => {
@@ -460,6 +506,52 @@ export async function spaceDragRun(browser, base, { gesture, moves, rate }) {
       frameCount: late.length,
       longestFrame: late.length ? Math.max(...late) : NaN,
       movesPerSec: moveRate(rec.inputs.filter(([t]) => t >= from && t <= rec.to)),
+      errors,
+    };
+  } finally {
+    await context.close();
+  }
+}
+
+/**
+ * Interaction to next paint in the lab (Event Timing, bench/interactions.mjs): a drag of P2
+ * (two seconds of moves at 60 a second; its interaction is the pointerdown and pointerup), then
+ * `switches` basis switches from the keyboard (the basis menu focused, ↓ or ↑), each left to
+ * paint before the next. Returns the drag's latency and the worst switch's.
+ */
+export async function interactionRun(browser, base, { switches = 3 } = {}) {
+  const { page, context, errors } = await openPage(browser, `${base}?scene=lab&bench=1`);
+  try {
+    if (await page.evaluate(() => window.__benchRec.noEventTiming)) {
+      return { ok: false, why: 'no Event Timing in this browser' };
+    }
+    const box = await page.locator('[data-handle="P2"]').boundingBox();
+    if (!box) throw new Error('no [data-handle="P2"] in the lab');
+    const cx = box.x + box.width / 2;
+    const cy = box.y + box.height / 2;
+    await page.mouse.move(cx, cy);
+    await sleep(100);
+    const dragFrom = await page.evaluate(() => performance.now());
+    await page.mouse.down();
+    await dragLoop(page, { x: cx, y: cy }, { moves: 120, rate: 60 });
+    await page.mouse.up();
+    await sleep(300);
+    const switchFrom = await page.evaluate(() => performance.now());
+    await page.focus('#lab-basis');
+    const bases = [];
+    for (let i = 0; i < switches; i++) {
+      await page.keyboard.press(i % 2 === 0 ? 'ArrowDown' : 'ArrowUp');
+      await sleep(400);
+      bases.push(await page.$eval('#lab-basis', (s) => s.value));
+    }
+    // Event Timing reports an entry after its paint: let the last one arrive.
+    await sleep(300);
+    const events = await page.evaluate(() => window.__benchRec.events);
+    return {
+      ok: true,
+      drag: worstInteraction(events, 'pointerdown', dragFrom, switchFrom),
+      basis: worstInteraction(events, 'keydown', switchFrom),
+      bases,
       errors,
     };
   } finally {
