@@ -5,6 +5,7 @@
  */
 import type { Page } from '@playwright/test';
 import { expect, openApp, readMatrix, readNumbers, sharedPageTest as test } from './fixtures';
+import { SCENE_ORDER } from './sceneOrder';
 
 const BEZIER_ARCH = 'scene=lab&basis=bezier&g=0,0;1,3;4,3;5,0&t=0.25';
 const M_H = [
@@ -266,7 +267,7 @@ test('summary: reveal an answer with Enter; lecture navigation by arrows, clicke
   await page.keyboard.press('ArrowRight');
   await at('representations');
   await page.keyboard.press('PageDown');
-  await at('cubic');
+  await at(SCENE_ORDER[2]);
   await page.keyboard.press('PageUp');
   await at('representations');
   await page.keyboard.press('ArrowLeft');

@@ -13,6 +13,7 @@ import {
   sharedPageTest,
   test,
 } from './fixtures';
+import { SCENE_ORDER } from './sceneOrder';
 
 type Mat = number[][];
 
@@ -606,9 +607,7 @@ test.describe('URL robustness', () => {
     const ids = await page
       .locator('.card')
       .evaluateAll((cards) => cards.map((c) => c.getAttribute('data-scene')));
-    expect(ids[0]).toBe('spline');
-    expect(ids.at(-1)).toBe('lab');
-    expect(ids).toHaveLength(12);
+    expect(ids).toEqual([...SCENE_ORDER]);
     // The lab is one click away and opens with its defaults.
     await page.getByRole('link', { name: 'Open the lab' }).click();
     await expect(page.locator('.scene-host')).toHaveAttribute('data-scene', 'lab');
