@@ -65,7 +65,7 @@ function fillLegend(legend: HTMLElement, id: BasisId, colors: readonly string[])
 
 /** The plot's part of the page: its title, the canvas with its t cursor, the legend. */
 function plotElements() {
-  const title = h('h3', { class: 'part-title' });
+  const title = h('h2', { class: 'part-title' });
   const canvas = h('canvas', { class: 'plot-canvas', 'aria-hidden': 'true' });
   const cursor = plotCursor('t on the blending plot', 1);
   const stage = h('div', { class: 'plot-stage' }, canvas, cursor);

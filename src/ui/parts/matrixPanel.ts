@@ -78,7 +78,7 @@ function panelView() {
   const element = h(
     'section',
     { class: 'part matrix-panel', 'aria-label': 'Matrices of Q(t) = T · M · G' },
-    h('h3', { class: 'visually-hidden', text: 'The matrices, live' }),
+    h('h2', { class: 'visually-hidden', text: 'The matrices, live' }),
     row,
   );
   return { element, captions, f, rowLabels, lhs };

@@ -33,7 +33,7 @@ export function createBasisDerivation(): HTMLElement {
     'section',
     { class: 'part basis-derivation', 'aria-label': 'The Bezier basis matrix, derived' },
     appendTexText(
-      h('h3', { class: 'part-title' }),
+      h('h2', { class: 'part-title' }),
       'The Bezier basis matrix, derived: $\\mathbf{M}_b = \\mathbf{M}_h\\,\\mathbf{M}_{hb}$',
     ),
     steps,

@@ -90,7 +90,7 @@ function casteljauNote(): HTMLElement {
 
 export function createCasteljauPanel(store: Store<CurveFigureState>): CasteljauPanel {
   const disposer = new Disposer();
-  const title = h('h3', { class: 'part-title' });
+  const title = h('h2', { class: 'part-title' });
   const { list, outputs } = levelsList();
   const element = h(
     'section',

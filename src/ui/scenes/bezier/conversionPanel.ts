@@ -90,7 +90,7 @@ export function createConversionPanel(store: Store<CurveFigureState>): Conversio
     'section',
     { class: 'part conversion-panel', 'aria-label': 'Hermite geometry from the Bezier points' },
     appendTexText(
-      h('h3', { class: 'part-title' }),
+      h('h2', { class: 'part-title' }),
       'The tangents the points imply, and $\\mathbf{G}_h = \\mathbf{M}_{hb}\\,\\mathbf{G}_b$',
     ),
     tangentLines[0]!.el,
