@@ -105,22 +105,39 @@ export function derive(state: CurveFigureState): CurveDerived {
   return value;
 }
 
-/** A draggable handle: where it is drawn, and how a new position changes G. */
-export interface Handle {
+/** A draggable handle: where it is drawn, and for a tangent the endpoint it belongs to. */
+export interface HandleAt<V> {
   readonly row: number;
   readonly label: string;
   readonly role: 'point' | 'tangent';
   /** Where the handle sits (world). */
-  readonly position: Vec2;
+  readonly position: V;
   /** For a tangent: the endpoint it belongs to. */
-  readonly anchor?: Vec2;
+  readonly anchor?: V;
 }
+
+/** A handle in the plane. */
+export type Handle = HandleAt<Vec2>;
+
+/** The vector operations the handles need: the plane's (vector.ts) or space's (vector3.ts). */
+export interface HandleVectors<V> {
+  add(a: V, b: V): V;
+  sub(a: V, b: V): V;
+  scale(v: V, s: number): V;
+}
+
+const PLANE: HandleVectors<Vec2> = { add, sub, scale };
 
 /**
  * Tangent handles sit at a third of the tangent, where Bezier puts its control
  * points: P1 + R1/3 is P2 and P4 − R4/3 is P3 (R1 = 3(P2 − P1), R4 = 3(P4 − P3)).
+ * In the plane or in space alike: `v` does the vector sums.
  */
-export function handlesOf(id: BasisId, g: GeometryVector): Handle[] {
+export function handlesIn<V>(
+  v: HandleVectors<V>,
+  id: BasisId,
+  g: readonly [V, V, V, V],
+): HandleAt<V>[] {
   const b = basis(id);
   if (id === 'hermite') {
     const [p1, p4, r1, r4] = g;
@@ -131,14 +148,14 @@ export function handlesOf(id: BasisId, g: GeometryVector): Handle[] {
         row: 2,
         label: b.labels[2],
         role: 'tangent',
-        position: add(p1, scale(r1, 1 / 3)),
+        position: v.add(p1, v.scale(r1, 1 / 3)),
         anchor: p1,
       },
       {
         row: 3,
         label: b.labels[3],
         role: 'tangent',
-        position: sub(p4, scale(r4, 1 / 3)),
+        position: v.sub(p4, v.scale(r4, 1 / 3)),
         anchor: p4,
       },
     ];
@@ -151,14 +168,27 @@ export function handlesOf(id: BasisId, g: GeometryVector): Handle[] {
   }));
 }
 
-/** The geometry after handle `row` is dragged to world point `to`. */
-export function moveHandle(id: BasisId, g: GeometryVector, row: number, to: Vec2): GeometryVector {
-  const next = g.slice() as Vec2[];
-  if (id === 'hermite' && row === 2) next[2] = scale(sub(to, g[0]), 3);
-  else if (id === 'hermite' && row === 3) next[3] = scale(sub(g[1], to), 3);
+/** The geometry after handle `row` is dragged to world point `to`, in the plane or in space. */
+export function moveHandleIn<V>(
+  v: HandleVectors<V>,
+  id: BasisId,
+  g: readonly [V, V, V, V],
+  row: number,
+  to: V,
+): readonly [V, V, V, V] {
+  const next = g.slice();
+  if (id === 'hermite' && row === 2) next[2] = v.scale(v.sub(to, g[0]), 3);
+  else if (id === 'hermite' && row === 3) next[3] = v.scale(v.sub(g[1], to), 3);
   else next[row] = to;
-  return next as unknown as GeometryVector;
+  return next as unknown as readonly [V, V, V, V];
 }
+
+/** The handles of G in the plane. */
+export const handlesOf = (id: BasisId, g: GeometryVector): Handle[] => handlesIn(PLANE, id, g);
+
+/** The plane's geometry after handle `row` is dragged to world point `to`. */
+export const moveHandle = (id: BasisId, g: GeometryVector, row: number, to: Vec2): GeometryVector =>
+  moveHandleIn(PLANE, id, g, row, to);
 
 /** The number a live message reads for a handle: the point, or the tangent vector itself. */
 export function handleValue(g: GeometryVector, row: number): Vec2 {

@@ -16,6 +16,8 @@ import {
   sub3,
   velocity,
 } from '../../math';
+import type { HandleAt, HandleVectors } from './curveState';
+import { handlesIn, moveHandleIn } from './curveState';
 
 /** What a 3D curve view reads of a state; a scene's state may hold more. */
 export interface SpaceCurveState {
@@ -26,63 +28,22 @@ export interface SpaceCurveState {
   readonly showVelocity?: boolean;
 }
 
-/** A draggable handle: where it is drawn, and for a tangent the endpoint it belongs to. */
-export interface SpaceCurveHandle {
-  readonly row: number;
-  readonly label: string;
-  readonly role: 'point' | 'tangent';
-  readonly position: Vec3;
-  readonly anchor?: Vec3;
-}
+/** A draggable handle in space. */
+export type SpaceCurveHandle = HandleAt<Vec3>;
 
-/**
- * The handles of G: four points, or for Hermite P1, P4 and the tangent tips at a third of each
- * tangent, where Bezier puts P2 and P3 (R1 = 3(P2 − P1), R4 = 3(P4 − P3)), as in the plane.
- */
-export function spaceHandlesOf(id: BasisId, g: GeometryVector3): SpaceCurveHandle[] {
-  const b = basis(id);
-  if (id === 'hermite') {
-    const [p1, p4, r1, r4] = g;
-    return [
-      { row: 0, label: b.labels[0], role: 'point', position: p1 },
-      { row: 1, label: b.labels[1], role: 'point', position: p4 },
-      {
-        row: 2,
-        label: b.labels[2],
-        role: 'tangent',
-        position: add3(p1, scale3(r1, 1 / 3)),
-        anchor: p1,
-      },
-      {
-        row: 3,
-        label: b.labels[3],
-        role: 'tangent',
-        position: sub3(p4, scale3(r4, 1 / 3)),
-        anchor: p4,
-      },
-    ];
-  }
-  return g.map((p, row) => ({
-    row,
-    label: b.labels[row] ?? `P${row + 1}`,
-    role: 'point' as const,
-    position: p,
-  }));
-}
+const SPACE: HandleVectors<Vec3> = { add: add3, sub: sub3, scale: scale3 };
+
+/** The handles of G, as in the plane (curveState.ts handlesIn). */
+export const spaceHandlesOf = (id: BasisId, g: GeometryVector3): SpaceCurveHandle[] =>
+  handlesIn(SPACE, id, g);
 
 /** G after handle `row` is moved to `to`. */
-export function moveSpaceHandle(
+export const moveSpaceHandle = (
   id: BasisId,
   g: GeometryVector3,
   row: number,
   to: Vec3,
-): GeometryVector3 {
-  const next = g.slice() as Vec3[];
-  if (id === 'hermite' && row === 2) next[2] = scale3(sub3(to, g[0]), 3);
-  else if (id === 'hermite' && row === 3) next[3] = scale3(sub3(g[1], to), 3);
-  else next[row] = to;
-  return next as unknown as GeometryVector3;
-}
+): GeometryVector3 => moveHandleIn(SPACE, id, g, row, to);
 
 export const SPACE_CURVE_SAMPLES = 201;
 
