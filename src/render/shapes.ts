@@ -147,6 +147,23 @@ function fillAndRing(pen: Pen, style: Pick<HandleStyle, 'color' | 'ring'>, r: nu
   pen.restore();
 }
 
+/** Where a halo's copies of a text stand, in steps of 1.5 px: the four sides, then the corners. */
+const HALO: readonly (readonly [number, number])[] = [
+  [-1, 0],
+  [1, 0],
+  [0, -1],
+  [0, 1],
+  [-1, -1],
+  [1, 1],
+  [-1, 1],
+  [1, -1],
+];
+
+/** The halo of a text at (x, y): the text filled around it in the pen's fill style. */
+export function fillHalo(pen: Pen, text: string, x: number, y: number): void {
+  for (const [ox, oy] of HALO) pen.fillText(text, x + ox * 1.5, y + oy * 1.5);
+}
+
 /** A text label with a halo so it stays readable over grid and curve. */
 export function haloText(
   pen: Pen,
@@ -162,18 +179,7 @@ export function haloText(
   pen.textAlign = 'left';
   pen.textBaseline = 'bottom';
   pen.fillStyle = halo;
-  for (const [ox, oy] of [
-    [-1, 0],
-    [1, 0],
-    [0, -1],
-    [0, 1],
-    [-1, -1],
-    [1, 1],
-    [-1, 1],
-    [1, -1],
-  ] as const) {
-    pen.fillText(text, x + ox * 1.5, y + oy * 1.5);
-  }
+  fillHalo(pen, text, x, y);
   pen.fillStyle = color;
   pen.fillText(text, x, y);
   pen.restore();

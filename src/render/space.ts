@@ -26,7 +26,7 @@ import { placeLabel } from './labelPlacement';
 import type { Theme } from './palette';
 import type { Pen } from './pen';
 import type { HandleShape, HandleStyle } from './shapes';
-import { drawArrow, drawHandle, drawMovingPoint, haloText } from './shapes';
+import { drawArrow, drawHandle, drawMovingPoint, fillHalo, haloText } from './shapes';
 
 /** Which view a picture is: the orbit camera's, or one of the draughtsman's. */
 export type SpaceViewKind = 'orbit' | DraughtsmanView;
@@ -459,20 +459,9 @@ export function markItem(frame: SpaceFrame, mark: SpaceMark, labels?: SpaceLabel
   };
 }
 
-const HALO: readonly (readonly [number, number])[] = [
-  [-1, 0],
-  [1, 0],
-  [0, -1],
-  [0, 1],
-  [-1, -1],
-  [1, 1],
-  [-1, 1],
-  [1, -1],
-];
-
 /**
  * Points' names, up and to the right of each as a rule (labelPlacement.ts keeps them inside the
- * view), with a halo in the background colour as shapes.ts haloText draws one — all in one font,
+ * view), with a halo in the background colour (shapes.ts fillHalo, as haloText draws one) — all in one font,
  * set once: a drag writes every name of every view on every frame, and each change of a
  * canvas's font is parsed anew.
  */
@@ -495,10 +484,7 @@ export function drawLabels(pen: Pen, frame: SpaceFrame, labels: readonly SpaceLa
   pen.textAlign = 'left';
   pen.textBaseline = 'bottom';
   pen.fillStyle = th.background;
-  labels.forEach((l, i) => {
-    const { x, y } = spots[i]!;
-    for (const [ox, oy] of HALO) pen.fillText(l.text, x + ox * 1.5, y + oy * 1.5);
-  });
+  labels.forEach((l, i) => fillHalo(pen, l.text, spots[i]!.x, spots[i]!.y));
   labels.forEach((l, i) => {
     pen.fillStyle = l.color;
     pen.fillText(l.text, spots[i]!.x, spots[i]!.y);
