@@ -5,11 +5,12 @@ import { recordingPen } from '../render/recordingPen';
 
 const cam = { centerX: 0, centerY: 0, scale: 40, width: 300, height: 200 };
 
-/** A screen context: a recording pen that also takes the calls of a blit. */
-function screen() {
+/** A screen context of `canvas`: a recording pen that also takes the calls of a blit. */
+function screen(canvas: Pick<HTMLCanvasElement, 'width' | 'height'>) {
   const pen = recordingPen() as ReturnType<typeof recordingPen> & Record<string, unknown>;
   const blits: unknown[] = [];
   Object.assign(pen, {
+    canvas,
     clearRect: () => undefined,
     setTransform: () => undefined,
     drawImage: (img: unknown) => blits.push(img),
@@ -20,7 +21,10 @@ function screen() {
 /** An OffscreenCanvas whose context records what is drawn into it. */
 class FakeOffscreen {
   static made = 0;
-  readonly context = Object.assign(recordingPen(), { setTransform: () => undefined });
+  readonly context = Object.assign(recordingPen(), {
+    setTransform: () => undefined,
+    clearRect: () => undefined,
+  });
   constructor(
     public width: number,
     public height: number,
@@ -48,20 +52,20 @@ describe('the plane’s grid cache', () => {
     FakeOffscreen.made = 0;
     const canvas = { width: 600, height: 400 } as HTMLCanvasElement;
     const cache = createGridCache(canvas, () => 2);
-    const first = screen();
+    const first = screen(canvas);
     cache.draw(first.pen, cam, LIGHT_THEME);
     expect(first.log.calls('stroke').length).toBeGreaterThan(0);
     expect(first.blits).toHaveLength(0);
     expect(FakeOffscreen.made).toBe(0);
 
-    const second = screen();
+    const second = screen(canvas);
     cache.draw(second.pen, cam, LIGHT_THEME);
     expect(FakeOffscreen.made).toBe(1);
     expect(second.log.calls('stroke')).toHaveLength(0);
     expect(second.blits).toHaveLength(1);
 
     // A drag frame: copied, not drawn again.
-    const third = screen();
+    const third = screen(canvas);
     cache.draw(third.pen, cam, LIGHT_THEME);
     expect(third.blits).toEqual(second.blits);
     const bitmap = second.blits[0] as FakeOffscreen;
@@ -69,7 +73,7 @@ describe('the plane’s grid cache', () => {
     expect(drawnInto).toBeGreaterThan(0);
 
     // Another camera is drawn straight once more; the bitmap stays as it was.
-    const panned = screen();
+    const panned = screen(canvas);
     cache.draw(panned.pen, { ...cam, centerX: 1 }, LIGHT_THEME);
     expect(panned.blits).toHaveLength(0);
     expect(bitmap.context.calls('stroke')).toHaveLength(drawnInto);
@@ -80,9 +84,10 @@ describe('the plane’s grid cache', () => {
 
   it('draws straight where there is no OffscreenCanvas, or no canvas pixels yet', () => {
     vi.stubGlobal('OffscreenCanvas', undefined);
-    const cache = createGridCache({ width: 600, height: 400 } as HTMLCanvasElement, () => 2);
+    const canvas = { width: 600, height: 400 } as HTMLCanvasElement;
+    const cache = createGridCache(canvas, () => 2);
     for (let i = 0; i < 3; i++) {
-      const s = screen();
+      const s = screen(canvas);
       cache.draw(s.pen, cam, LIGHT_THEME);
       expect(s.blits).toHaveLength(0);
       expect(s.log.calls('stroke').length).toBeGreaterThan(0);
