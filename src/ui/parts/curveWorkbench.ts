@@ -58,6 +58,52 @@ export function createBlendingPlots<S extends CurveFigureState>(
   };
 }
 
+/** A part of the workbench: its element, and what lets it go. */
+interface WorkbenchPart {
+  readonly element: HTMLElement;
+  destroy(): void;
+}
+
+/** The parts of a workbench, in the plane or in space (scenes/lab/spaceWorkbench.ts). */
+export interface WorkbenchParts {
+  readonly curve: WorkbenchPart;
+  readonly plots: BlendingPlots;
+  /** More of the side area, under the plots (the 3D lab's sentence on the weights). */
+  readonly side?: readonly HTMLElement[];
+  readonly table: WorkbenchPart;
+  readonly matrices: WorkbenchPart;
+  /** A class beside `lab-grid` (`lab-space`). */
+  readonly className?: string;
+}
+
+/** The parts laid out in the lab's grid, and one destroy for them all. */
+export function layOutWorkbench(parts: WorkbenchParts): {
+  readonly element: HTMLElement;
+  setCompare(on: boolean): void;
+  destroy(): void;
+} {
+  const { curve, plots, table, matrices } = parts;
+  const element = h(
+    'div',
+    { class: parts.className ? `lab-grid ${parts.className}` : 'lab-grid' },
+    h('div', { class: 'area-curve' }, curve.element),
+    h('div', { class: 'area-side' }, plots.element, ...(parts.side ?? [])),
+    h('div', { class: 'area-table' }, table.element),
+    h('div', { class: 'area-matrices' }, matrices.element),
+  );
+  return {
+    element,
+    setCompare: (on) => plots.setCompare(on),
+    destroy() {
+      curve.destroy();
+      plots.destroy();
+      matrices.destroy();
+      table.destroy();
+      element.remove();
+    },
+  };
+}
+
 export function createCurveWorkbench<S extends CurveFigureState>(
   store: Store<S>,
   theme: FigureTheme,
@@ -69,24 +115,5 @@ export function createCurveWorkbench<S extends CurveFigureState>(
   const plots = createBlendingPlots(store, theme);
   const matrices = createMatrixPanel(store, theme);
   const table = createGeometryTable(store);
-  const element = h(
-    'div',
-    { class: 'lab-grid' },
-    h('div', { class: 'area-curve' }, curve.element),
-    h('div', { class: 'area-side' }, plots.element),
-    h('div', { class: 'area-table' }, table.element),
-    h('div', { class: 'area-matrices' }, matrices.element),
-  );
-  return {
-    element,
-    curve,
-    setCompare: (on) => plots.setCompare(on),
-    destroy() {
-      curve.destroy();
-      plots.destroy();
-      matrices.destroy();
-      table.destroy();
-      element.remove();
-    },
-  };
+  return { ...layOutWorkbench({ curve, plots, table, matrices }), curve };
 }

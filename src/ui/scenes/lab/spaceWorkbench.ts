@@ -6,10 +6,9 @@
  */
 import { basis } from '../../../math';
 import type { FigureTheme } from '../../kit/figureTheme';
-import { h } from '../../kit/dom';
 import type { Store } from '../../kit/store';
 import { texParagraph } from '../../kit/texText';
-import { createBlendingPlots } from '../../parts/curveWorkbench';
+import { createBlendingPlots, layOutWorkbench } from '../../parts/curveWorkbench';
 import type { SpaceRows } from '../../parts/geometryTable';
 import { createGeometryTable } from '../../parts/geometryTable';
 import { createMatrixPanel } from '../../parts/matrixPanel';
@@ -67,24 +66,13 @@ export function createSpaceWorkbench(store: Store<LabState>, theme: FigureTheme)
     t: s.t,
   }));
   const table = createGeometryTable(store, SPACE_ROWS);
-  const element = h(
-    'div',
-    { class: 'lab-grid lab-space' },
-    h('div', { class: 'area-curve' }, curve.element),
-    h('div', { class: 'area-side' }, plots.element, sameWeights),
-    h('div', { class: 'area-table' }, table.element),
-    h('div', { class: 'area-matrices' }, matrices.element),
-  );
-  return {
-    element,
-    setCompare: (on) => plots.setCompare(on),
-    fit: () => curve.fit(),
-    destroy() {
-      curve.destroy();
-      plots.destroy();
-      matrices.destroy();
-      table.destroy();
-      element.remove();
-    },
-  };
+  const bench = layOutWorkbench({
+    curve,
+    plots,
+    side: [sameWeights],
+    table,
+    matrices,
+    className: 'lab-space',
+  });
+  return { ...bench, fit: () => curve.fit() };
 }
