@@ -27,6 +27,8 @@ export interface PlayOptions<S> extends Parameter<S> {
   readonly unit?: number;
   /** The button's name while paused: what Play will do. */
   readonly playLabel: string;
+  /** Its name while playing (default "Pause the moving point"). */
+  readonly pauseLabel?: string;
 }
 
 export interface Player {
@@ -82,7 +84,10 @@ export function createPlayer<S extends Playable>(store: Store<S>, options: PlayO
       shown = s.playing;
       button.textContent = s.playing ? 'Pause' : 'Play';
       button.setAttribute('aria-pressed', String(s.playing));
-      button.setAttribute('aria-label', s.playing ? 'Pause the moving point' : options.playLabel);
+      button.setAttribute(
+        'aria-label',
+        s.playing ? (options.pauseLabel ?? 'Pause the moving point') : options.playLabel,
+      );
     }
     if (s.playing && !frame) {
       last = 0;

@@ -9,41 +9,13 @@ import type { SceneBuilt, SceneKit } from '../../kit/scene';
 import { bindSliderKeys } from '../../kit/sliderKeys';
 import type { Store } from '../../kit/store';
 import { texParagraph } from '../../kit/texText';
+import { createPlayer } from '../../parts/player';
 import { createFramePanel } from './framePanel';
 import { createPathFigure } from './pathFigure';
 import type { PathsState } from './pathState';
 import { pathOf } from './pathState';
 import { RIDE_SECONDS } from './ride';
 import { createSpeedPanel } from './speedPanel';
-
-/** Plays the ride: the time runs at one loop per RIDE_SECONDS, round and round. */
-function createPlayer(store: Store<PathsState>, disposer: Disposer): void {
-  let frame = 0;
-  let last = 0;
-  const tick = (now: number): void => {
-    frame = 0;
-    const s = store.get();
-    if (!s.playing) return;
-    const dt = last ? Math.min(0.1, (now - last) / 1000) : 0;
-    last = now;
-    const at = (s.at + dt / RIDE_SECONDS) % 1;
-    store.set({ ...s, at: Math.round(at * 1e6) / 1e6 });
-    frame = requestAnimationFrame(tick);
-  };
-  disposer.add(
-    store.subscribe((s) => {
-      if (s.playing && !frame) {
-        last = 0;
-        frame = requestAnimationFrame(tick);
-      }
-    }),
-  );
-  disposer.add(() => cancelAnimationFrame(frame));
-  // A hidden tab stops the ride rather than jumping when it returns.
-  disposer.listen(document, 'visibilitychange', () => {
-    if (document.hidden && store.get().playing) store.set((s) => ({ ...s, playing: false }));
-  });
-}
 
 /** Play and the ride's time, in seconds of the loop. */
 function createTimeControl(store: Store<PathsState>, disposer: Disposer) {
@@ -57,24 +29,33 @@ function createTimeControl(store: Store<PathsState>, disposer: Disposer) {
     'aria-valuetext': '',
   });
   const output = h('output', { for: 'paths-time', class: 't-value paths-time-value' });
-  const play = h('button', { type: 'button', class: 'chip play', 'aria-pressed': 'false' });
+  // The one Play loop (parts/player.ts): one loop of the ride per RIDE_SECONDS, round and round.
+  const player = createPlayer(store, {
+    read: (s) => s.at,
+    write: (s, at) => ({ ...s, at }),
+    max: () => 1,
+    seconds: RIDE_SECONDS,
+    playLabel: 'Play: ride the path',
+    pauseLabel: 'Pause the ride',
+  });
+  disposer.add(() => player.destroy());
   disposer.listen(slider, 'input', () => {
     const at = Number(slider.value);
     if (Number.isFinite(at)) store.set((s) => ({ ...s, at, playing: false }));
   });
   bindSliderKeys(slider, disposer);
-  disposer.listen(play, 'click', () => store.set((s) => ({ ...s, playing: !s.playing })));
   const element = h(
     'div',
     { class: 'control t-control' },
-    play,
+    player.button,
     h('label', { for: 'paths-time', class: 'control-label', text: 'Time' }),
     slider,
     output,
   );
-  let shown: { at?: number; playing?: boolean } = {};
+  let shown: number | undefined;
   const show = (s: PathsState): void => {
-    if (s.at !== shown.at) {
+    if (s.at !== shown) {
+      shown = s.at;
       const seconds = `${formatDecimal(s.at * RIDE_SECONDS)} s of ${RIDE_SECONDS} s`;
       if (slider.value !== String(s.at)) slider.value = String(s.at);
       slider.setAttribute('aria-valuetext', seconds);
@@ -82,12 +63,6 @@ function createTimeControl(store: Store<PathsState>, disposer: Disposer) {
       // The time as held (the slider rounds it to its step), for tests and authors.
       output.dataset.at = String(s.at);
     }
-    if (s.playing !== shown.playing) {
-      play.textContent = s.playing ? 'Pause' : 'Play';
-      play.setAttribute('aria-pressed', String(s.playing));
-      play.setAttribute('aria-label', s.playing ? 'Pause the ride' : 'Play: ride the path');
-    }
-    shown = { at: s.at, playing: s.playing };
   };
   return { element, show };
 }
@@ -128,7 +103,6 @@ export function buildPaths(kit: SceneKit<PathsState>): SceneBuilt {
   const steps = toggle(store, disposer, 'Equal steps', 'showSteps');
   const frenet = toggle(store, disposer, 'Frenet frame', 'showFrame');
   kit.controls(time.element, steps.label, frenet.label);
-  createPlayer(store, disposer);
   const framePanel = createFramePanel();
   const side = h('div', { class: 'paths-side' }, speed.element, framePanel.element, c1Panel());
   frame.body.append(h('div', { class: 'paths-grid' }, figure.element, side));
