@@ -254,7 +254,7 @@ export function createSpaceView(options: SpaceViewOptions): SpaceView {
   function render(only?: ReadonlySet<SpaceViewId>): void {
     paintViews(shown(), cameraOf, painter, options.handles(), only);
     // A point in hand is described when it is let go, not while it moves.
-    words.rendered(input.holding());
+    words.painted(input.holding());
   }
 
   return {
