@@ -14,32 +14,23 @@ import type { Surface } from '../../render/surface';
 import { h } from '../kit/dom';
 import type { FigureTheme } from '../kit/figureTheme';
 import type { BackdropCache } from './backdropCache';
+import type { HandleFigure, NamedHandle } from './figure';
 import { createBackdropCache } from './backdropCache';
 import type { SpaceViewId } from './spaceMoves';
 
-export interface SpaceHandle {
-  /** Short name drawn beside it and read aloud ("P1"). */
-  readonly label: string;
+export interface SpaceHandle extends NamedHandle {
   readonly position: Vec3;
   readonly color: string;
   readonly shape?: HandleShape;
-  /** Accessible name; defaults to "P1 at (x, y, z)". */
-  readonly description?: string;
   /** Named on the canvas only while hovered, focused or in hand (a figure with many handles). */
   readonly quiet?: boolean;
 }
 
-export interface SpaceViewOptions {
-  readonly label: string;
-  handles(): readonly SpaceHandle[];
-  moveHandle(index: number, to: Vec3): void;
-  beginDrag?(index: number): (() => void) | void;
+/** What a figure gives a 3D view (spaceView.ts lists them). */
+export interface SpaceViewOptions extends HandleFigure<Vec3, SpaceHandle> {
   draw(pen: Pen, frame: SpaceFrame): void;
   marks?(frame: SpaceFrame): readonly DepthItem[];
   dropPoints?(): readonly DropPoint[];
-  fitPoints(): readonly Vec3[];
-  describe?(): string;
-  announce?(index: number): string;
   readonly theme?: FigureTheme;
   readonly threeViews?: boolean;
   onThreeViews?(on: boolean): void;

@@ -35,6 +35,7 @@ import { createSurface } from '../../render/surface';
 import { Disposer, h } from '../kit/dom';
 import { registerFigurePart } from '../kit/exportSources';
 import { APP_THEME } from '../kit/figureTheme';
+import type { FigureView } from './figure';
 import type { SpaceViewId } from './spaceMoves';
 import { DRAUGHTSMAN_VIEWS } from './spaceMoves';
 import type { SpaceHandle, SpaceViewOptions, Stage } from './spaceStage';
@@ -50,29 +51,14 @@ import './spaceView.css';
 export type { SpaceHandle, SpaceViewOptions } from './spaceStage';
 export { VIEW_NAMES, fmtPoint3 } from './spaceStage';
 
-export interface SpaceView {
-  /** The bar (projection, three views, drag mode, fit, reset) and the views; put it in a figure. */
-  readonly element: HTMLElement;
-  /** The live region; place it anywhere in the figure. */
-  readonly live: HTMLElement;
-  /** The text alternative (inside `element`). */
-  readonly description: HTMLElement;
-  /** Draws now (call from the figure's store frame). */
-  render(): void;
-  /** Draws in the next frame. */
-  requestRender(): void;
-  /** Frames every view around the figure. */
-  fit(): void;
+export interface SpaceView extends FigureView {
   /** The standard view (from the front left, 30° up), fitted. */
   resetView(): void;
-  /** The figure changed which points it shows: refits if one is off a canvas, else draws. */
-  keepInView(): void;
   setThreeViews(on: boolean): void;
   threeViews(): boolean;
   setProjection(projection: Projection): void;
   /** The camera of a view as last drawn (undefined before its first size). */
   camera(view?: SpaceViewId): OrbitCamera | undefined;
-  destroy(): void;
 }
 
 /** How far inside a canvas a handle must be to count as in view (px). */
