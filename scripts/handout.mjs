@@ -12,12 +12,13 @@
 //
 // It builds the app first when dist/ has no build, serves dist/ with `vite preview`, opens
 // `?view=handout` (or the sheet's URL) and prints it.
-import { spawn, spawnSync } from 'node:child_process';
+import { spawnSync } from 'node:child_process';
 import { existsSync, mkdirSync, readFileSync, statSync, writeFileSync } from 'node:fs';
 import { dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromiumArgs } from './chromium-args.mjs';
 import { findBrowser, NO_BROWSER_MESSAGE } from './find-browser.mjs';
+import { startPreview } from './preview.mjs';
 
 const bin = (path) => fileURLToPath(new URL(`../node_modules/${path}`, import.meta.url));
 const VITE = bin('vite/bin/vite.js');
@@ -97,44 +98,6 @@ function parseArgs(argv) {
   return out;
 }
 
-/** Ends the preview server (its process group: npx-less, but vite may fork). */
-function stop(server) {
-  try {
-    process.kill(-server.pid);
-  } catch {
-    // Already gone.
-  }
-}
-
-async function serve(outDir, port) {
-  const server = spawn(
-    process.execPath,
-    [
-      VITE,
-      'preview',
-      '--outDir',
-      outDir,
-      '--port',
-      String(port),
-      '--strictPort',
-      '--host',
-      '127.0.0.1',
-      '--bypass-lock',
-    ],
-    { stdio: 'ignore', detached: true },
-  );
-  const base = `http://127.0.0.1:${port}/`;
-  for (let i = 0; i < 100; i++) {
-    try {
-      if ((await fetch(base)).ok) return { server, base };
-    } catch {
-      await new Promise((r) => setTimeout(r, 150));
-    }
-  }
-  stop(server);
-  throw new Error(`vite preview did not answer on ${base}`);
-}
-
 async function main() {
   const options = parseArgs(process.argv.slice(2));
   const outDir = process.env.CURVES_LAB_DIST ?? 'dist';
@@ -147,7 +110,8 @@ async function main() {
   const executablePath = await findBrowser({ headlessShell: true });
   if (!executablePath) throw new Error(NO_BROWSER_MESSAGE);
   const { chromium } = await import('@playwright/test');
-  const { server, base } = await serve(outDir, Number(process.env.CURVES_LAB_HANDOUT_PORT ?? 4180));
+  const port = Number(process.env.CURVES_LAB_HANDOUT_PORT ?? 4180);
+  const { base, stop } = await startPreview(outDir, port);
   const browser = await chromium.launch({ executablePath, args: chromiumArgs(executablePath) });
   try {
     const page = await browser.newPage({ viewport: PAPER_VIEWPORT, deviceScaleFactor: 1 });
@@ -190,7 +154,7 @@ async function main() {
       );
   } finally {
     await browser.close();
-    stop(server);
+    stop();
   }
 }
 

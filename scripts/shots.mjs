@@ -1,39 +1,16 @@
 // Screenshots for looking at the app (not tests): desktop, phone and projector.
 // Usage: node scripts/shots.mjs [url-query ...]   (needs `npm run build` first; starts vite preview)
 import { chromium } from '@playwright/test';
-import { spawn } from 'node:child_process';
 import { mkdirSync } from 'node:fs';
 import { chromiumArgs } from './chromium-args.mjs';
 import { findBrowser, NO_BROWSER_MESSAGE } from './find-browser.mjs';
+import { startPreview } from './preview.mjs';
 
 const executablePath = await findBrowser();
 if (!executablePath) throw new Error(NO_BROWSER_MESSAGE);
 const port = Number(process.env.CURVES_LAB_SHOTS_PORT ?? 4199);
 const outDir = process.env.CURVES_LAB_DIST ?? 'dist';
-const server = spawn(
-  'npx',
-  [
-    'vite',
-    'preview',
-    '--outDir',
-    outDir,
-    '--port',
-    String(port),
-    '--strictPort',
-    '--host',
-    '127.0.0.1',
-    '--bypass-lock',
-  ],
-  { stdio: 'ignore', detached: true },
-);
-const base = `http://127.0.0.1:${port}/`;
-for (let i = 0; i < 50; i++) {
-  try {
-    if ((await fetch(base)).ok) break;
-  } catch {
-    await new Promise((r) => setTimeout(r, 200));
-  }
-}
+const { base, stop } = await startPreview(outDir, port);
 const shotsDir = process.env.CURVES_LAB_SHOTS ?? 'shots';
 mkdirSync(shotsDir, { recursive: true });
 const browser = await chromium.launch({ executablePath, args: chromiumArgs(executablePath) });
@@ -93,4 +70,4 @@ for (const q of queries) {
   }
 }
 await browser.close();
-process.kill(-server.pid);
+stop();
