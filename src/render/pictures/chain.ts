@@ -67,7 +67,20 @@ export function drawChain(
   if (n > 0) drawPointAndVelocity(pen, cam, th, chain, curves);
 }
 
-/** Segments of one colour share one path: a stroke per colour, not per segment. */
+/**
+ * Segments of one colour share one path: a stroke per colour, not per segment. `trace` adds
+ * segment k's lines to the path.
+ */
+function strokeByColour(pen: Pen, th: Theme, n: number, trace: (k: number) => void): void {
+  for (let parity = 0; parity < 2; parity++) {
+    pen.strokeStyle = segmentColor(parity, th);
+    pen.beginPath();
+    for (let seg = parity; seg < n; seg += 2) trace(seg);
+    pen.stroke();
+  }
+}
+
+/** The control polygons, dashed, a path per colour. */
 function drawControlPolygons(
   pen: Pen,
   cam: Camera,
@@ -79,20 +92,15 @@ function drawControlPolygons(
   pen.lineWidth = 1.25 * th.strokeScale;
   pen.globalAlpha = 0.6;
   pen.setLineDash(POLYGON_DASH);
-  for (let parity = 0; parity < 2; parity++) {
-    pen.strokeStyle = segmentColor(parity, th);
-    pen.beginPath();
-    for (let seg = parity; seg < n; seg += 2) {
-      const g = segments[seg]!;
-      for (let r = 0; r < 4; r++) {
-        const sx = screenX(cam, g[r as 0][0]);
-        const sy = screenY(cam, g[r as 0][1]);
-        if (r === 0) pen.moveTo(sx, sy);
-        else pen.lineTo(sx, sy);
-      }
+  strokeByColour(pen, th, n, (seg) => {
+    const g = segments[seg]!;
+    for (let r = 0; r < 4; r++) {
+      const sx = screenX(cam, g[r as 0][0]);
+      const sy = screenY(cam, g[r as 0][1]);
+      if (r === 0) pen.moveTo(sx, sy);
+      else pen.lineTo(sx, sy);
     }
-    pen.stroke();
-  }
+  });
   pen.restore();
 }
 
@@ -117,7 +125,7 @@ function drawTangentArrows(
   }
 }
 
-/** The segments, each colour in one path. */
+/** The segments, a path per colour. */
 function strokeSegments(pen: Pen, cam: Camera, th: Theme, curves: ChainSamples, n: number): void {
   const samples = curves.samples;
   const per = curves.perSegment;
@@ -125,20 +133,15 @@ function strokeSegments(pen: Pen, cam: Camera, th: Theme, curves: ChainSamples, 
   pen.lineWidth = 3.25 * th.strokeScale;
   pen.lineJoin = 'round';
   pen.lineCap = 'round';
-  for (let parity = 0; parity < 2; parity++) {
-    pen.strokeStyle = segmentColor(parity, th);
-    pen.beginPath();
-    for (let seg = parity; seg < n; seg += 2) {
-      const base = 2 * per * seg;
-      for (let i = 0; i < per; i++) {
-        const sx = screenX(cam, samples[base + 2 * i]!);
-        const sy = screenY(cam, samples[base + 2 * i + 1]!);
-        if (i === 0) pen.moveTo(sx, sy);
-        else pen.lineTo(sx, sy);
-      }
+  strokeByColour(pen, th, n, (seg) => {
+    const base = 2 * per * seg;
+    for (let i = 0; i < per; i++) {
+      const sx = screenX(cam, samples[base + 2 * i]!);
+      const sy = screenY(cam, samples[base + 2 * i + 1]!);
+      if (i === 0) pen.moveTo(sx, sy);
+      else pen.lineTo(sx, sy);
     }
-    pen.stroke();
-  }
+  });
   pen.restore();
 }
 
