@@ -224,6 +224,16 @@ export async function dragLoop(page, at, { moves, rate }) {
   await Promise.all(sent);
 }
 
+/** The pointer over the lab's handle P2, left there 100 ms; resolves with where it is. */
+async function hoverLabP2(page) {
+  const box = await page.locator('[data-handle="P2"]').boundingBox();
+  if (!box) throw new Error('no [data-handle="P2"] in the lab');
+  const at = { x: box.x + box.width / 2, y: box.y + box.height / 2 };
+  await page.mouse.move(at.x, at.y);
+  await sleep(100);
+  return at;
+}
+
 /**
  * A scripted drag of handle P2 in the lab: `moves` pointer moves at `rate` a second along a
  * loop, by page.mouse (real input events through the browser). naive: every matrix typeset
@@ -242,12 +252,7 @@ export async function dragRun(browser, base, { naive, moves, rate }) {
       throw new Error('the page has no window.__curvesLabBench: is benchHooks imported?');
     const visible = await labVisibility(page);
     const timer = await pageTimer(page);
-    const box = await page.locator('[data-handle="P2"]').boundingBox();
-    if (!box) throw new Error('no [data-handle="P2"] in the lab');
-    const cx = box.x + box.width / 2;
-    const cy = box.y + box.height / 2;
-    await page.mouse.move(cx, cy);
-    await sleep(100);
+    const { x: cx, y: cy } = await hoverLabP2(page);
     const before = await page.evaluate(() => ({
       t: performance.now(),
       renders: window.__curvesLabBench.texStats.renders,
@@ -525,12 +530,7 @@ export async function interactionRun(browser, base, { switches = 3 } = {}) {
     if (await page.evaluate(() => window.__benchRec.noEventTiming)) {
       return { ok: false, why: 'no Event Timing in this browser' };
     }
-    const box = await page.locator('[data-handle="P2"]').boundingBox();
-    if (!box) throw new Error('no [data-handle="P2"] in the lab');
-    const cx = box.x + box.width / 2;
-    const cy = box.y + box.height / 2;
-    await page.mouse.move(cx, cy);
-    await sleep(100);
+    const { x: cx, y: cy } = await hoverLabP2(page);
     const dragFrom = await page.evaluate(() => performance.now());
     await page.mouse.down();
     await dragLoop(page, { x: cx, y: cy }, { moves: 120, rate: 60 });
