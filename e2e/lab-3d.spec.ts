@@ -5,10 +5,9 @@
  * basis; `dim=3` URLs read and written back, every 2D URL as it was; undo and redo; the embed's
  * `dim` attribute, with its TeX (4×3) and SVG.
  */
-import type { Locator, Page } from '@playwright/test';
+import type { Page } from '@playwright/test';
 import type { BasisId } from '../src/math';
 import { basis, coefficients, convertGeometry, evaluate } from '../src/math';
-import type { OrbitCamera } from '../src/render/camera3d';
 import { project } from '../src/render/camera3d';
 import {
   expect,
@@ -19,9 +18,8 @@ import {
   sharedPageTest as test,
   texNumber,
 } from './fixtures';
-
-type Vec3 = [number, number, number];
-type View = 'main' | 'top' | 'front' | 'side';
+import type { Vec3 } from './spaceViewPage';
+import { camera, dragBy, onPage, stage } from './spaceViewPage';
 
 test.describe.configure({ timeout: 60_000 });
 
@@ -32,28 +30,6 @@ const SPACE_ROWS: Vec3[] = [
   [5, 4, 4],
   [6, 1, 1],
 ];
-
-const stage = (page: Page, view: View): Locator =>
-  page.locator(`.space-stage[data-view="${view}"]`);
-
-async function camera(page: Page, view: View): Promise<OrbitCamera> {
-  return JSON.parse((await stage(page, view).getAttribute('data-camera'))!) as OrbitCamera;
-}
-
-async function onPage(page: Page, view: View, p: Vec3): Promise<{ x: number; y: number }> {
-  const cam = await camera(page, view);
-  const box = (await stage(page, view).locator('canvas').boundingBox())!;
-  const at = project(cam, p);
-  return { x: box.x + at.x, y: box.y + at.y };
-}
-
-async function dragBy(page: Page, from: { x: number; y: number }, dx: number, dy: number) {
-  await page.mouse.move(from.x, from.y);
-  await page.mouse.down();
-  for (let i = 1; i <= 8; i++) await page.mouse.move(from.x + (dx * i) / 8, from.y + (dy * i) / 8);
-  await page.mouse.up();
-  await settled(page);
-}
 
 /** G, C and Q(t) on the page against C = M·G and Q(t) = T·C computed here from the page's G. */
 async function expectProduct(page: Page, id: BasisId, t: number): Promise<number[][]> {

@@ -9,19 +9,15 @@
  */
 import { readFileSync } from 'node:fs';
 import type { Locator, Page } from '@playwright/test';
-import type { OrbitCamera } from '../src/render/camera3d';
 import { pixelsPerUnit, project } from '../src/render/camera3d';
 import { gridStep } from '../src/render/camera';
 import { LIGHT_THEME } from '../src/render/palette';
 import { expect, openApp, settled, sharedPageTest as test } from './fixtures';
-
-type Vec3 = [number, number, number];
-type View = 'main' | 'top' | 'front' | 'side';
+import type { Vec3, View } from './spaceViewPage';
+import { camera, dragBy, onPage, stage } from './spaceViewPage';
 
 test.describe.configure({ timeout: 60_000 });
 
-const stage = (page: Page, view: View): Locator =>
-  page.locator(`.space-stage[data-view="${view}"]`);
 const handle = (page: Page, view: View, label: string): Locator =>
   stage(page, view).locator(`[data-handle="${label}"]`);
 
@@ -29,29 +25,6 @@ async function world(page: Page, view: View, label: string): Promise<Vec3> {
   const text = await handle(page, view, label).getAttribute('data-world');
   if (!text) throw new Error(`no data-world on ${label} in ${view}`);
   return text.split(',').map(Number) as Vec3;
-}
-
-async function camera(page: Page, view: View): Promise<OrbitCamera> {
-  const text = await stage(page, view).getAttribute('data-camera');
-  if (!text) throw new Error(`no camera on the ${view} view`);
-  return JSON.parse(text) as OrbitCamera;
-}
-
-/** Where a world point is drawn, in page px. */
-async function onPage(page: Page, view: View, p: Vec3): Promise<{ x: number; y: number }> {
-  const cam = await camera(page, view);
-  const box = await stage(page, view).locator('canvas').boundingBox();
-  if (!box) throw new Error('no canvas box');
-  const at = project(cam, p);
-  return { x: box.x + at.x, y: box.y + at.y };
-}
-
-async function dragBy(page: Page, from: { x: number; y: number }, dx: number, dy: number) {
-  await page.mouse.move(from.x, from.y);
-  await page.mouse.down();
-  for (let i = 1; i <= 8; i++) await page.mouse.move(from.x + (dx * i) / 8, from.y + (dy * i) / 8);
-  await page.mouse.up();
-  await settled(page);
 }
 
 /** The drag's rounding: a hundredth of the grid step at that scale (the plane's rule). */
