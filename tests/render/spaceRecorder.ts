@@ -1,8 +1,10 @@
 /**
  * A Pen that records what is drawn, for testing drawing code in Node: each stroke and fill with
- * the path's points and the style it was drawn in, and each text with its place.
+ * the path's points and the style it was drawn in, and each text with its place. Its styles,
+ * dash and save/restore are a canvas's (render/penState.ts), as recordingPen.ts's are.
  */
 import type { Pen } from '../../src/render/pen';
+import { PenState } from '../../src/render/penState';
 
 export interface Mark {
   readonly kind: 'stroke' | 'fill' | 'text' | 'rect';
@@ -14,41 +16,10 @@ export interface Mark {
   readonly text?: string;
 }
 
-export class RecordingPen implements Pen {
+export class RecordingPen extends PenState implements Pen {
   marks: Mark[] = [];
-  fillStyle: Pen['fillStyle'] = '#000';
-  strokeStyle: Pen['strokeStyle'] = '#000';
-  lineWidth = 1;
-  font = '10px sans-serif';
-  textAlign: CanvasTextAlign = 'start';
-  textBaseline: CanvasTextBaseline = 'alphabetic';
-  lineCap: CanvasLineCap = 'butt';
-  lineJoin: CanvasLineJoin = 'miter';
-  globalAlpha = 1;
-  private dash: number[] = [];
   private paths: [number, number][][] = [];
-  private stack: unknown[][] = [];
 
-  save(): void {
-    this.stack.push([
-      this.fillStyle,
-      this.strokeStyle,
-      this.lineWidth,
-      this.globalAlpha,
-      this.dash,
-    ]);
-  }
-  restore(): void {
-    const s = this.stack.pop();
-    if (s)
-      [this.fillStyle, this.strokeStyle, this.lineWidth, this.globalAlpha, this.dash] = s as [
-        string,
-        string,
-        number,
-        number,
-        number[],
-      ];
-  }
   beginPath(): void {
     this.paths = [];
   }
@@ -108,8 +79,5 @@ export class RecordingPen implements Pen {
       alpha: this.globalAlpha,
       text,
     });
-  }
-  setLineDash(segments: number[]): void {
-    this.dash = segments.slice();
   }
 }
