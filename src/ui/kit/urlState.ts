@@ -39,6 +39,23 @@ export function readUrlNumber(raw: string): number {
 }
 
 /**
+ * A switch, 1 or 0 (`frame=1`): undefined when the URL has none, or when it is something else,
+ * which adds a polite message saying what 1 means.
+ */
+export function readFlag(
+  params: URLSearchParams,
+  key: string,
+  meaning: string,
+  messages: string[],
+): boolean | undefined {
+  const raw = params.get(key);
+  if (raw === null) return undefined;
+  if (raw === '0' || raw === '1') return raw === '1';
+  messages.push(`${key}=${quote(raw)} was ignored: it is 1 (${meaning}) or 0.`);
+  return undefined;
+}
+
+/**
  * A parameter from 0 to `max` (t along a curve or a chain): undefined when the URL has none,
  * or when it is not such a number, which adds a polite message naming it.
  */

@@ -5,7 +5,7 @@
  */
 import { Rational, bernstein, binomial } from '../../../math';
 import type { Parsed } from '../../kit/urlState';
-import { quote, readParameter, urlText } from '../../kit/urlState';
+import { quote, readFlag, readParameter, urlText } from '../../kit/urlState';
 
 export const MIN_DEGREE = 1;
 export const MAX_DEGREE = 16;
@@ -55,11 +55,7 @@ export function parseBernsteinParams(params: URLSearchParams): Parsed<BernsteinS
     if (v >= 0 && v <= n) focus = v;
     else messages.push(`i=${quote(iRaw)} was ignored: for degree ${n}, i runs from 0 to ${n}.`);
   }
-  const stackRaw = params.get('stack');
-  if (stackRaw !== null) {
-    if (stackRaw === '1' || stackRaw === '0') stacked = stackRaw === '1';
-    else messages.push(`stack=${quote(stackRaw)} was ignored: it is 1 (stacked areas) or 0.`);
-  }
+  stacked = readFlag(params, 'stack', 'stacked areas', messages) ?? stacked;
   return { value: { n, t, focus, hover: undefined, stacked }, messages };
 }
 

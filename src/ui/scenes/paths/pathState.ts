@@ -20,7 +20,7 @@ import { defaultFlightPath } from '../../../math/spacePath';
 import { MAX_MAGNITUDE } from '../../kit/numberInput';
 import type { StoreHistoryOptions } from '../../kit/undo';
 import type { Parsed } from '../../kit/urlState';
-import { quote, readUrlNumber, urlText } from '../../kit/urlState';
+import { quote, readFlag, readUrlNumber, urlText } from '../../kit/urlState';
 
 export interface PathJoint {
   readonly point: Vec3;
@@ -208,19 +208,6 @@ function parseJoints(raw: string): { ok: true; value: PathJoint[] } | { ok: fals
   return { ok: true, value: joints };
 }
 
-function parseFlag(
-  params: URLSearchParams,
-  key: string,
-  meaning: string,
-  messages: string[],
-): boolean | undefined {
-  const raw = params.get(key);
-  if (raw === null) return undefined;
-  if (raw === '0' || raw === '1') return raw === '1';
-  messages.push(`${key}=${quote(raw)} was ignored: it is 1 (${meaning}) or 0.`);
-  return undefined;
-}
-
 /** The state a URL asks for, with defaults for whatever it lacks or garbles. */
 export function parsePathsParams(params: URLSearchParams): Parsed<PathsState> {
   const messages: string[] = [];
@@ -240,10 +227,10 @@ export function parsePathsParams(params: URLSearchParams): Parsed<PathsState> {
     else
       messages.push(`at=${quote(atRaw)} was ignored: it is the ride’s time, a number from 0 to 1.`);
   }
-  const showFrame = parseFlag(params, 'frame', 'show the Frenet frame', messages) ?? base.showFrame;
-  const showSteps = parseFlag(params, 'steps', 'show the equal steps', messages) ?? base.showSteps;
+  const showFrame = readFlag(params, 'frame', 'show the Frenet frame', messages) ?? base.showFrame;
+  const showSteps = readFlag(params, 'steps', 'show the equal steps', messages) ?? base.showSteps;
   const threeViews =
-    parseFlag(params, 'views', 'show the top, front and side views', messages) ?? base.threeViews;
+    readFlag(params, 'views', 'show the top, front and side views', messages) ?? base.threeViews;
   return {
     value: { joints, at, playing: false, showFrame, showSteps, threeViews },
     messages,

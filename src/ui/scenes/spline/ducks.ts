@@ -7,7 +7,7 @@ import type { Matrix, Vec2 } from '../../../math';
 import { evaluate } from '../../../math';
 import { MAX_MAGNITUDE } from '../../kit/numberInput';
 import type { Parsed } from '../../kit/urlState';
-import { quote, readUrlNumber, urlText } from '../../kit/urlState';
+import { quote, readFlag, readUrlNumber, urlText } from '../../kit/urlState';
 
 export interface SplineState {
   readonly ducks: readonly Vec2[];
@@ -100,11 +100,7 @@ export function parseSplineParams(params: URLSearchParams): Parsed<SplineState> 
         `duck=${quote(duckRaw)} was ignored: it names a duck from 1 to ${ducks.length}.`,
       );
   }
-  const combRaw = params.get('comb');
-  if (combRaw !== null) {
-    if (combRaw === '1' || combRaw === '0') comb = combRaw === '1';
-    else messages.push(`comb=${quote(combRaw)} was ignored: it is 1 (show the comb) or 0.`);
-  }
+  comb = readFlag(params, 'comb', 'show the comb', messages) ?? comb;
   return { value: { ducks, selected, comb }, messages };
 }
 
