@@ -14,7 +14,7 @@ import type { Surface } from '../../render/surface';
 import { h } from '../kit/dom';
 import type { FigureTheme } from '../kit/figureTheme';
 import type { BackdropCache } from './backdropCache';
-import type { HandleFigure, NamedHandle } from './figure';
+import type { HandleFigure, NamedHandle } from './handleFigure';
 import { createBackdropCache } from './backdropCache';
 import type { SpaceViewId } from './spaceMoves';
 

@@ -35,7 +35,7 @@ import { createSurface } from '../../render/surface';
 import { Disposer, h } from '../kit/dom';
 import { registerFigurePart } from '../kit/exportSources';
 import { APP_THEME } from '../kit/figureTheme';
-import type { FigureView } from './figure';
+import type { HandleView } from './handleFigure';
 import type { SpaceViewId } from './spaceMoves';
 import { DRAUGHTSMAN_VIEWS } from './spaceMoves';
 import type { SpaceHandle, SpaceViewOptions, Stage } from './spaceStage';
@@ -51,7 +51,7 @@ import './spaceView.css';
 export type { SpaceHandle, SpaceViewOptions } from './spaceStage';
 export { VIEW_NAMES, fmtPoint3 } from './spaceStage';
 
-export interface SpaceView extends FigureView {
+export interface SpaceView extends HandleView {
   /** The standard view (from the front left, 30° up), fitted. */
   resetView(): void;
   setThreeViews(on: boolean): void;

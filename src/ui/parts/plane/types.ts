@@ -5,7 +5,7 @@ import type { HandleMark } from '../../../render/handles';
 import type { Theme } from '../../../render/palette';
 import type { Pen } from '../../../render/pen';
 import type { FigureTheme } from '../../kit/figureTheme';
-import type { FigureView, HandleFigure, NamedHandle } from '../figure';
+import type { HandleFigure, HandleView, NamedHandle } from '../handleFigure';
 
 export interface PlaneHandle extends HandleMark, NamedHandle {}
 
@@ -20,7 +20,7 @@ export interface PlaneOptions extends HandleFigure<Vec2, PlaneHandle> {
   readonly caption?: string;
 }
 
-export interface Plane extends FigureView {
+export interface Plane extends HandleView {
   camera(): Camera | undefined;
   /** Draws the whole picture onto another pen (exports). */
   drawTo(pen: Pen, width: number, height: number): void;

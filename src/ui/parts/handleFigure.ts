@@ -33,7 +33,7 @@ export interface HandleFigure<V, H> {
 }
 
 /** What a view gives back to its figure. */
-export interface FigureView {
+export interface HandleView {
   /** The stage: canvases, handle buttons and the view's controls. Put it in a figure. */
   readonly element: HTMLElement;
   /** The live region; place it anywhere in the figure. */
