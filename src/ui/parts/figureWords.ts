@@ -14,10 +14,14 @@ export const DESCRIBE_PAUSE_MS = 500;
 /** After a move, the announcement waits for the frame, so it reads the new numbers. */
 const ANNOUNCE_DELAY_MS = 60;
 
-/** What a figure says. */
-export interface FigureText {
-  /** What the live region says after handle `index` moved; undefined: no such handle. */
-  announcement(index: number): string | undefined;
+/** What a figure says, of points `V` (the plane's or space's). */
+export interface FigureText<V> {
+  /** The handles as they are now. */
+  handles(): readonly { readonly label: string; readonly position: V }[];
+  /** The figure's own words after handle `index` moved; undefined: "P1 moved to (2, 3)". */
+  announce(index: number): string | undefined;
+  /** A point as the page writes it: "(2, 3)", "(1, 2, 3)". */
+  point(p: V): string;
   /** The text alternative as the figure is now. */
   description(): string;
 }
@@ -34,10 +38,10 @@ export interface FigureWords {
   destroy(): void;
 }
 
-export function createFigureWords(
+export function createFigureWords<V>(
   live: HTMLElement,
   description: HTMLElement,
-  text: FigureText,
+  text: FigureText<V>,
 ): FigureWords {
   let announceTimer = 0;
   let describeTimer = 0;
@@ -58,8 +62,10 @@ export function createFigureWords(
     announce(index) {
       window.clearTimeout(announceTimer);
       announceTimer = window.setTimeout(() => {
-        const words = text.announcement(index);
-        if (words !== undefined) live.textContent = words;
+        const hd = text.handles()[index];
+        if (!hd) return;
+        live.textContent =
+          text.announce(index) ?? `${hd.label} moved to ${text.point(hd.position)}`;
       }, ANNOUNCE_DELAY_MS);
     },
     released() {

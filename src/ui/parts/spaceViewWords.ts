@@ -20,11 +20,9 @@ export function createSpaceWords(
   view: () => { camera: OrbitCamera | undefined; three: boolean },
 ): SpaceWords {
   return createFigureWords(live, description, {
-    announcement(index) {
-      const hd = options.handles()[index];
-      if (!hd) return undefined;
-      return options.announce?.(index) ?? `${hd.label} moved to ${fmtPoint3(hd.position)}`;
-    },
+    handles: () => options.handles(),
+    announce: (index) => options.announce?.(index),
+    point: fmtPoint3,
     description() {
       const { camera, three } = view();
       const seen = camera ? describeOrbit(camera) : 'perspective';

@@ -31,11 +31,9 @@ export function createPlaneWords(
   options: Pick<PlaneOptions, 'handles' | 'announce' | 'describe'>,
 ): PlaneWords {
   return createFigureWords(live, description, {
-    announcement(index) {
-      const hd = options.handles()[index];
-      if (!hd) return undefined;
-      return options.announce?.(index) ?? `${hd.label} moved to ${formatPoint(hd.position)}`;
-    },
+    handles: () => options.handles(),
+    announce: (index) => options.announce?.(index),
+    point: formatPoint,
     description: () => options.describe?.() ?? describeHandles(options.handles()),
   });
 }
