@@ -72,34 +72,20 @@ export interface CurveDefinition<V> {
   jet(t: number): Jet<V>;
 }
 
+/** A curve from its jet; its speed is |Q'(t)| in however many coordinates it has. */
+function defineCurve<V extends readonly number[]>(definition: CurveDefinition<V>) {
+  const { start, end, scale, jet } = definition;
+  return { start, end, scale, jet, speed: (t: number) => Math.hypot(...jet(t).velocity) };
+}
+
 /** A space curve from its jet, e.g. the helix (r cos t, r sin t, h t) with scale √(r² + h²). */
 export function defineCurve3(definition: CurveDefinition<Vec3>): ParametricCurve3 {
-  const { start, end, scale, jet } = definition;
-  return {
-    start,
-    end,
-    scale,
-    jet,
-    speed: (t) => {
-      const v = jet(t).velocity;
-      return Math.hypot(v[0], v[1], v[2]);
-    },
-  };
+  return defineCurve(definition);
 }
 
 /** A plane curve from its jet. */
 export function defineCurve2(definition: CurveDefinition<Vec2>): ParametricCurve2 {
-  const { start, end, scale, jet } = definition;
-  return {
-    start,
-    end,
-    scale,
-    jet,
-    speed: (t) => {
-      const v = jet(t).velocity;
-      return Math.hypot(v[0], v[1]);
-    },
-  };
+  return defineCurve(definition);
 }
 
 /** The rows a, b, c of C as numbers per column, and the scale of the cubic they make. */

@@ -1,7 +1,7 @@
 /** Builders for an exercise's parts, so every kind labels and lays out its cells alike. */
 
 import type { Rational, RationalMatrix } from '../math';
-import type { ChoiceOption, ChoicePart, Gate, GridPart, Part } from './types';
+import type { ChoicePart, Gate, GridPart, Part } from './types';
 import { matrixTex } from './tex';
 
 export interface GridSpec {
@@ -52,15 +52,8 @@ export const matrixLabel =
   (row: number, column: number): string =>
     `${name} row ${row + 1} column ${column + firstColumn + 1}`;
 
-export interface ChoiceSpec {
-  readonly id: string;
-  readonly prompt: string;
-  readonly multiple: boolean;
-  readonly options: readonly ChoiceOption[];
-  readonly answer: readonly string[];
-  readonly answerTex: string;
-  readonly after?: Gate;
-}
+/** A choice part as its kind builds it: everything but the tag. */
+export type ChoiceSpec = Omit<ChoicePart, 'kind'>;
 
 export function choicePart(spec: ChoiceSpec): ChoicePart {
   return { kind: 'choice', ...spec };

@@ -15,11 +15,11 @@ import { Rational, constraint, identityExact, invertExact } from '../../math';
 import type { Random } from '../random';
 import type { Exercise, Part, Step } from '../types';
 import { T_VALUES, allFriendly, powerRow } from '../exact';
-import { drawUntil, liveLabel } from '../draw';
+import { drawUntil } from '../draw';
 import { answerTexOf, choicePart, gridPart, matrixLabel } from '../parts';
 import { matrixTex, rowTex, smallTex, weightedSumTex } from '../tex';
 import { polynomialTex } from '../../tex/polynomialTex';
-import { constraintTex, constraintText, constraintToken } from './constraintRow';
+import { constraintTex, constraintText, constraintsLive } from './constraintRow';
 
 const sameConstraint = (a: Constraint, b: Constraint): boolean =>
   a.derivative === b.derivative && a.t.equals(b.t);
@@ -296,11 +296,7 @@ export function basisMatrixExercise(random: Random, seed: number): Exercise {
     givens: [{ name: 'constraints', tex: list }],
     parts,
     solution: { steps, answerTex: answerTexOf(parts) },
-    live: {
-      scene: 'constraints',
-      params: { scene: 'constraints', c: constraints.map(constraintToken).join(',') },
-      label: liveLabel('constraints'),
-    },
+    live: constraintsLive(constraints),
     data: { kind: 'basis-matrix', constraints, singular: result.kind === 'singular', column },
   };
 }

@@ -6,7 +6,7 @@
 import type { Constraint, DerivativeOrder, Rational } from '../../math';
 import { constraint, invertExact } from '../../math';
 import type { Random } from '../random';
-import type { Exercise } from '../types';
+import type { Exercise, LiveLink } from '../types';
 import { T_VALUES, powerRow } from '../exact';
 import { liveLabel } from '../draw';
 import { answerTexOf, gridPart, row } from '../parts';
@@ -29,6 +29,15 @@ const LETTER: Readonly<Record<DerivativeOrder, string>> = { 0: 'v', 1: 'd', 2: '
 /** The constraints scene's URL token: v0, d1/3, dd1 (ui/constraints/constraintSet.ts). */
 export const constraintToken = (c: Constraint): string =>
   `${LETTER[c.derivative]}${c.t.toString()}`;
+
+/** "See it live": the constraints scene holding exactly `set`. */
+export function constraintsLive(set: readonly Constraint[]): LiveLink {
+  return {
+    scene: 'constraints',
+    params: { scene: 'constraints', c: set.map(constraintToken).join(',') },
+    label: liveLabel('constraints'),
+  };
+}
 
 /** The Hermite set Q(0), Q(1), Q'(0), Q'(1), the constraints scene's default. */
 const HERMITE_SET: readonly Constraint[] = [
@@ -111,11 +120,7 @@ export function constraintRowExercise(random: Random, seed: number): Exercise {
     ],
     parts,
     solution: { steps, answerTex: answerTexOf(parts) },
-    live: {
-      scene: 'constraints',
-      params: { scene: 'constraints', c: set.map(constraintToken).join(',') },
-      label: liveLabel('constraints'),
-    },
+    live: constraintsLive(set),
     data: { kind: 'constraint-row', derivative, t },
   };
 }
