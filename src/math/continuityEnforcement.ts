@@ -8,7 +8,13 @@ import { basis } from './basisMatrix.js';
 import type { BasisId } from './basisMatrix.js';
 import { constraint, constraintRow } from './constraint.js';
 import type { ContinuityLevel } from './continuity.js';
-import { effectiveTolerance, impliedLevels, jointValues, judgeJoint } from './continuity.js';
+import {
+  continuityAt,
+  effectiveTolerance,
+  impliedLevels,
+  jointValues,
+  judgeJoint,
+} from './continuity.js';
 import {
   blendingDerivativeValues,
   blendingSecondDerivativeValues,
@@ -121,7 +127,13 @@ function side(segment: Segment, t: number, frame: JointFrame): Side {
  * world units: a's own values where they are matched outright, so a copy is exact; the frame
  * only decides which tangents are too short to have a direction.
  */
-function jointTargets(level: ContinuityLevel, end: Side, start: Side, frame: JointFrame): Vec2[] {
+function jointTargets(
+  level: ContinuityLevel,
+  end: Side,
+  start: Side,
+  frame: JointFrame,
+  keepOwnSpeed = true,
+): Vec2[] {
   const exact = end.world.slice(0, conditionCount(level));
   if (level === 'C0' || level === 'C1' || level === 'C2') return exact;
   // Q_a'(1) ≈ 0 has no direction to follow: match it (and Q_a''(1)) outright; C1/C2 imply G1/G2.
@@ -130,7 +142,8 @@ function jointTargets(level: ContinuityLevel, end: Side, start: Side, frame: Joi
   const speedEnd = length(velocityEnd);
   const direction = scale(velocityEnd, 1 / speedEnd);
   // b at rest has no speed of its own to keep: it borrows a's.
-  let speed = directionless(start.scaled, frame) ? speedEnd : length(start.world[1]);
+  let speed =
+    !keepOwnSpeed || directionless(start.scaled, frame) ? speedEnd : length(start.world[1]);
   if (level === 'G1') return [position, scale(direction, speed)];
   // Equal curvature with Q_b' = λ·Q_a' needs the normal part of Q_b'' to be λ² times that of
   // Q_a''; the tangential part is free, so b keeps its own.
@@ -156,7 +169,17 @@ export function enforceContinuity(level: ContinuityLevel, a: Segment, b: Segment
   // A joint that already holds is left exactly as it is (a chain's walk stops at it).
   const report = judgeJoint(frame, end.scaled, start.scaled);
   if (impliedLevels(level).every((implied) => report.holds[implied])) return b;
-  const targets = jointTargets(level, end, start, frame);
+  const own = solveRows(b, jointTargets(level, end, start, frame));
+  if (level !== 'G1' && level !== 'G2') return own;
+  // Keeping b's own speed can bend it so hard that b outgrows a and a's tangent, judged
+  // against the joint's new size, no longer counts as moving; then b takes a's speed.
+  const held = continuityAt(a, own).holds;
+  if (impliedLevels(level).every((implied) => held[implied])) return own;
+  return solveRows(b, jointTargets(level, end, start, frame, false));
+}
+
+/** b with the rows `targets` prescribe solved for outright (see enforcement()). */
+function solveRows(b: Segment, targets: Vec2[]): Segment {
   const { rows, inverse } = enforcement(b.basis, targets.length);
   // W · G_rows = targets − (what the rows that stay contribute): the moved rows are solved
   // for outright, not nudged by a difference, so a target of 0 from rows of 0 comes out 0.

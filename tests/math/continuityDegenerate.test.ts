@@ -71,6 +71,32 @@ describe('continuity at a joint whose tangent is tiny or zero', () => {
     });
   }
 
+  it("G2 at a slow tangent into a sharp bend: b takes a's speed rather than outgrow a", () => {
+    // Found by the property above (seed 1114889967): keeping the B-spline's own speed made its
+    // control points 6000 times the joint's size, so a's tangent no longer counted as moving.
+    const a: Segment = {
+      basis: 'bezier',
+      geometry: [
+        [-113250, -111250],
+        [63500, 110000],
+        [48363.675, 101619.3375],
+        [48375, 101625],
+      ] as unknown as GeometryVector,
+    };
+    const b: Segment = {
+      basis: 'bspline',
+      geometry: [
+        [0, -55125],
+        [27875, 112125],
+        [-18250, 23250],
+        [21000, -250],
+      ] as unknown as GeometryVector,
+    };
+    const report = continuityAt(a, enforceContinuity('G2', a, b));
+    expect(report.moving).toEqual([true, true]);
+    expect(report.holds.G1 && report.holds.G2).toBe(true);
+  });
+
   it('G1 at a zero tangent: b stops at the joint too, so the velocities coincide (both zero)', () => {
     const a: Segment = {
       basis: 'bezier',
