@@ -2,7 +2,9 @@
  * One `vite build` makes every artefact of the static site (in `--outDir`):
  *
  * - the app (`index.html` + `assets/`) and its service worker (`sw.js`), with
- *   the URL's scene preloaded (scripts/vite-scene-preloads.mjs);
+ *   each scene's default state prerendered as a page of HTML
+ *   (scripts/vite-scene-prerender.mjs) and the URL's scene, its page included, preloaded
+ *   (scripts/vite-scene-preloads.mjs);
  * - `embed/curves-figure.js`: the `<curves-figure>` web component, one ES
  *   module, with KaTeX's woff2 fonts beside it in `embed/fonts/`;
  * - `embed.html` + `embed/curves-embed.js`: one figure for an iframe, as a
@@ -20,6 +22,7 @@ import { fileURLToPath } from 'node:url';
 import { build, defineConfig, type InlineConfig, type Plugin } from 'vite';
 import { viteSingleFile } from 'vite-plugin-singlefile';
 import { scenePreloads } from './scripts/vite-scene-preloads.mjs';
+import { scenePrerender } from './scripts/vite-scene-prerender.mjs';
 
 const ROOT = fileURLToPath(new URL('.', import.meta.url));
 
@@ -295,7 +298,7 @@ function extraBuilds(): Plugin {
 export default defineConfig({
   // Relative asset URLs, so the static build works from any path (and from disk).
   base: './',
-  plugins: [katexWoff2Only(), scenePreloads(), extraBuilds(), immutableAssets()],
+  plugins: [katexWoff2Only(), scenePrerender(), scenePreloads(), extraBuilds(), immutableAssets()],
   build: {
     target: 'es2022',
     assetsInlineLimit: 0,

@@ -19,6 +19,10 @@
  */
 import { createHash } from 'node:crypto';
 import EVERYDAY from '../src/ui/kit/katexFaces.json' with { type: 'json' };
+import { scenePageName } from './vite-scene-prerender.mjs';
+
+/** src/ui/kit/storedSettings.ts's key (a unit test keeps the two the same). */
+export const SETTINGS_KEY = 'curves-lab:settings';
 
 const EVERYDAY_FONT_FILES = EVERYDAY.map((f) => f.file);
 
@@ -67,7 +71,10 @@ export function scenePreloadMap(bundle, fontFiles = EVERYDAY_FONT_FILES) {
     const css = [...new Set(js.flatMap((f) => cssOf(chunks.get(f))))].filter(
       (f) => !loadedCss.has(f),
     );
-    map[id] = [...js, ...css, ...fonts];
+    const page = Object.values(bundle).find(
+      (a) => a.type === 'asset' && a.names?.includes(scenePageName(id)),
+    );
+    map[id] = [...js, ...css, ...fonts, ...(page ? [page.fileName] : [])];
   }
   return map;
 }
@@ -93,16 +100,65 @@ export function scenePreloadScript(map) {
   var here = document.currentScript.src;
   for (var i = 0; i < own.length; i++) {
     var name = files[own[i]];
+    var href = new URL(name, here).href;
+    if (/\\.html$/.test(name)) {
+      window.__curvesLabPrerendered = prerendered(id, href);
+      continue;
+    }
     var link = document.createElement('link');
     if (/\\.js$/.test(name)) link.rel = 'modulepreload';
-    else {
+    else if (/\\.css$/.test(name)) {
+      // The scene's own styles, applied before the first paint (its prerendered page needs them).
+      link.rel = 'stylesheet';
+      link.setAttribute('blocking', 'render');
+    } else {
       link.rel = 'preload';
-      link.as = /\\.css$/.test(name) ? 'style' : 'font';
-      if (link.as === 'font') link.type = 'font/woff2';
+      link.as = 'font';
+      link.type = 'font/woff2';
     }
     link.crossOrigin = '';
-    link.href = new URL(name, here).href;
+    link.href = href;
     document.head.appendChild(link);
+  }
+  // The page is the scene's default state: shown only for a URL that asks for nothing else,
+  // in the display settings the app will apply (its class names, src/ui/kit/settings.ts).
+  function show(body, scene) {
+    var app = document.getElementById('app');
+    var keys = Array.from(new URLSearchParams(location.search).keys());
+    var plain = keys.every(function (key) {
+      return key === 'scene' || key === 'bench';
+    });
+    if (!app || app.firstChild || !plain || keys.length > 2) return false;
+    var projector = false;
+    try {
+      var saved = localStorage.getItem(${JSON.stringify(SETTINGS_KEY)});
+      projector = saved !== null && JSON.parse(saved).projector === true;
+    } catch (e) {
+      return false;
+    }
+    var root = document.documentElement;
+    root.classList.toggle('projector', projector);
+    root.classList.toggle('dark', matchMedia('(prefers-color-scheme: dark)').matches);
+    app.inert = true;
+    app.dataset.prerendered = scene;
+    while (body.firstChild) app.appendChild(body.firstChild);
+    return true;
+  }
+  // The scene's prerendered page, parsed (inert: a parsed document runs nothing) for the entry
+  // to show and to take the typeset formulas from (src/ui/shell/prerendered.ts).
+  function prerendered(scene, href) {
+    return fetch(href)
+      .then(function (response) {
+        return response.ok ? response.text() : undefined;
+      })
+      .then(function (html) {
+        if (html === undefined) return undefined;
+        var doc = new DOMParser().parseFromString('<!doctype html><body>' + html, 'text/html');
+        return { scene: scene, body: doc.body, shown: show(doc.body, scene) };
+      })
+      .catch(function () {
+        return undefined;
+      });
   }
 })();
 `;

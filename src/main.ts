@@ -3,6 +3,21 @@ import 'katex/dist/katex.min.css';
 import './styles.css';
 import { createApp } from './ui/shell/app';
 import { whenSceneReady } from './ui/kit/readiness';
+import { loadKatex } from './ui/kit/katexView';
+import { prerenderedPageComing, takePrerendered } from './ui/shell/prerendered';
+
+/** Runs `task` when the page has nothing else to do (soon, where the browser cannot say). */
+function whenIdle(task: () => void): void {
+  if ('requestIdleCallback' in window) requestIdleCallback(task, { timeout: 2000 });
+  else setTimeout(task, 200);
+}
+
+/** The app, over the scene's prerendered page when the build made one (ui/shell/prerendered.ts). */
+async function startApp(root: HTMLElement, benching: boolean): Promise<void> {
+  const placeholder = prerenderedPageComing() ? await takePrerendered(root) : undefined;
+  if (benching) (await import('./ui/shell/benchHooks')).installBenchHooks();
+  createApp(root, { placeholder });
+}
 
 const root = document.getElementById('app');
 if (root) {
@@ -14,13 +29,12 @@ if (root) {
   const view = params.get('view');
   if (view === 'print' || view === 'handout')
     void import('./ui/shell/print/printPage').then((m) => m.createPrintPage(root));
-  else if (benching)
-    void import('./ui/shell/benchHooks').then((hooks) => {
-      hooks.installBenchHooks();
-      createApp(root);
-    });
-  else createApp(root);
+  else void startApp(root, benching);
   // The offline copy's precache (every scene, every font) must not compete with the first
-  // scene for the network and the CPU: register the worker once that scene is ready.
-  void whenSceneReady().then(() => import('./embed/registerServiceWorker'));
+  // scene for the network and the CPU: register the worker once that scene is ready. KaTeX
+  // too: a prerendered scene needs none for its first frame, its next formula will.
+  void whenSceneReady().then(() => {
+    void import('./embed/registerServiceWorker');
+    whenIdle(() => void loadKatex().catch(() => undefined));
+  });
 }

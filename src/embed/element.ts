@@ -16,6 +16,7 @@ import type { GeometryVector } from '../math';
 import type { CurveFigureState } from '../ui/parts/curveState';
 import type { CurveView } from '../ui/parts/curveView';
 import { h } from '../ui/kit/dom';
+import { loadKatex, whenTexSettled } from '../ui/kit/katexView';
 import type { OwnTheme } from '../ui/kit/figureTheme';
 import { createOwnTheme } from '../ui/kit/figureTheme';
 import type { Picture } from '../render/picture';
@@ -141,6 +142,8 @@ export class CurvesFigureElement extends HTMLElement {
     // Laid out once, with KaTeX's own fonts: no reflow when they arrive.
     const doc = this.ownerDocument;
     registerKatexFonts(doc);
+    // KaTeX is a dynamic import (inlined in the embed's one file): ask for it with the fonts.
+    void loadKatex().catch(() => undefined);
     if (essentialFontsSettled(doc)) {
       this.#build();
       return;
@@ -319,12 +322,16 @@ export class CurvesFigureElement extends HTMLElement {
     if (isCurveScene(scene) && !inSpace) this.#mountCurve(scene, params);
     else this.#mountScene(scene, params);
 
-    this.#ready = new Promise((resolve) => {
-      this.#readyFrame = requestAnimationFrame(() => {
-        this.#readyFrame = 0;
-        void katexFontsReady(this.ownerDocument).then(resolve);
-      });
-    });
+    // Ready once no formula waits for KaTeX, a frame has drawn the figure and its type is in.
+    this.#ready = whenTexSettled().then(
+      () =>
+        new Promise((resolve) => {
+          this.#readyFrame = requestAnimationFrame(() => {
+            this.#readyFrame = 0;
+            void katexFontsReady(this.ownerDocument).then(resolve);
+          });
+        }),
+    );
   }
 
   #mountCurve(scene: CurveSceneId, params: URLSearchParams): void {

@@ -4,7 +4,12 @@
  */
 import { describe, expect, it } from 'vitest';
 import type { Rolldown } from 'vite';
-import { scenePreloadMap, scenePreloadScript } from '../../scripts/vite-scene-preloads.mjs';
+import {
+  SETTINGS_KEY,
+  scenePreloadMap,
+  scenePreloadScript,
+} from '../../scripts/vite-scene-preloads.mjs';
+import { SETTINGS_KEY as APP_SETTINGS_KEY } from '../../src/ui/kit/storedSettings';
 
 const chunk = (
   fileName: string,
@@ -40,13 +45,19 @@ const BUNDLE = Object.fromEntries(
     chunk('assets/benchHooks-6.js', ['assets/store-2.js']),
     font('KaTeX_Main-Regular'),
     font('KaTeX_Size1-Regular'),
+    { type: 'asset', fileName: 'assets/scene-lab-p4g3.html', names: ['scene-lab.html'] },
   ].map((item) => [item.fileName, item]),
 ) as unknown as Rolldown.OutputBundle;
 
 describe('scenePreloadMap', () => {
   it('lists each scene’s chunks, CSS and the fonts, without what the entry loads', () => {
     expect(scenePreloadMap(BUNDLE, ['KaTeX_Main-Regular'])).toEqual({
-      lab: ['assets/lab-4.js', 'assets/scene-3.js', 'assets/KaTeX_Main-Regular-h4sh.woff2'],
+      lab: [
+        'assets/lab-4.js',
+        'assets/scene-3.js',
+        'assets/KaTeX_Main-Regular-h4sh.woff2',
+        'assets/scene-lab-p4g3.html',
+      ],
       bezier: [
         'assets/bezier-5.js',
         'assets/scene-3.js',
@@ -65,9 +76,16 @@ describe('scenePreloadScript', () => {
   it('names each file once, relative to the script, and reads the scene from the URL', () => {
     const source = scenePreloadScript(scenePreloadMap(BUNDLE, ['KaTeX_Size1-Regular']));
     expect(source).toContain(
-      '["KaTeX_Size1-Regular-h4sh.woff2","bezier-5.js","bezier.css","lab-4.js","scene-3.js"]',
+      '["KaTeX_Size1-Regular-h4sh.woff2","bezier-5.js","bezier.css","lab-4.js","scene-3.js","scene-lab-p4g3.html"]',
     );
-    expect(source).toContain('{"lab":[3,4,0],"bezier":[1,4,2,0]}');
+    expect(source).toContain('{"lab":[3,4,0,5],"bezier":[1,4,2,0]}');
     expect(source).toContain("get('scene')");
+  });
+
+  it('reads the display settings under the app’s own key before it shows a prerendered page', () => {
+    expect(SETTINGS_KEY).toBe(APP_SETTINGS_KEY);
+    expect(scenePreloadScript({ lab: ['assets/scene-lab-p4g3.html'] })).toContain(
+      `localStorage.getItem(${JSON.stringify(APP_SETTINGS_KEY)})`,
+    );
   });
 });

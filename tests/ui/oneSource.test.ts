@@ -40,8 +40,10 @@ describe('TeX is built in src/tex, from math values', () => {
 describe('the TeX export is built from state', () => {
   it('nothing reads typeset TeX back from the page (KaTeX’s MathML annotation)', () => {
     // Writing it (to keep it true after a cell is updated in place) is the KaTeX view's job.
+    // The typeset cache reads it only to key a prerendered page's formulas by their source
+    // (the same TeX then typesets to a copy); it gives no TeX to anyone.
     const readsAnnotation = /annotation\b[^\n;]*\.textContent(?!\s*=[^=])/;
-    expect(matching('.', readsAnnotation)).toEqual([]);
+    expect(matching('.', readsAnnotation, ['ui/kit/texCache.ts'])).toEqual([]);
   });
 });
 

@@ -1,10 +1,15 @@
 /**
  * The one place that calls KaTeX. Output keeps its MathML (screen readers and
  * tests read it); `trust` stays false, so TeX can never make links or HTML.
+ *
+ * KaTeX (≈80 kB gzip) is its own chunk, fetched only when a formula is not in the typeset
+ * cache (texCache.ts): a scene that arrives prerendered (issue 20) shows its first frame
+ * without it, and the app fetches it once that frame is up. A formula asked for before KaTeX
+ * has arrived waits for it; `whenTexSettled` says when none is waiting.
  */
-import katex from 'katex';
 import type { MatrixTexOptions } from '../../tex/matrixTex';
 import { bmatrix } from '../../tex/matrixTex';
+import { cachedTypeset, rememberTypeset } from './texCache';
 
 export const KATEX_OPTIONS = {
   output: 'htmlAndMathml',
@@ -13,13 +18,125 @@ export const KATEX_OPTIONS = {
   strict: 'ignore',
 } as const;
 
-/** Typesets `tex` into `element`, replacing what was there. */
-export function renderTex(element: HTMLElement, tex: string, displayMode = false): void {
-  katex.render(tex, element, { ...KATEX_OPTIONS, displayMode });
+type Katex = typeof import('katex').default;
+
+let katex: Katex | undefined;
+let loading: Promise<void> | undefined;
+
+/** Fetches KaTeX (once); resolves when it can typeset. A failed fetch may be tried again. */
+export function loadKatex(): Promise<void> {
+  loading ??= import('katex').then(
+    (module) => {
+      katex = module.default;
+    },
+    (error: unknown) => {
+      loading = undefined;
+      throw error;
+    },
+  );
+  return loading;
 }
 
-/** Counts typesets, so the bench and tests can see how much work an update did. */
-export const texStats = { renders: 0, cellUpdates: 0 };
+interface Waiting {
+  readonly tex: string;
+  readonly displayMode: boolean;
+  readonly done?: () => void;
+}
+
+/** Elements whose formula waits for KaTeX: the latest TeX of each. */
+const waiting = new Map<HTMLElement, Waiting>();
+let settledWaiters: (() => void)[] = [];
+
+/** Resolves when no formula waits for KaTeX (at once if none does). */
+export function whenTexSettled(): Promise<void> {
+  return waiting.size === 0
+    ? Promise.resolve()
+    : new Promise((resolve) => settledWaiters.push(resolve));
+}
+
+function settle(): void {
+  if (waiting.size) return;
+  const done = settledWaiters;
+  settledWaiters = [];
+  for (const resolve of done) resolve();
+}
+
+/** KaTeX has arrived: typeset what waited for it. */
+function typesetWaiting(): void {
+  for (const [element, w] of [...waiting]) {
+    waiting.delete(element);
+    renderTex(element, w.tex, w.displayMode, w.done);
+  }
+  settle();
+}
+
+/** KaTeX could not be fetched (offline, no cached copy): the formulas show as their TeX. */
+function showWaitingAsSource(): void {
+  for (const [element, w] of [...waiting]) {
+    waiting.delete(element);
+    element.replaceChildren(sourceText(element.ownerDocument, w.tex));
+  }
+  settle();
+}
+
+/** The typeset node for `tex`: a copy from the cache, else KaTeX's (kept), else undefined. */
+function typeset(doc: Document, tex: string, displayMode: boolean): Element | undefined {
+  if (!texMode.naive) {
+    const hit = cachedTypeset(tex, displayMode);
+    if (hit) return doc.importNode(hit, true);
+  }
+  if (!katex) return undefined;
+  const holder = doc.createElement('span');
+  texStats.katexRuns++;
+  try {
+    katex.render(tex, holder, { ...KATEX_OPTIONS, displayMode });
+  } catch {
+    // TeX errors typeset as text (throwOnError: false); this is KaTeX refusing the page itself.
+    return sourceText(doc, tex);
+  }
+  const node = holder.firstElementChild;
+  if (node) rememberTypeset(tex, displayMode, node);
+  return node ?? sourceText(doc, tex);
+}
+
+/** A formula that cannot be typeset, shown as its TeX (never as markup). */
+function sourceText(doc: Document, tex: string): Element {
+  const span = doc.createElement('span');
+  span.className = 'tex-unavailable';
+  span.title = 'This formula could not be typeset; this is its TeX source.';
+  span.textContent = tex;
+  return span;
+}
+
+/**
+ * Typesets `tex` into `element`, replacing what was there; `done` runs once it is in place
+ * (now, or when KaTeX has arrived).
+ */
+export function renderTex(
+  element: HTMLElement,
+  tex: string,
+  displayMode = false,
+  done?: () => void,
+): void {
+  const node = typeset(element.ownerDocument, tex, displayMode);
+  if (node) {
+    waiting.delete(element);
+    element.replaceChildren(node);
+    done?.();
+    settle();
+    return;
+  }
+  const first = waiting.size === 0;
+  waiting.set(element, { tex, displayMode, done });
+  if (first) loadKatex().then(typesetWaiting, showWaitingAsSource);
+}
+
+/**
+ * Counts typesets, so the bench and tests can see how much work an update did: `renders` live
+ * TeX set anew (from the cache or not), `katexRuns` KaTeX's own runs, `cellUpdates` numbers
+ * written into a matrix in place.
+ */
+export const texStats = { renders: 0, katexRuns: 0, cellUpdates: 0 };
 
 /**
  * The bench's naive baseline (`npm run bench`): every live matrix typeset
@@ -102,11 +219,13 @@ export class LiveMatrix {
       return;
     }
     texStats.renders++;
-    renderTex(this.element, bmatrix(cells, options));
     this.cells = cells.map((row) => [...row]);
     this.layoutKey = key;
-    this.nodes = this.index(cells.length, cells[0]?.length ?? 0);
-    this.annotation = this.element.querySelector('annotation');
+    this.nodes = undefined;
+    renderTex(this.element, bmatrix(cells, options), false, () => {
+      this.nodes = this.index(cells.length, cells[0]?.length ?? 0);
+      this.annotation = this.element.querySelector('annotation');
+    });
   }
 
   /** Finds each cell's nodes in KaTeX's output; undefined (so: always typeset) if the shape is not the one expected. */

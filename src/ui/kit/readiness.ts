@@ -3,13 +3,16 @@
  * screenshot script wait for it; nothing else should guess.
  *
  * - `html[data-ready="true"]`: the scene the URL names (or the contents) is
- *   mounted, one frame has drawn it, and the fonts it asked for are loaded.
+ *   mounted, its formulas are typeset (none waits for KaTeX), one frame has drawn
+ *   it, and the fonts it asked for are loaded.
  * - While the app opens another scene (its code may still be on its way),
  *   `data-ready` is "false"; it turns "true" again when that scene is ready.
  *   A scene superseded before it was ready never turns it "true".
  * - `whenSceneReady()` resolves at the same moment (at once if ready now).
  * - The first time only: `performance.mark('curves-lab:first-render')`.
  */
+import { whenTexSettled } from './katexView';
+
 const FIRST_RENDER_MARK = 'curves-lab:first-render';
 
 let generation = 0;
@@ -30,20 +33,22 @@ export function sceneOpening(): number {
  * fonts are in — unless another opening started meanwhile.
  */
 export function sceneMounted(id: number): void {
-  requestAnimationFrame(() => {
-    void document.fonts.ready.then(() => {
-      if (id !== generation) return;
-      ready = true;
-      document.documentElement.dataset.ready = 'true';
-      if (!marked) {
-        marked = true;
-        performance.mark(FIRST_RENDER_MARK);
-      }
-      const done = waiters;
-      waiters = [];
-      for (const resolve of done) resolve();
-    });
-  });
+  void whenTexSettled().then(() =>
+    requestAnimationFrame(() => {
+      void document.fonts.ready.then(() => {
+        if (id !== generation) return;
+        ready = true;
+        document.documentElement.dataset.ready = 'true';
+        if (!marked) {
+          marked = true;
+          performance.mark(FIRST_RENDER_MARK);
+        }
+        const done = waiters;
+        waiters = [];
+        for (const resolve of done) resolve();
+      });
+    }),
+  );
 }
 
 /** Resolves when the current scene is ready (see above). */

@@ -11,6 +11,7 @@ import type { Notices } from '../kit/notices';
 import { createNotices } from '../kit/notices';
 import { SCENE_CATALOG, sceneEntry } from '../scenes/catalog';
 import { applyToDocument, onSettingsChange, setProjector, settings } from '../kit/settings';
+import type { ScenePlaceholder } from './prerendered';
 import { SceneSwitcher } from './sceneSwitcher';
 import { undoShortcut } from '../kit/undoKeys';
 
@@ -194,7 +195,12 @@ function createPage(
   return { notices, exportMenu, header, host, help };
 }
 
-export function createApp(root: HTMLElement): App {
+export interface AppOptions {
+  /** The prerendered scene's content, kept in the scene host until that scene mounts. */
+  readonly placeholder?: ScenePlaceholder;
+}
+
+export function createApp(root: HTMLElement, options: AppOptions = {}): App {
   const disposer = new Disposer();
   applyToDocument();
   const { notices, exportMenu, header, host, help } = createPage(root, disposer, () =>
@@ -207,6 +213,7 @@ export function createApp(root: HTMLElement): App {
     exportMenu,
     notify: notices.notify,
     go: (id) => go(id),
+    placeholder: options.placeholder,
   });
 
   function open(params: URLSearchParams): void {

@@ -4,14 +4,18 @@
  * puts the store's frame probe, the typeset counters and the naive switch on `window`.
  * Without that parameter it is never loaded: students never pay for it.
  */
-import { texMode, texStats } from '../kit/katexView';
+import { loadKatex, texMode, texStats } from '../kit/katexView';
 import { frameProbe, type FrameProbe } from '../kit/store';
 
 export interface CurvesLabBench {
   /** Called at the end of every store flush (see store.ts). */
   readonly frameProbe: FrameProbe;
-  /** How many times KaTeX typeset live TeX, and how many matrix cells were written in place. */
-  readonly texStats: { readonly renders: number; readonly cellUpdates: number };
+  /** How often live TeX was set and KaTeX ran, and how many matrix cells were written in place. */
+  readonly texStats: {
+    readonly renders: number;
+    readonly katexRuns: number;
+    readonly cellUpdates: number;
+  };
   /** The naive baseline: every live matrix typeset again by KaTeX on every update. */
   naive(on: boolean): void;
 }
@@ -34,6 +38,8 @@ export function installBenchHooks(): void {
     texStats,
     naive(on) {
       texMode.naive = on;
+      // The naive baseline typesets with KaTeX every time (a prerendered scene had none yet).
+      if (on) void loadKatex();
     },
   };
 }

@@ -13,6 +13,8 @@ import { quote, repeatedKeyMessages } from '../kit/urlState';
 import { SCENE_CATALOG, sceneEntry } from '../scenes/catalog';
 import type { SceneEntry } from '../scenes/catalog';
 import { createContents } from './contents';
+import { h } from '../kit/dom';
+import type { ScenePlaceholder } from './prerendered';
 import type { ExportMenu } from './exportMenu';
 import { createTabMemory } from './tabMemory';
 
@@ -30,6 +32,8 @@ export interface SwitcherOptions {
   notify(messages: readonly string[]): void;
   /** Opens a scene as a step of the lecture (the contents' links). */
   go(id: string): void;
+  /** The first scene's prerendered content, shown (inert) until its own DOM is there. */
+  readonly placeholder?: ScenePlaceholder;
 }
 
 /** One opening of a scene: its ticket, and whether it refused anything in its URL. */
@@ -53,9 +57,11 @@ export class SceneSwitcher {
   #pending: Record<string, string> | undefined;
   #urlTimer = 0;
   #notifiedSettings = false;
+  #placeholder: ScenePlaceholder | undefined;
 
   constructor(options: SwitcherOptions) {
     this.#options = options;
+    this.#placeholder = options.placeholder;
   }
 
   /** The scene the URL names (known before its code arrives). */
@@ -181,6 +187,8 @@ export class SceneSwitcher {
     // A chunk that arrives after the user moved on must not mount over the newer scene.
     if (this.#opening !== opening.ticket) return;
     const { host, exportMenu, notify, go } = this.#options;
+    // The prerendered stand-in goes in the same task as the scene comes: no frame between.
+    host.replaceChildren();
     host.removeAttribute('aria-busy');
     host.dataset.scene = entry?.id ?? 'contents';
     const instance =
@@ -216,11 +224,14 @@ export class SceneSwitcher {
     const { host, exportMenu, notify } = this.#options;
     // Every scene typesets with KaTeX: fetch its faces beside the scene's code, not after it.
     loadKatexFonts();
-    // The scene's code is its own chunk; until it arrives the host is empty and busy.
+    // The scene's code is its own chunk; until it arrives the host is busy, and empty but for
+    // the scene's prerendered page on a first visit.
     host.setAttribute('aria-busy', 'true');
     delete host.dataset.scene;
+    this.#showPlaceholder(entry.id);
     entry.load().then(mount, () => {
       if (this.#opening !== ticket) return;
+      host.replaceChildren();
       host.removeAttribute('aria-busy');
       host.dataset.scene = entry.id;
       exportMenu.show('failed');
@@ -229,6 +240,17 @@ export class SceneSwitcher {
       ]);
       sceneMounted(ticket);
     });
+  }
+
+  /** The prerendered content of scene `id`, if that is the first scene opened (once only). */
+  #showPlaceholder(id: string): void {
+    const placeholder = this.#placeholder;
+    this.#placeholder = undefined;
+    if (placeholder?.scene !== id) return;
+    // Scoped as the scene's own styles expect ([data-scene]), but not yet the scene: inert.
+    this.#options.host.append(
+      h('div', { class: 'scene-prerendered', 'data-scene': id, inert: true }, ...placeholder.nodes),
+    );
   }
 
   /** The scene's address with its state now (the URL itself is written a little later). */

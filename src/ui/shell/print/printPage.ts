@@ -9,6 +9,7 @@
  * On screen the pages show as sheets under a small bar with Print; printed, only the sheets.
  */
 import { h } from '../../kit/dom';
+import { loadKatex } from '../../kit/katexView';
 import { loadKatexFonts } from '../../kit/katexFonts';
 import { sceneMounted, sceneOpening } from '../../kit/readiness';
 import { drawOnPaper } from '../../kit/settings';
@@ -225,6 +226,8 @@ export async function createPrintPage(root: HTMLElement): Promise<void> {
   const ticket = sceneOpening();
   loadKatexFonts();
   try {
+    // Paper typesets all of its formulas at once: KaTeX first, rather than formula by formula.
+    await loadKatex();
     const id = params.get('scene');
     if (params.get('view') === 'handout' || id === null) await handout(root, params);
     else if (id === 'practice') practice(root, params);

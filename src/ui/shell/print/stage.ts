@@ -5,6 +5,7 @@
  */
 import { h } from '../../kit/dom';
 import { createOwnTheme } from '../../kit/figureTheme';
+import { whenTexSettled } from '../../kit/katexView';
 import type { SceneCard, SceneContext, SceneDefinition } from '../../kit/scene';
 
 export interface Staged {
@@ -17,8 +18,12 @@ export interface Staged {
 
 const frame = (): Promise<void> => new Promise((resolve) => requestAnimationFrame(() => resolve()));
 
-/** The scene's canvases have their size and its type is in: two frames after the fonts, twice. */
+/**
+ * The scene's formulas are typeset, its canvases have their size and its type is in: two
+ * frames after the fonts, twice.
+ */
 async function settled(): Promise<void> {
+  await whenTexSettled();
   for (let i = 0; i < 2; i++) {
     await document.fonts.ready;
     await frame();

@@ -1,0 +1,156 @@
+/**
+ * Scenes arrive typeset (issue 20, item 1): the build prerenders each scene's default state
+ * (scripts/prerender-scenes.mjs); the first paint of `?scene=X` shows its text, its controls
+ * and its matrices before any of the app's code has run; the app takes the page over without
+ * KaTeX, and a URL with a state of its own typesets only the formulas that differ.
+ */
+import type { Page } from '@playwright/test';
+import { expect, openApp, readMatrix, test } from './fixtures';
+
+// A first visit: nothing from a service worker's cache.
+test.use({ serviceWorkers: 'block' });
+
+interface TexCounts {
+  readonly katexRuns: number;
+  readonly formulas: number;
+}
+
+/** KaTeX's runs so far (the bench's counters, `?bench=1`) and the formulas on the page. */
+async function texCounts(page: Page): Promise<TexCounts> {
+  return page.evaluate(() => {
+    const w = window as unknown as { __curvesLabBench: { texStats: { katexRuns: number } } };
+    return {
+      katexRuns: w.__curvesLabBench.texStats.katexRuns,
+      formulas: document.querySelectorAll('.katex').length,
+    };
+  });
+}
+
+/** When KaTeX's own chunk was requested (Resource Timing), if it was. */
+async function katexRequestedAt(page: Page): Promise<number[]> {
+  return page.evaluate(() =>
+    performance
+      .getEntriesByType('resource')
+      .filter((e) => /\/assets\/katex-[\w-]+\.js$/.test(e.name))
+      .map((e) => e.startTime),
+  );
+}
+
+test('before any of the app’s code runs, the page shows the scene: its text, controls and matrices', async ({
+  page,
+}) => {
+  // The entry is held back until the page has been read: what shows is the build's page alone.
+  let release = (): void => undefined;
+  const held = new Promise<void>((resolve) => (release = resolve));
+  await page.route(/\/assets\/index-[\w-]+\.js$/, async (route) => {
+    await held;
+    await route.continue();
+  });
+  await page.goto('./?scene=lab', { waitUntil: 'commit' });
+  await expect(page.locator('#app[data-prerendered="lab"]')).toBeAttached();
+  await expect(page.locator('.scene-title')).toHaveText('Lab');
+  const defaults = {
+    G: [
+      ['0', '0'],
+      ['1', '3'],
+      ['5', '4'],
+      ['6', '1'],
+    ],
+    M: [
+      ['-1', '3', '-3', '1'],
+      ['3', '-6', '3', '0'],
+      ['-3', '3', '0', '0'],
+      ['1', '0', '0', '0'],
+    ],
+  };
+  expect(await readMatrix(page, 'G')).toEqual(defaults.G);
+  expect(await readMatrix(page, 'M')).toEqual(defaults.M);
+  // The controls as the scene set them (properties written as attributes by the prerender).
+  await expect(page.locator('#lab-basis')).toHaveValue('bezier');
+  await expect(page.locator('.scene-select')).toHaveValue('lab');
+  await expect(page.getByRole('checkbox', { name: 'Velocity' })).toBeChecked();
+  // Typeset in KaTeX's fonts, not fallback glyphs: the fonts came with the page.
+  expect(await page.evaluate(() => document.fonts.check('16px KaTeX_Main'))).toBe(true);
+  // Inert: nothing on it can be used before the app is there.
+  expect(await page.locator('#app').evaluate((el) => (el as HTMLElement).inert)).toBe(true);
+
+  // Then the app arrives and takes over: the same numbers, live.
+  release();
+  await page.waitForSelector('html[data-ready="true"]');
+  expect(await page.locator('#app').evaluate((el) => (el as HTMLElement).inert)).toBe(false);
+  await expect(page.locator('#app[data-prerendered]')).toHaveCount(0);
+  expect(await readMatrix(page, 'G')).toEqual(defaults.G);
+  expect(await readMatrix(page, 'M')).toEqual(defaults.M);
+  await expect(page.locator('.scene-title')).toHaveCount(1);
+  await expect(page.locator('.scene-prerendered')).toHaveCount(0);
+});
+
+test('the app takes a prerendered scene over without KaTeX, and without a frame of empty scene', async ({
+  page,
+}) => {
+  // Every frame from the first paint on: is the scene's title on screen?
+  await page.addInitScript(() => {
+    const w = window as unknown as { __frames: (string | null)[] };
+    w.__frames = [];
+    const sample = (): void => {
+      if (document.getElementById('app')?.firstChild)
+        w.__frames.push(document.querySelector('.scene-title')?.textContent ?? null);
+      if (document.documentElement.dataset.ready !== 'true') requestAnimationFrame(sample);
+    };
+    requestAnimationFrame(sample);
+  });
+  await openApp(page, 'scene=bezier&bench=1');
+  const frames = await page.evaluate(() => (window as unknown as { __frames: string[] }).__frames);
+  expect(frames.length).toBeGreaterThan(0);
+  expect(frames.filter((f) => f !== 'Bezier curves')).toEqual([]);
+  const counts = await texCounts(page);
+  expect(counts.formulas).toBeGreaterThan(40);
+  expect(counts.katexRuns).toBe(0);
+  const firstRender = await page.evaluate(
+    () => performance.getEntriesByName('curves-lab:first-render')[0]!.startTime,
+  );
+  for (const at of await katexRequestedAt(page)) expect(at).toBeGreaterThan(firstRender);
+  // The scene is the app's now: a control point dragged by keys moves, its matrix follows.
+  const p2 = page.locator('.handle[aria-label^="P2"]').first();
+  await p2.focus();
+  await page.keyboard.press('ArrowRight');
+  await expect.poll(async () => (await readMatrix(page, 'G'))[1]).toEqual(['1.1', '3']);
+});
+
+test('a URL with a state of its own is not shown prerendered, and typesets only what differs', async ({
+  page,
+}) => {
+  // Another t: T and Q(t) differ from the default page, the rest of the scene's TeX does not.
+  await openApp(page, 'scene=lab&t=0.5&bench=1');
+  expect(await readMatrix(page, 'T')).toEqual([['0.125', '0.25', '0.5', '1']]);
+  const counts = await texCounts(page);
+  expect(counts.formulas).toBeGreaterThan(15);
+  expect(counts.katexRuns).toBeGreaterThan(0);
+  expect(counts.katexRuns).toBeLessThanOrEqual(3);
+
+  // Another basis differs in more: M, G, C, the legend; still not all of it is typeset again.
+  await openApp(page, 'scene=lab&basis=hermite&bench=1');
+  await expect(page.locator('#lab-basis')).toHaveValue('hermite');
+  const hermite = await texCounts(page);
+  expect(hermite.katexRuns).toBeGreaterThan(0);
+  expect(hermite.katexRuns).toBeLessThan(hermite.formulas);
+  expect(await readMatrix(page, 'M')).toEqual([
+    ['2', '-2', '1', '1'],
+    ['-3', '3', '-2', '-1'],
+    ['0', '0', '1', '0'],
+    ['1', '0', '0', '0'],
+  ]);
+  // Switching the basis later typesets with KaTeX, fetched by now or on demand.
+  await page.locator('#lab-basis').selectOption('bezier');
+  await expect.poll(async () => (await readMatrix(page, 'M'))[0]).toEqual(['-1', '3', '-3', '1']);
+});
+
+test('the contents and the print view never wait for a scene’s page', async ({ page }) => {
+  await openApp(page, '');
+  expect(await page.locator('#app').getAttribute('data-prerendered')).toBeNull();
+  await expect(page.locator('.card')).toHaveCount(13);
+  // Paper loads KaTeX itself and typesets everything: no formula is left as its source.
+  await openApp(page, 'scene=hermite&view=print');
+  expect(await page.locator('.katex').count()).toBeGreaterThan(10);
+  await expect(page.locator('.tex-unavailable')).toHaveCount(0);
+});

@@ -1,0 +1,54 @@
+/**
+ * Typeset TeX kept as DOM, keyed by its source: what KaTeX (or the build's prerendered page)
+ * made once is cloned, not typeset again. A scene that arrives prerendered (issue 20) fills it
+ * from the page before it mounts, so its first render typesets nothing, and KaTeX itself can
+ * wait. Nodes, not HTML strings: nothing here turns a string into markup.
+ */
+
+/** Enough for every scene's TeX and a few bases' worth; a drag's passing values age out. */
+const MAX_ENTRIES = 800;
+
+const entries = new Map<string, Element>();
+
+const keyOf = (tex: string, displayMode: boolean): string =>
+  `${displayMode ? 'display' : 'inline'}\n${tex}`;
+
+/** A fresh copy of what `tex` typeset to, or undefined when it never was. */
+export function cachedTypeset(tex: string, displayMode: boolean): Element | undefined {
+  const key = keyOf(tex, displayMode);
+  const hit = entries.get(key);
+  if (!hit) return undefined;
+  // Most recently used last, so the oldest goes first when the cache is full.
+  entries.delete(key);
+  entries.set(key, hit);
+  return hit.cloneNode(true) as Element;
+}
+
+/** Keeps a copy of `typeset` (KaTeX's one root node for `tex`) before anyone writes into it. */
+export function rememberTypeset(tex: string, displayMode: boolean, typeset: Element): void {
+  const key = keyOf(tex, displayMode);
+  entries.delete(key);
+  entries.set(key, typeset.cloneNode(true) as Element);
+  if (entries.size > MAX_ENTRIES) entries.delete(entries.keys().next().value!);
+}
+
+/**
+ * Every typeset formula under `root`, remembered under the TeX its MathML annotation records
+ * (KaTeX writes the source there verbatim). Returns how many were found.
+ */
+export function harvestTypesets(root: ParentNode): number {
+  let found = 0;
+  for (const katex of root.querySelectorAll('.katex')) {
+    const tex = katex.querySelector(':scope > .katex-mathml annotation')?.textContent;
+    if (tex === undefined || tex === null) continue;
+    const display = katex.parentElement?.classList.contains('katex-display') ?? false;
+    rememberTypeset(tex, display, display ? katex.parentElement! : katex);
+    found++;
+  }
+  return found;
+}
+
+/** Forgets everything (tests). */
+export function clearTypesets(): void {
+  entries.clear();
+}

@@ -1,0 +1,102 @@
+// @vitest-environment happy-dom
+/**
+ * The typeset cache and KaTeX's lazy arrival (src/ui/kit/texCache.ts, katexView.ts): formulas
+ * from a prerendered page are found again by their TeX, copies are independent, and a formula
+ * asked for before KaTeX has arrived waits for it (readiness waits with it).
+ */
+import './standardsMode';
+import katex from 'katex';
+import { beforeEach, describe, expect, it } from 'vitest';
+import { KATEX_OPTIONS, loadKatex, renderTex, whenTexSettled } from '../../src/ui/kit/katexView';
+import {
+  cachedTypeset,
+  clearTypesets,
+  harvestTypesets,
+  rememberTypeset,
+} from '../../src/ui/kit/texCache';
+
+/** A page as the build prerenders it: KaTeX's output in its containers. */
+function page(parts: readonly { tex: string; display?: boolean; after?: string }[]): HTMLElement {
+  const root = document.createElement('div');
+  for (const { tex, display = false, after = '' } of parts) {
+    const holder = document.createElement('span');
+    katex.render(tex, holder, { ...KATEX_OPTIONS, displayMode: display });
+    if (after) holder.append(after);
+    root.append(holder);
+  }
+  return root;
+}
+
+const sourceOf = (el: Element | undefined): string | null | undefined =>
+  el?.querySelector('annotation')?.textContent;
+
+beforeEach(() => clearTypesets());
+
+describe('harvestTypesets', () => {
+  it('finds every formula of a page under its TeX, inline and display apart', () => {
+    const root = page([
+      { tex: String.raw`\mathbf{Q}(t) = \mathbf{T}\,\mathbf{M}\,\mathbf{G}`, after: ';' },
+      { tex: String.raw`\begin{bmatrix}1 & -2\\ 3 & 0.5\end{bmatrix}`, display: true },
+    ]);
+    expect(harvestTypesets(root)).toBe(2);
+    const inline = cachedTypeset(
+      String.raw`\mathbf{Q}(t) = \mathbf{T}\,\mathbf{M}\,\mathbf{G}`,
+      false,
+    );
+    expect(inline?.className).toBe('katex');
+    // The punctuation glued after a formula (texText.ts) is not part of it.
+    expect(inline?.textContent).not.toContain(';');
+    const display = cachedTypeset(String.raw`\begin{bmatrix}1 & -2\\ 3 & 0.5\end{bmatrix}`, true);
+    expect(display?.className).toBe('katex-display');
+    expect(sourceOf(display)).toBe(String.raw`\begin{bmatrix}1 & -2\\ 3 & 0.5\end{bmatrix}`);
+    expect(cachedTypeset(String.raw`\begin{bmatrix}1 & -2\\ 3 & 0.5\end{bmatrix}`, false)).toBe(
+      undefined,
+    );
+  });
+
+  it('hands out copies: writing into one (a live cell) leaves the next as typeset', () => {
+    harvestTypesets(page([{ tex: 'x = 1.5' }]));
+    const first = cachedTypeset('x = 1.5', false)!;
+    for (const mn of first.querySelectorAll('mn')) mn.textContent = '99';
+    expect(cachedTypeset('x = 1.5', false)?.querySelector('mn')?.textContent).toBe('1.5');
+  });
+
+  it('keeps the most recently used 800 and forgets the oldest first', () => {
+    const node = page([{ tex: 'a' }]).querySelector('.katex')!;
+    for (let i = 0; i < 800; i++) rememberTypeset(`t${i}`, false, node);
+    expect(cachedTypeset('t0', false)).toBeDefined(); // used again: now the newest
+    rememberTypeset('t800', false, node);
+    expect(cachedTypeset('t1', false)).toBeUndefined();
+    expect(cachedTypeset('t0', false)).toBeDefined();
+    expect(cachedTypeset('t800', false)).toBeDefined();
+  });
+});
+
+describe('renderTex', () => {
+  it('puts a cached formula in place at once, KaTeX or not', () => {
+    harvestTypesets(page([{ tex: String.raw`\frac{1}{2}` }]));
+    const el = document.createElement('span');
+    let done = 0;
+    renderTex(el, String.raw`\frac{1}{2}`, false, () => done++);
+    expect(done).toBe(1);
+    expect(sourceOf(el.querySelector('.katex')!)).toBe(String.raw`\frac{1}{2}`);
+  });
+
+  it('makes a formula it has never seen wait for KaTeX, and shows the latest TeX asked for', async () => {
+    const el = document.createElement('span');
+    let done = 0;
+    renderTex(el, 'y = 2', false, () => done++);
+    renderTex(el, 'y = 3', false, () => done++);
+    await whenTexSettled();
+    await loadKatex();
+    expect(sourceOf(el.querySelector('.katex')!)).toBe('y = 3');
+    expect(done).toBe(1);
+    // Once typeset, it is cached: the same TeX again is a copy.
+    expect(cachedTypeset('y = 3', false)).toBeDefined();
+  });
+
+  it('says it is settled only when nothing waits', async () => {
+    await loadKatex();
+    await expect(whenTexSettled()).resolves.toBeUndefined();
+  });
+});
