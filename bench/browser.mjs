@@ -304,7 +304,8 @@ export async function dragRun(browser, base, { naive, moves, rate }) {
 
 /**
  * Startup of the lab on a fresh context (a first visit): navigation to the app's mark
- * `curves-lab:first-render` (canvas drawn, matrices typeset, fonts in), and what it loaded.
+ * `curves-lab:first-render` (canvas drawn, matrices typeset, fonts in), and what it loaded
+ * for it.
  */
 export async function startupRun(browser, base, path) {
   const context = await browser.newContext({ viewport: VIEWPORT, deviceScaleFactor: 1 });
@@ -325,7 +326,20 @@ export async function startupRun(browser, base, path) {
     const fcp = await page.evaluate(
       () => performance.getEntriesByName('first-contentful-paint')[0]?.startTime ?? NaN,
     );
-    return { ms, fcp, requests };
+    // What the first complete render needed: the files asked for before it. What the page
+    // fetches once it is up (KaTeX at idle, the service worker's precache) is not the first view's.
+    const before = new Set(
+      await page.evaluate(
+        (at) =>
+          performance
+            .getEntriesByType('resource')
+            .filter((e) => e.startTime <= at)
+            .map((e) => e.name),
+        ms,
+      ),
+    );
+    const initial = requests.filter((r) => r.type === 'document' || before.has(r.url));
+    return { ms, fcp, requests: initial };
   } finally {
     await context.close();
   }

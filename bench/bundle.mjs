@@ -33,7 +33,8 @@ const KINDS = { script: 'js', stylesheet: 'css', font: 'fonts', document: 'html'
 export function bundleFigures(root, outDir, base, requests) {
   const byKind = { js: new Set(), css: new Set(), fonts: new Set(), html: new Set() };
   for (const { url, type } of requests) {
-    const kind = KINDS[type];
+    // A scene's prerendered page comes by fetch (the preload script's): HTML of the first view.
+    const kind = type === 'fetch' && url.endsWith('.html') ? 'html' : KINDS[type];
     const file = kind && fileOf(outDir, base, url);
     if (file && (kind !== 'fonts' || file.endsWith('.woff2'))) byKind[kind].add(file);
   }
