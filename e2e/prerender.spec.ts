@@ -154,3 +154,20 @@ test('the contents and the print view never wait for a scene’s page', async ({
   expect(await page.locator('.katex').count()).toBeGreaterThan(10);
   await expect(page.locator('.tex-unavailable')).toHaveCount(0);
 });
+
+test('a scene taken over from its page is laid out as one opened without it', async ({ page }) => {
+  await page.setViewportSize({ width: 1280, height: 800 });
+  const handles = async (): Promise<number[][]> =>
+    page.locator('.handle').evaluateAll((els) =>
+      els.map((el) => {
+        const r = el.getBoundingClientRect();
+        return [Math.round(r.x), Math.round(r.y)];
+      }),
+    );
+  // `t=0.3` is the default t: the same state, but a URL that is not shown prerendered.
+  await openApp(page, 'scene=lab&t=0.3');
+  const plain = await handles();
+  await openApp(page, 'scene=lab');
+  expect(await handles()).toEqual(plain);
+  expect(plain).toHaveLength(4);
+});

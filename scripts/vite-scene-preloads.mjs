@@ -98,37 +98,58 @@ export function scenePreloadScript(map) {
   var id = new URLSearchParams(location.search).get('scene');
   var own = id !== null && Object.prototype.hasOwnProperty.call(scenes, id) ? scenes[id] : [];
   var here = document.currentScript.src;
+  var page;
+  var styles = [];
   for (var i = 0; i < own.length; i++) {
     var name = files[own[i]];
     var href = new URL(name, here).href;
     if (/\\.html$/.test(name)) {
-      window.__curvesLabPrerendered = prerendered(id, href);
+      page = href;
       continue;
     }
     var link = document.createElement('link');
     if (/\\.js$/.test(name)) link.rel = 'modulepreload';
-    else if (/\\.css$/.test(name)) {
-      // The scene's own styles, applied before the first paint (its prerendered page needs them).
-      link.rel = 'stylesheet';
-      link.setAttribute('blocking', 'render');
-    } else {
+    else {
       link.rel = 'preload';
-      link.as = 'font';
-      link.type = 'font/woff2';
+      link.as = /\\.css$/.test(name) ? 'style' : 'font';
+      if (link.as === 'font') link.type = 'font/woff2';
+      else styles.push(href);
     }
     link.crossOrigin = '';
     link.href = href;
     document.head.appendChild(link);
   }
-  // The page is the scene's default state: shown only for a URL that asks for nothing else,
-  // in the display settings the app will apply (its class names, src/ui/kit/settings.ts).
-  function show(body, scene) {
-    var app = document.getElementById('app');
+  if (page) window.__curvesLabPrerendered = prerendered(id, page);
+
+  // The page is the scene's default state: shown only for a URL that asks for nothing else.
+  function showable() {
     var keys = Array.from(new URLSearchParams(location.search).keys());
     var plain = keys.every(function (key) {
       return key === 'scene' || key === 'bench';
     });
-    if (!app || app.firstChild || !plain || keys.length > 2) return false;
+    return plain && keys.length <= 2;
+  }
+  // The scene's own stylesheets, applied (the app's import of the scene then finds them in
+  // place and asks for nothing twice); resolves once each has loaded or failed.
+  function styled() {
+    return Promise.all(
+      styles.map(function (href) {
+        return new Promise(function (resolve) {
+          var sheet = document.createElement('link');
+          sheet.rel = 'stylesheet';
+          sheet.crossOrigin = '';
+          sheet.href = href;
+          sheet.onload = sheet.onerror = resolve;
+          document.head.appendChild(sheet);
+        });
+      }),
+    );
+  }
+  // Shows the page in #app, inert, in the display settings the app will apply (its class
+  // names, src/ui/kit/settings.ts) — unless the app is there already.
+  function show(body, scene) {
+    var app = document.getElementById('app');
+    if (!app || app.firstChild) return false;
     var projector = false;
     try {
       var saved = localStorage.getItem(${JSON.stringify(SETTINGS_KEY)});
@@ -154,7 +175,10 @@ export function scenePreloadScript(map) {
       .then(function (html) {
         if (html === undefined) return undefined;
         var doc = new DOMParser().parseFromString('<!doctype html><body>' + html, 'text/html');
-        return { scene: scene, body: doc.body, shown: show(doc.body, scene) };
+        if (!showable()) return { scene: scene, body: doc.body, shown: false };
+        return styled().then(function () {
+          return { scene: scene, body: doc.body, shown: show(doc.body, scene) };
+        });
       })
       .catch(function () {
         return undefined;

@@ -16,7 +16,7 @@ import type { GeometryVector } from '../math';
 import type { CurveFigureState } from '../ui/parts/curveState';
 import type { CurveView } from '../ui/parts/curveView';
 import { h } from '../ui/kit/dom';
-import { loadKatex, whenTexSettled } from '../ui/kit/katexView';
+import { katexLoaded, loadKatex, whenTexSettled } from '../ui/kit/katexView';
 import type { OwnTheme } from '../ui/kit/figureTheme';
 import { createOwnTheme } from '../ui/kit/figureTheme';
 import type { Picture } from '../render/picture';
@@ -139,18 +139,18 @@ export class CurvesFigureElement extends HTMLElement {
     const onClick = (e: Event): void => this.#followSceneLink(e);
     this.#shadow.addEventListener('click', onClick);
     this.#teardown.push(() => this.#shadow.removeEventListener('click', onClick));
-    // Laid out once, with KaTeX's own fonts: no reflow when they arrive.
+    // Laid out once, with KaTeX's own fonts and KaTeX itself (a dynamic import, inlined in the
+    // embed's one file): no reflow when they arrive.
     const doc = this.ownerDocument;
     registerKatexFonts(doc);
-    // KaTeX is a dynamic import (inlined in the embed's one file): ask for it with the fonts.
-    void loadKatex().catch(() => undefined);
-    if (essentialFontsSettled(doc)) {
+    if (essentialFontsSettled(doc) && katexLoaded()) {
       this.#build();
       return;
     }
     let live = true;
     this.#teardown.push(() => (live = false));
-    const waited = loadEssentialFonts(doc).then(() => {
+    const katexIn = loadKatex().catch(() => undefined);
+    const waited = Promise.all([loadEssentialFonts(doc), katexIn]).then(() => {
       if (live && this.isConnected) this.#build();
     });
     // Then whatever #build promised; a figure removed before its fonts came has nothing more to

@@ -23,6 +23,11 @@ type Katex = typeof import('katex').default;
 let katex: Katex | undefined;
 let loading: Promise<void> | undefined;
 
+/** Whether KaTeX has arrived (a formula not in the cache typesets at once). */
+export function katexLoaded(): boolean {
+  return katex !== undefined;
+}
+
 /** Fetches KaTeX (once); resolves when it can typeset. A failed fetch may be tried again. */
 export function loadKatex(): Promise<void> {
   loading ??= import('katex').then(

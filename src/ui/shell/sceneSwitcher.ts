@@ -6,6 +6,7 @@
  */
 import { APP_THEME } from '../kit/figureTheme';
 import { loadKatexFonts } from '../kit/katexFonts';
+import { loadKatex } from '../kit/katexView';
 import { sceneMounted, sceneOpening } from '../kit/readiness';
 import type { AnswerMemory, SceneContext, SceneDefinition, SceneInstance } from '../kit/scene';
 import { settingsProblem } from '../kit/settings';
@@ -228,8 +229,12 @@ export class SceneSwitcher {
     // the scene's prerendered page on a first visit.
     host.setAttribute('aria-busy', 'true');
     delete host.dataset.scene;
-    this.#showPlaceholder(entry.id);
-    entry.load().then(mount, () => {
+    // A scene mounts with its formulas typeset, not filled in later (its layout, the plane's
+    // fit): KaTeX comes with its code, but for the prerendered page, whose formulas are cached.
+    const code = this.#showPlaceholder(entry.id)
+      ? entry.load()
+      : Promise.all([entry.load(), loadKatex().catch(() => undefined)]).then(([d]) => d);
+    code.then(mount, () => {
       if (this.#opening !== ticket) return;
       host.replaceChildren();
       host.removeAttribute('aria-busy');
@@ -243,14 +248,15 @@ export class SceneSwitcher {
   }
 
   /** The prerendered content of scene `id`, if that is the first scene opened (once only). */
-  #showPlaceholder(id: string): void {
+  #showPlaceholder(id: string): boolean {
     const placeholder = this.#placeholder;
     this.#placeholder = undefined;
-    if (placeholder?.scene !== id) return;
+    if (placeholder?.scene !== id) return false;
     // Scoped as the scene's own styles expect ([data-scene]), but not yet the scene: inert.
     this.#options.host.append(
       h('div', { class: 'scene-prerendered', 'data-scene': id, inert: true }, ...placeholder.nodes),
     );
+    return true;
   }
 
   /** The scene's address with its state now (the URL itself is written a little later). */

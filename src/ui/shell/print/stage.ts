@@ -5,7 +5,7 @@
  */
 import { h } from '../../kit/dom';
 import { createOwnTheme } from '../../kit/figureTheme';
-import { whenTexSettled } from '../../kit/katexView';
+import { loadKatex, whenTexSettled } from '../../kit/katexView';
 import type { SceneCard, SceneContext, SceneDefinition } from '../../kit/scene';
 
 export interface Staged {
@@ -51,6 +51,8 @@ export async function stageScene(
     // Paper is light and in the page's type, whatever the screen's scheme or projector setting.
     theme: createOwnTheme({ dark: false, projector: false }),
   };
+  // Typeset as it mounts, so that nothing moves after (paper measures its blocks).
+  await loadKatex();
   const instance = scene.mount(host, context, card);
   await settled();
   return {
