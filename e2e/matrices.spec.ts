@@ -3,7 +3,14 @@
  * (src/ui/kit/katexView.ts, LiveMatrix). These tests hold it to the standard of a
  * fresh KaTeX typeset: same text, same MathML, same pixels.
  */
-import { expect, openApp, readMatrix, sharedPageTest as test } from './fixtures';
+import {
+  expect,
+  openApp,
+  readMatrix,
+  readNumbers,
+  settled,
+  sharedPageTest as test,
+} from './fixtures';
 
 const NAMES = ['T', 'G', 'C', 'Q'] as const;
 
@@ -48,4 +55,46 @@ test('numbers updated in place read and look exactly like a fresh typeset', asyn
   }
   // And the drag really changed the numbers (so the comparison means something).
   expect(updated.G!.cells[2]).not.toEqual(['5', '4']);
+});
+
+/**
+ * Every box of the matrix panel that a number's width could move: the panel, each factor, each
+ * matrix, in page coordinates (typing into a field may scroll the page).
+ */
+async function panelBoxes(page: import('@playwright/test').Page) {
+  return page.evaluate(() =>
+    [
+      ...document.querySelectorAll<HTMLElement>(
+        '.matrix-panel, .matrix-panel .factor, .matrix-panel [data-matrix]',
+      ),
+    ].map((el) => {
+      const r = el.getBoundingClientRect();
+      return `${el.dataset.matrix ?? el.className}: ${r.x + scrollX} ${r.y + scrollY} ${r.width} ${r.height}`;
+    }),
+  );
+}
+
+test('a drag that writes wider numbers moves no box of the matrix panel', async ({ page }) => {
+  await openApp(page, 'scene=lab&basis=bezier&g=0,0;1.5,3;5,4;6,1&t=0.3');
+  const before = await panelBoxes(page);
+  // P2 from (1.5, 3) to left of the y axis and down: its x gains a sign and a digit.
+  const box = (await page.locator('[data-handle="P2"]').boundingBox())!;
+  const from = { x: box.x + box.width / 2, y: box.y + box.height / 2 };
+  await page.mouse.move(from.x, from.y);
+  await page.mouse.down();
+  for (let i = 1; i <= 10; i++) await page.mouse.move(from.x - i * 17, from.y + i * 9);
+  await page.mouse.up();
+  await settled(page);
+  const [x, y] = (await readNumbers(page, 'G'))[1]!;
+  expect(x, 'P2 x after the drag').toBeLessThan(-1);
+  expect(String(x).length, 'P2 x is written wider than 1.5').toBeGreaterThan(3);
+  expect(y).toBeLessThan(3);
+  expect(await panelBoxes(page)).toEqual(before);
+  // Typed: two digits before the point, two after, and a sign (the widest a cell keeps room for).
+  const field = page.getByLabel('P2 x', { exact: true });
+  await field.fill('-10.25');
+  await field.press('Enter');
+  await settled(page);
+  expect((await readNumbers(page, 'G'))[1]![0]).toBe(-10.25);
+  expect(await panelBoxes(page)).toEqual(before);
 });

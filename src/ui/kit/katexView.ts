@@ -63,12 +63,21 @@ interface CellNodes {
 }
 
 /**
+ * The widest number a live matrix of geometry-derived decimals keeps room for: two digits before
+ * the point and two after, as a drag writes them (snapped to a hundredth of the grid's step).
+ */
+export const WIDEST_DECIMAL = '\u221200.00';
+
+/**
  * A live matrix of decimals (G, C = M·G, Q(t), T). The first time, and whenever
  * its shape or colours change, KaTeX typesets it; after that a changed number is
  * written into its cell in place — in the HTML and in the MathML copy, with the
  * TeX annotation kept true — which costs a few DOM writes instead of a typeset.
  * The cells KaTeX makes for a decimal are simple and stable: one `mord` span for
  * the digits, preceded by one for the minus sign (U+2212); MathML `<mo>−</mo><mn>…</mn>`.
+ *
+ * Each cell keeps room for `widest` (styles.css, `.live-matrix`), so a digit written while a
+ * point is dragged changes no box on the page and the layout it costs stays inside the matrix.
  */
 export class LiveMatrix {
   private cells: string[][] = [];
@@ -76,7 +85,13 @@ export class LiveMatrix {
   private nodes: CellNodes[][] | undefined;
   private annotation: Element | null = null;
 
-  constructor(readonly element: HTMLElement) {}
+  constructor(
+    readonly element: HTMLElement,
+    widest: string = WIDEST_DECIMAL,
+  ) {
+    element.classList.add('live-matrix');
+    element.style.setProperty('--widest-cell', JSON.stringify(widest));
+  }
 
   set(cells: readonly (readonly string[])[], options: MatrixTexOptions = {}): void {
     const key = `${cells.length}x${cells[0]?.length ?? 0}|${options.rowColors?.join() ?? ''}|${options.columnColors?.join() ?? ''}`;
@@ -96,7 +111,7 @@ export class LiveMatrix {
       );
       // The TeX is built only for a change: most of a drag's frames leave most matrices alone.
       if (changed) {
-        if (this.annotation) this.annotation.textContent = bmatrix(cells, options);
+        if (this.annotation) setText(this.annotation, bmatrix(cells, options));
         this.cells = cells.map((row) => [...row]);
       }
       return;

@@ -43,6 +43,8 @@ function factor<L>(
   return { box: h('span', { class: 'factor' }, el, caption), live: make(el) };
 }
 const decimals = (el: HTMLElement): LiveMatrix => new LiveMatrix(el);
+/** T(t) = [t³ t² t 1] for t in [0, 1]: no number wider than three decimals of one digit. */
+const powersRow = (el: HTMLElement): LiveMatrix => new LiveMatrix(el, '0.000');
 
 /** The panel's elements: the five factors, their captions, G's row names, the left-hand sides. */
 function panelView() {
@@ -55,7 +57,7 @@ function panelView() {
   };
   // M is exact and changes only with the basis; the others are decimals updated in place.
   const f = {
-    T: factor('T', captions.T, decimals),
+    T: factor('T', captions.T, powersRow),
     M: factor('M', captions.M, (el) => new LiveTex(el)),
     G: factor('G', captions.G, decimals),
     C: factor('C', captions.C, decimals),
