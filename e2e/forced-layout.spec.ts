@@ -1,0 +1,135 @@
+/**
+ * Nothing a drag or a basis switch runs waits for a layout (issue 20, item 3): the page is laid
+ * out once a frame, after the frame's scripts, never in the middle of them. Chromium's trace
+ * says when a layout ran inside a script (a "forced" one: a read of a box, or canvas text inside
+ * a size container); the drag's reads of boxes are also counted in the page.
+ */
+import type { Page } from '@playwright/test';
+import { expect, openApp, settled, test } from './fixtures';
+
+/** Trace events of the script kinds a layout may be forced from. */
+const SCRIPT_EVENTS = new Set(['FunctionCall', 'EventDispatch', 'FireAnimationFrame', 'TimerFire']);
+
+interface TraceEvent {
+  name: string;
+  ph: string;
+  pid: number;
+  tid: number;
+  ts: number;
+  dur?: number;
+  args?: { name?: string; beginData?: { stackTrace?: { functionName: string; url: string }[] } };
+}
+
+/**
+ * Runs `act` under Chromium's tracing; returns the caller of each layout that ran inside a script
+ * with the script's stack under it: one the app's code waited for. (The browser's own layouts
+ * inside an event, e.g. a select's new text before its input event, have no script stack.)
+ */
+async function forcedLayouts(page: Page, act: () => Promise<void>): Promise<string[]> {
+  const browser = page.context().browser()!;
+  await browser.startTracing(page, {
+    categories: ['devtools.timeline', 'disabled-by-default-devtools.timeline.stack'],
+  });
+  await act();
+  const events = (
+    JSON.parse((await browser.stopTracing()).toString()) as { traceEvents: TraceEvent[] }
+  ).traceEvents;
+  const main = events.find((e) => e.name === 'thread_name' && e.args?.name === 'CrRendererMain');
+  if (!main) throw new Error('no renderer main thread in the trace');
+  const own = events.filter(
+    (e) => e.pid === main.pid && e.tid === main.tid && e.ph === 'X' && e.dur !== undefined,
+  );
+  const scripts = own.filter((e) => SCRIPT_EVENTS.has(e.name));
+  return own
+    .filter((e) => e.name === 'Layout' && e.args?.beginData?.stackTrace?.length)
+    .filter((l) => scripts.some((s) => s.ts <= l.ts && l.ts + l.dur! <= s.ts + s.dur!))
+    .map((l) => {
+      const top = l.args!.beginData!.stackTrace![0]!;
+      return `${top.functionName} (${top.url.split('/').pop()})`;
+    });
+}
+
+test('a basis switch lays the page out only in its frame, never from a script', async ({
+  page,
+}) => {
+  await openApp(page, 'scene=lab&basis=bezier');
+  await page.focus('#lab-basis');
+  const forced = await forcedLayouts(page, async () => {
+    for (const key of ['ArrowDown', 'ArrowUp', 'ArrowUp']) {
+      await page.keyboard.press(key);
+      await settled(page);
+    }
+  });
+  // The switches happened: Catmull-Rom, Bezier, Hermite, with their blending plots drawn.
+  await expect(page.locator('#lab-basis')).toHaveValue('hermite');
+  await expect(page.locator('.blending-plot .part-title')).toHaveText(/^Hermite blending/);
+  expect(forced, 'layouts forced by a script').toEqual([]);
+});
+
+test('a drag of a point reads no box and forces no layout', async ({ page }) => {
+  // Every read of a box or of computed style, counted from the first move to the release.
+  await page.addInitScript(() => {
+    const w = window as unknown as { __layoutReads: string[]; __countReads: boolean };
+    w.__layoutReads = [];
+    w.__countReads = false;
+    const note = (what: string): void => {
+      if (w.__countReads) w.__layoutReads.push(what);
+    };
+    const wrap = (proto: object, name: string): void => {
+      const d = Object.getOwnPropertyDescriptor(proto, name);
+      if (!d) return;
+      if (typeof d.value === 'function') {
+        const f = d.value as (...a: unknown[]) => unknown;
+        Object.defineProperty(proto, name, {
+          ...d,
+          value(this: unknown, ...a: unknown[]) {
+            note(name);
+            return f.apply(this, a);
+          },
+        });
+      } else if (d.get) {
+        const get = d.get;
+        Object.defineProperty(proto, name, {
+          ...d,
+          get(this: unknown) {
+            note(name);
+            return get.call(this);
+          },
+        });
+      }
+    };
+    for (const name of ['getBoundingClientRect', 'getClientRects']) wrap(Element.prototype, name);
+    for (const name of ['clientWidth', 'clientHeight', 'scrollWidth', 'scrollHeight'])
+      wrap(Element.prototype, name);
+    for (const name of ['offsetWidth', 'offsetHeight', 'offsetLeft', 'offsetTop'])
+      wrap(HTMLElement.prototype, name);
+    wrap(window, 'getComputedStyle');
+  });
+  await openApp(page, 'scene=lab&basis=bezier&g=0,0;1,3;5,4;6,1&t=0.3');
+  const box = (await page.locator('[data-handle="P2"]').boundingBox())!;
+  const from = { x: box.x + box.width / 2, y: box.y + box.height / 2 };
+  await page.mouse.move(from.x, from.y);
+  await page.mouse.down();
+  await settled(page);
+  const forced = await forcedLayouts(page, async () => {
+    await page.evaluate(
+      () => ((window as unknown as { __countReads: boolean }).__countReads = true),
+    );
+    for (let i = 1; i <= 30; i++) {
+      await page.mouse.move(from.x - i * 6, from.y + i * 4);
+      if (i % 5 === 0) await settled(page);
+    }
+    await settled(page);
+    await page.evaluate(
+      () => ((window as unknown as { __countReads: boolean }).__countReads = false),
+    );
+  });
+  await page.mouse.up();
+  const reads = await page.evaluate(
+    () => (window as unknown as { __layoutReads: string[] }).__layoutReads,
+  );
+  // The drag happened: P2 went left and down, and its matrices followed.
+  await expect(page.getByLabel('P2 x', { exact: true })).not.toHaveValue('1');
+  expect(reads, 'reads of boxes during the drag').toEqual([]);
+  expect(forced, 'layouts forced by a script').toEqual([]);
+});
