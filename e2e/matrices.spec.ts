@@ -90,11 +90,12 @@ test('a drag that writes wider numbers moves no box of the matrix panel', async 
   expect(String(x).length, 'P2 x is written wider than 1.5').toBeGreaterThan(3);
   expect(y).toBeLessThan(3);
   expect(await panelBoxes(page)).toEqual(before);
-  // Typed: two digits before the point, two after, and a sign (the widest a cell keeps room for).
+  // Typed: the widest a cell of G keeps room for, which makes C's numbers two digits wide.
   const field = page.getByLabel('P2 x', { exact: true });
-  await field.fill('-10.25');
+  await field.fill('-9.75');
   await field.press('Enter');
   await settled(page);
-  expect((await readNumbers(page, 'G'))[1]![0]).toBe(-10.25);
+  expect((await readNumbers(page, 'G'))[1]![0]).toBe(-9.75);
+  expect((await readNumbers(page, 'C')).map((row) => row[0])).toEqual([-38.25, 73.5, -29.25, 0]);
   expect(await panelBoxes(page)).toEqual(before);
 });

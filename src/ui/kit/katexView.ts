@@ -63,10 +63,11 @@ interface CellNodes {
 }
 
 /**
- * The widest number a live matrix of geometry-derived decimals keeps room for: two digits before
- * the point and two after, as a drag writes them (snapped to a hundredth of the grid's step).
+ * The widest number a live matrix of geometry-derived decimals keeps room for by default: a
+ * sign, a digit before the point and two after, as a drag in a fitted view writes a point
+ * (snapped to a hundredth of the grid's step). A wider number widens its column.
  */
-export const WIDEST_DECIMAL = '\u221200.00';
+export const WIDEST_DECIMAL = '\u22120.00';
 
 /**
  * A live matrix of decimals (G, C = M·G, Q(t), T). The first time, and whenever
@@ -76,8 +77,8 @@ export const WIDEST_DECIMAL = '\u221200.00';
  * The cells KaTeX makes for a decimal are simple and stable: one `mord` span for
  * the digits, preceded by one for the minus sign (U+2212); MathML `<mo>−</mo><mn>…</mn>`.
  *
- * Each cell keeps room for `widest` (styles.css, `.live-matrix`), so a digit written while a
- * point is dragged changes no box on the page and the layout it costs stays inside the matrix.
+ * Each cell keeps room for `widest` (styles.css, `.live-matrix`; one for every cell, or one a
+ * column), so a digit written while a point is dragged changes no box on the page.
  */
 export class LiveMatrix {
   private cells: string[][] = [];
@@ -87,10 +88,11 @@ export class LiveMatrix {
 
   constructor(
     readonly element: HTMLElement,
-    widest: string = WIDEST_DECIMAL,
+    private readonly widest: string | readonly string[] = WIDEST_DECIMAL,
   ) {
     element.classList.add('live-matrix');
-    element.style.setProperty('--widest-cell', JSON.stringify(widest));
+    if (typeof widest === 'string')
+      element.style.setProperty('--widest-cell', JSON.stringify(widest));
   }
 
   set(cells: readonly (readonly string[])[], options: MatrixTexOptions = {}): void {
@@ -144,6 +146,9 @@ export class LiveMatrix {
         // A coloured cell nests one more <mstyle mathcolor>.
         if (math?.firstElementChild?.getAttribute('mathcolor')) math = math.firstElementChild;
         if (!math) return undefined;
+        const room = this.widest[j];
+        if (typeof this.widest !== 'string' && room !== undefined)
+          boxes[i]!.style.setProperty('--widest-cell', JSON.stringify(room));
         out[i]!.push({ html: boxes[i]!, math });
       }
     }

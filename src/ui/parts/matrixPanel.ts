@@ -22,7 +22,7 @@ import {
 import { labelColumnTex } from '../../tex/names';
 import { Disposer, h } from '../kit/dom';
 import { registerTexSource } from '../kit/exportSources';
-import { LiveMatrix, LiveTex, renderTex } from '../kit/katexView';
+import { LiveMatrix, LiveTex } from '../kit/katexView';
 import type { FigureTheme } from '../kit/figureTheme';
 import type { Store } from '../kit/store';
 
@@ -43,8 +43,13 @@ function factor<L>(
   return { box: h('span', { class: 'factor' }, el, caption), live: make(el) };
 }
 const decimals = (el: HTMLElement): LiveMatrix => new LiveMatrix(el);
-/** T(t) = [t³ t² t 1] for t in [0, 1]: no number wider than three decimals of one digit. */
-const powersRow = (el: HTMLElement): LiveMatrix => new LiveMatrix(el, '0.000');
+/** T(t) = [t³ t² t 1] for t in [0, 1]: three decimals of one digit at most, and 1 stays 1. */
+const powersRow = (el: HTMLElement): LiveMatrix =>
+  new LiveMatrix(el, ['0.000', '0.000', '0.000', '']);
+/** C = M·G sums up to eight times a point's coordinates: room for two digits before the point. */
+const coefficientRows = (el: HTMLElement): LiveMatrix => new LiveMatrix(el, '\u221200.00');
+/** Q(t), a point of the curve at any t: three decimals as a rule. */
+const curvePoint = (el: HTMLElement): LiveMatrix => new LiveMatrix(el, '\u22120.000');
 
 /** The panel's elements: the five factors, their captions, G's row names, the left-hand sides. */
 function panelView() {
@@ -60,8 +65,8 @@ function panelView() {
     T: factor('T', captions.T, powersRow),
     M: factor('M', captions.M, (el) => new LiveTex(el)),
     G: factor('G', captions.G, decimals),
-    C: factor('C', captions.C, decimals),
-    Q: factor('Q', captions.Q, decimals),
+    C: factor('C', captions.C, coefficientRows),
+    Q: factor('Q', captions.Q, curvePoint),
   };
   const rowLabels = h('span', { class: 'row-labels', 'aria-hidden': 'true' });
   f.G.box.insertBefore(rowLabels, captions.G);
@@ -69,6 +74,19 @@ function panelView() {
     q: h('span', { class: 'op' }),
     c: h('span', { class: 'op' }),
     qc: h('span', { class: 'op' }),
+  };
+  // Typeset again only when their TeX changes: a basis switch renames M, G and the products, not
+  // T(t), C's rows or Q(t)'s columns.
+  const labels = {
+    q: new LiveTex(lhs.q),
+    c: new LiveTex(lhs.c),
+    qc: new LiveTex(lhs.qc),
+    T: new LiveTex(captions.T),
+    M: new LiveTex(captions.M),
+    G: new LiveTex(captions.G),
+    C: new LiveTex(captions.C),
+    Q: new LiveTex(captions.Q),
+    rows: new LiveTex(rowLabels),
   };
   const row = h(
     'div',
@@ -83,7 +101,7 @@ function panelView() {
     h('h2', { class: 'visually-hidden', text: 'The matrices, live' }),
     row,
   );
-  return { element, captions, f, rowLabels, lhs };
+  return { element, f, labels };
 }
 
 /** Names the products and captions after basis `b`, G's rows in `colors`, Q's `columns`. */
@@ -94,15 +112,16 @@ function relabel(
   columns: number,
 ): void {
   const tex = curvePanelTex(b.symbol);
-  renderTex(view.lhs.q, tex.q);
-  renderTex(view.lhs.c, tex.c);
-  renderTex(view.lhs.qc, tex.qc);
-  renderTex(view.captions.T, `\\mathbf{T}(t)`);
-  renderTex(view.captions.M, tex.m);
-  renderTex(view.captions.G, tex.g);
-  renderTex(view.captions.C, COEFFICIENT_ROWS_TEX);
-  renderTex(view.captions.Q, columns === 3 ? POINT_ROW_3_TEX : POINT_ROW_TEX);
-  renderTex(view.rowLabels, labelColumnTex(b.labels, colors));
+  const { labels } = view;
+  labels.q.set(tex.q);
+  labels.c.set(tex.c);
+  labels.qc.set(tex.qc);
+  labels.T.set(`\\mathbf{T}(t)`);
+  labels.M.set(tex.m);
+  labels.G.set(tex.g);
+  labels.C.set(COEFFICIENT_ROWS_TEX);
+  labels.Q.set(columns === 3 ? POINT_ROW_3_TEX : POINT_ROW_TEX);
+  labels.rows.set(labelColumnTex(b.labels, colors));
 }
 
 /**
