@@ -125,7 +125,11 @@ function dimensionSwitch(
   return {
     element,
     show(dim) {
-      buttons.forEach((b, i) => b.setAttribute('aria-pressed', String(i + 2 === dim)));
+      // Called on every change of the state (each frame of a drag): write only what changed.
+      buttons.forEach((b, i) => {
+        const pressed = String(i + 2 === dim);
+        if (b.getAttribute('aria-pressed') !== pressed) b.setAttribute('aria-pressed', pressed);
+      });
     },
   };
 }
