@@ -66,8 +66,8 @@ test('a basis switch lays the page out only in its frame, never from a script', 
   expect(forced, 'layouts forced by a script').toEqual([]);
 });
 
-test('a drag of a point reads no box and forces no layout', async ({ page }) => {
-  // Every read of a box or of computed style, counted from the first move to the release.
+/** Counts, in the page, every read of a box or of computed style while `on` is set. */
+async function countLayoutReads(page: Page): Promise<void> {
   await page.addInitScript(() => {
     const w = window as unknown as { __layoutReads: string[]; __countReads: boolean };
     w.__layoutReads = [];
@@ -103,33 +103,77 @@ test('a drag of a point reads no box and forces no layout', async ({ page }) => 
       wrap(Element.prototype, name);
     for (const name of ['offsetWidth', 'offsetHeight', 'offsetLeft', 'offsetTop'])
       wrap(HTMLElement.prototype, name);
+    for (const name of ['offsetX', 'offsetY']) wrap(MouseEvent.prototype, name);
     wrap(window, 'getComputedStyle');
   });
+}
+
+/**
+ * A drag from `from` by 30 moves of (dx, dy) px, the button already down: the reads of boxes
+ * its moves made, and the layouts a script forced, from the first move to the last frame.
+ */
+async function dragReads(
+  page: Page,
+  from: { x: number; y: number },
+  dx: number,
+  dy: number,
+): Promise<{ reads: string[]; forced: string[] }> {
+  const counting = (on: boolean) =>
+    page.evaluate((v) => ((window as unknown as { __countReads: boolean }).__countReads = v), on);
+  const forced = await forcedLayouts(page, async () => {
+    await counting(true);
+    for (let i = 1; i <= 30; i++) {
+      await page.mouse.move(from.x + i * dx, from.y + i * dy);
+      if (i % 5 === 0) await settled(page);
+    }
+    await settled(page);
+    await counting(false);
+  });
+  await page.mouse.up();
+  const reads = await page.evaluate(
+    () => (window as unknown as { __layoutReads: string[] }).__layoutReads,
+  );
+  return { reads, forced };
+}
+
+test('a drag of a point reads no box and forces no layout', async ({ page }) => {
+  await countLayoutReads(page);
   await openApp(page, 'scene=lab&basis=bezier&g=0,0;1,3;5,4;6,1&t=0.3');
   const box = (await page.locator('[data-handle="P2"]').boundingBox())!;
   const from = { x: box.x + box.width / 2, y: box.y + box.height / 2 };
   await page.mouse.move(from.x, from.y);
   await page.mouse.down();
   await settled(page);
-  const forced = await forcedLayouts(page, async () => {
-    await page.evaluate(
-      () => ((window as unknown as { __countReads: boolean }).__countReads = true),
-    );
-    for (let i = 1; i <= 30; i++) {
-      await page.mouse.move(from.x - i * 6, from.y + i * 4);
-      if (i % 5 === 0) await settled(page);
-    }
-    await settled(page);
-    await page.evaluate(
-      () => ((window as unknown as { __countReads: boolean }).__countReads = false),
-    );
-  });
-  await page.mouse.up();
-  const reads = await page.evaluate(
-    () => (window as unknown as { __layoutReads: string[] }).__layoutReads,
-  );
-  // The drag happened: P2 went left and down, and its matrices followed.
+  const { reads, forced } = await dragReads(page, from, -6, 4);
+  // The drag happened: P2 went left and down.
   await expect(page.getByLabel('P2 x', { exact: true })).not.toHaveValue('1');
   expect(reads, 'reads of boxes during the drag').toEqual([]);
+  expect(forced, 'layouts forced by a script').toEqual([]);
+});
+
+test('turning the 3D view by its background reads no box and forces no layout', async ({
+  page,
+}) => {
+  await countLayoutReads(page);
+  await openApp(page, 'scene=paths&views=1&steps=0');
+  const canvas = page.locator('.space-stage[data-view="main"] canvas');
+  const yaw = async () =>
+    (
+      JSON.parse(
+        (await page.locator('.space-stage[data-view="main"]').getAttribute('data-camera'))!,
+      ) as {
+        yaw: number;
+      }
+    ).yaw;
+  const before = await yaw();
+  const box = (await canvas.boundingBox())!;
+  // A corner of the ground, away from every point.
+  const from = { x: box.x + 24, y: box.y + 24 };
+  await page.mouse.move(from.x, from.y);
+  await page.mouse.down();
+  await settled(page);
+  const { reads, forced } = await dragReads(page, from, 4, 0);
+  expect(await yaw(), 'the view turned').not.toBeCloseTo(before, 3);
+  expect(reads, 'reads of boxes during the turn').toEqual([]);
   expect(forced, 'layouts forced by a script').toEqual([]);
 });

@@ -84,6 +84,8 @@ function listenStage(
   hover: Hover,
 ): void {
   const g: BackgroundGesture = { pointers: new Map(), pinch: 0 };
+  // Where the canvas was when the view was taken: read once a turn, never on a move.
+  let origin: [number, number] = [0, 0];
   const canvas = s.canvas;
   const apply = (cam: OrbitCamera): void =>
     s.id === 'main' ? ctx.setMain(cam) : ctx.setOrtho(cam);
@@ -92,6 +94,7 @@ function listenStage(
     if (e.button !== 0 || drag.held()) return;
     e.preventDefault();
     const at = local(s, e);
+    origin = [e.clientX - at[0], e.clientY - at[1]];
     const i = g.pointers.size === 0 ? picked(ctx, s, at, e) : -1;
     canvas.setPointerCapture(e.pointerId);
     if (i >= 0) return drag.begin(s, i, e, at);
@@ -103,7 +106,8 @@ function listenStage(
     if (drag.held()) return drag.move(e);
     const cam = ctx.cameraOf(s);
     if (g.pointers.has(e.pointerId) && cam) {
-      const next = backgroundMove(s.id, cam, g, e.pointerId, local(s, e), e.shiftKey);
+      const at: [number, number] = [e.clientX - origin[0], e.clientY - origin[1]];
+      const next = backgroundMove(s.id, cam, g, e.pointerId, at, e.shiftKey);
       if (next) apply(next);
     } else if (e.buttons === 0) {
       const i = picked(ctx, s, local(s, e), e);
