@@ -185,12 +185,22 @@ interface CellNodes {
 }
 
 /**
+ * The widest number a live matrix of geometry-derived decimals keeps room for by default: a
+ * sign, a digit before the point and two after, as a drag in a fitted view writes a point
+ * (snapped to a hundredth of the grid's step). A wider number widens its column.
+ */
+export const WIDEST_DECIMAL = '\u22120.00';
+
+/**
  * A live matrix of decimals (G, C = M·G, Q(t), T). The first time, and whenever
  * its shape or colours change, KaTeX typesets it; after that a changed number is
  * written into its cell in place — in the HTML and in the MathML copy, with the
  * TeX annotation kept true — which costs a few DOM writes instead of a typeset.
  * The cells KaTeX makes for a decimal are simple and stable: one `mord` span for
  * the digits, preceded by one for the minus sign (U+2212); MathML `<mo>−</mo><mn>…</mn>`.
+ *
+ * Each cell keeps room for `widest` (styles.css, `.live-matrix`; one for every cell, or one a
+ * column), so a digit written while a point is dragged changes no box on the page.
  */
 export class LiveMatrix {
   private cells: string[][] = [];
@@ -198,7 +208,14 @@ export class LiveMatrix {
   private nodes: CellNodes[][] | undefined;
   private annotation: Element | null = null;
 
-  constructor(readonly element: HTMLElement) {}
+  constructor(
+    readonly element: HTMLElement,
+    private readonly widest: string | readonly string[] = WIDEST_DECIMAL,
+  ) {
+    element.classList.add('live-matrix');
+    if (typeof widest === 'string')
+      element.style.setProperty('--widest-cell', JSON.stringify(widest));
+  }
 
   set(cells: readonly (readonly string[])[], options: MatrixTexOptions = {}): void {
     const key = `${cells.length}x${cells[0]?.length ?? 0}|${options.rowColors?.join() ?? ''}|${options.columnColors?.join() ?? ''}`;
@@ -218,7 +235,7 @@ export class LiveMatrix {
       );
       // The TeX is built only for a change: most of a drag's frames leave most matrices alone.
       if (changed) {
-        if (this.annotation) this.annotation.textContent = bmatrix(cells, options);
+        if (this.annotation) setText(this.annotation, bmatrix(cells, options));
         this.cells = cells.map((row) => [...row]);
       }
       return;
@@ -253,6 +270,9 @@ export class LiveMatrix {
         // A coloured cell nests one more <mstyle mathcolor>.
         if (math?.firstElementChild?.getAttribute('mathcolor')) math = math.firstElementChild;
         if (!math) return undefined;
+        const room = this.widest[j];
+        if (typeof this.widest !== 'string' && room !== undefined)
+          boxes[i]!.style.setProperty('--widest-cell', JSON.stringify(room));
         out[i]!.push({ html: boxes[i]!, math });
       }
     }
