@@ -146,29 +146,9 @@ export function guessFeedback(text: string): string {
 /** Where the typed guess is kept (AnswerMemory: per tab in the app). */
 const GUESS_KEY = 'cubic-constraints';
 
-/**
- * "How many constraints determine a cubic?" — guess, check, and reveal the answer. Checking is
- * the primary action (a filled button); the answer is there, plainer, for after.
- */
-export function createConstraintPrompt(answers?: AnswerMemory): Panel {
-  const disposer = new Disposer();
-  const guess = h('input', {
-    id: 'cubic-guess',
-    type: 'text',
-    inputmode: 'numeric',
-    autocomplete: 'off',
-    class: 'cubic-guess',
-  });
-  const check = h('button', { type: 'button', class: 'chip primary', text: 'Check' });
-  const feedback = h('p', { class: 'cubic-feedback', role: 'status', 'aria-live': 'polite' });
-  const reveal = h('button', {
-    type: 'button',
-    class: 'chip',
-    'aria-expanded': 'false',
-    'aria-controls': 'cubic-answer',
-    text: 'Show the answer',
-  });
-  const answer = h(
+/** The answer behind "Show the answer": four per coordinate, and why (C and G have four rows). */
+function constraintAnswer(): HTMLElement {
+  return h(
     'div',
     { id: 'cubic-answer', class: 'cubic-answer', 'data-check': 'answer', hidden: true },
     appendTexText(
@@ -185,6 +165,37 @@ export function createConstraintPrompt(answers?: AnswerMemory): Panel {
       h('a', { href: '?scene=constraints', text: 'the constraints scene →' }),
     ),
   );
+}
+
+/** The question's controls: the student's guess, Check, Show the answer, and the feedback. */
+function guessControls() {
+  const guess = h('input', {
+    id: 'cubic-guess',
+    type: 'text',
+    inputmode: 'numeric',
+    autocomplete: 'off',
+    class: 'cubic-guess',
+  });
+  const check = h('button', { type: 'button', class: 'chip primary', text: 'Check' });
+  const feedback = h('p', { class: 'cubic-feedback', role: 'status', 'aria-live': 'polite' });
+  const reveal = h('button', {
+    type: 'button',
+    class: 'chip',
+    'aria-expanded': 'false',
+    'aria-controls': 'cubic-answer',
+    text: 'Show the answer',
+  });
+  return { guess, check, feedback, reveal };
+}
+
+/**
+ * "How many constraints determine a cubic?" — guess, check, and reveal the answer. Checking is
+ * the primary action (a filled button); the answer is there, plainer, for after.
+ */
+export function createConstraintPrompt(answers?: AnswerMemory): Panel {
+  const disposer = new Disposer();
+  const { guess, check, feedback, reveal } = guessControls();
+  const answer = constraintAnswer();
   const element = h(
     'section',
     {
