@@ -36,16 +36,17 @@ export interface NumberGrid {
   destroy(): void;
 }
 
-export function createNumberGrid(options: NumberGridOptions): NumberGrid {
-  const disposer = new Disposer();
-  // Each row's refusal is said right under that row, where the eye is.
-  const peers = new RowMessages();
-  const messageRows = Array.from({ length: options.rows }, () => peers.row(3));
-  const headers: HTMLTableCellElement[] = [];
-  const columns = options.columns ?? ['x', 'y'];
-  const inputs = Array.from({ length: options.rows }, (_, row) =>
+/** One field a cell: typed numbers go through bindNumberField, its refusals under its row. */
+function gridFields(
+  options: NumberGridOptions,
+  columns: readonly string[],
+  messageRows: ReturnType<RowMessages['row']>[],
+  peers: RowMessages,
+  restore: (input: HTMLInputElement) => void,
+  disposer: Disposer,
+): HTMLInputElement[][] {
+  return Array.from({ length: options.rows }, (_, row) =>
     columns.map((_name, col) => {
-      const { message } = messageRows[row]!;
       const input = h('input', {
         type: 'text',
         inputmode: 'decimal',
@@ -60,9 +61,9 @@ export function createNumberGrid(options: NumberGridOptions): NumberGrid {
           label: () => options.label(row, col),
           current: () => options.read(row, col),
           commit: (value) => options.write(row, col, value),
-          message,
+          message: messageRows[row]!.message,
           peers,
-          restore: () => show(true, input),
+          restore: () => restore(input),
           format: formatDecimal,
         },
         disposer,
@@ -70,6 +71,16 @@ export function createNumberGrid(options: NumberGridOptions): NumberGrid {
       return input;
     }),
   );
+}
+
+/** The table: caption, a header row of the columns' names, and each row's header, fields and message. */
+function gridTable(
+  options: NumberGridOptions,
+  columns: readonly string[],
+  inputs: readonly HTMLInputElement[][],
+  messageRows: readonly ReturnType<RowMessages['row']>[],
+) {
+  const headers: HTMLTableCellElement[] = [];
   const body = h(
     'tbody',
     {},
@@ -97,6 +108,24 @@ export function createNumberGrid(options: NumberGridOptions): NumberGrid {
     ),
     body,
   );
+  return { table, caption, headers };
+}
+
+export function createNumberGrid(options: NumberGridOptions): NumberGrid {
+  const disposer = new Disposer();
+  // Each row's refusal is said right under that row, where the eye is.
+  const peers = new RowMessages();
+  const messageRows = Array.from({ length: options.rows }, () => peers.row(3));
+  const columns = options.columns ?? ['x', 'y'];
+  const inputs = gridFields(
+    options,
+    columns,
+    messageRows,
+    peers,
+    (input) => show(true, input),
+    disposer,
+  );
+  const { table, caption, headers } = gridTable(options, columns, inputs, messageRows);
   const element = h('section', { class: 'part geometry' }, table);
 
   function relabel(): void {
