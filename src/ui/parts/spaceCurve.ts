@@ -5,7 +5,7 @@
  * GeometryVector3, t }` (SpaceCurveState): the lab's 3D mode mounts it as the 2D lab mounts
  * curveView.
  */
-import type { GeometryVector3 } from '../../math';
+import type { GeometryVector3, Vec3 } from '../../math';
 import { basis, formatDecimal } from '../../math';
 import type { SpaceCurvePicture } from '../../render/spaceCurve';
 import { drawSpaceCurve, spaceCurveMarks } from '../../render/spaceCurve';
@@ -15,7 +15,7 @@ import { APP_THEME } from '../kit/figureTheme';
 import type { Store } from '../kit/store';
 import type { SpaceCurveState } from './spaceCurveState';
 import { deriveSpaceCurve, moveSpaceHandle, spaceCurveAt, spaceHandlesOf } from './spaceCurveState';
-import type { SpaceView } from './spaceView';
+import type { SpaceHandle, SpaceView } from './spaceView';
 import { createSpaceView, fmtPoint3 } from './spaceView';
 
 /** How a state holds its curve in space: the lab keeps G's z column beside the plane's G. */
@@ -74,6 +74,32 @@ export function spaceCurvePicture(
   return { ...base, arrows };
 }
 
+/** The curve's handles as the view shows them: a point or a tangent tip, in its row's colour. */
+export function spaceCurveHandles(s: SpaceCurveState, colors: readonly string[]): SpaceHandle[] {
+  return spaceHandlesOf(s.basis, s.geometry).map((hd) => ({
+    label: hd.label,
+    position: hd.position,
+    color: colors[hd.row] ?? '#333',
+    shape: hd.role === 'tangent' ? 'tangent' : 'point',
+    description:
+      hd.role === 'tangent'
+        ? `Tangent ${hd.label} = ${fmtPoint3(s.geometry[hd.row as 0])}, handle`
+        : undefined,
+  }));
+}
+
+/** What "Fit view" frames: the handles and every 8th sample of the curve. */
+export function spaceCurveFitPoints(s: SpaceCurveState): Vec3[] {
+  const { samples } = deriveSpaceCurve(s);
+  const pts = spaceHandlesOf(s.basis, s.geometry).map((hd) => hd.position);
+  for (let i = 0; i < samples.length; i += 24)
+    pts.push([samples[i]!, samples[i + 1]!, samples[i + 2]!]);
+  return pts;
+}
+
+const SPACE_CURVE_LEGEND =
+  'Drag a point to move it across the view; Shift-drag (or “Drag: height”) moves it up and down. Dashed lines drop each point to the ground z = 0; the grey line is the curve’s shadow there. Drag the background to turn the view.';
+
 export function createSpaceCurveView<S extends SpaceCurveState>(
   store: Store<S>,
   options?: SpaceCurveViewOptions,
@@ -106,19 +132,7 @@ export function createSpaceCurveView<S>(
     theme: figureTheme,
     threeViews: options.threeViews,
     onThreeViews: options.onThreeViews,
-    handles() {
-      const s = curve();
-      return spaceHandlesOf(s.basis, s.geometry).map((hd) => ({
-        label: hd.label,
-        position: hd.position,
-        color: colors()[hd.row] ?? '#333',
-        shape: hd.role === 'tangent' ? 'tangent' : 'point',
-        description:
-          hd.role === 'tangent'
-            ? `Tangent ${hd.label} = ${fmtPoint3(s.geometry[hd.row as 0])}, handle`
-            : undefined,
-      }));
-    },
+    handles: () => spaceCurveHandles(curve(), colors()),
     moveHandle(index, to) {
       store.set((state) => {
         const s = lens.read(state);
@@ -134,24 +148,14 @@ export function createSpaceCurveView<S>(
     dropPoints: () => [
       { position: pictureOf(store.get()).point, color: figureTheme.current().point },
     ],
-    fitPoints() {
-      const s = curve();
-      const { samples } = deriveSpaceCurve(s);
-      const pts = spaceHandlesOf(s.basis, s.geometry).map((hd) => hd.position);
-      for (let i = 0; i < samples.length; i += 24)
-        pts.push([samples[i]!, samples[i + 1]!, samples[i + 2]!]);
-      return pts;
-    },
+    fitPoints: () => spaceCurveFitPoints(curve()),
     announce(index) {
       const s = curve();
       return `${basis(s.basis).labels[index as 0]} moved to ${fmtPoint3(s.geometry[index as 0])}`;
     },
     describe: () => describeSpaceCurve(curve()),
   });
-  const legend = h('p', {
-    class: 'curve-legend',
-    text: 'Drag a point to move it across the view; Shift-drag (or “Drag: height”) moves it up and down. Dashed lines drop each point to the ground z = 0; the grey line is the curve’s shadow there. Drag the background to turn the view.',
-  });
+  const legend = h('p', { class: 'curve-legend', text: SPACE_CURVE_LEGEND });
   const element = h('figure', { class: 'part space-curve-view' }, view.element, legend, view.live);
   disposer.add(
     store.subscribe((s, prev) => {
