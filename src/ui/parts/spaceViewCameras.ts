@@ -80,9 +80,30 @@ function fitOrthoCamera(
   return { ...widest, yaw: 0, pitch: 0 };
 }
 
+/** The standard view (from the front left, 30° up) of the 3D view, once its canvas has a size. */
+function standardView(main: OrbitCamera | undefined, stage: CameraStage): OrbitCamera | undefined {
+  if (main) return standardCamera(main);
+  const { width, height } = stage.size();
+  return width >= 2 ? defaultOrbitCamera(width, height) : undefined;
+}
+
+/** Whether every point projects onto the camera's canvas, `margin` px inside its edges. */
+function onCanvas(cam: OrbitCamera, points: readonly Vec3[], margin: number): boolean {
+  return points.every((point) => {
+    const p = project(cam, point);
+    return (
+      p.visible &&
+      p.x >= margin &&
+      p.y >= margin &&
+      p.x <= cam.width - margin &&
+      p.y <= cam.height - margin
+    );
+  });
+}
+
 /**
  * The cameras' state and what may change it: one short closure per operation over the same four
- * variables (about 90 lines together, kept as one object so the state has one owner).
+ * variables, kept as one object so the state has one owner.
  */
 export function createViewCameras(
   stages: readonly CameraStage[],
@@ -124,9 +145,7 @@ export function createViewCameras(
     cameraOf,
     fit,
     reset(three) {
-      const { width, height } = mainStage.size();
-      if (main) main = standardCamera(main);
-      else if (width >= 2) main = defaultOrbitCamera(width, height);
+      main = standardView(main, mainStage);
       fit(three);
     },
     resized(s, three, holding) {
@@ -158,21 +177,10 @@ export function createViewCameras(
       ortho = { ...cam, yaw: 0, pitch: 0 };
       orthoFitted = false;
     },
-    inView(points, shown, margin) {
-      return shown.every((s) => {
+    inView: (points, shown, margin) =>
+      shown.every((s) => {
         const cam = cameraOf(s);
-        if (!cam || cam.width < 2) return true;
-        return points.every((point) => {
-          const p = project(cam, point);
-          return (
-            p.visible &&
-            p.x >= margin &&
-            p.y >= margin &&
-            p.x <= cam.width - margin &&
-            p.y <= cam.height - margin
-          );
-        });
-      });
-    },
+        return !cam || cam.width < 2 || onCanvas(cam, points, margin);
+      }),
   };
 }
