@@ -40,6 +40,7 @@ import type { SpaceViewId } from './spaceMoves';
 import { DRAUGHTSMAN_VIEWS } from './spaceMoves';
 import type { SpaceHandle, SpaceViewOptions, Stage } from './spaceStage';
 import { createStage } from './spaceStage';
+import type { ViewCameras } from './spaceViewCameras';
 import { createViewCameras } from './spaceViewCameras';
 import { createSpaceViewBar } from './spaceViewBar';
 import { attachSpaceInput } from './spaceViewInput';
@@ -152,30 +153,70 @@ function exportable(
   });
 }
 
+/** Whether every handle is on every shown canvas, `margin` px inside it. */
+function handlesInView(
+  cameras: ViewCameras,
+  options: SpaceViewOptions,
+  shown: readonly Stage[],
+  margin: number,
+): boolean {
+  const points = options.handles().map((hd) => hd.position);
+  return cameras.inView(points, shown.map(cameraStage), margin);
+}
+
 /**
- * The view composed of its pieces. Longer than most functions (about 100 lines) for a reason: it
- * is only wiring — cameras, bar, words, input, painter, surfaces and exports, each its own module
- * — and the wiring reads best in one place, in the order the pieces need each other.
+ * Each view's crisp canvas: a new size refits a fitted camera and redraws; the export draws it
+ * with the same painter.
  */
-export function createSpaceView(options: SpaceViewOptions): SpaceView {
-  const disposer = new Disposer();
-  const figureTheme = options.theme ?? APP_THEME;
+function mountSurfaces(
+  stages: readonly Stage[],
+  view: {
+    cameras: ViewCameras;
+    painter: SpacePainter;
+    options: SpaceViewOptions;
+    three(): boolean;
+    holding(): boolean;
+    render(): void;
+  },
+  disposer: Disposer,
+): void {
+  const cameraOf = (s: Stage) => view.cameras.cameraOf(cameraStage(s));
+  for (const s of stages) {
+    s.surface = createSurface(s.canvas, () => {
+      view.cameras.resized(cameraStage(s), view.three(), view.holding());
+      view.render();
+    });
+    disposer.add(() => (s.surface?.destroy(), s.backdrop.destroy()));
+    exportable(s, cameraOf, view.painter, view.options);
+  }
+}
+
+/**
+ * How the views are laid out and seen — the bar's projection, the three views on or off, Fit and
+ * Reset — and what each changes: the cameras, the grid's layout, the bar itself.
+ */
+function viewLayout(
+  n: number,
+  grid: HTMLElement,
+  cameras: ViewCameras,
+  options: SpaceViewOptions,
+  hooks: { render(): void; relaid(): void },
+) {
   let three = options.threeViews ?? false;
-  const { n, live, description, stages, grid } = createViews(options.label, three);
-  const cameras = createViewCameras(stages.map(cameraStage), () => options.fitPoints());
-  const cameraOf = (s: Stage) => cameras.cameraOf(cameraStage(s));
-  const shown = () => stages.filter((s) => s.id === 'main' || three);
-  const handlesInView = (margin: number): boolean =>
-    cameras.inView(
-      options.handles().map((hd) => hd.position),
-      shown().map(cameraStage),
-      margin,
-    );
-  const fit = (): void => (cameras.fit(three), render());
-  const reset = (): void => (cameras.reset(three), render());
+  const fit = (): void => (cameras.fit(three), hooks.render());
+  const reset = (): void => (cameras.reset(three), hooks.render());
   const setProjection = (p: Projection): void => {
-    if (cameras.setProjection(p)) render();
+    if (cameras.setProjection(p)) hooks.render();
     bar.sync();
+  };
+  const setThreeViews = (on: boolean): void => {
+    if (three === on) return;
+    three = on;
+    grid.dataset.views = on ? 'four' : 'one';
+    bar.sync();
+    // The canvases report their new sizes; each fitted view refits then.
+    cameras.relayout(on);
+    hooks.relaid();
   };
   const bar = createSpaceViewBar(n, {
     projection: () => cameras.projection(),
@@ -185,10 +226,30 @@ export function createSpaceView(options: SpaceViewOptions): SpaceView {
     fit,
     reset,
   });
+  return { bar, three: () => three, fit, reset, setProjection, setThreeViews };
+}
+
+/** The view composed of its pieces, in the order they need each other. */
+export function createSpaceView(options: SpaceViewOptions): SpaceView {
+  const disposer = new Disposer();
+  const figureTheme = options.theme ?? APP_THEME;
+  const { n, live, description, stages, grid } = createViews(
+    options.label,
+    options.threeViews ?? false,
+  );
+  const cameras = createViewCameras(stages.map(cameraStage), () => options.fitPoints());
+  const cameraOf = (s: Stage) => cameras.cameraOf(cameraStage(s));
+  const layout = viewLayout(n, grid, cameras, options, {
+    render: () => render(),
+    relaid: () => words.later(0),
+  });
+  const { bar, three, fit, reset } = layout;
+  const shown = () => stages.filter((s) => s.id === 'main' || three());
+  const inView = (margin: number) => handlesInView(cameras, options, shown(), margin);
   const element = h('div', { class: 'space-view' }, bar.element, grid, description);
   const words = createSpaceWords(options, live, description, () => ({
     camera: cameraOf(stages[0]!),
-    three,
+    three: three(),
   }));
   const input = attachSpaceInput({
     stages,
@@ -203,38 +264,22 @@ export function createSpaceView(options: SpaceViewOptions): SpaceView {
     requestRender: () => frames.request(),
     announce: (index) => words.announce(index),
     released: () => words.released(),
-    followed: () => (handlesInView(0) ? undefined : fit()),
+    followed: () => (inView(0) ? undefined : fit()),
   });
+  const holding = () => input.holding();
   const painter = createSpacePainter({
     options,
     theme: figureTheme,
-    holding: () => input.holding(),
+    holding,
     emphasis: (view) => input.emphasis(view),
-    threeViews: () => three,
+    threeViews: three,
     createButton: (s, index) => input.createButton(s, index),
   });
   const frames = frameScheduler((only) => render(only));
   disposer.add(() => (frames.destroy(), input.destroy(), words.destroy()));
-  for (const s of stages) {
-    s.surface = createSurface(s.canvas, () => {
-      cameras.resized(cameraStage(s), three, input.holding());
-      render();
-    });
-    disposer.add(() => (s.surface?.destroy(), s.backdrop.destroy()));
-    exportable(s, cameraOf, painter, options);
-  }
+  mountSurfaces(stages, { cameras, painter, options, three, holding, render }, disposer);
   // Projector type and strokes need more room: fitted views refit.
-  disposer.add(figureTheme.onChange(() => (cameras.restyled(three), frames.request())));
-
-  function setThreeViews(on: boolean): void {
-    if (three === on) return;
-    three = on;
-    grid.dataset.views = on ? 'four' : 'one';
-    bar.sync();
-    // The canvases report their new sizes; each fitted view refits then.
-    cameras.relayout(on);
-    words.later(0);
-  }
+  disposer.add(figureTheme.onChange(() => (cameras.restyled(three()), frames.request())));
 
   /** Draws the views (`only`: these, for a change of their camera alone; else all). */
   function render(only?: ReadonlySet<SpaceViewId>): void {
@@ -251,10 +296,10 @@ export function createSpaceView(options: SpaceViewOptions): SpaceView {
     requestRender: () => frames.request(),
     fit,
     resetView: reset,
-    keepInView: () => (handlesInView(IN_VIEW_MARGIN) ? render() : fit()),
-    setThreeViews,
-    threeViews: () => three,
-    setProjection,
+    keepInView: () => (inView(IN_VIEW_MARGIN) ? render() : fit()),
+    setThreeViews: layout.setThreeViews,
+    threeViews: three,
+    setProjection: layout.setProjection,
     camera: (view = 'main') => {
       const s = stages.find((st) => st.id === view);
       return s && cameraOf(s);
