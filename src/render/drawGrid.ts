@@ -151,23 +151,35 @@ export function drawGrid(
     tickLabel(lastX * step, step).length,
   );
   const every = labelEvery(step * cam.scale, widest * theme.fontSize * 0.6);
+  // A label the view's edge would cut is left out (a digit is ~0.6 em, as above).
+  const across = (text: string) => text.length * theme.fontSize * 0.6;
   for (let i = firstX; i <= lastX; i++) {
     if (i === 0 || i % every !== 0) continue;
     const [sx] = worldToScreen(cam, i * step, 0);
     if (sx < 12 || sx > cam.width - 28) continue; // leave room for the axis name
-    pen.fillText(tickLabel(i * step, step), sx, labelY);
+    const text = tickLabel(i * step, step);
+    const half = across(text) / 2;
+    if (sx - half < 0 || sx + half > cam.width) continue;
+    pen.fillText(text, sx, labelY);
   }
   const leftSide = axisX > cam.width - 40;
   pen.textAlign = leftSide ? 'right' : 'left';
   pen.textBaseline = 'middle';
   const labelX = leftSide ? Math.min(axisX - pad, cam.width - pad) : Math.max(axisX + pad, pad);
+  const half = theme.fontSize / 2;
   for (let i = firstY; i <= lastY; i++) {
     if (i === 0) continue;
     const [, sy] = worldToScreen(cam, 0, i * step);
     if (sy < theme.fontSize + 14 || sy > cam.height - 10) continue; // room for the axis name
-    pen.fillText(tickLabel(i * step, step), labelX, sy);
+    const text = tickLabel(i * step, step);
+    const w = across(text);
+    const [from, to] = leftSide ? [labelX - w, labelX] : [labelX, labelX + w];
+    if (sy + half > cam.height || from < 0 || to > cam.width) continue;
+    pen.fillText(text, labelX, sy);
   }
-  if (originX >= 0 && originX <= cam.width && originY >= 0 && originY <= cam.height) {
+  const zeroFits =
+    originX + pad + across('0') <= cam.width && originY + pad + theme.fontSize <= cam.height;
+  if (originX >= 0 && originY >= 0 && zeroFits) {
     pen.textAlign = 'left';
     pen.textBaseline = 'top';
     pen.fillText('0', originX + pad, originY + pad);

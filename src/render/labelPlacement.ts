@@ -1,6 +1,8 @@
 /**
  * Where a point's name goes beside it: up and to the right as a rule, in another corner when
- * that one would leave the canvas or cover one of the view's own words (the axis names).
+ * that one would leave the canvas or cover one of the view's own words (the axis names). Many
+ * names at once (placeLabels) keep off each other and off the points too, trying spots a little
+ * farther out when the four corners are taken.
  */
 import type { Vec2 } from '../math/vector';
 
@@ -23,6 +25,55 @@ export interface LabelSpot {
   readonly box: Box;
 }
 
+type Offset = { readonly dx: number; readonly dy: number };
+type View = { readonly width: number; readonly height: number };
+
+const spotAt = ([x, y]: Vec2, w: number, h: number): LabelSpot => ({
+  x,
+  y,
+  box: { x, y: y - h, w, h },
+});
+
+const insideView = (box: Box, view: View): boolean =>
+  box.x >= 2 && box.y >= 2 && box.x + box.w <= view.width - 2 && box.y + box.h <= view.height - 2;
+
+/**
+ * The spots a label may take, nearest first: the four corners `dx`, `dy` px from the point —
+ * upper right, upper left, lower right, lower left — and with `rings` > 1 then the four sides
+ * (right, left, above, below), and the same again farther out, ring by ring.
+ */
+export function labelSpots(at: Vec2, w: number, h: number, offset: Offset, rings = 1): LabelSpot[] {
+  const [ax, ay] = at;
+  const out: LabelSpot[] = [];
+  for (let r = 1; r <= rings; r++) {
+    const dx = offset.dx * (1 + 1.5 * (r - 1));
+    const dy = offset.dy * (1 + 1.5 * (r - 1));
+    const corners: Vec2[] = [
+      [ax + dx, ay - dy],
+      [ax - dx - w, ay - dy],
+      [ax + dx, ay + dy + h],
+      [ax - dx - w, ay + dy + h],
+    ];
+    const sides: Vec2[] = [
+      [ax + dx, ay + h / 2],
+      [ax - dx - w, ay + h / 2],
+      [ax - w / 2, ay - dy],
+      [ax - w / 2, ay + dy + h],
+    ];
+    out.push(
+      ...(r === 1 && rings === 1 ? corners : [...corners, ...sides]).map((c) => spotAt(c, w, h)),
+    );
+  }
+  return out;
+}
+
+/** The first corner pulled inside the view (no corner fits). */
+function pulledIn(at: Vec2, w: number, h: number, offset: Offset, view: View): LabelSpot {
+  const x = Math.min(Math.max(at[0] + offset.dx, 2), Math.max(2, view.width - 2 - w));
+  const y = Math.min(Math.max(at[1] - offset.dy, h + 2), Math.max(h + 2, view.height - 2));
+  return spotAt([x, y], w, h);
+}
+
 /**
  * The spot for a label `w` × `h` px beside the point `at`: `dx`, `dy` px away from it (the
  * handle's size), in the first corner — upper right, upper left, lower right, lower left —
@@ -33,27 +84,55 @@ export function placeLabel(
   at: Vec2,
   w: number,
   h: number,
-  offset: { readonly dx: number; readonly dy: number },
-  view: { readonly width: number; readonly height: number },
+  offset: Offset,
+  view: View,
   avoid: readonly Box[] = [],
 ): LabelSpot {
-  const [ax, ay] = at;
-  const { dx, dy } = offset;
-  const corners: Vec2[] = [
-    [ax + dx, ay - dy],
-    [ax - dx - w, ay - dy],
-    [ax + dx, ay + dy + h],
-    [ax - dx - w, ay + dy + h],
-  ];
-  const spot = ([x, y]: Vec2): LabelSpot => ({ x, y, box: { x, y: y - h, w, h } });
-  const inside = (s: LabelSpot): boolean =>
-    s.box.x >= 2 && s.box.y >= 2 && s.box.x + w <= view.width - 2 && s.box.y + h <= view.height - 2;
-  const spots = corners.map(spot);
-  const clear = spots.find((s) => inside(s) && !avoid.some((b) => overlaps(s.box, b)));
-  if (clear) return clear;
-  const within = spots.find(inside);
-  if (within) return within;
-  const x = Math.min(Math.max(corners[0]![0], 2), Math.max(2, view.width - 2 - w));
-  const y = Math.min(Math.max(corners[0]![1], h + 2), Math.max(h + 2, view.height - 2));
-  return spot([x, y]);
+  const spots = labelSpots(at, w, h, offset);
+  const clear = spots.find(
+    (s) => insideView(s.box, view) && !avoid.some((b) => overlaps(s.box, b)),
+  );
+  return clear ?? spots.find((s) => insideView(s.box, view)) ?? pulledIn(at, w, h, offset, view);
+}
+
+/** One of many labels to place: its point, its size and how far from the point it starts. */
+export interface LabelRequest {
+  readonly at: Vec2;
+  readonly w: number;
+  readonly h: number;
+  readonly offset: Offset;
+}
+
+/** What many labels keep off: `hard` boxes if they can at all (names, points), `soft` if there is room (numbers). */
+export interface LabelObstacles {
+  readonly hard: readonly Box[];
+  readonly soft?: readonly Box[];
+}
+
+/**
+ * Spots for many labels at once, in order, each inside the view and clear of the labels placed
+ * before it and of the obstacles: the nearest spot (of `rings` rings, labelSpots) clear of
+ * everything, else the nearest clear of the labels and the hard obstacles (over a number), else
+ * placeLabel's choice among the four corners.
+ */
+export function placeLabels(
+  requests: readonly LabelRequest[],
+  view: View,
+  obstacles: LabelObstacles,
+  rings = 3,
+): LabelSpot[] {
+  const placed: Box[] = [];
+  const soft = obstacles.soft ?? [];
+  return requests.map(({ at, w, h, offset }) => {
+    const spots = labelSpots(at, w, h, offset, rings).filter((s) => insideView(s.box, view));
+    const clearOf = (boxes: readonly Box[]) => (s: LabelSpot) =>
+      !boxes.some((b) => overlaps(s.box, b));
+    const hard = [...obstacles.hard, ...placed];
+    const spot =
+      spots.find(clearOf([...hard, ...soft])) ??
+      spots.find(clearOf(hard)) ??
+      placeLabel(at, w, h, offset, view, hard);
+    placed.push(spot.box);
+    return spot;
+  });
 }

@@ -199,15 +199,7 @@ export function drawMovingPoint(
   radius: number,
   labelDy: number,
 ): void {
-  pen.save();
-  pen.fillStyle = th.background;
-  pen.strokeStyle = th.point;
-  pen.lineWidth = 3 * k;
-  pen.beginPath();
-  pen.arc(at[0], at[1], radius * k, 0, Math.PI * 2);
-  pen.fill();
-  pen.stroke();
-  pen.restore();
+  drawMovingRing(pen, at, th, k, radius);
   haloText(
     pen,
     label,
@@ -217,6 +209,19 @@ export function drawMovingPoint(
     th.background,
     `600 ${th.fontSize + 1}px ${th.fontFamily}`,
   );
+}
+
+/** The moving point's ring alone (the 3D view writes its name with the other names). */
+export function drawMovingRing(pen: Pen, at: Vec2, th: Theme, k: number, radius: number): void {
+  pen.save();
+  pen.fillStyle = th.background;
+  pen.strokeStyle = th.point;
+  pen.lineWidth = 3 * k;
+  pen.beginPath();
+  pen.arc(at[0], at[1], radius * k, 0, Math.PI * 2);
+  pen.fill();
+  pen.stroke();
+  pen.restore();
 }
 
 /**

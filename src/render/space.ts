@@ -21,12 +21,13 @@ import {
   pixelsPerUnit,
   projector,
 } from './camera3d';
-import { drawGrid, labelEvery, tickLabel } from './drawGrid';
-import { placeLabel } from './labelPlacement';
+import { axisNameBoxes, drawGrid, labelEvery, tickLabel } from './drawGrid';
+import type { Box, LabelObstacles } from './labelPlacement';
+import { placeLabels } from './labelPlacement';
 import type { Theme } from './palette';
 import type { Pen } from './pen';
 import type { HandleShape, HandleStyle } from './shapes';
-import { drawArrow, drawHandle, drawMovingPoint, fillHalo, haloText } from './shapes';
+import { drawArrow, drawHandle, drawMovingRing, fillHalo, haloText } from './shapes';
 
 /** Which view a picture is: the orbit camera's, or one of the draughtsman's. */
 export type SpaceViewKind = 'orbit' | DraughtsmanView;
@@ -43,9 +44,11 @@ export interface SpaceFrame {
 
 /** A label's width from its length: a digit or letter is about 0.6 em. */
 function estimateWidth(text: string, font: string): number {
-  const size = Number(/(\d+(?:\.\d+)?)px/.exec(font)?.[1] ?? 12);
-  return text.length * size * 0.6;
+  return text.length * fontSize(font) * 0.6;
 }
+
+/** A CSS font's size in px ("700 15px system-ui" → 15). */
+const fontSize = (font: string): number => Number(/(\d+(?:\.\d+)?)px/.exec(font)?.[1] ?? 12);
 
 export function spaceFrame(
   kind: SpaceViewKind,
@@ -205,80 +208,134 @@ function drawGround(pen: Pen, frame: SpaceFrame, g: Ground): void {
   drawSpaceAxes(pen, frame, g);
 }
 
+/** A word the 3D view's ground writes: an axis name or a number at a ground line. */
+export interface GroundWord {
+  readonly text: string;
+  /** Where the text is written from, with the alignment and baseline it is written in. */
+  readonly x: number;
+  readonly y: number;
+  readonly align: 'left' | 'center' | 'right';
+  readonly baseline: 'top' | 'middle' | 'bottom';
+  readonly font: string;
+  /** Its box on the canvas (the font's size high). */
+  readonly box: Box;
+  /** An axis name (x, y, z), drawn with a halo; else a number. */
+  readonly name: boolean;
+}
+
+function groundWord(
+  frame: SpaceFrame,
+  text: string,
+  at: readonly [number, number],
+  look: Pick<GroundWord, 'align' | 'baseline' | 'font' | 'name'>,
+  size: number,
+): GroundWord {
+  const w = frame.measure(text, look.font);
+  const [x, y] = at;
+  const left = look.align === 'center' ? x - w / 2 : look.align === 'right' ? x - w : x;
+  const top = look.baseline === 'top' ? y : look.baseline === 'middle' ? y - size / 2 : y - size;
+  return { text, x, y, ...look, box: { x: left, y: top, w, h: size } };
+}
+
+/** The unit step along axis 0, 1 or 2 (x, y, z) as a point at distance s from the origin. */
+const alongAxis =
+  (axis: number) =>
+  (s: number): Vec3 => [axis === 0 ? s : 0, axis === 1 ? s : 0, axis === 2 ? s : 0];
+
+/** The far end of each axis: x and y across the ground's square, z up to its top. */
+const axisEnds = (g: Ground): readonly [Vec3, Vec3, string][] => [
+  [[g.x0, 0, 0], [g.x1, 0, 0], 'x'],
+  [[0, g.y0, 0], [0, g.y1, 0], 'y'],
+  [[0, 0, 0], [0, 0, g.top], 'z'],
+];
+
+/**
+ * The words the 3D view's ground writes — each axis's name past its arrow and the numbers at its
+ * lines, as many as fit — with their boxes, keeping only those wholly inside the view: a number
+ * or a name cut by the view's edge is left out, never half drawn.
+ */
+export function groundWords(frame: SpaceFrame, g: Ground): GroundWord[] {
+  const th = frame.theme;
+  const { width, height } = frame.camera;
+  const nameLook = {
+    align: 'center',
+    baseline: 'bottom',
+    font: `italic ${th.fontSize + 1}px ${th.fontFamily}`,
+    name: true,
+  } as const;
+  const words: GroundWord[] = [];
+  axisEnds(g).forEach(([, to, name], axis) => {
+    const label = frame.project(alongAxis(axis)(to[axis]! + g.step * 0.35));
+    const at = [label.x, label.y + th.fontSize / 2] as const;
+    if (label.visible) words.push(groundWord(frame, name, at, nameLook, th.fontSize + 1));
+    words.push(...tickNumbers(frame, g, axis));
+  });
+  const inside = (b: Box) => b.x >= 0 && b.y >= 0 && b.x + b.w <= width && b.y + b.h <= height;
+  return words.filter((w) => inside(w.box));
+}
+
 /** The axes through the origin with arrow heads, their names, and numbers along x, y and z. */
 function drawSpaceAxes(pen: Pen, frame: SpaceFrame, g: Ground): void {
   const th = frame.theme;
   const k = th.strokeScale;
-  const ends: readonly [Vec3, Vec3, string][] = [
-    [[g.x0, 0, 0], [g.x1, 0, 0], 'x'],
-    [[0, g.y0, 0], [0, g.y1, 0], 'y'],
-    [[0, 0, 0], [0, 0, g.top], 'z'],
-  ];
+  const ends = axisEnds(g);
   pen.save();
   pen.strokeStyle = th.axis;
   pen.lineWidth = 1.25 * k;
   pen.beginPath();
   for (const [from, to] of ends) segmentTo(pen, frame, from, to);
   pen.stroke();
-  const font = `italic ${th.fontSize + 1}px ${th.fontFamily}`;
-  const numbers = `${th.fontSize}px ${th.fontFamily}`;
-  ends.forEach(([, to, name], axis) => {
-    const unit: Vec3 = [axis === 0 ? 1 : 0, axis === 1 ? 1 : 0, axis === 2 ? 1 : 0];
-    const at = (s: number): Vec3 => [unit[0] * s, unit[1] * s, unit[2] * s];
+  ends.forEach(([, to], axis) => {
     const length = to[axis]!;
     const tip = frame.project(to);
-    const back = frame.project(at(length - g.step * 0.5));
+    const back = frame.project(alongAxis(axis)(length - g.step * 0.5));
     if (tip.visible && back.visible)
       drawArrow(pen, [back.x, back.y], [tip.x, tip.y], th.axis, 1.25 * k);
-    const label = frame.project(at(length + g.step * 0.35));
-    if (label.visible) {
-      const w = frame.measure(name, font);
-      haloText(
-        pen,
-        name,
-        label.x - w / 2,
-        label.y + th.fontSize / 2,
-        th.label,
-        th.background,
-        font,
-      );
-    }
-    tickNumbers(pen, frame, g, axis, at, numbers);
   });
+  for (const w of groundWords(frame, g)) {
+    if (w.name) {
+      // Written from its box's bottom left, as haloText writes.
+      haloText(pen, w.text, w.box.x, w.box.y + w.box.h, th.label, th.background, w.font);
+      continue;
+    }
+    pen.fillStyle = th.label;
+    pen.font = w.font;
+    pen.textAlign = w.align;
+    pen.textBaseline = w.baseline;
+    pen.fillText(w.text, w.x, w.y);
+  }
   pen.restore();
 }
 
 /** Numbers at the ground lines along one axis (z: at each step up), as many as fit. */
-function tickNumbers(
-  pen: Pen,
-  frame: SpaceFrame,
-  g: Ground,
-  axis: number,
-  at: (s: number) => Vec3,
-  font: string,
-): void {
+function tickNumbers(frame: SpaceFrame, g: Ground, axis: number): GroundWord[] {
   const th = frame.theme;
+  const at = alongAxis(axis);
   const o = frame.project([0, 0, 0]);
   const one = frame.project(at(g.step));
-  if (!o.visible || !one.visible) return;
+  if (!o.visible || !one.visible) return [];
   const spacing = Math.hypot(one.x - o.x, one.y - o.y);
   const [lo, hi] = axis === 0 ? [g.x0, g.x1] : axis === 1 ? [g.y0, g.y1] : [0, g.top];
   const widest = Math.max(tickLabel(lo, g.step).length, tickLabel(hi, g.step).length);
   const every = labelEvery(spacing, widest * th.fontSize * 0.6);
-  pen.fillStyle = th.label;
-  pen.font = font;
-  pen.textAlign = axis === 2 ? 'right' : 'center';
-  pen.textBaseline = axis === 2 ? 'middle' : 'top';
+  const look = {
+    align: axis === 2 ? 'right' : 'center',
+    baseline: axis === 2 ? 'middle' : 'top',
+    font: `${th.fontSize}px ${th.fontFamily}`,
+    name: false,
+  } as const;
   const first = Math.ceil(lo / g.step);
   // The last line is the arrow's and the name's.
   const last = Math.floor(hi / g.step) - 1;
+  const words: GroundWord[] = [];
   for (let i = first; i <= last; i++) {
     if (i === 0 || i % every !== 0) continue;
     const p = frame.project(at(i * g.step));
     if (!p.visible) continue;
-    if (axis === 2) pen.fillText(tickLabel(i * g.step, g.step), p.x - 6, p.y);
-    else pen.fillText(tickLabel(i * g.step, g.step), p.x, p.y + 4);
+    const place: [number, number] = axis === 2 ? [p.x - 6, p.y] : [p.x, p.y + 4];
+    words.push(groundWord(frame, tickLabel(i * g.step, g.step), place, look, th.fontSize));
   }
+  return words;
 }
 
 /**
@@ -302,8 +359,16 @@ export function drawSpaceBackdrop(pen: Pen, frame: SpaceFrame, ground: Ground): 
 /** The view's name in its top left corner ("Top  x, y"). */
 export function drawViewName(pen: Pen, frame: SpaceFrame, text: string): void {
   const th = frame.theme;
-  const font = `600 ${th.fontSize}px ${th.fontFamily}`;
-  haloText(pen, text, 8, 8 + th.fontSize + 2, th.label, th.background, font);
+  haloText(pen, text, 8, 8 + th.fontSize + 2, th.label, th.background, viewNameFont(th));
+}
+
+const viewNameFont = (th: Theme) => `600 ${th.fontSize}px ${th.fontFamily}`;
+
+/** The view's name's box in its corner (drawViewName): points' names keep off it. */
+function viewNameBox(frame: SpaceFrame, text: string): Box {
+  const th = frame.theme;
+  const w = frame.measure(text, viewNameFont(th));
+  return { x: 8, y: 8, w, h: th.fontSize + 2 };
 }
 
 /**
@@ -394,22 +459,31 @@ export interface DepthItem {
   readonly position: Vec3;
   /** Draws the item at its projected point (always a visible one). */
   draw(pen: Pen, at: ScreenPoint): void;
+  /** Its name, written after every item by drawLabels, where it keeps off the others. */
+  readonly label?: LabelText;
 }
 
 /**
  * Draws the items farthest first, so the nearer are drawn over the farther; items behind the
- * eye are left out. Returns the indices in the order drawn.
+ * eye are left out. The names of those drawn go to `labels`, at their points, for drawLabels.
+ * Returns the indices in the order drawn.
  */
 export function drawInDepthOrder(
   pen: Pen,
   frame: SpaceFrame,
   items: readonly DepthItem[],
+  labels?: SpaceLabel[],
 ): number[] {
   const at = items.map((item) => frame.project(item.position));
   const order = paintersOrder(at.map((p) => (p.visible ? p.depth : NaN))).filter(
     (i) => at[i]!.visible,
   );
-  for (const i of order) items[i]!.draw(pen, at[i]!);
+  for (const i of order) {
+    const item = items[i]!;
+    const p = at[i]!;
+    item.draw(pen, p);
+    if (item.label) labels?.push({ ...item.label, x: p.x, y: p.y });
+  }
   return order;
 }
 
@@ -429,20 +503,25 @@ export function markRadius(theme: Theme, shape: HandleShape = 'point'): number {
   return (shape === 'tangent' ? 6 : 7) * Math.sqrt(theme.strokeScale);
 }
 
-/** A name to write beside a point, on top of every mark (drawLabels). */
-export interface SpaceLabel {
+/** A point's name as written: its text, colour, font and distance from the point. */
+export interface LabelText {
   readonly text: string;
   readonly color: string;
+  /** Default: the handles' bold type, two px above the theme's size. */
+  readonly font?: string;
+  /** How far from the point the name starts (default the handles' 10 × 6 px, × strokeScale). */
+  readonly offset?: { readonly dx: number; readonly dy: number };
+}
+
+/** A name to write beside a point, on top of every mark (drawLabels). */
+export interface SpaceLabel extends LabelText {
   /** The point's place on the screen. */
   readonly x: number;
   readonly y: number;
 }
 
-/**
- * A handle as a depth item: its disc (or diamond); its name, unless it is unlabelled, is handed
- * to `labels` for drawLabels to write over every mark.
- */
-export function markItem(frame: SpaceFrame, mark: SpaceMark, labels?: SpaceLabel[]): DepthItem {
+/** A handle as a depth item: its disc (or diamond), and its name unless it is unlabelled. */
+export function markItem(frame: SpaceFrame, mark: SpaceMark): DepthItem {
   const th = frame.theme;
   return {
     position: mark.position,
@@ -454,50 +533,89 @@ export function markItem(frame: SpaceFrame, mark: SpaceMark, labels?: SpaceLabel
         shape: mark.shape ?? 'point',
         emphasis: mark.emphasis ?? 'none',
       });
-      if (!mark.unlabelled) labels?.push({ text: mark.label, color: mark.color, x: at.x, y: at.y });
     },
+    label: mark.unlabelled ? undefined : { text: mark.label, color: mark.color },
   };
 }
 
 /**
- * Points' names, up and to the right of each as a rule (labelPlacement.ts keeps them inside the
- * view), with a halo in the background colour (shapes.ts fillHalo, as haloText draws one) — all in one font,
- * set once: a drag writes every name of every view on every frame, and each change of a
- * canvas's font is parsed anew.
+ * What a view's names keep off: the view's own words — in the 3D view the ground's axis names
+ * (and, if there is room, its numbers), in a draughtsman's view the plane grid's axis names — the
+ * view's name in its corner, and every point's mark.
  */
-export function drawLabels(pen: Pen, frame: SpaceFrame, labels: readonly SpaceLabel[]): void {
+export function labelObstacles(
+  frame: SpaceFrame,
+  ground: Ground,
+  points: readonly { readonly x: number; readonly y: number }[],
+  viewName?: string,
+): LabelObstacles {
+  const th = frame.theme;
+  const hard: Box[] = [];
+  const soft: Box[] = [];
+  if (frame.kind === 'orbit') {
+    for (const w of groundWords(frame, ground)) (w.name ? hard : soft).push(w.box);
+  } else hard.push(...axisNameBoxes(planeCameraOf(frame.camera, frame.kind), th));
+  if (viewName !== undefined) hard.push(viewNameBox(frame, viewName));
+  const r = markRadius(th) + 2;
+  for (const p of points) hard.push({ x: p.x - r, y: p.y - r, w: 2 * r, h: 2 * r });
+  return { hard, soft };
+}
+
+/**
+ * Points' names, up and to the right of each as a rule, elsewhere near it when that spot would
+ * leave the view or cover another name, a point or one of the view's own words (labelPlacement.ts
+ * placeLabels; `obstacles`, from labelObstacles), with a halo in the background colour (shapes.ts
+ * fillHalo, as haloText draws one). The font is set only when it changes: a drag writes every
+ * name of every view on every frame, and each change of a canvas's font is parsed anew.
+ */
+export function drawLabels(
+  pen: Pen,
+  frame: SpaceFrame,
+  labels: readonly SpaceLabel[],
+  obstacles: LabelObstacles = { hard: [] },
+): void {
   if (labels.length === 0) return;
   const th = frame.theme;
   const k = th.strokeScale;
-  const font = `700 ${th.fontSize + 2}px ${th.fontFamily}`;
-  const spots = labels.map((l) =>
-    placeLabel(
-      [l.x, l.y],
-      frame.measure(l.text, font),
-      th.fontSize + 2,
-      { dx: 10 * k, dy: 6 * k },
-      frame.camera,
-    ),
+  const handleFont = `700 ${th.fontSize + 2}px ${th.fontFamily}`;
+  const fontOf = (l: SpaceLabel) => l.font ?? handleFont;
+  const spots = placeLabels(
+    labels.map((l) => ({
+      at: [l.x, l.y] as const,
+      w: frame.measure(l.text, fontOf(l)),
+      h: fontSize(fontOf(l)),
+      offset: l.offset ?? { dx: 10 * k, dy: 6 * k },
+    })),
+    frame.camera,
+    obstacles,
   );
   pen.save();
-  pen.font = font;
   pen.textAlign = 'left';
   pen.textBaseline = 'bottom';
-  pen.fillStyle = th.background;
-  labels.forEach((l, i) => fillHalo(pen, l.text, spots[i]!.x, spots[i]!.y));
-  labels.forEach((l, i) => {
-    pen.fillStyle = l.color;
-    pen.fillText(l.text, spots[i]!.x, spots[i]!.y);
-  });
+  let font = '';
+  const write = (l: SpaceLabel, i: number, color: string, ink: typeof fillHalo) => {
+    if (font !== fontOf(l)) pen.font = font = fontOf(l);
+    pen.fillStyle = color;
+    ink(pen, l.text, spots[i]!.x, spots[i]!.y);
+  };
+  labels.forEach((l, i) => write(l, i, th.background, fillHalo));
+  labels.forEach((l, i) => write(l, i, l.color, (p, t, x, y) => p.fillText(t, x, y)));
   pen.restore();
 }
 
-/** The moving point Q(t) as a depth item: the plane's ring and label. */
+/** The moving point Q(t) as a depth item: the plane's ring; its name goes with the others. */
 export function movingPointItem(frame: SpaceFrame, position: Vec3, label: string): DepthItem {
   const th = frame.theme;
+  const k = th.strokeScale;
   return {
     position,
-    draw: (pen, at) => drawMovingPoint(pen, [at.x, at.y], label, th, th.strokeScale, 6, -8),
+    draw: (pen, at) => drawMovingRing(pen, [at.x, at.y], th, k, 6),
+    label: {
+      text: label,
+      color: th.point,
+      font: `600 ${th.fontSize + 1}px ${th.fontFamily}`,
+      offset: { dx: 10 * k, dy: 8 * k },
+    },
   };
 }
 

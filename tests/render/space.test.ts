@@ -172,10 +172,15 @@ describe('depth order and drop lines', () => {
     const frame = spaceFrame('top', cam, th);
     const pen = new RecordingPen();
     const labels: SpaceLabel[] = [];
-    drawInDepthOrder(pen, frame, [
-      markItem(frame, { position: [1, 1, 4], label: 'high', color: '#ff0000' }, labels),
-      markItem(frame, { position: [1, 1, 1], label: 'low', color: '#0000ff' }, labels),
-    ]);
+    drawInDepthOrder(
+      pen,
+      frame,
+      [
+        markItem(frame, { position: [1, 1, 4], label: 'high', color: '#ff0000' }),
+        markItem(frame, { position: [1, 1, 1], label: 'low', color: '#0000ff' }),
+      ],
+      labels,
+    );
     drawLabels(pen, frame, labels);
     const discs = pen.marks.filter((m) => m.kind === 'fill').map((m) => m.style);
     expect(discs.indexOf('#0000ff')).toBeLessThan(discs.lastIndexOf('#ff0000'));

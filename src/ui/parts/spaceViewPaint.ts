@@ -14,6 +14,7 @@ import {
   drawSpaceBackdrop,
   drawViewName,
   groundFor,
+  labelObstacles,
   markItem,
   spaceFrame,
 } from '../../render/space';
@@ -83,7 +84,6 @@ function paintView(
   ]);
   options.draw(pen, frame);
   const emphasis = ctx.emphasis(s.id);
-  const labels: SpaceLabel[] = [];
   const items = handles.map((hd, i) => {
     const e = emphasis(i);
     const mark = {
@@ -94,13 +94,17 @@ function paintView(
       emphasis: e,
       unlabelled: hd.quiet === true && e === 'none',
     };
-    return markItem(frame, mark, labels);
+    return markItem(frame, mark);
   });
-  drawInDepthOrder(pen, frame, [...items, ...(options.marks?.(frame) ?? [])]);
-  drawLabels(pen, frame, labels);
-  if (s.id !== 'main') drawViewName(pen, frame, VIEW_NAMES[s.id]);
-  else if (ctx.threeViews()) drawViewName(pen, frame, VIEW_NAMES.main);
-  return handles.map((hd) => frame.project(hd.position));
+  const labels: SpaceLabel[] = [];
+  drawInDepthOrder(pen, frame, [...items, ...(options.marks?.(frame) ?? [])], labels);
+  const viewName = s.id !== 'main' || ctx.threeViews() ? VIEW_NAMES[s.id] : undefined;
+  const onScreen = handles.map((hd) => frame.project(hd.position));
+  // Names keep off each other, every point, the ground's words and the view's name.
+  const points = [...onScreen.filter((p) => p.visible), ...labels];
+  drawLabels(pen, frame, labels, labelObstacles(frame, g, points, viewName));
+  if (viewName !== undefined) drawViewName(pen, frame, viewName);
+  return onScreen;
 }
 
 function syncButtons(
