@@ -413,3 +413,28 @@ test('Print on a phone and on a projector prints the pages a laptop prints', asy
   await page.evaluate(() => window.dispatchEvent(new Event('afterprint')));
   await expect(page.locator('html')).toHaveClass(/projector/);
 });
+
+test('a 3D figure says on paper how it is seen, in words, not as its view bar’s controls', async ({
+  page,
+}) => {
+  for (const query of ['scene=lab&dim=3&view=print&paper=a4', 'scene=paths&view=print&paper=a4']) {
+    await openPaper(page, query);
+    const figure = page.locator('.paper-figure').filter({ has: page.locator('svg.paper-svg') });
+    // The figure's words beside its drawing (the drawing's own text, in the SVG, left out).
+    const words = await figure
+      .first()
+      .evaluate((el) =>
+        [...el.children]
+          .filter((c) => !(c instanceof SVGElement))
+          .map((c) => (c.textContent ?? '').replace(/\s+/g, ' ').trim()),
+      );
+    expect(words, query).toContain('Perspective view');
+    const said = words.join(' ');
+    // None of the bar's controls, nor a checkbox's glyph, reach the paper.
+    for (const control of ['Projection', 'Top, front, side', 'Fit view', 'Reset view', '☐', '☑'])
+      expect(said, query).not.toContain(control);
+    // Nor do they read as the scene's settings: how a drag works is no state of the curve.
+    const settings = (await page.locator('.paper-settings').allInnerTexts()).join(' ');
+    expect(settings, query).not.toMatch(/Drag: height|Top, front, side|Projection/);
+  }
+});

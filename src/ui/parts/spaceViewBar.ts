@@ -79,6 +79,8 @@ export function createSpaceViewBar(n: number, actions: SpaceViewBarActions): Spa
   const sync = (): void => {
     if (projection.value !== actions.projection()) projection.value = actions.projection();
     threeInput.checked = actions.threeViews();
+    // Paper has no bar: it says how the figure is seen, in words (print/sceneSheet.ts).
+    element.dataset.paperWords = `${actions.projection() === 'orthographic' ? 'Orthographic' : 'Perspective'} view`;
   };
   sync();
   return { element, heightMode: () => height, sync };

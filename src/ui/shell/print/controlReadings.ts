@@ -9,8 +9,11 @@
 /** Where typed numbers are the matrices' own entries (shown on paper in the matrices). */
 const IN_MATRICES = '.geometry-table, .number-grid, table';
 
-/** Controls that act rather than hold a state (Play's pressed look is a moment, not a state). */
-const ACTIONS = '.play, .reset, .fit-button, .handle';
+/**
+ * Controls that act rather than hold a state (Play's pressed look is a moment, not a state), and
+ * a figure's own bar, which paper says in words beside the figure (sceneSheet.ts PAPER_WORDS).
+ */
+const ACTIONS = '.play, .reset, .fit-button, .handle, [data-paper-words]';
 
 /**
  * An element's words, its KaTeX read once: typeset math holds its text three times (MathML,

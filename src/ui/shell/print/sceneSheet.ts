@@ -58,11 +58,23 @@ function valueText(el: Element): string | undefined {
 }
 
 /**
+ * A figure's own controls that say on paper, in words, what they show (the 3D view's bar:
+ * "Perspective view"), rather than print as controls; an empty word prints nothing.
+ */
+export const PAPER_WORDS = '[data-paper-words]';
+
+function paperWords(el: Element): HTMLElement {
+  const words = (el as HTMLElement).dataset.paperWords ?? '';
+  return h('p', { class: 'paper-view-words', text: words });
+}
+
+/**
  * A copy of a part of the page for paper: its typeset text as it is, every field and menu
  * replaced by what it holds, no button, no canvas, no ids (they would repeat), links as words
  * (the live page is the QR code's).
  */
 export function paperCopy<T extends Element>(el: T): T {
+  if (el.matches(PAPER_WORDS)) return paperWords(el) as unknown as T;
   const copy = el.cloneNode(true) as T;
   // A folded section holds what the screen does not show (and may not have built yet).
   // So does what it hides (a field for a typed t while a menu's t is chosen): the copy shows
@@ -99,6 +111,7 @@ export function paperCopy<T extends Element>(el: T): T {
     'button, canvas, .visually-hidden, .handle-layer, .fit-button',
   ))
     x.remove();
+  for (const bar of copy.querySelectorAll(PAPER_WORDS)) bar.replaceWith(paperWords(bar));
   for (const a of copy.querySelectorAll('a')) a.replaceWith(...a.childNodes);
   // A folded section prints open: paper has no fold.
   for (const d of copy.querySelectorAll('details')) d.setAttribute('open', '');
