@@ -9,7 +9,7 @@ import type { Page } from '@playwright/test';
 import fc from 'fast-check';
 import { expect, openApp, test } from './fixtures';
 import type { FuzzGroup, FuzzVariant } from './urlFuzzCases';
-import { UNKNOWN_SCENES, queries, sampleGroups } from './urlFuzzCases';
+import { UNKNOWN_SCENES, queries, sampleGroups, sceneOf } from './urlFuzzCases';
 import { quote } from '../src/ui/kit/urlState';
 
 // URL_FUZZ_GROUPS: fewer groups while debugging; CI runs the full 50 (500 variants).
@@ -140,14 +140,14 @@ for (let part = 0; part < PARTS; part++) {
         (qs) => window.__showAll!(qs),
         [valid, ...withBad],
       );
-      expect(alone!.scene, valid).toBe(group.scene);
+      expect(alone!.scene, valid).toBe(sceneOf(group.scene));
       expect(alone!.notices, valid).toEqual([]);
       expect(alone!.nonFinite, valid).toEqual([]);
       for (const [k, v] of group.variants.entries()) {
         const query = withBad[k]!;
         const shown = all[k]!;
         cases++;
-        expect(shown.scene, query).toBe(group.scene);
+        expect(shown.scene, query).toBe(sceneOf(group.scene));
         expectNotices(shown, query, v);
         // The fallback touched the bad parts only: the scene shows what the valid parts show.
         expect(shown.fingerprint, query).toBe(alone!.fingerprint);

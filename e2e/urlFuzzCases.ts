@@ -18,6 +18,9 @@ import { parseChainParams } from '../src/ui/scenes/continuity/chainUrl';
 import { parseCubicParams } from '../src/ui/scenes/cubic/state';
 import { parseRepresentationsParams } from '../src/ui/scenes/representations/circle';
 import { parseSplineParams } from '../src/ui/scenes/spline/ducks';
+import { parseLabParams } from '../src/ui/scenes/lab/labUrl';
+import { SET_IDS, practiceSet, readPracticeLocation } from '../src/practice';
+import { KIND_IDS } from '../src/practice/types';
 import type { Parsed } from '../src/ui/kit/urlState';
 import { parseCurveParams } from '../src/ui/kit/urlState';
 import { parseCurveScene } from '../src/ui/parts/curveScene';
@@ -88,6 +91,9 @@ const coordinate = fc.oneof(
 const point = fc.tuple(coordinate, coordinate).map(([x, y]) => `${x},${y}`);
 const points = (n: number): fc.Arbitrary<string> =>
   fc.array(point, { minLength: n, maxLength: n }).map((p) => p.join(';'));
+const point3 = fc.tuple(coordinate, coordinate, coordinate).map((p) => p.join(','));
+const points3 = (n: number): fc.Arbitrary<string> =>
+  fc.array(point3, { minLength: n, maxLength: n }).map((p) => p.join(';'));
 const unit = fc.integer({ min: 0, max: 1000 }).map((k) => String(k / 1000));
 const flag = fc.constantFrom('0', '1');
 
@@ -138,7 +144,10 @@ const VALID: Readonly<Record<string, ValidParts>> = {
         { requiredKeys: [] },
       ),
     )
-    .map(([a, b]) => ({ ...a, ...b })),
+    .map(([a, b]) => ({ ...a, ...b }))
+    // G in another basis is shown as Bezier points with a note (the scene's, not a refusal):
+    // keep the groups whose valid parts are silent, as for continuity below.
+    .filter((parts) => parseBezierParams(new URLSearchParams(parts)).messages.length === 0),
   spline: fc
     .record(
       {
@@ -216,13 +225,52 @@ const VALID: Readonly<Record<string, ValidParts>> = {
       ...(i === undefined ? {} : { i: String(Math.min(i, n ?? 4)) }),
     })),
   summary: fc.constant({}),
+  // The lab in space (`dim=3`, always among its valid parts): G's rows in three coordinates.
+  lab3: fc
+    .tuple(
+      fc.constant({ dim: '3' }),
+      fc.record(
+        {
+          basis: fc.constantFrom(...BASIS_IDS),
+          g: points3(4),
+          t: unit,
+        },
+        { requiredKeys: [] },
+      ),
+    )
+    .map(([a, b]) => ({ ...a, ...b })),
+  // One exercise (kind, seed), or an item of a set (set, seed and always its item: without an
+  // item a set opens at its first, and a bad item would then leave nothing to fall back to).
+  practice: fc.oneof(
+    fc.record(
+      {
+        kind: fc.constantFrom(...KIND_IDS),
+        seed: fc.integer({ min: 0, max: 2 ** 32 - 1 }).map(String),
+      },
+      { requiredKeys: [] },
+    ),
+    fc
+      .record({
+        set: fc.constantFrom(...SET_IDS),
+        seed: fc.option(fc.integer({ min: 0, max: 99_999 }), { nil: undefined }),
+        item: fc.integer({ min: 1, max: 40 }),
+      })
+      .map(({ set, seed, item }) => {
+        const count = practiceSet(set, seed ?? 1).items.length;
+        const parts = { set, item: String(Math.min(item, count)) };
+        return seed === undefined ? parts : { ...parts, seed: String(seed) };
+      }),
+  ),
 };
+
+/** The scene a group opens: its id, but for the lab's 3D cases. */
+export const sceneOf = (group: string): string => (group === 'lab3' ? 'lab' : group);
 
 export const FUZZED_SCENES = Object.keys(VALID);
 
 /** The keys each scene reads (bad values for them must be refused). */
 export const SCENE_KEYS: Readonly<Record<string, readonly string[]>> = {
-  lab: ['basis', 'g', 't'],
+  lab: ['basis', 'g', 't', 'dim'],
   hermite: ['g', 't'],
   blending: ['basis', 'g', 't'],
   bezier: ['basis', 'g', 't', 'hull', 'casteljau', 'velocity', 'tangents'],
@@ -233,6 +281,8 @@ export const SCENE_KEYS: Readonly<Record<string, readonly string[]>> = {
   continuity: ['basis', 'level', 'g', 't'],
   bernstein: ['n', 't', 'i', 'stack'],
   summary: [],
+  lab3: ['basis', 'g', 't', 'dim'],
+  practice: ['kind', 'seed', 'set', 'item'],
 };
 
 // ---- the scenes' parsers, as one state and its messages ----------------------------------
@@ -241,7 +291,17 @@ export const SCENE_KEYS: Readonly<Record<string, readonly string[]>> = {
 /** Each scene's own parser (the one its definition names), one shape for all. */
 export const SCENE_PARSERS: Readonly<Record<string, (params: URLSearchParams) => Parsed<unknown>>> =
   {
-    lab: (params) => parseCurveScene('lab', params),
+    lab: parseLabParams,
+    // The lab's 3D cases: a key read alone is read in space.
+    lab3: (params) => {
+      const own = new URLSearchParams(params);
+      if (!own.has('dim')) own.set('dim', '3');
+      return parseLabParams(own);
+    },
+    practice: (params) => {
+      const { location, messages } = readPracticeLocation(params);
+      return { value: location, messages };
+    },
     hermite: (params) => parseCurveScene('hermite', params),
     bezier: parseBezierParams,
     blending: parseBlendingParams,
@@ -316,10 +376,34 @@ function wrongCount(key: string): fc.Arbitrary<string> {
       return fc.constantFrom('1,2', `${'0,0;'.repeat(1000)}1,1`).map(enc);
     case 'probe':
       return fc.constantFrom('1', '1,2,3', ',', '1;2').map(enc);
+    case 'dim':
+      return fc.constantFrom('1', '4', '2.5', '3d', ' 3', '03', '-3', 'three', '2,3').map(enc);
+    case 'seed':
+      return fc.constantFrom('-1', '1.5', '4294967296', '99999999999', '1e3', '0x10').map(enc);
+    case 'item':
+      return fc.constantFrom('0', '-1', '999', '1.5', 'first').map(enc);
+    case 'kind':
+    case 'set':
+      return fc.constantFrom('Hermite', 'power_basis', 'bezier', 'all', 'review2').map(enc);
     default:
       return fc.constant(enc('1,2;3,4'));
   }
 }
+
+/** Four rows in space with one z missing, empty or not a number (dim=3's own ways to be wrong). */
+const spaceRowsSpoiled = fc
+  .tuple(
+    points3(4),
+    fc.integer({ min: 0, max: 3 }),
+    fc.constantFrom('', 'NaN', 'Infinity', 'z', '1e999', '1,'),
+  )
+  .map(([rows, i, z]) => {
+    const list = rows.split(';');
+    const [x, y] = list[i]!.split(',');
+    list[i] = z === '' && i % 2 === 1 ? `${x},${y}` : `${x},${y},${z}`;
+    // A missing z in one row only: the others keep theirs (not the plane's four x,y rows).
+    return enc(list.join(';'));
+  });
 
 /** The usual suspects: the bad numbers, the payloads, 10,000 characters. */
 const classic = fc.oneof(
@@ -341,7 +425,12 @@ function badValue(scene: string, key: string, valid: string | undefined): fc.Arb
     { weight: 1, arbitrary: brokenEscapes },
     { weight: 2, arbitrary: wrongCount(key) },
     { weight: 1, arbitrary: spoiled(valid ?? '0') },
-    { weight: 1, arbitrary: fc.constantFrom('bezierx', 'Bezier ', 'catmull_rom', 'B-Spline') },
+    {
+      weight: 1,
+      // Encoded as a link carries them: a raw trailing space would be cut from the address.
+      arbitrary: fc.constantFrom('bezierx', 'Bezier ', 'catmull_rom', 'B-Spline').map(enc),
+    },
+    { weight: key === 'g' ? 2 : 0, arbitrary: spaceRowsSpoiled },
   );
   // Random text may happen to be valid ("1" for t): such a draw is no bad part.
   return shaped.filter((v) => refuses(scene, key, v));
@@ -419,7 +508,7 @@ export const UNKNOWN_SCENES = fc.oneof(
 /** The query of the valid parts alone, and with a variant's bad parts. */
 export function queries(group: FuzzGroup, v: FuzzVariant): { valid: string; withBad: string } {
   const join = (pairs: readonly Pair[]) => pairs.map(([k, val]) => `${k}=${val}`).join('&');
-  const scene = `scene=${group.scene}`;
+  const scene = `scene=${sceneOf(group.scene)}`;
   const valid = [scene, join(group.valid)].filter(Boolean).join('&');
   return { valid, withBad: [valid, join(v.bad)].filter(Boolean).join('&') };
 }

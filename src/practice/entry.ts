@@ -35,8 +35,8 @@ export interface CellVerdict {
 const WHAT_TO_TYPE = 'type an integer (3), a fraction (3/8) or a decimal (0.375).';
 
 /** The entry as a student would recognise it in a message: control characters dropped, cut short. */
-export function quoteEntry(text: string, max = 24): string {
-  const clean = Array.from(text.trim()).filter((ch) => {
+export function quoteEntry(text: string, max = 24, trim = true): string {
+  const clean = Array.from(trim ? text.trim() : text).filter((ch) => {
     const code = ch.codePointAt(0) ?? 0;
     return code >= 32 && code !== 127 && !(code >= 0xd800 && code <= 0xdfff);
   });

@@ -11,7 +11,10 @@ import type { SetId } from './sets';
 import { SET_IDS, isSetId, practiceSet } from './sets';
 import { MAX_SEED, isSeed } from './random';
 import { generateExercise, nextSeed } from './generate';
-import { quoteEntry as quote } from './entry';
+import { quoteEntry } from './entry';
+
+/** A URL's value quoted as the app quotes every URL value: as given, spaces and all. */
+const quote = (raw: string): string => quoteEntry(raw, 24, false);
 
 export type PracticeLocation =
   | { readonly mode: 'single'; readonly kind: KindId; readonly seed: number }
@@ -52,6 +55,9 @@ function readSeed(params: ParamSource, messages: string[]): number {
   return DEFAULT_SEED;
 }
 
+const unknownKind = (raw: string): string =>
+  `Unknown exercise kind ${quote(raw)} ignored; the kinds are ${KIND_IDS.join(', ')}.`;
+
 /** The location a URL asks for, and messages about what it could not use. */
 export function readPracticeLocation(params: ParamSource): {
   location: PracticeLocation;
@@ -81,6 +87,7 @@ export function readPracticeLocation(params: ParamSource): {
           items.findIndex((it) => it.kind === kindRaw.trim()),
         );
       }
+      if (kindRaw !== null && !isKindId(kindRaw.trim())) messages.push(unknownKind(kindRaw));
       return { location: { mode: 'set', set, seed, item }, messages };
     }
     messages.push(`Unknown set ${quote(setRaw)} ignored; the sets are ${SET_IDS.join(', ')}.`);
@@ -88,11 +95,12 @@ export function readPracticeLocation(params: ParamSource): {
   let kind = DEFAULT_KIND;
   if (kindRaw !== null) {
     if (isKindId(kindRaw.trim())) kind = kindRaw.trim() as KindId;
-    else
-      messages.push(
-        `Unknown exercise kind ${quote(kindRaw)} ignored; the kinds are ${KIND_IDS.join(', ')}.`,
-      );
+    else messages.push(unknownKind(kindRaw));
   }
+  // An item is a place in a set: without one it means nothing, and says so.
+  const itemRaw = params.get('item');
+  if (itemRaw !== null)
+    messages.push(`item=${quote(itemRaw)} was ignored: only a practice set has numbered items.`);
   return { location: { mode: 'single', kind, seed }, messages };
 }
 

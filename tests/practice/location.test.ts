@@ -143,4 +143,19 @@ describe('the next exercise', () => {
     expect(nextLocation(loc)).toEqual({ mode: 'set', set: 'hermite', seed: 8, item: 0 });
     expect(previousLocation({ mode: 'single', kind: 'bernstein', seed: 7 })).toBeUndefined();
   });
+
+  it('names every part it ignores: a bad kind beside a set, an item without a set, spaces as given', () => {
+    const set = read('set=review&item=3&kind=bogus');
+    expect(set.location).toEqual(read('set=review&item=3').location);
+    expect(set.messages).toHaveLength(1);
+    expect(set.messages[0]).toMatch(/^Unknown exercise kind “bogus” ignored/);
+    expect(read('set=review&kind=bogus').messages[0]).toMatch(/^Unknown exercise kind “bogus”/);
+    const single = read('kind=bezier-hermite&item=zz');
+    expect(single.location).toEqual({ mode: 'single', kind: 'bezier-hermite', seed: 1 });
+    expect(single.messages).toEqual([
+      'item=“zz” was ignored: only a practice set has numbered items.',
+    ]);
+    // Quoted as the URL gave it, as every scene quotes a URL's value.
+    expect(read('kind=%20bogus%20').messages[0]).toMatch(/^Unknown exercise kind “ bogus ”/);
+  });
 });

@@ -28,10 +28,16 @@ function numbersIn(value: unknown, key = '', out: [string, number][] = []): [str
 const hasControl = (s: string): boolean =>
   Array.from(s).some((ch) => ch.charCodeAt(0) < 32 || ch.charCodeAt(0) === 127);
 
-/** The message names the key: `t=“…”`, or in words for basis and level. */
+/** The message names the key: `t=“…”`, or in words for basis and level (and practice's kind and set). */
+const IN_WORDS: Readonly<Record<string, string>> = {
+  basis: 'basis',
+  level: 'level',
+  kind: 'kind',
+  set: 'unknown set',
+};
 const names = (message: string, key: string): boolean =>
   message.includes(`${key}=`) ||
-  ((key === 'basis' || key === 'level') && message.toLowerCase().includes(key));
+  (IN_WORDS[key] !== undefined && message.toLowerCase().includes(IN_WORDS[key]));
 
 const GROUPS = 700;
 const VARIANTS = 5;
@@ -65,8 +71,10 @@ describe('URL fuzz: every scene’s parameters', () => {
           }
           for (const [key, x] of numbersIn(parsed.state)) {
             expect(Number.isFinite(x), query).toBe(true);
-            // What a URL sets stays on the map; C = M·G (the constraints' `curve`) may be larger.
-            if (key !== 'curve') expect(Math.abs(x), query).toBeLessThanOrEqual(MAX_MAGNITUDE);
+            // What a URL sets stays on the map; C = M·G (the constraints' `curve`) may be larger,
+            // and a practice seed is no place on the map (0 … 2^32 − 1).
+            if (key !== 'curve' && key !== 'seed')
+              expect(Math.abs(x), query).toBeLessThanOrEqual(MAX_MAGNITUDE);
           }
         }
       }),
