@@ -319,12 +319,20 @@ export class CurvesFigureElement extends HTMLElement {
     if (isCurveScene(scene) && !inSpace) this.#mountCurve(scene, params);
     else this.#mountScene(scene, params);
 
-    this.#ready = new Promise((resolve) => {
-      this.#readyFrame = requestAnimationFrame(() => {
-        this.#readyFrame = 0;
-        void katexFontsReady(this.ownerDocument).then(resolve);
-      });
-    });
+    // A whole scene may still be fetching part of itself (the lab's 3D view): drawn after that.
+    const built = this.#mounted;
+    const content = built?.kind === 'scene' ? built.figure.ready : Promise.resolve();
+    this.#ready = content.then(
+      () =>
+        new Promise((resolve) => {
+          // Rebuilt meanwhile: the new build's promise is the one `ready` hands out.
+          if (this.#mounted !== built) return;
+          this.#readyFrame = requestAnimationFrame(() => {
+            this.#readyFrame = 0;
+            void katexFontsReady(this.ownerDocument).then(resolve);
+          });
+        }),
+    );
   }
 
   #mountCurve(scene: CurveSceneId, params: URLSearchParams): void {

@@ -11,6 +11,8 @@ import { undoShortcut } from '../ui/kit/undoKeys';
 
 export interface SceneFigure {
   readonly element: HTMLElement;
+  /** Resolves once the scene shows all it opened with (the lab in 3D: its 3D view's chunk). */
+  readonly ready: Promise<void>;
   destroy(): void;
 }
 
@@ -31,6 +33,7 @@ export function createSceneFigure(
   });
   return {
     element,
+    ready: instance.ready ?? Promise.resolve(),
     destroy() {
       instance.destroy();
       element.remove();

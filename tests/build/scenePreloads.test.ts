@@ -56,6 +56,23 @@ describe('scenePreloadMap', () => {
     });
   });
 
+  it('leaves out what a scene imports only on demand (the lab’s 3D view, a dynamic import)', () => {
+    const lab = chunk('assets/lab-4.js', ['assets/scene-3.js'], { scene: 'lab' });
+    const bundle = {
+      ...BUNDLE,
+      'assets/lab-4.js': { ...lab, dynamicImports: ['assets/spaceWorkbench-7.js'] },
+      'assets/spaceWorkbench-7.js': chunk('assets/spaceWorkbench-7.js', ['assets/spaceView-8.js']),
+      'assets/spaceView-8.js': chunk('assets/spaceView-8.js', [], {
+        css: ['assets/spaceView.css'],
+      }),
+    } as unknown as Rolldown.OutputBundle;
+    expect(scenePreloadMap(bundle, ['KaTeX_Main-Regular']).lab).toEqual([
+      'assets/lab-4.js',
+      'assets/scene-3.js',
+      'assets/KaTeX_Main-Regular-h4sh.woff2',
+    ]);
+  });
+
   it('refuses a font the bundle lacks rather than preloading nothing', () => {
     expect(() => scenePreloadMap(BUNDLE, ['KaTeX_Fraktur-Bold'])).toThrow(/KaTeX_Fraktur-Bold/);
   });

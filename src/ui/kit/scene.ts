@@ -53,6 +53,12 @@ export interface SceneCard {
 export interface SceneInstance {
   /** The scene's undo history, for Ctrl+Z (absent where there is nothing to undo). */
   readonly history?: UndoHistory;
+  /**
+   * Resolves once the scene shows all it was opened with (`SceneBuilt.ready`); at once for most.
+   * Never rejects. Whoever counts a scene as mounted (the app's readiness, the embed's `ready`,
+   * the print stage) waits for it; absent, the scene is complete once mounted (the contents).
+   */
+  readonly ready?: Promise<void>;
   destroy(): void;
 }
 
@@ -116,6 +122,12 @@ export interface SceneBuilt {
    * practice scene's matching drags); only for a scene without a `history` of its store.
    */
   history?(): UndoHistory | undefined;
+  /**
+   * Resolves when the first view is complete, for a scene that fetches part of itself on
+   * opening (the lab in 3D, its 3D view a chunk of its own). Should not reject; if it does, the
+   * kit counts the scene as mounted anyway (the scene says what went wrong itself).
+   */
+  readonly ready?: Promise<void>;
 }
 
 export function defineScene<S, T = unknown>(spec: SceneSpec<S, T>): SceneDefinition {
@@ -170,7 +182,9 @@ function mountScene<S, T>(
   if (frame.toolbar.childElementCount === 0) frame.toolbar.remove();
   if (frame.element.parentNode !== host) host.append(frame.element);
   if (spec.params) recordParams(store, spec, context, disposer);
+  const ready = built?.ready ? built.ready.catch(() => undefined) : Promise.resolve();
   return {
+    ready,
     get history() {
       return history ?? built?.history?.();
     },

@@ -189,16 +189,23 @@ export class SceneSwitcher {
         : createContents(host, go);
     this.#current = { entry, instance };
     if (entry) this.#remember(entry, params, opening.refused);
-    exportMenu.show(
-      entry
-        ? { id: entry.id, title: entry.title, root: host, url: () => this.#sceneUrl(entry.id) }
-        : 'contents',
-    );
     if (settingsProblem && !this.#notifiedSettings) {
       this.#notifiedSettings = true;
       notify([settingsProblem]);
     }
-    sceneMounted(opening.ticket);
+    // Mounted once the scene shows all its URL asks for (the lab in 3D fetches its 3D view):
+    // then the export menu finds its figures and matrices, and the page is ready.
+    const mounted = (): void => {
+      if (this.#opening !== opening.ticket) return;
+      exportMenu.show(
+        entry
+          ? { id: entry.id, title: entry.title, root: host, url: () => this.#sceneUrl(entry.id) }
+          : 'contents',
+      );
+      sceneMounted(opening.ticket);
+    };
+    if (instance.ready) void instance.ready.then(mounted);
+    else mounted();
   }
 
   /**

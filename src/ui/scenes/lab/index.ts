@@ -6,10 +6,8 @@
 import './lab.css';
 import { BASIS_IDS, basis } from '../../../math';
 import type { BasisId } from '../../../math';
-import { createCurveWorkbench } from '../../parts/curveWorkbench';
 import type { Disposer } from '../../kit/dom';
 import { h } from '../../kit/dom';
-import type { FigureTheme } from '../../kit/figureTheme';
 import { defineScene } from '../../kit/scene';
 import type { Store } from '../../kit/store';
 import { createTControl } from '../../parts/tControl';
@@ -17,8 +15,7 @@ import { stateCheckbox } from '../../parts/curveScene';
 import type { LabDimension, LabState } from './labState';
 import { LAB_HISTORY, defaultLabState, withLabBasis } from './labState';
 import { labParams, parseLabParams } from './labUrl';
-import type { LabWorkbench } from './spaceWorkbench';
-import { createSpaceWorkbench } from './spaceWorkbench';
+import { createLabBench, loadSpaceWorkbench } from './labBench';
 
 export const scene = defineScene<LabState, unknown>({
   intro: [
@@ -30,7 +27,7 @@ export const scene = defineScene<LabState, unknown>({
   defaults: (s) => defaultLabState(s.basis, s.dim),
   params: labParams,
   history: LAB_HISTORY,
-  build({ store, frame, theme, disposer, controls, own }) {
+  build({ store, frame, context, theme, disposer, controls, own }) {
     const basisSelect = h(
       'select',
       { id: 'lab-basis', class: 'select' },
@@ -55,57 +52,52 @@ export const scene = defineScene<LabState, unknown>({
       hull.label,
       h('label', { class: 'check' }, compare, ' Compare families'),
     );
-    let bench: LabWorkbench | undefined;
-    let benchDim: LabDimension | undefined;
-    const showBench = (dim: LabDimension): void => {
-      if (dim === benchDim) return;
-      const next = workbench(store, theme, dim);
-      next.setCompare(compare.checked);
-      if (bench) bench.element.replaceWith(next.element);
-      else frame.body.append(next.element);
-      bench?.destroy();
-      bench = next;
-      benchDim = dim;
-    };
-    disposer.add(() => bench?.destroy());
-
-    const sync = (s: LabState): void => {
-      if (basisSelect.value !== s.basis) basisSelect.value = s.basis;
+    const syncHull = (): void => {
       // The hull property belongs to bases whose geometry is all points, drawn in the plane.
-      const noHull = s.basis === 'hermite' || s.dim === 3;
+      const noHull = store.get().basis === 'hermite' || bench.dim() === 3;
       hull.input.disabled = noHull;
       hull.label.classList.toggle('disabled', noHull);
-      dimension.show(s.dim);
-      showBench(s.dim);
     };
-    sync(store.get());
+    const bench = own(
+      createLabBench({
+        store,
+        theme,
+        host: frame.body,
+        compare: () => compare.checked,
+        // The switch and the hull follow the workbench shown, not one still on its way.
+        shown(dim) {
+          dimension.show(dim);
+          syncHull();
+        },
+        busy: (on) => dimension.busy(on),
+        notify: (messages) => context.notify(messages),
+      }),
+    );
+    const sync = (s: LabState): void => {
+      if (basisSelect.value !== s.basis) basisSelect.value = s.basis;
+      syncHull();
+      void bench.show(s.dim);
+    };
+    // A dim=3 URL: the scene counts as mounted once its 3D view is in (SceneBuilt.ready).
+    const ready = bench.show(store.get().dim);
     disposer.add(store.subscribe(sync));
     disposer.listen(basisSelect, 'change', () => {
       const id = basisSelect.value;
       if (BASIS_IDS.includes(id as BasisId)) store.set((s) => withLabBasis(s, id as BasisId));
     });
-    disposer.listen(compare, 'change', () => bench?.setCompare(compare.checked));
-    return { fit: () => bench?.fit() };
+    disposer.listen(compare, 'change', () => bench.setCompare(compare.checked));
+    return { fit: () => bench.fit(), ...(ready ? { ready } : {}) };
   },
 });
 
-/** The plane's workbench or the space one, for the lab's state. */
-function workbench(store: Store<LabState>, theme: FigureTheme, dim: LabDimension): LabWorkbench {
-  if (dim === 3) return createSpaceWorkbench(store, theme);
-  const plane = createCurveWorkbench(store, theme);
-  return {
-    element: plane.element,
-    setCompare: (on) => plane.setCompare(on),
-    fit: () => plane.curve.fit(),
-    destroy: () => plane.destroy(),
-  };
-}
-
-/** The `2D / 3D` switch: two buttons, the pressed one the dimension shown. */
+/**
+ * The `2D / 3D` switch: two buttons, the pressed one the dimension shown; 3D is busy while its
+ * view is on its way. Pointing at 3D or focusing it starts fetching that view, before the click.
+ */
 function dimensionSwitch(
   store: Store<LabState>,
   disposer: Disposer,
-): { element: HTMLElement; show(dim: LabDimension): void } {
+): { element: HTMLElement; show(dim: LabDimension): void; busy(on: boolean): void } {
   const buttons = ([2, 3] as const).map((dim) => {
     const button = h('button', {
       type: 'button',
@@ -117,6 +109,10 @@ function dimensionSwitch(
     disposer.listen(button, 'click', () => store.set((s) => (s.dim === dim ? s : { ...s, dim })));
     return button;
   });
+  const space = buttons[1]!;
+  const warm = (): void => void loadSpaceWorkbench().catch(() => undefined);
+  disposer.listen(space, 'pointerenter', warm);
+  disposer.listen(space, 'focus', warm);
   const element = h(
     'div',
     { class: 'control lab-dim', role: 'group', 'aria-label': 'Dimension' },
@@ -126,6 +122,10 @@ function dimensionSwitch(
     element,
     show(dim) {
       buttons.forEach((b, i) => b.setAttribute('aria-pressed', String(i + 2 === dim)));
+    },
+    busy(on) {
+      if (on) space.setAttribute('aria-busy', 'true');
+      else space.removeAttribute('aria-busy');
     },
   };
 }

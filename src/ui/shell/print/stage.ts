@@ -47,6 +47,8 @@ export async function stageScene(
     theme: createOwnTheme({ dark: false, projector: false }),
   };
   const instance = scene.mount(host, context, card);
+  // A scene that fetches part of itself (the lab in 3D) is staged once that part is in.
+  await instance.ready;
   await settled();
   return {
     host,
