@@ -19,6 +19,7 @@ import { join, relative, resolve, sep } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { build, defineConfig, type InlineConfig, type Plugin } from 'vite';
 import { viteSingleFile } from 'vite-plugin-singlefile';
+import { katexUsedFacesOnly } from './scripts/vite-katex-faces.mjs';
 import { scenePreloads } from './scripts/vite-scene-preloads.mjs';
 
 const ROOT = fileURLToPath(new URL('.', import.meta.url));
@@ -261,12 +262,14 @@ function extraBuilds(): Plugin {
         embedHtml.replace(/href="\/favicon\.svg"/, 'href="./favicon.svg"'),
       );
 
-      // The whole app in one file, opened from disk: scripts, styles and woff2 fonts inlined.
+      // The whole app in one file, opened from disk: scripts, styles and woff2 fonts inlined
+      // (the faces its TeX can use: scripts/vite-katex-faces.mjs).
       await build(
         common({
           mode: 'single-file',
           plugins: [
             katexWoff2Only(),
+            katexUsedFacesOnly(),
             inlineFavicon(),
             viteSingleFile({ outputFileName: 'curves-lab.html' }),
           ],

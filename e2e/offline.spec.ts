@@ -10,6 +10,7 @@ import { extname, join, resolve } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import type { Page } from '@playwright/test';
 import { expect, readNumbers, settled, test } from './fixtures';
+import { SCENE_ORDER } from './sceneOrder';
 
 // The service worker is under test here (playwright.config.ts blocks it elsewhere).
 test.use({ serviceWorkers: 'allow' });
@@ -83,6 +84,70 @@ test('curves-lab.html from disk, with the network refused, renders the lab and f
     row.forEach((v, j) => expect(Math.abs(c[i]![j]! - v)).toBeLessThanOrEqual(0.0005 + 1e-9)),
   );
   // Self-contained: not one request left the file.
+  expect(refused).toEqual([]);
+});
+
+/**
+ * The KaTeX faces the page's glyphs are set in that the page has no loaded face for: each
+ * element with text whose first font family is KaTeX's, by family, weight and style. A face the
+ * single file left out (scripts/vite-katex-faces.mjs) but a glyph needs shows here as "no face".
+ */
+function missingKatexFaces(page: Page): Promise<string[]> {
+  return page.evaluate(async () => {
+    await document.fonts.ready;
+    const key = (family: string, weight: string, style: string): string =>
+      `${family.replace(/["']/g, '')} ${Number(weight) >= 600 ? 700 : 400} ${style === 'italic' ? 'italic' : 'normal'}`;
+    const faces = [...document.fonts];
+    const loaded = new Set(
+      faces.filter((f) => f.status === 'loaded').map((f) => key(f.family, f.weight, f.style)),
+    );
+    const declared = new Set(faces.map((f) => key(f.family, f.weight, f.style)));
+    const missing = new Set<string>();
+    for (const el of document.body.querySelectorAll('*')) {
+      const text = [...el.childNodes].some((n) => n.nodeType === 3 && n.textContent!.trim());
+      if (!text) continue;
+      const style = getComputedStyle(el);
+      const family = style.fontFamily.split(',')[0]!.trim();
+      if (!/^["']?KaTeX_/.test(family)) continue;
+      const face = key(family, style.fontWeight, style.fontStyle);
+      if (!loaded.has(face))
+        missing.add(`${face} (${declared.has(face) ? 'not loaded' : 'no face'})`);
+    }
+    return [...missing].sort();
+  });
+}
+
+test('curves-lab.html from disk, offline: every scene, the lab in 3D and paper, typeset in its own faces', async ({
+  page,
+  context,
+}) => {
+  test.setTimeout(120_000);
+  const refused: string[] = [];
+  await context.route('**', (route) => {
+    const url = route.request().url();
+    if (url.startsWith('file:')) return route.continue();
+    refused.push(url);
+    return route.abort();
+  });
+  const file = pathToFileURL(join(DIST, 'curves-lab.html')).href;
+  const states = [
+    ...SCENE_ORDER.map((id) => `scene=${id}`),
+    'scene=lab&dim=3&basis=bezier&g=0,0,0;1,3,2;5,4,4;6,1,1&t=0.3',
+    'scene=practice&kind=basis-matrix&seed=3',
+    'scene=bezier&view=print',
+  ];
+  for (const state of states) {
+    await page.goto(`${file}?${state}`);
+    await page.waitForSelector('html[data-ready="true"]');
+    const typeset = await page.locator('.katex').count();
+    expect(typeset, `${state}: typeset`).toBeGreaterThan(0);
+    expect(await missingKatexFaces(page), `${state}: faces`).toEqual([]);
+  }
+  // The lab in 3D from its URL: the 3D view (a dynamic import, inlined) and G 4×3.
+  await page.goto(`${file}?${states[SCENE_ORDER.length]}`);
+  await page.waitForSelector('html[data-ready="true"]');
+  await expect(page.locator('.space-view')).toHaveCount(1);
+  expect((await readNumbers(page, 'G'))[2]).toEqual([5, 4, 4]);
   expect(refused).toEqual([]);
 });
 
