@@ -223,6 +223,24 @@ test('a dim=3 lab URL is complete at ready: the 3D view drawn, G 4×3 with the U
   expect(seen.blocked).toEqual([]);
 });
 
+test('a dim=3 lab URL asks for its 3D view with the entry, not once the lab has run', async ({
+  page,
+}) => {
+  await page.addInitScript(watchEntry);
+  const requests = assetRequests(page);
+  await openApp(page, `scene=lab&dim=3&basis=bezier&g=${SPACE_G}&t=0.3`);
+  const t = await timings(page, {
+    workbench: '/assets/spaceWorkbench-[\\w-]+\\.js$',
+    view: '/assets/spaceView-[\\w-]+\\.js$',
+    css: '/assets/spaceView-[\\w-]+\\.css$',
+  });
+  for (const [what, starts] of Object.entries(t.requested)) {
+    expect(starts, `${what}: requested once`).toHaveLength(1);
+    expect(starts[0], `${what}: requested before the entry ran`).toBeLessThan(t.entryRanAt);
+  }
+  expect(requests.filter((name, i) => requests.indexOf(name) !== i)).toEqual([]);
+});
+
 test('the embedded lab in 3D is complete at ready: <curves-figure scene="lab" dim="3">', async ({
   page,
 }) => {

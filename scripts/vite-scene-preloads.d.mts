@@ -9,8 +9,28 @@ export declare function scenePreloadMap(
   fontFiles?: readonly string[],
 ): ScenePreloadMap;
 
+/** A part a scene fetches on demand, preloaded where the URL's `key` is `value`. */
+export interface OnDemandPart {
+  readonly scene: string;
+  readonly key: string;
+  readonly value: string;
+  readonly module: RegExp;
+}
+
+export declare const ON_DEMAND: readonly OnDemandPart[];
+
+/** Each on-demand part's files beyond the entry's and its scene's. */
+export declare function onDemandPreloads(
+  bundle: Rolldown.OutputBundle,
+  map: ScenePreloadMap,
+  parts?: readonly OnDemandPart[],
+): { scene: string; key: string; value: string; files: string[] }[];
+
 /** The classic script the page runs before its entry. */
-export declare function scenePreloadScript(map: ScenePreloadMap): string;
+export declare function scenePreloadScript(
+  map: ScenePreloadMap,
+  onDemand?: readonly { scene: string; key: string; value: string; files: readonly string[] }[],
+): string;
 
 /** The plugin (app build only). */
 export declare function scenePreloads(): Plugin;

@@ -15,6 +15,9 @@
  * scene never mounts unstyled); `preload as=font` with `crossorigin` for fonts (font requests
  * are CORS requests).
  *
+ * A scene's own dynamic imports are left out (the lab's 3D workbench): the scene fetches them
+ * when it needs them, and so does the script, where the URL says so (`ON_DEMAND`).
+ *
  * Only the app build uses it: the single file inlines every chunk, the embed is one module.
  */
 import { createHash } from 'node:crypto';
@@ -73,23 +76,64 @@ export function scenePreloadMap(bundle, fontFiles = EVERYDAY_FONT_FILES) {
 }
 
 /**
+ * Parts a scene fetches on demand (a dynamic import of its own) that its URL can ask for from
+ * the start: `?scene=lab&dim=3` opens the lab in 3D, whose workbench (and the 3D view) the lab
+ * in 2D never fetches. For such a URL they are preloaded with the scene.
+ */
+export const ON_DEMAND = [
+  { scene: 'lab', key: 'dim', value: '3', module: /\/src\/ui\/scenes\/lab\/spaceWorkbench\.ts$/ },
+];
+
+/** Each on-demand part's files beyond the entry's and its scene's, from the same bundle. */
+export function onDemandPreloads(bundle, map, parts = ON_DEMAND) {
+  const chunks = chunksOf(bundle);
+  const entry = [...chunks.values()].find((c) => c.isEntry);
+  const loaded = entry ? staticClosure(chunks, entry.fileName) : new Set();
+  const loadedCss = new Set([...loaded].flatMap((f) => cssOf(chunks.get(f))));
+  return parts.map(({ scene, key, value, module }) => {
+    const chunk = [...chunks.values()].find((c) => module.test(c.facadeModuleId ?? ''));
+    if (!chunk) throw new Error(`scene preloads: no chunk of its own for ${module}`);
+    const own = new Set(map[scene] ?? []);
+    const js = [...staticClosure(chunks, chunk.fileName)].filter(
+      (f) => !loaded.has(f) && !own.has(f),
+    );
+    const css = [...new Set(js.flatMap((f) => cssOf(chunks.get(f))))].filter(
+      (f) => !loadedCss.has(f) && !own.has(f),
+    );
+    return { scene, key, value, files: [...js, ...css] };
+  });
+}
+
+/**
  * The classic script the page runs before its entry. Files are named relative to the script
  * (all of them sit in assets/ beside it), so the build works from any path, as `base: './'`
  * promises.
  */
-export function scenePreloadScript(map) {
-  const files = [...new Set(Object.values(map).flat())].sort();
+export function scenePreloadScript(map, onDemand = []) {
+  const files = [
+    ...new Set([...Object.values(map).flat(), ...onDemand.flatMap((p) => p.files)]),
+  ].sort();
   const index = new Map(files.map((f, i) => [f, i]));
   const scenes = Object.fromEntries(
     Object.entries(map).map(([id, list]) => [id, list.map((f) => index.get(f))]),
   );
+  const parts = onDemand.map(({ scene, key, value, files: list }) => [
+    scene,
+    key,
+    value,
+    list.map((f) => index.get(f)),
+  ]);
   const names = files.map((f) => f.slice(f.lastIndexOf('/') + 1));
   return `// Curves Lab: the files of the scene in the URL, asked for with the entry (scripts/vite-scene-preloads.mjs).
 (function () {
   var files = ${JSON.stringify(names)};
   var scenes = ${JSON.stringify(scenes)};
-  var id = new URLSearchParams(location.search).get('scene');
+  var parts = ${JSON.stringify(parts)};
+  var query = new URLSearchParams(location.search);
+  var id = query.get('scene');
   var own = id !== null && Object.prototype.hasOwnProperty.call(scenes, id) ? scenes[id] : [];
+  for (var p = 0; p < parts.length; p++)
+    if (parts[p][0] === id && query.get(parts[p][1]) === parts[p][2]) own = own.concat(parts[p][3]);
   var here = document.currentScript.src;
   for (var i = 0; i < own.length; i++) {
     var name = files[own[i]];
@@ -124,7 +168,7 @@ export function scenePreloads() {
           const outside = list.find((f) => !f.startsWith('assets/') || f.includes('/', 7));
           if (outside) throw new Error(`scene preloads: ${outside} is not directly in assets/`);
         }
-        const source = scenePreloadScript(map);
+        const source = scenePreloadScript(map, onDemandPreloads(bundle, map));
         const hash = createHash('sha256').update(source).digest('base64url').slice(0, 8);
         const fileName = `assets/scenePreload-${hash}.js`;
         this.emitFile({ type: 'asset', fileName, source });

@@ -4,7 +4,11 @@
  */
 import { describe, expect, it } from 'vitest';
 import type { Rolldown } from 'vite';
-import { scenePreloadMap, scenePreloadScript } from '../../scripts/vite-scene-preloads.mjs';
+import {
+  onDemandPreloads,
+  scenePreloadMap,
+  scenePreloadScript,
+} from '../../scripts/vite-scene-preloads.mjs';
 
 const chunk = (
   fileName: string,
@@ -43,6 +47,23 @@ const BUNDLE = Object.fromEntries(
   ].map((item) => [item.fileName, item]),
 ) as unknown as Rolldown.OutputBundle;
 
+// The lab imports its 3D workbench on demand; the workbench needs the 3D view and its CSS.
+const WITH_SPACE = {
+  ...BUNDLE,
+  'assets/lab-4.js': {
+    ...chunk('assets/lab-4.js', ['assets/scene-3.js'], { scene: 'lab' }),
+    dynamicImports: ['assets/spaceWorkbench-7.js'],
+  },
+  'assets/spaceWorkbench-7.js': {
+    ...chunk('assets/spaceWorkbench-7.js', ['assets/spaceView-8.js', 'assets/lab-4.js']),
+    facadeModuleId: '/repo/src/ui/scenes/lab/spaceWorkbench.ts',
+    isDynamicEntry: true,
+  },
+  'assets/spaceView-8.js': chunk('assets/spaceView-8.js', ['assets/store-2.js'], {
+    css: ['assets/spaceView.css'],
+  }),
+} as unknown as Rolldown.OutputBundle;
+
 describe('scenePreloadMap', () => {
   it('lists each scene’s chunks, CSS and the fonts, without what the entry loads', () => {
     expect(scenePreloadMap(BUNDLE, ['KaTeX_Main-Regular'])).toEqual({
@@ -57,16 +78,7 @@ describe('scenePreloadMap', () => {
   });
 
   it('leaves out what a scene imports only on demand (the lab’s 3D view, a dynamic import)', () => {
-    const lab = chunk('assets/lab-4.js', ['assets/scene-3.js'], { scene: 'lab' });
-    const bundle = {
-      ...BUNDLE,
-      'assets/lab-4.js': { ...lab, dynamicImports: ['assets/spaceWorkbench-7.js'] },
-      'assets/spaceWorkbench-7.js': chunk('assets/spaceWorkbench-7.js', ['assets/spaceView-8.js']),
-      'assets/spaceView-8.js': chunk('assets/spaceView-8.js', [], {
-        css: ['assets/spaceView.css'],
-      }),
-    } as unknown as Rolldown.OutputBundle;
-    expect(scenePreloadMap(bundle, ['KaTeX_Main-Regular']).lab).toEqual([
+    expect(scenePreloadMap(WITH_SPACE, ['KaTeX_Main-Regular']).lab).toEqual([
       'assets/lab-4.js',
       'assets/scene-3.js',
       'assets/KaTeX_Main-Regular-h4sh.woff2',
@@ -78,6 +90,24 @@ describe('scenePreloadMap', () => {
   });
 });
 
+describe('onDemandPreloads', () => {
+  it('lists the lab’s 3D workbench for dim=3: its chunks and CSS beyond the lab’s own', () => {
+    const map = scenePreloadMap(WITH_SPACE, ['KaTeX_Main-Regular']);
+    expect(onDemandPreloads(WITH_SPACE, map)).toEqual([
+      {
+        scene: 'lab',
+        key: 'dim',
+        value: '3',
+        files: ['assets/spaceWorkbench-7.js', 'assets/spaceView-8.js', 'assets/spaceView.css'],
+      },
+    ]);
+  });
+
+  it('refuses an on-demand part the bundle has no chunk for', () => {
+    expect(() => onDemandPreloads(BUNDLE, scenePreloadMap(BUNDLE, []))).toThrow(/spaceWorkbench/);
+  });
+});
+
 describe('scenePreloadScript', () => {
   it('names each file once, relative to the script, and reads the scene from the URL', () => {
     const source = scenePreloadScript(scenePreloadMap(BUNDLE, ['KaTeX_Size1-Regular']));
@@ -86,5 +116,30 @@ describe('scenePreloadScript', () => {
     );
     expect(source).toContain('{"lab":[3,4,0],"bezier":[1,4,2,0]}');
     expect(source).toContain("get('scene')");
+  });
+
+  it('adds an on-demand part’s files where the URL asks for it (lab, dim=3)', () => {
+    const map = scenePreloadMap(WITH_SPACE, ['KaTeX_Main-Regular']);
+    const source = scenePreloadScript(map, onDemandPreloads(WITH_SPACE, map));
+    const run = (search: string): string[] => {
+      const added: string[] = [];
+      const document = {
+        currentScript: { src: 'http://x/assets/scenePreload.js' },
+        createElement: () => ({}),
+        head: { appendChild: (link: { href: string }) => added.push(link.href) },
+      };
+      new Function('location', 'document', source)({ search }, document);
+      return added.map((href) => href.slice('http://x/assets/'.length));
+    };
+    expect(run('?scene=lab')).toEqual(['lab-4.js', 'scene-3.js', 'KaTeX_Main-Regular-h4sh.woff2']);
+    expect(run('?scene=lab&dim=3')).toEqual([
+      'lab-4.js',
+      'scene-3.js',
+      'KaTeX_Main-Regular-h4sh.woff2',
+      'spaceWorkbench-7.js',
+      'spaceView-8.js',
+      'spaceView.css',
+    ]);
+    expect(run('?scene=bezier&dim=3')).not.toContain('spaceView-8.js');
   });
 });
