@@ -322,10 +322,15 @@ export class CurvesFigureElement extends HTMLElement {
     if (isCurveScene(scene) && !inSpace) this.#mountCurve(scene, params);
     else this.#mountScene(scene, params);
 
-    // Ready once no formula waits for KaTeX, a frame has drawn the figure and its type is in.
-    this.#ready = whenTexSettled().then(
+    // Ready once the scene has all of itself (the lab's 3D view may still be on its way), no
+    // formula waits for KaTeX, a frame has drawn the figure and its type is in.
+    const built = this.#mounted;
+    const content = built?.kind === 'scene' ? built.figure.ready : Promise.resolve();
+    this.#ready = Promise.all([content, whenTexSettled()]).then(
       () =>
         new Promise((resolve) => {
+          // Rebuilt meanwhile: the new build's promise is the one `ready` hands out.
+          if (this.#mounted !== built) return;
           this.#readyFrame = requestAnimationFrame(() => {
             this.#readyFrame = 0;
             void katexFontsReady(this.ownerDocument).then(resolve);

@@ -5,6 +5,7 @@
 import { describe, expect, it } from 'vitest';
 import type { Rolldown } from 'vite';
 import {
+  onDemandPreloads,
   SETTINGS_KEY,
   scenePreloadMap,
   scenePreloadScript,
@@ -49,6 +50,23 @@ const BUNDLE = Object.fromEntries(
   ].map((item) => [item.fileName, item]),
 ) as unknown as Rolldown.OutputBundle;
 
+// The lab imports its 3D workbench on demand; the workbench needs the 3D view and its CSS.
+const WITH_SPACE = {
+  ...BUNDLE,
+  'assets/lab-4.js': {
+    ...chunk('assets/lab-4.js', ['assets/scene-3.js'], { scene: 'lab' }),
+    dynamicImports: ['assets/spaceWorkbench-7.js'],
+  },
+  'assets/spaceWorkbench-7.js': {
+    ...chunk('assets/spaceWorkbench-7.js', ['assets/spaceView-8.js', 'assets/lab-4.js']),
+    facadeModuleId: '/repo/src/ui/scenes/lab/spaceWorkbench.ts',
+    isDynamicEntry: true,
+  },
+  'assets/spaceView-8.js': chunk('assets/spaceView-8.js', ['assets/store-2.js'], {
+    css: ['assets/spaceView.css'],
+  }),
+} as unknown as Rolldown.OutputBundle;
+
 describe('scenePreloadMap', () => {
   it('lists each scene’s chunks, CSS and the fonts, without what the entry loads', () => {
     expect(scenePreloadMap(BUNDLE, ['KaTeX_Main-Regular'])).toEqual({
@@ -67,8 +85,34 @@ describe('scenePreloadMap', () => {
     });
   });
 
+  it('leaves out what a scene imports only on demand (the lab’s 3D view, a dynamic import)', () => {
+    expect(scenePreloadMap(WITH_SPACE, ['KaTeX_Main-Regular']).lab).toEqual([
+      'assets/lab-4.js',
+      'assets/scene-3.js',
+      'assets/KaTeX_Main-Regular-h4sh.woff2',
+    ]);
+  });
+
   it('refuses a font the bundle lacks rather than preloading nothing', () => {
     expect(() => scenePreloadMap(BUNDLE, ['KaTeX_Fraktur-Bold'])).toThrow(/KaTeX_Fraktur-Bold/);
+  });
+});
+
+describe('onDemandPreloads', () => {
+  it('lists the lab’s 3D workbench for dim=3: its chunks and CSS beyond the lab’s own', () => {
+    const map = scenePreloadMap(WITH_SPACE, ['KaTeX_Main-Regular']);
+    expect(onDemandPreloads(WITH_SPACE, map)).toEqual([
+      {
+        scene: 'lab',
+        key: 'dim',
+        value: '3',
+        files: ['assets/spaceWorkbench-7.js', 'assets/spaceView-8.js', 'assets/spaceView.css'],
+      },
+    ]);
+  });
+
+  it('refuses an on-demand part the bundle has no chunk for', () => {
+    expect(() => onDemandPreloads(BUNDLE, scenePreloadMap(BUNDLE, []))).toThrow(/spaceWorkbench/);
   });
 });
 
@@ -87,5 +131,30 @@ describe('scenePreloadScript', () => {
     expect(scenePreloadScript({ lab: ['assets/scene-lab-p4g3.html'] })).toContain(
       `localStorage.getItem(${JSON.stringify(APP_SETTINGS_KEY)})`,
     );
+  });
+
+  it('adds an on-demand part’s files where the URL asks for it (lab, dim=3)', () => {
+    const map = scenePreloadMap(WITH_SPACE, ['KaTeX_Main-Regular']);
+    const source = scenePreloadScript(map, onDemandPreloads(WITH_SPACE, map));
+    const run = (search: string): string[] => {
+      const added: string[] = [];
+      const document = {
+        currentScript: { src: 'http://x/assets/scenePreload.js' },
+        createElement: () => ({}),
+        head: { appendChild: (link: { href: string }) => added.push(link.href) },
+      };
+      new Function('location', 'document', source)({ search }, document);
+      return added.map((href) => href.slice('http://x/assets/'.length));
+    };
+    expect(run('?scene=lab')).toEqual(['lab-4.js', 'scene-3.js', 'KaTeX_Main-Regular-h4sh.woff2']);
+    expect(run('?scene=lab&dim=3')).toEqual([
+      'lab-4.js',
+      'scene-3.js',
+      'KaTeX_Main-Regular-h4sh.woff2',
+      'spaceWorkbench-7.js',
+      'spaceView-8.js',
+      'spaceView.css',
+    ]);
+    expect(run('?scene=bezier&dim=3')).not.toContain('spaceView-8.js');
   });
 });

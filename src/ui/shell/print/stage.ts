@@ -54,6 +54,8 @@ export async function stageScene(
   // Typeset as it mounts, so that nothing moves after (paper measures its blocks).
   await loadKatex();
   const instance = scene.mount(host, context, card);
+  // A scene that fetches part of itself (the lab in 3D) is staged once that part is in.
+  await instance.ready;
   await settled();
   return {
     host,
