@@ -90,6 +90,7 @@ describe('scenePreloadMap', () => {
       'assets/lab-4.js',
       'assets/scene-3.js',
       'assets/KaTeX_Main-Regular-h4sh.woff2',
+      'assets/scene-lab-p4g3.html',
     ]);
   });
 
@@ -143,7 +144,14 @@ describe('scenePreloadScript', () => {
         createElement: () => ({}),
         head: { appendChild: (link: { href: string }) => added.push(link.href) },
       };
-      new Function('location', 'document', source)({ search }, document);
+      // The lab's prerendered page is fetched (never answered here), not linked.
+      const fetch = (): Promise<never> => new Promise(() => undefined);
+      new Function('location', 'document', 'window', 'fetch', source)(
+        { search },
+        document,
+        {},
+        fetch,
+      );
       return added.map((href) => href.slice('http://x/assets/'.length));
     };
     expect(run('?scene=lab')).toEqual(['lab-4.js', 'scene-3.js', 'KaTeX_Main-Regular-h4sh.woff2']);
