@@ -171,3 +171,39 @@ test('a scene taken over from its page is laid out as one opened without it', as
   expect(await handles()).toEqual(plain);
   expect(plain).toHaveLength(4);
 });
+
+test('a basis switch in the lab copies its new formulas: the other bases were typeset at idle', async ({
+  page,
+}) => {
+  await openApp(page, 'scene=lab&bench=1');
+  type Stats = { katexRuns: number; warmRuns: number };
+  const stats = (): Promise<Stats> =>
+    page.evaluate(
+      () =>
+        (window as unknown as { __curvesLabBench: { texStats: Stats } }).__curvesLabBench.texStats,
+    );
+  // Three other bases: M, the products' names, G's rows and the legend lines (what they share
+  // is typeset once). Done when the count stops growing.
+  let last = -1;
+  await expect
+    .poll(
+      async () => {
+        const now = (await stats()).warmRuns;
+        const done = now === last && now > 20;
+        last = now;
+        return done;
+      },
+      { timeout: 15_000, intervals: [500] },
+    )
+    .toBe(true);
+  const before = await stats();
+  for (const [id, row] of [
+    ['hermite', ['2', '-2', '1', '1']],
+    ['bspline', ['-\\frac{1}{6}', '\\frac{1}{2}', '-\\frac{1}{2}', '\\frac{1}{6}']],
+    ['catmull-rom', ['-\\frac{1}{2}', '\\frac{3}{2}', '-\\frac{3}{2}', '\\frac{1}{2}']],
+  ] as const) {
+    await page.locator('#lab-basis').selectOption(id);
+    await expect.poll(async () => (await readMatrix(page, 'M'))[0]).toEqual(row);
+  }
+  expect((await stats()).katexRuns).toBe(before.katexRuns);
+});

@@ -4,13 +4,8 @@ import './styles.css';
 import { createApp } from './ui/shell/app';
 import { whenSceneReady } from './ui/kit/readiness';
 import { loadKatex } from './ui/kit/katexView';
+import { whenIdle } from './ui/kit/idle';
 import { prerenderedPageComing, takePrerendered } from './ui/shell/prerendered';
-
-/** Runs `task` when the page has nothing else to do (soon, where the browser cannot say). */
-function whenIdle(task: () => void): void {
-  if ('requestIdleCallback' in window) requestIdleCallback(task, { timeout: 2000 });
-  else setTimeout(task, 200);
-}
 
 /** The app, over the scene's prerendered page when the build made one (ui/shell/prerendered.ts). */
 async function startApp(root: HTMLElement, benching: boolean): Promise<void> {

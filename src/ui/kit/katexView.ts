@@ -9,7 +9,8 @@
  */
 import type { MatrixTexOptions } from '../../tex/matrixTex';
 import { bmatrix } from '../../tex/matrixTex';
-import { cachedTypeset, rememberTypeset } from './texCache';
+import { whenIdle } from './idle';
+import { cachedTypeset, hasTypeset, rememberTypeset } from './texCache';
 
 export const KATEX_OPTIONS = {
   output: 'htmlAndMathml',
@@ -85,14 +86,19 @@ function showWaitingAsSource(): void {
 }
 
 /** The typeset node for `tex`: a copy from the cache, else KaTeX's (kept), else undefined. */
-function typeset(doc: Document, tex: string, displayMode: boolean): Element | undefined {
+function typeset(
+  doc: Document,
+  tex: string,
+  displayMode: boolean,
+  count: 'katexRuns' | 'warmRuns' = 'katexRuns',
+): Element | undefined {
   if (!texMode.naive) {
     const hit = cachedTypeset(tex, displayMode);
     if (hit) return doc.importNode(hit, true);
   }
   if (!katex) return undefined;
   const holder = doc.createElement('span');
-  texStats.katexRuns++;
+  texStats[count]++;
   try {
     katex.render(tex, holder, { ...KATEX_OPTIONS, displayMode });
   } catch {
@@ -136,12 +142,46 @@ export function renderTex(
   if (first) loadKatex().then(typesetWaiting, showWaitingAsSource);
 }
 
+/** How much of an idle period a warm-up leaves to the page (ms). */
+const WARM_SLACK_MS = 4;
+
+/**
+ * Typesets, while the page is idle, inline formulas it is likely to ask for next (the lab's
+ * other bases: M, the panel's labels, the legend), into the cache only, so that the switch
+ * itself copies rather than typesets. `formulas` is read when the work starts. Returns the
+ * function that stops it (the scene is gone).
+ */
+export function warmTypesets(formulas: () => readonly string[]): () => void {
+  let stopped = false;
+  const doc = document;
+  whenIdle(() => {
+    if (stopped) return;
+    void loadKatex().then(
+      () => {
+        const queue = stopped ? [] : formulas().filter((tex) => !hasTypeset(tex, false));
+        const slice = (deadline?: IdleDeadline): void => {
+          do {
+            const tex = queue.shift();
+            if (tex !== undefined && !stopped) typeset(doc, tex, false, 'warmRuns');
+          } while (queue.length && (deadline?.timeRemaining() ?? 0) > WARM_SLACK_MS);
+          if (queue.length && !stopped) whenIdle(slice);
+        };
+        whenIdle(slice);
+      },
+      () => undefined,
+    );
+  });
+  return () => {
+    stopped = true;
+  };
+}
+
 /**
  * Counts typesets, so the bench and tests can see how much work an update did: `renders` live
- * TeX set anew (from the cache or not), `katexRuns` KaTeX's own runs, `cellUpdates` numbers
- * written into a matrix in place.
+ * TeX set anew (from the cache or not), `katexRuns` KaTeX's own runs for the page (`warmRuns` those
+ * of a warm-up, at idle), `cellUpdates` numbers written into a matrix in place.
  */
-export const texStats = { renders: 0, katexRuns: 0, cellUpdates: 0 };
+export const texStats = { renders: 0, katexRuns: 0, warmRuns: 0, cellUpdates: 0 };
 
 /**
  * The bench's naive baseline (`npm run bench`): every live matrix typeset

@@ -13,6 +13,11 @@ const entries = new Map<string, Element>();
 const keyOf = (tex: string, displayMode: boolean): string =>
   `${displayMode ? 'display' : 'inline'}\n${tex}`;
 
+/** Whether `tex` is in the cache (without counting as a use). */
+export function hasTypeset(tex: string, displayMode: boolean): boolean {
+  return entries.has(keyOf(tex, displayMode));
+}
+
 /** A fresh copy of what `tex` typeset to, or undefined when it never was. */
 export function cachedTypeset(tex: string, displayMode: boolean): Element | undefined {
   const key = keyOf(tex, displayMode);

@@ -36,6 +36,11 @@ function plotData(id: BasisId): BlendingSamples {
   return data;
 }
 
+/** The legend's TeX of basis `id` (for the warm-up before a basis switch). */
+export function legendTex(id: BasisId, colors: readonly string[]): string[] {
+  return basis(id).labels.map((_, j) => blendingLegendTex(id, j, colors[j]!));
+}
+
 /**
  * The legend of basis `id`: for each row of G its line, its function in TeX, and a place for
  * its weight at t (returned, to be written on every change of t).

@@ -104,6 +104,23 @@ function panelView() {
   return { element, f, labels };
 }
 
+/**
+ * The panel's TeX that depends on basis `b` (M, the products' names, G's rows), for the warm-up
+ * before a basis switch (katexView's warmTypesets).
+ */
+export function basisPanelTex(b: Basis, colors: readonly string[]): string[] {
+  const tex = curvePanelTex(b.symbol);
+  return [
+    tex.q,
+    tex.c,
+    tex.qc,
+    tex.m,
+    tex.g,
+    labelColumnTex(b.labels, colors),
+    exactTex(b.exact, colors),
+  ];
+}
+
 /** Names the products and captions after basis `b`, G's rows in `colors`, Q's `columns`. */
 function relabel(
   view: ReturnType<typeof panelView>,

@@ -14,6 +14,7 @@ export interface CurvesLabBench {
   readonly texStats: {
     readonly renders: number;
     readonly katexRuns: number;
+    readonly warmRuns: number;
     readonly cellUpdates: number;
   };
   /** The naive baseline: every live matrix typeset again by KaTeX on every update. */

@@ -5,6 +5,9 @@
  */
 import './lab.css';
 import { BASIS_IDS, basis } from '../../../math';
+import { warmTypesets } from '../../kit/katexView';
+import { basisPanelTex } from '../../parts/matrixPanel';
+import { legendTex } from '../../parts/blendingPlot';
 import type { BasisId } from '../../../math';
 import type { Disposer } from '../../kit/dom';
 import { h } from '../../kit/dom';
@@ -86,6 +89,15 @@ export const scene = defineScene<LabState, unknown>({
       if (BASIS_IDS.includes(id as BasisId)) store.set((s) => withLabBasis(s, id as BasisId));
     });
     disposer.listen(compare, 'change', () => bench.setCompare(compare.checked));
+    // A basis switch copies its new TeX rather than typesetting it: the other bases' at idle.
+    const stopWarming = warmTypesets(() => {
+      const colors = theme.current().geometry;
+      return BASIS_IDS.filter((id) => id !== store.get().basis).flatMap((id) => [
+        ...basisPanelTex(basis(id), colors),
+        ...legendTex(id, colors),
+      ]);
+    });
+    disposer.add(stopWarming);
     return { fit: () => bench.fit(), ...(ready ? { ready } : {}) };
   },
 });
