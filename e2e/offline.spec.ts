@@ -8,7 +8,7 @@ import { createServer, type Server } from 'node:http';
 import type { AddressInfo, Socket } from 'node:net';
 import { extname, join, resolve } from 'node:path';
 import { pathToFileURL } from 'node:url';
-import type { Page } from '@playwright/test';
+import type { BrowserContext, Page } from '@playwright/test';
 import { expect, readNumbers, settled, test } from './fixtures';
 import { SCENE_ORDER } from './sceneOrder';
 
@@ -47,10 +47,8 @@ async function dragBy(page: Page, label: string, dx: number, dy: number): Promis
   await page.mouse.up();
 }
 
-test('curves-lab.html from disk, with the network refused, renders the lab and follows a drag', async ({
-  page,
-  context,
-}) => {
+/** Refuses every request but for files; returns the list of what was refused. */
+async function refuseNetwork(context: BrowserContext): Promise<string[]> {
   const refused: string[] = [];
   await context.route('**', (route) => {
     const url = route.request().url();
@@ -58,6 +56,14 @@ test('curves-lab.html from disk, with the network refused, renders the lab and f
     refused.push(url);
     return route.abort();
   });
+  return refused;
+}
+
+test('curves-lab.html from disk, with the network refused, renders the lab and follows a drag', async ({
+  page,
+  context,
+}) => {
+  const refused = await refuseNetwork(context);
   const file = pathToFileURL(join(DIST, 'curves-lab.html')).href;
   await page.goto(`${file}?scene=lab&basis=bezier&g=0,0;1,3;4,3;5,0&t=0.25`);
   await page.waitForSelector('html[data-ready="true"]');
@@ -122,13 +128,7 @@ test('curves-lab.html from disk, offline: every scene, the lab in 3D and paper, 
   context,
 }) => {
   test.setTimeout(120_000);
-  const refused: string[] = [];
-  await context.route('**', (route) => {
-    const url = route.request().url();
-    if (url.startsWith('file:')) return route.continue();
-    refused.push(url);
-    return route.abort();
-  });
+  const refused = await refuseNetwork(context);
   const file = pathToFileURL(join(DIST, 'curves-lab.html')).href;
   const states = [
     ...SCENE_ORDER.map((id) => `scene=${id}`),
