@@ -74,28 +74,37 @@ async function panelBoxes(page: import('@playwright/test').Page) {
   );
 }
 
-test('a drag that writes wider numbers moves no box of the matrix panel', async ({ page }) => {
+test('while a drag writes wider and narrower numbers, no box of the matrix panel moves but when a column first widens; settled, it fits its numbers again', async ({
+  page,
+}) => {
   await openApp(page, 'scene=lab&basis=bezier&g=0,0;1.5,3;5,4;6,1&t=0.3');
-  const before = await panelBoxes(page);
+  const start = await panelBoxes(page);
   // P2 from (1.5, 3) to left of the y axis and down: its x gains a sign and a digit.
   const box = (await page.locator('[data-handle="P2"]').boundingBox())!;
   const from = { x: box.x + box.width / 2, y: box.y + box.height / 2 };
+  const to = (i: number) => page.mouse.move(from.x - i * 17, from.y + i * 9);
   await page.mouse.move(from.x, from.y);
   await page.mouse.down();
-  for (let i = 1; i <= 10; i++) await page.mouse.move(from.x - i * 17, from.y + i * 9);
-  await page.mouse.up();
+  for (let i = 1; i <= 10; i++) await to(i);
   await settled(page);
   const [x, y] = (await readNumbers(page, 'G'))[1]!;
-  expect(x, 'P2 x after the drag').toBeLessThan(-1);
+  expect(x, 'P2 x in the drag').toBeLessThan(-1);
   expect(String(x).length, 'P2 x is written wider than 1.5').toBeGreaterThan(3);
   expect(y).toBeLessThan(3);
-  expect(await panelBoxes(page)).toEqual(before);
-  // Typed: the widest a cell of G keeps room for, which makes C's numbers two digits wide.
-  const field = page.getByLabel('P2 x', { exact: true });
-  await field.fill('-9.75');
-  await field.press('Enter');
+  const reached = await panelBoxes(page);
+  // Back towards where it came from (narrower numbers), and out again, in the same drag.
+  for (let i = 9; i >= 1; i--) await to(i);
   await settled(page);
-  expect((await readNumbers(page, 'G'))[1]![0]).toBe(-9.75);
-  expect((await readNumbers(page, 'C')).map((row) => row[0])).toEqual([-38.25, 73.5, -29.25, 0]);
-  expect(await panelBoxes(page)).toEqual(before);
+  expect((await readNumbers(page, 'G'))[1]![0]).toBeGreaterThan(0);
+  expect(await panelBoxes(page)).toEqual(reached);
+  for (let i = 2; i <= 10; i++) await to(i);
+  await settled(page);
+  expect(await panelBoxes(page)).toEqual(reached);
+  // Let go back at the start: settled, the panel is as it opened.
+  for (let i = 9; i >= 0; i--) await to(i);
+  await page.mouse.up();
+  await page.waitForTimeout(400);
+  await settled(page);
+  expect((await readNumbers(page, 'G'))[1]).toEqual([1.5, 3]);
+  expect(await panelBoxes(page)).toEqual(start);
 });

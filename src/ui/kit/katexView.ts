@@ -224,12 +224,37 @@ interface CellNodes {
   readonly math: Element;
 }
 
-/**
- * The widest number a live matrix of geometry-derived decimals keeps room for by default: a
- * sign, a digit before the point and two after, as a drag in a fitted view writes a point
- * (snapped to a hundredth of the grid's step). A wider number widens its column.
- */
-export const WIDEST_DECIMAL = '\u22120.00';
+/** How long a live matrix's numbers stay unchanged before its columns fit them again (ms). */
+const SETTLE_MS = 200;
+
+/** A decimal's shape: sign, digits before the point, digits after it. */
+interface NumberShape {
+  readonly sign: boolean;
+  readonly whole: number;
+  readonly fraction: number;
+}
+
+function shapeOf(cell: string): NumberShape {
+  const sign = cell.startsWith('-') || cell.startsWith('\u2212');
+  const body = sign ? cell.slice(1) : cell;
+  const point = body.indexOf('.');
+  return point < 0
+    ? { sign, whole: body.length, fraction: 0 }
+    : { sign, whole: point, fraction: body.length - point - 1 };
+}
+
+const widerShape = (a: NumberShape, b: NumberShape): NumberShape => ({
+  sign: a.sign || b.sign,
+  whole: Math.max(a.whole, b.whole),
+  fraction: Math.max(a.fraction, b.fraction),
+});
+
+const sameShape = (a: NumberShape, b: NumberShape): boolean =>
+  a.sign === b.sign && a.whole === b.whole && a.fraction === b.fraction;
+
+/** The number of that shape as wide as any (tabular figures: every digit as wide as 0). */
+const roomOf = (s: NumberShape): string =>
+  `${s.sign ? '\u2212' : ''}${'0'.repeat(s.whole)}${s.fraction ? `.${'0'.repeat(s.fraction)}` : ''}`;
 
 /**
  * A live matrix of decimals (G, C = M·G, Q(t), T). The first time, and whenever
@@ -239,22 +264,42 @@ export const WIDEST_DECIMAL = '\u22120.00';
  * The cells KaTeX makes for a decimal are simple and stable: one `mord` span for
  * the digits, preceded by one for the minus sign (U+2212); MathML `<mo>−</mo><mn>…</mn>`.
  *
- * Each cell keeps room for `widest` (styles.css, `.live-matrix`; one for every cell, or one a
- * column), so a digit written while a point is dragged changes no box on the page.
+ * While its numbers keep changing (a drag, Play), a column keeps the room of the widest number
+ * it has held, and of `floor` (one for every column, or one a column: T's three decimals):
+ * styles.css, `.live-matrix`. So a drag moves no box of the page but when a column first needs
+ * a wider number (a sign, one more digit). SETTLE_MS after the last change each column is as
+ * wide as its numbers again: the matrices are as narrow as a fresh typeset, which the projected
+ * lecture needs (e2e/fold.spec.ts), and look exactly like one (e2e/matrices.spec.ts).
  */
 export class LiveMatrix {
   private cells: string[][] = [];
   private layoutKey = '';
   private nodes: CellNodes[][] | undefined;
   private annotation: Element | null = null;
+  private rooms: NumberShape[] = [];
+  private settleTimer = 0;
 
   constructor(
     readonly element: HTMLElement,
-    private readonly widest: string | readonly string[] = WIDEST_DECIMAL,
+    private readonly floor: string | readonly string[] = '',
   ) {
     element.classList.add('live-matrix');
-    if (typeof widest === 'string')
-      element.style.setProperty('--widest-cell', JSON.stringify(widest));
+  }
+
+  /** Column j's room for `cells`, at least its floor (and what it had, when `grow`). */
+  private roomFor(j: number, column: readonly string[], grow: boolean): NumberShape {
+    const floor = typeof this.floor === 'string' ? this.floor : (this.floor[j] ?? '');
+    let room = shapeOf(floor);
+    if (!floor) room = { sign: false, whole: 0, fraction: 0 };
+    if (grow && this.rooms[j]) room = widerShape(room, this.rooms[j]);
+    for (const cell of column) room = widerShape(room, shapeOf(cell));
+    return room;
+  }
+
+  /** Writes column j's room into its cells' boxes (a style write: the one relayout it costs). */
+  private showRoom(j: number): void {
+    const text = JSON.stringify(roomOf(this.rooms[j]!));
+    for (const row of this.nodes ?? []) row[j]?.html.style.setProperty('--widest-cell', text);
   }
 
   set(cells: readonly (readonly string[])[], options: MatrixTexOptions = {}): void {
@@ -273,6 +318,11 @@ export class LiveMatrix {
           this.writeCell(i, j, cell, options.rowColors?.[i] ?? options.columnColors?.[j]);
         }),
       );
+      if (changed) {
+        this.growRooms(cells, true);
+        clearTimeout(this.settleTimer);
+        this.settleTimer = window.setTimeout(() => this.growRooms(this.cells, false), SETTLE_MS);
+      }
       // The TeX is built only for a change: most of a drag's frames leave most matrices alone.
       if (changed) {
         if (this.annotation) setText(this.annotation, bmatrix(cells, options));
@@ -287,6 +337,22 @@ export class LiveMatrix {
     renderTex(this.element, bmatrix(cells, options), false, () => {
       this.nodes = this.index(cells.length, cells[0]?.length ?? 0);
       this.annotation = this.element.querySelector('annotation');
+      // Typeset anew: each column as wide as its numbers (and its floor), no wider.
+      this.rooms = (cells[0] ?? []).map((_, j) => this.roomFor(j, columnOf(cells, j), false));
+      this.rooms.forEach((_, j) => this.showRoom(j));
+    });
+  }
+
+  /**
+   * Gives each column the room `cells` need: at least what it had (`keep`, while the numbers
+   * change) or just theirs (once they have settled).
+   */
+  private growRooms(cells: readonly (readonly string[])[], keep: boolean): void {
+    this.rooms.forEach((room, j) => {
+      const next = this.roomFor(j, columnOf(cells, j), keep);
+      if (sameShape(next, room)) return;
+      this.rooms[j] = next;
+      this.showRoom(j);
     });
   }
 
@@ -310,9 +376,6 @@ export class LiveMatrix {
         // A coloured cell nests one more <mstyle mathcolor>.
         if (math?.firstElementChild?.getAttribute('mathcolor')) math = math.firstElementChild;
         if (!math) return undefined;
-        const room = this.widest[j];
-        if (typeof this.widest !== 'string' && room !== undefined)
-          boxes[i]!.style.setProperty('--widest-cell', JSON.stringify(room));
         out[i]!.push({ html: boxes[i]!, math });
       }
     }
@@ -353,6 +416,9 @@ export class LiveMatrix {
     }
   }
 }
+
+const columnOf = (cells: readonly (readonly string[])[], j: number): string[] =>
+  cells.map((row) => row[j] ?? '');
 
 /** Rewrites an element's one text node in place (no node is created or dropped). */
 function setText(el: Element, text: string): void {

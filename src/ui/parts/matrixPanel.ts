@@ -46,10 +46,6 @@ const decimals = (el: HTMLElement): LiveMatrix => new LiveMatrix(el);
 /** T(t) = [t³ t² t 1] for t in [0, 1]: three decimals of one digit at most, and 1 stays 1. */
 const powersRow = (el: HTMLElement): LiveMatrix =>
   new LiveMatrix(el, ['0.000', '0.000', '0.000', '']);
-/** C = M·G sums up to eight times a point's coordinates: room for two digits before the point. */
-const coefficientRows = (el: HTMLElement): LiveMatrix => new LiveMatrix(el, '\u221200.00');
-/** Q(t), a point of the curve at any t: three decimals as a rule. */
-const curvePoint = (el: HTMLElement): LiveMatrix => new LiveMatrix(el, '\u22120.000');
 
 /** The panel's elements: the five factors, their captions, G's row names, the left-hand sides. */
 function panelView() {
@@ -65,8 +61,8 @@ function panelView() {
     T: factor('T', captions.T, powersRow),
     M: factor('M', captions.M, (el) => new LiveTex(el)),
     G: factor('G', captions.G, decimals),
-    C: factor('C', captions.C, coefficientRows),
-    Q: factor('Q', captions.Q, curvePoint),
+    C: factor('C', captions.C, decimals),
+    Q: factor('Q', captions.Q, decimals),
   };
   const rowLabels = h('span', { class: 'row-labels', 'aria-hidden': 'true' });
   f.G.box.insertBefore(rowLabels, captions.G);
