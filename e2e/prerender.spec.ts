@@ -1,8 +1,8 @@
 /**
  * Scenes arrive typeset (issue 20, item 1): the build prerenders each scene's default state
- * (scripts/prerender-scenes.mjs); the first paint of `?scene=X` shows its text, its controls
- * and its matrices before any of the app's code has run; the app takes the page over without
- * KaTeX, and a URL with a state of its own typesets only the formulas that differ.
+ * (scripts/prerender-scenes.mjs); the page of `?scene=X` comes with the entry, and the app
+ * takes its formulas (src/ui/shell/prerendered.ts): the scene opens without KaTeX, and a URL
+ * with a state of its own typesets only the formulas that differ.
  */
 import type { Page } from '@playwright/test';
 import { expect, openApp, readMatrix, test } from './fixtures';
@@ -36,73 +36,11 @@ async function katexRequestedAt(page: Page): Promise<number[]> {
   );
 }
 
-test('before any of the app’s code runs, the page shows the scene: its text, controls and matrices', async ({
+test('the app opens a prerendered scene with its formulas from the page, without KaTeX', async ({
   page,
 }) => {
-  // The entry is held back until the page has been read: what shows is the build's page alone.
-  let release = (): void => undefined;
-  const held = new Promise<void>((resolve) => (release = resolve));
-  await page.route(/\/assets\/index-[\w-]+\.js$/, async (route) => {
-    await held;
-    await route.continue();
-  });
-  await page.goto('./?scene=lab', { waitUntil: 'commit' });
-  await expect(page.locator('#app[data-prerendered="lab"]')).toBeAttached();
-  await expect(page.locator('.scene-title')).toHaveText('Lab');
-  const defaults = {
-    G: [
-      ['0', '0'],
-      ['1', '3'],
-      ['5', '4'],
-      ['6', '1'],
-    ],
-    M: [
-      ['-1', '3', '-3', '1'],
-      ['3', '-6', '3', '0'],
-      ['-3', '3', '0', '0'],
-      ['1', '0', '0', '0'],
-    ],
-  };
-  expect(await readMatrix(page, 'G')).toEqual(defaults.G);
-  expect(await readMatrix(page, 'M')).toEqual(defaults.M);
-  // The controls as the scene set them (properties written as attributes by the prerender).
-  await expect(page.locator('#lab-basis')).toHaveValue('bezier');
-  await expect(page.locator('.scene-select')).toHaveValue('lab');
-  await expect(page.getByRole('checkbox', { name: 'Velocity' })).toBeChecked();
-  // Typeset in KaTeX's fonts, not fallback glyphs: the fonts came with the page.
-  expect(await page.evaluate(() => document.fonts.check('16px KaTeX_Main'))).toBe(true);
-  // Inert: nothing on it can be used before the app is there.
-  expect(await page.locator('#app').evaluate((el) => (el as HTMLElement).inert)).toBe(true);
-
-  // Then the app arrives and takes over: the same numbers, live.
-  release();
-  await page.waitForSelector('html[data-ready="true"]');
-  expect(await page.locator('#app').evaluate((el) => (el as HTMLElement).inert)).toBe(false);
-  await expect(page.locator('#app[data-prerendered]')).toHaveCount(0);
-  expect(await readMatrix(page, 'G')).toEqual(defaults.G);
-  expect(await readMatrix(page, 'M')).toEqual(defaults.M);
-  await expect(page.locator('.scene-title')).toHaveCount(1);
-  await expect(page.locator('.scene-prerendered')).toHaveCount(0);
-});
-
-test('the app takes a prerendered scene over without KaTeX, and without a frame of empty scene', async ({
-  page,
-}) => {
-  // Every frame from the first paint on: is the scene's title on screen?
-  await page.addInitScript(() => {
-    const w = window as unknown as { __frames: (string | null)[] };
-    w.__frames = [];
-    const sample = (): void => {
-      if (document.getElementById('app')?.firstChild)
-        w.__frames.push(document.querySelector('.scene-title')?.textContent ?? null);
-      if (document.documentElement.dataset.ready !== 'true') requestAnimationFrame(sample);
-    };
-    requestAnimationFrame(sample);
-  });
   await openApp(page, 'scene=bezier&bench=1');
-  const frames = await page.evaluate(() => (window as unknown as { __frames: string[] }).__frames);
-  expect(frames.length).toBeGreaterThan(0);
-  expect(frames.filter((f) => f !== 'Bezier curves')).toEqual([]);
+  await expect(page.locator('.scene-title')).toHaveText('Bezier curves');
   const counts = await texCounts(page);
   expect(counts.formulas).toBeGreaterThan(40);
   expect(counts.katexRuns).toBe(0);
@@ -117,7 +55,7 @@ test('the app takes a prerendered scene over without KaTeX, and without a frame 
   await expect.poll(async () => (await readMatrix(page, 'G'))[1]).toEqual(['1.1', '3']);
 });
 
-test('a URL with a state of its own is not shown prerendered, and typesets only what differs', async ({
+test('a URL with a state of its own typesets only the formulas that differ from the page', async ({
   page,
 }) => {
   // Another t: T and Q(t) differ from the default page, the rest of the scene's TeX does not.
@@ -147,7 +85,6 @@ test('a URL with a state of its own is not shown prerendered, and typesets only 
 
 test('the contents and the print view never wait for a scene’s page', async ({ page }) => {
   await openApp(page, '');
-  expect(await page.locator('#app').getAttribute('data-prerendered')).toBeNull();
   await expect(page.locator('.card')).toHaveCount(13);
   // Paper loads KaTeX itself and typesets everything: no formula is left as its source.
   await openApp(page, 'scene=hermite&view=print');
@@ -164,7 +101,7 @@ test('a scene taken over from its page is laid out as one opened without it', as
         return [Math.round(r.x), Math.round(r.y)];
       }),
     );
-  // `t=0.3` is the default t: the same state, but a URL that is not shown prerendered.
+  // `t=0.3` is the default t: the same state, but a URL that does not count as the default.
   await openApp(page, 'scene=lab&t=0.3');
   const plain = await handles();
   await openApp(page, 'scene=lab');

@@ -24,9 +24,6 @@ import { createHash } from 'node:crypto';
 import EVERYDAY from '../src/ui/kit/katexFaces.json' with { type: 'json' };
 import { scenePageName } from './vite-scene-prerender.mjs';
 
-/** src/ui/kit/storedSettings.ts's key (a unit test keeps the two the same). */
-export const SETTINGS_KEY = 'curves-lab:settings';
-
 const EVERYDAY_FONT_FILES = EVERYDAY.map((f) => f.file);
 
 const SCENE_ENTRY = /\/src\/ui\/scenes\/([\w-]+)\/index\.ts$/;
@@ -143,7 +140,6 @@ export function scenePreloadScript(map, onDemand = []) {
     if (parts[p][0] === id && query.get(parts[p][1]) === parts[p][2]) own = own.concat(parts[p][3]);
   var here = document.currentScript.src;
   var page;
-  var styles = [];
   for (var i = 0; i < own.length; i++) {
     var name = files[own[i]];
     var href = new URL(name, here).href;
@@ -157,7 +153,6 @@ export function scenePreloadScript(map, onDemand = []) {
       link.rel = 'preload';
       link.as = /\\.css$/.test(name) ? 'style' : 'font';
       if (link.as === 'font') link.type = 'font/woff2';
-      else styles.push(href);
     }
     link.crossOrigin = '';
     link.href = href;
@@ -165,52 +160,8 @@ export function scenePreloadScript(map, onDemand = []) {
   }
   if (page) window.__curvesLabPrerendered = prerendered(id, page);
 
-  // The page is the scene's default state: shown only for a URL that asks for nothing else.
-  function showable() {
-    var keys = Array.from(new URLSearchParams(location.search).keys());
-    var plain = keys.every(function (key) {
-      return key === 'scene' || key === 'bench';
-    });
-    return plain && keys.length <= 2;
-  }
-  // The scene's own stylesheets, applied (the app's import of the scene then finds them in
-  // place and asks for nothing twice); resolves once each has loaded or failed.
-  function styled() {
-    return Promise.all(
-      styles.map(function (href) {
-        return new Promise(function (resolve) {
-          var sheet = document.createElement('link');
-          sheet.rel = 'stylesheet';
-          sheet.crossOrigin = '';
-          sheet.href = href;
-          sheet.onload = sheet.onerror = resolve;
-          document.head.appendChild(sheet);
-        });
-      }),
-    );
-  }
-  // Shows the page in #app, inert, in the display settings the app will apply (its class
-  // names, src/ui/kit/settings.ts) — unless the app is there already.
-  function show(body, scene) {
-    var app = document.getElementById('app');
-    if (!app || app.firstChild) return false;
-    var projector = false;
-    try {
-      var saved = localStorage.getItem(${JSON.stringify(SETTINGS_KEY)});
-      projector = saved !== null && JSON.parse(saved).projector === true;
-    } catch (e) {
-      return false;
-    }
-    var root = document.documentElement;
-    root.classList.toggle('projector', projector);
-    root.classList.toggle('dark', matchMedia('(prefers-color-scheme: dark)').matches);
-    app.inert = true;
-    app.dataset.prerendered = scene;
-    while (body.firstChild) app.appendChild(body.firstChild);
-    return true;
-  }
-  // The scene's prerendered page, parsed (inert: a parsed document runs nothing) for the entry
-  // to show and to take the typeset formulas from (src/ui/shell/prerendered.ts).
+  // The scene's prerendered page, parsed (inert: a parsed document runs nothing), for the entry
+  // to take its typeset formulas from (src/ui/shell/prerendered.ts).
   function prerendered(scene, href) {
     return fetch(href)
       .then(function (response) {
@@ -219,10 +170,7 @@ export function scenePreloadScript(map, onDemand = []) {
       .then(function (html) {
         if (html === undefined) return undefined;
         var doc = new DOMParser().parseFromString('<!doctype html><body>' + html, 'text/html');
-        if (!showable()) return { scene: scene, body: doc.body, shown: false };
-        return styled().then(function () {
-          return { scene: scene, body: doc.body, shown: show(doc.body, scene) };
-        });
+        return { scene: scene, body: doc.body };
       })
       .catch(function () {
         return undefined;

@@ -7,11 +7,11 @@ import { loadKatex } from './ui/kit/katexView';
 import { whenIdle } from './ui/kit/idle';
 import { prerenderedPageComing, takePrerendered } from './ui/shell/prerendered';
 
-/** The app, over the scene's prerendered page when the build made one (ui/shell/prerendered.ts). */
+/** The app, with the scene's prerendered formulas when the build made them (ui/shell/prerendered.ts). */
 async function startApp(root: HTMLElement, benching: boolean): Promise<void> {
-  const placeholder = prerenderedPageComing() ? await takePrerendered(root) : undefined;
+  if (prerenderedPageComing()) await takePrerendered();
   if (benching) (await import('./ui/shell/benchHooks')).installBenchHooks();
-  createApp(root, { placeholder });
+  createApp(root);
 }
 
 const root = document.getElementById('app');

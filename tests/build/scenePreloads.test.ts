@@ -6,11 +6,9 @@ import { describe, expect, it } from 'vitest';
 import type { Rolldown } from 'vite';
 import {
   onDemandPreloads,
-  SETTINGS_KEY,
   scenePreloadMap,
   scenePreloadScript,
 } from '../../scripts/vite-scene-preloads.mjs';
-import { SETTINGS_KEY as APP_SETTINGS_KEY } from '../../src/ui/kit/storedSettings';
 
 const chunk = (
   fileName: string,
@@ -125,13 +123,6 @@ describe('scenePreloadScript', () => {
     );
     expect(source).toContain('{"lab":[3,4,0,5],"bezier":[1,4,2,0]}');
     expect(source).toContain("get('scene')");
-  });
-
-  it('reads the display settings under the app’s own key before it shows a prerendered page', () => {
-    expect(SETTINGS_KEY).toBe(APP_SETTINGS_KEY);
-    expect(scenePreloadScript({ lab: ['assets/scene-lab-p4g3.html'] })).toContain(
-      `localStorage.getItem(${JSON.stringify(APP_SETTINGS_KEY)})`,
-    );
   });
 
   it('adds an on-demand part’s files where the URL asks for it (lab, dim=3)', () => {

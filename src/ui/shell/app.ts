@@ -11,7 +11,6 @@ import type { Notices } from '../kit/notices';
 import { createNotices } from '../kit/notices';
 import { SCENE_CATALOG, sceneEntry } from '../scenes/catalog';
 import { applyToDocument, onSettingsChange, setProjector, settings } from '../kit/settings';
-import type { ScenePlaceholder } from './prerendered';
 import { SceneSwitcher } from './sceneSwitcher';
 import { undoShortcut } from '../kit/undoKeys';
 
@@ -195,12 +194,7 @@ function createPage(
   return { notices, exportMenu, header, host, help };
 }
 
-export interface AppOptions {
-  /** The prerendered scene's content, kept in the scene host until that scene mounts. */
-  readonly placeholder?: ScenePlaceholder;
-}
-
-export function createApp(root: HTMLElement, options: AppOptions = {}): App {
+export function createApp(root: HTMLElement): App {
   const disposer = new Disposer();
   applyToDocument();
   const { notices, exportMenu, header, host, help } = createPage(root, disposer, () =>
@@ -213,7 +207,6 @@ export function createApp(root: HTMLElement, options: AppOptions = {}): App {
     exportMenu,
     notify: notices.notify,
     go: (id) => go(id),
-    placeholder: options.placeholder,
   });
 
   function open(params: URLSearchParams): void {

@@ -1,27 +1,22 @@
 /**
  * A scene that arrives typeset (issue 20). The app build prerenders each scene's default state
  * (scripts/prerender-scenes.mjs); its preload script fetches the page of the URL's scene with
- * the entry, parses it, and — when the URL asks for that default state and nothing else —
- * shows it at once in the app's element, inert, before any of the app's code has run. The
- * app then takes it over: the typeset formulas go into the typeset cache, so that the scene
- * mounts without KaTeX, and the scene's prerendered part stays on screen until the scene's own
- * DOM replaces it, in one task, so no frame shows the scene missing.
+ * the entry and parses it. The app takes its typeset formulas into the typeset cache before it
+ * builds, so the scene mounts without KaTeX — and a URL with a state of its own typesets only
+ * the formulas that differ from the default's.
+ *
+ * The page itself is not shown. Showing it first (before any of the app's code ran, or in the
+ * scene host until the scene's code came) was built and measured: the browser then lays the
+ * whole page out twice, and both first paint and first complete render came later — lab
+ * 360/566 ms and 572/638 ms against 260/445 ms, bezier 504/824 and 656/831 against 288/521.
  */
 import { harvestTypesets } from '../kit/texCache';
 
 /** The page as the preload script (scripts/vite-scene-preloads.mjs) hands it over. */
 export interface PrerenderedPage {
   readonly scene: string;
-  /** The parsed page; empty once shown (its nodes then are the app element's). */
+  /** The parsed page. */
   readonly body: HTMLElement;
-  /** Whether it is on screen now, in the app's element. */
-  readonly shown: boolean;
-}
-
-/** What of a shown page stays until its scene has mounted: the scene host's content. */
-export interface ScenePlaceholder {
-  readonly scene: string;
-  readonly nodes: readonly Node[];
 }
 
 declare global {
@@ -36,17 +31,8 @@ export function prerenderedPageComing(): boolean {
   return window.__curvesLabPrerendered !== undefined;
 }
 
-/**
- * Waits for the URL's page, takes its formulas into the typeset cache, and returns what the
- * scene host must keep showing until its scene mounts (undefined when the page is not shown).
- */
-export async function takePrerendered(root: HTMLElement): Promise<ScenePlaceholder | undefined> {
+/** Waits for the URL's page and takes its formulas into the typeset cache. */
+export async function takePrerendered(): Promise<void> {
   const page = await window.__curvesLabPrerendered;
-  if (!page) return undefined;
-  harvestTypesets(page.shown ? root : page.body);
-  if (!page.shown) return undefined;
-  root.inert = false;
-  delete root.dataset.prerendered;
-  const host = root.querySelector('.scene-host');
-  return host ? { scene: page.scene, nodes: [...host.childNodes] } : undefined;
+  if (page) harvestTypesets(page.body);
 }

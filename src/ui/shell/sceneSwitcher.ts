@@ -14,8 +14,7 @@ import { quote, repeatedKeyMessages } from '../kit/urlState';
 import { SCENE_CATALOG, sceneEntry } from '../scenes/catalog';
 import type { SceneEntry } from '../scenes/catalog';
 import { createContents } from './contents';
-import { h } from '../kit/dom';
-import type { ScenePlaceholder } from './prerendered';
+import { prerenderedPageComing } from './prerendered';
 import type { ExportMenu } from './exportMenu';
 import { createTabMemory } from './tabMemory';
 
@@ -33,8 +32,6 @@ export interface SwitcherOptions {
   notify(messages: readonly string[]): void;
   /** Opens a scene as a step of the lecture (the contents' links). */
   go(id: string): void;
-  /** The first scene's prerendered content, shown (inert) until its own DOM is there. */
-  readonly placeholder?: ScenePlaceholder;
 }
 
 /** One opening of a scene: its ticket, and whether it refused anything in its URL. */
@@ -58,11 +55,10 @@ export class SceneSwitcher {
   #pending: Record<string, string> | undefined;
   #urlTimer = 0;
   #notifiedSettings = false;
-  #placeholder: ScenePlaceholder | undefined;
+  #firstOpening = true;
 
   constructor(options: SwitcherOptions) {
     this.#options = options;
-    this.#placeholder = options.placeholder;
   }
 
   /** The scene the URL names (known before its code arrives). */
@@ -109,7 +105,9 @@ export class SceneSwitcher {
     this.#announce(entry);
     const mount = (definition?: SceneDefinition): void =>
       this.#mount(opening, entry, definition, params);
-    if (entry) this.#load(entry, opening.ticket, mount);
+    const first = this.#firstOpening;
+    this.#firstOpening = false;
+    if (entry) this.#load(entry, opening.ticket, mount, first && this.#plainUrl());
     else mount();
   }
 
@@ -188,8 +186,6 @@ export class SceneSwitcher {
     // A chunk that arrives after the user moved on must not mount over the newer scene.
     if (this.#opening !== opening.ticket) return;
     const { host, exportMenu, notify, go } = this.#options;
-    // The prerendered stand-in goes in the same task as the scene comes: no frame between.
-    host.replaceChildren();
     host.removeAttribute('aria-busy');
     host.dataset.scene = entry?.id ?? 'contents';
     const instance =
@@ -228,22 +224,26 @@ export class SceneSwitcher {
     this.memory.rememberScene(entry.id, refused ? undefined : Object.fromEntries(own));
   }
 
-  #load(entry: SceneEntry, ticket: number, mount: (definition: SceneDefinition) => void): void {
+  /** `prerendered`: the scene opens as the build prerendered it (its formulas are cached). */
+  #load(
+    entry: SceneEntry,
+    ticket: number,
+    mount: (definition: SceneDefinition) => void,
+    prerendered: boolean,
+  ): void {
     const { host, exportMenu, notify } = this.#options;
     // Every scene typesets with KaTeX: fetch its faces beside the scene's code, not after it.
     loadKatexFonts();
-    // The scene's code is its own chunk; until it arrives the host is busy, and empty but for
-    // the scene's prerendered page on a first visit.
+    // The scene's code is its own chunk; until it arrives the host is empty and busy.
     host.setAttribute('aria-busy', 'true');
     delete host.dataset.scene;
     // A scene mounts with its formulas typeset, not filled in later (its layout, the plane's
-    // fit): KaTeX comes with its code, but for the prerendered page, whose formulas are cached.
-    const code = this.#showPlaceholder(entry.id)
+    // fit): KaTeX comes with its code, unless the scene's prerendered formulas are all it needs.
+    const code = prerendered
       ? entry.load()
       : Promise.all([entry.load(), loadKatex().catch(() => undefined)]).then(([d]) => d);
     code.then(mount, () => {
       if (this.#opening !== ticket) return;
-      host.replaceChildren();
       host.removeAttribute('aria-busy');
       host.dataset.scene = entry.id;
       exportMenu.show('failed');
@@ -254,16 +254,13 @@ export class SceneSwitcher {
     });
   }
 
-  /** The prerendered content of scene `id`, if that is the first scene opened (once only). */
-  #showPlaceholder(id: string): boolean {
-    const placeholder = this.#placeholder;
-    this.#placeholder = undefined;
-    if (placeholder?.scene !== id) return false;
-    // Scoped as the scene's own styles expect ([data-scene]), but not yet the scene: inert.
-    this.#options.host.append(
-      h('div', { class: 'scene-prerendered', 'data-scene': id, inert: true }, ...placeholder.nodes),
-    );
-    return true;
+  /**
+   * Whether the URL asks for a scene's default state and nothing else (`bench` aside): on the
+   * first opening, the state the build prerendered, whose formulas the typeset cache then has.
+   */
+  #plainUrl(): boolean {
+    const keys = [...new URLSearchParams(location.search).keys()].filter((k) => k !== 'bench');
+    return prerenderedPageComing() && keys.length === 1 && keys[0] === 'scene';
   }
 
   /** The scene's address with its state now (the URL itself is written a little later). */
