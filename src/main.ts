@@ -7,11 +7,14 @@ import { loadKatex } from './ui/kit/katexView';
 import { whenIdle } from './ui/kit/idle';
 import { prerenderedPageComing, takePrerendered } from './ui/shell/prerendered';
 
-/** The app, with the scene's prerendered formulas when the build made them (ui/shell/prerendered.ts). */
+/**
+ * The app, at once (its header is the first paint); its first scene mounts once the scene's
+ * prerendered formulas are in the typeset cache, when the build made them (ui/shell/prerendered.ts).
+ */
 async function startApp(root: HTMLElement, benching: boolean): Promise<void> {
-  if (prerenderedPageComing()) await takePrerendered();
+  const formulas = prerenderedPageComing() ? takePrerendered() : undefined;
   if (benching) (await import('./ui/shell/benchHooks')).installBenchHooks();
-  createApp(root);
+  createApp(root, { formulas });
 }
 
 const root = document.getElementById('app');

@@ -194,7 +194,12 @@ function createPage(
   return { notices, exportMenu, header, host, help };
 }
 
-export function createApp(root: HTMLElement): App {
+export interface AppOptions {
+  /** Resolves when the first scene's prerendered formulas are in the typeset cache. */
+  readonly formulas?: Promise<void>;
+}
+
+export function createApp(root: HTMLElement, options: AppOptions = {}): App {
   const disposer = new Disposer();
   applyToDocument();
   const { notices, exportMenu, header, host, help } = createPage(root, disposer, () =>
@@ -207,6 +212,7 @@ export function createApp(root: HTMLElement): App {
     exportMenu,
     notify: notices.notify,
     go: (id) => go(id),
+    firstFormulas: options.formulas,
   });
 
   function open(params: URLSearchParams): void {

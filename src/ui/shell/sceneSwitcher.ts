@@ -32,6 +32,8 @@ export interface SwitcherOptions {
   notify(messages: readonly string[]): void;
   /** Opens a scene as a step of the lecture (the contents' links). */
   go(id: string): void;
+  /** Resolves when the first scene's prerendered formulas are in the typeset cache. */
+  readonly firstFormulas?: Promise<void>;
 }
 
 /** One opening of a scene: its ticket, and whether it refused anything in its URL. */
@@ -107,7 +109,11 @@ export class SceneSwitcher {
       this.#mount(opening, entry, definition, params);
     const first = this.#firstOpening;
     this.#firstOpening = false;
-    if (entry) this.#load(entry, opening.ticket, mount, first && this.#plainUrl());
+    if (entry)
+      this.#load(entry, opening.ticket, mount, {
+        prerendered: first && this.#plainUrl(),
+        formulas: first ? this.#options.firstFormulas : undefined,
+      });
     else mount();
   }
 
@@ -224,12 +230,15 @@ export class SceneSwitcher {
     this.memory.rememberScene(entry.id, refused ? undefined : Object.fromEntries(own));
   }
 
-  /** `prerendered`: the scene opens as the build prerendered it (its formulas are cached). */
+  /**
+   * `prerendered`: the scene opens as the build prerendered it, so its formulas will all be in
+   * the cache once `formulas` has resolved.
+   */
   #load(
     entry: SceneEntry,
     ticket: number,
     mount: (definition: SceneDefinition) => void,
-    prerendered: boolean,
+    typeset: { prerendered: boolean; formulas?: Promise<void> },
   ): void {
     const { host, exportMenu, notify } = this.#options;
     // Every scene typesets with KaTeX: fetch its faces beside the scene's code, not after it.
@@ -239,9 +248,11 @@ export class SceneSwitcher {
     delete host.dataset.scene;
     // A scene mounts with its formulas typeset, not filled in later (its layout, the plane's
     // fit): KaTeX comes with its code, unless the scene's prerendered formulas are all it needs.
-    const code = prerendered
-      ? entry.load()
-      : Promise.all([entry.load(), loadKatex().catch(() => undefined)]).then(([d]) => d);
+    const code = Promise.all([
+      entry.load(),
+      typeset.formulas,
+      typeset.prerendered ? undefined : loadKatex().catch(() => undefined),
+    ]).then(([definition]) => definition);
     code.then(mount, () => {
       if (this.#opening !== ticket) return;
       host.removeAttribute('aria-busy');
