@@ -5,16 +5,16 @@ import { createApp } from './ui/shell/app';
 import { whenSceneReady } from './ui/kit/readiness';
 import { loadKatex } from './ui/kit/katexView';
 import { whenIdle } from './ui/kit/idle';
-import { prerenderedPageComing, takePrerendered } from './ui/shell/prerendered';
+import { takePrerendered } from './ui/shell/prerendered';
 
 /**
  * The app, at once (its header is the first paint); its first scene mounts once the scene's
  * prerendered formulas are in the typeset cache, when the build made them (ui/shell/prerendered.ts).
  */
 async function startApp(root: HTMLElement, benching: boolean): Promise<void> {
-  const formulas = prerenderedPageComing() ? takePrerendered() : undefined;
+  const prerendered = takePrerendered();
   if (benching) (await import('./ui/shell/benchHooks')).installBenchHooks();
-  createApp(root, { formulas });
+  createApp(root, { prerendered });
 }
 
 const root = document.getElementById('app');

@@ -288,9 +288,7 @@ export class LiveMatrix {
 
   /** Column j's room for `cells`, at least its floor (and what it had, when `grow`). */
   private roomFor(j: number, column: readonly string[], grow: boolean): NumberShape {
-    const floor = typeof this.floor === 'string' ? this.floor : (this.floor[j] ?? '');
-    let room = shapeOf(floor);
-    if (!floor) room = { sign: false, whole: 0, fraction: 0 };
+    let room = shapeOf(typeof this.floor === 'string' ? this.floor : (this.floor[j] ?? ''));
     if (grow && this.rooms[j]) room = widerShape(room, this.rooms[j]);
     for (const cell of column) room = widerShape(room, shapeOf(cell));
     return room;
@@ -318,15 +316,13 @@ export class LiveMatrix {
           this.writeCell(i, j, cell, options.rowColors?.[i] ?? options.columnColors?.[j]);
         }),
       );
-      if (changed) {
-        this.growRooms(cells, true);
-        clearTimeout(this.settleTimer);
-        this.settleTimer = window.setTimeout(() => this.growRooms(this.cells, false), SETTLE_MS);
-      }
       // The TeX is built only for a change: most of a drag's frames leave most matrices alone.
       if (changed) {
         if (this.annotation) setText(this.annotation, bmatrix(cells, options));
         this.cells = cells.map((row) => [...row]);
+        this.fitRooms(true);
+        clearTimeout(this.settleTimer);
+        this.settleTimer = window.setTimeout(() => this.fitRooms(false), SETTLE_MS);
       }
       return;
     }
@@ -344,12 +340,12 @@ export class LiveMatrix {
   }
 
   /**
-   * Gives each column the room `cells` need: at least what it had (`keep`, while the numbers
-   * change) or just theirs (once they have settled).
+   * Gives each column the room its numbers need: at least what it had (`keep`, while the
+   * numbers change) or just theirs (once they have settled).
    */
-  private growRooms(cells: readonly (readonly string[])[], keep: boolean): void {
+  private fitRooms(keep: boolean): void {
     this.rooms.forEach((room, j) => {
-      const next = this.roomFor(j, columnOf(cells, j), keep);
+      const next = this.roomFor(j, columnOf(this.cells, j), keep);
       if (sameShape(next, room)) return;
       this.rooms[j] = next;
       this.showRoom(j);

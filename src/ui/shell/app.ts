@@ -11,6 +11,7 @@ import type { Notices } from '../kit/notices';
 import { createNotices } from '../kit/notices';
 import { SCENE_CATALOG, sceneEntry } from '../scenes/catalog';
 import { applyToDocument, onSettingsChange, setProjector, settings } from '../kit/settings';
+import type { PrerenderedFormulas } from './prerendered';
 import { SceneSwitcher } from './sceneSwitcher';
 import { undoShortcut } from '../kit/undoKeys';
 
@@ -195,8 +196,8 @@ function createPage(
 }
 
 export interface AppOptions {
-  /** Resolves when the first scene's prerendered formulas are in the typeset cache. */
-  readonly formulas?: Promise<void>;
+  /** The first scene's prerendered formulas (ui/shell/prerendered.ts). */
+  readonly prerendered?: PrerenderedFormulas;
 }
 
 export function createApp(root: HTMLElement, options: AppOptions = {}): App {
@@ -212,7 +213,7 @@ export function createApp(root: HTMLElement, options: AppOptions = {}): App {
     exportMenu,
     notify: notices.notify,
     go: (id) => go(id),
-    firstFormulas: options.formulas,
+    prerendered: options.prerendered,
   });
 
   function open(params: URLSearchParams): void {

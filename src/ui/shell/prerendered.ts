@@ -26,13 +26,23 @@ declare global {
   }
 }
 
-/** Whether the URL's scene has a prerendered page on its way (only in the app build). */
-export function prerenderedPageComing(): boolean {
-  return window.__curvesLabPrerendered !== undefined;
+/** What the first scene can count on from the URL's prerendered page. */
+export interface PrerenderedFormulas {
+  /** Resolves when the page's formulas are in the typeset cache (or it never came). */
+  readonly cached: Promise<void>;
+  /** Whether the URL asks for the page's own state (`bench` aside): then they are all it needs. */
+  readonly complete: boolean;
 }
 
-/** Waits for the URL's page and takes its formulas into the typeset cache. */
-export async function takePrerendered(): Promise<void> {
-  const page = await window.__curvesLabPrerendered;
-  if (page) harvestTypesets(page.body);
+/** The URL's prerendered page, taken into the typeset cache; undefined without one (dev, the single file). */
+export function takePrerendered(): PrerenderedFormulas | undefined {
+  const coming = window.__curvesLabPrerendered;
+  if (!coming) return undefined;
+  const keys = [...new URLSearchParams(location.search).keys()].filter((k) => k !== 'bench');
+  return {
+    cached: coming.then((page) => {
+      if (page) harvestTypesets(page.body);
+    }),
+    complete: keys.length === 1 && keys[0] === 'scene',
+  };
 }

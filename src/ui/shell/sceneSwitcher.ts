@@ -14,7 +14,7 @@ import { quote, repeatedKeyMessages } from '../kit/urlState';
 import { SCENE_CATALOG, sceneEntry } from '../scenes/catalog';
 import type { SceneEntry } from '../scenes/catalog';
 import { createContents } from './contents';
-import { prerenderedPageComing } from './prerendered';
+import type { PrerenderedFormulas } from './prerendered';
 import type { ExportMenu } from './exportMenu';
 import { createTabMemory } from './tabMemory';
 
@@ -32,8 +32,8 @@ export interface SwitcherOptions {
   notify(messages: readonly string[]): void;
   /** Opens a scene as a step of the lecture (the contents' links). */
   go(id: string): void;
-  /** Resolves when the first scene's prerendered formulas are in the typeset cache. */
-  readonly firstFormulas?: Promise<void>;
+  /** The first scene's prerendered formulas (ui/shell/prerendered.ts). */
+  readonly prerendered?: PrerenderedFormulas;
 }
 
 /** One opening of a scene: its ticket, and whether it refused anything in its URL. */
@@ -110,10 +110,7 @@ export class SceneSwitcher {
     const first = this.#firstOpening;
     this.#firstOpening = false;
     if (entry)
-      this.#load(entry, opening.ticket, mount, {
-        prerendered: first && this.#plainUrl(),
-        formulas: first ? this.#options.firstFormulas : undefined,
-      });
+      this.#load(entry, opening.ticket, mount, first ? this.#options.prerendered : undefined);
     else mount();
   }
 
@@ -230,15 +227,12 @@ export class SceneSwitcher {
     this.memory.rememberScene(entry.id, refused ? undefined : Object.fromEntries(own));
   }
 
-  /**
-   * `prerendered`: the scene opens as the build prerendered it, so its formulas will all be in
-   * the cache once `formulas` has resolved.
-   */
+  /** `prerendered`: the first scene's formulas from the build's page, if it has one. */
   #load(
     entry: SceneEntry,
     ticket: number,
     mount: (definition: SceneDefinition) => void,
-    typeset: { prerendered: boolean; formulas?: Promise<void> },
+    prerendered: PrerenderedFormulas | undefined,
   ): void {
     const { host, exportMenu, notify } = this.#options;
     // Every scene typesets with KaTeX: fetch its faces beside the scene's code, not after it.
@@ -250,8 +244,8 @@ export class SceneSwitcher {
     // fit): KaTeX comes with its code, unless the scene's prerendered formulas are all it needs.
     const code = Promise.all([
       entry.load(),
-      typeset.formulas,
-      typeset.prerendered ? undefined : loadKatex().catch(() => undefined),
+      prerendered?.cached,
+      prerendered?.complete ? undefined : loadKatex().catch(() => undefined),
     ]).then(([definition]) => definition);
     code.then(mount, () => {
       if (this.#opening !== ticket) return;
@@ -263,15 +257,6 @@ export class SceneSwitcher {
       ]);
       sceneMounted(ticket);
     });
-  }
-
-  /**
-   * Whether the URL asks for a scene's default state and nothing else (`bench` aside): on the
-   * first opening, the state the build prerendered, whose formulas the typeset cache then has.
-   */
-  #plainUrl(): boolean {
-    const keys = [...new URLSearchParams(location.search).keys()].filter((k) => k !== 'bench');
-    return prerenderedPageComing() && keys.length === 1 && keys[0] === 'scene';
   }
 
   /** The scene's address with its state now (the URL itself is written a little later). */
