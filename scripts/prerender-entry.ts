@@ -3,3 +3,4 @@ export { createApp } from '../src/ui/shell/app';
 export { whenSceneReady } from '../src/ui/kit/readiness';
 export { loadKatex } from '../src/ui/kit/katexView';
 export { SCENE_CATALOG } from '../src/ui/scenes/catalog';
+export { stampElements } from '../src/ui/kit/adoption';

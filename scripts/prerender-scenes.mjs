@@ -131,8 +131,16 @@ export async function prerenderScenes(root) {
   }
 }
 
-async function prerenderEach({ createApp, whenSceneReady, loadKatex, SCENE_CATALOG }) {
+async function prerenderEach({
+  createApp,
+  whenSceneReady,
+  loadKatex,
+  SCENE_CATALOG,
+  stampElements,
+}) {
   await loadKatex();
+  // The browser's app adopts the page's elements by these numbers (src/ui/kit/adoption.ts).
+  stampElements();
   const pages = {};
   for (const { id } of SCENE_CATALOG) {
     // Each scene as a first visit opens it: its URL, nothing remembered.

@@ -8,6 +8,7 @@ import './standardsMode';
 import katex from 'katex';
 import { beforeEach, describe, expect, it } from 'vitest';
 import { KATEX_OPTIONS, loadKatex, renderTex, whenTexSettled } from '../../src/ui/kit/katexView';
+import { appendTexText } from '../../src/ui/kit/texText';
 import {
   cachedTypeset,
   clearTypesets,
@@ -87,10 +88,15 @@ describe('renderTex', () => {
     let done = 0;
     renderTex(el, 'y = 2', false, () => done++);
     renderTex(el, 'y = 3', false, () => done++);
+    // Prose glues punctuation to a formula (kit/texText.ts): what came after it while it
+    // waited stays after it.
+    const glued = appendTexText(document.createElement('p'), 'Then $x$, and so on.');
     await whenTexSettled();
     await loadKatex();
     expect(sourceOf(el.querySelector('.katex')!)).toBe('y = 3');
     expect(done).toBe(1);
+    expect(glued.querySelector('.inline-math')?.lastChild?.textContent).toBe(',');
+    expect(sourceOf(glued.querySelector('.katex')!)).toBe('x');
     // Once typeset, it is cached: the same TeX again is a copy.
     expect(cachedTypeset('y = 3', false)).toBeDefined();
   });

@@ -10,11 +10,14 @@
 // ask for these files with the entry, before any script runs.
 import EVERYDAY from './katexFaces.json';
 
-let asked = false;
+let asked: Promise<void> | undefined;
 
-export function loadKatexFonts(): void {
-  if (asked || typeof document === 'undefined' || !document.fonts) return;
-  asked = true;
+/** Resolves once every everyday face has loaded or failed (never rejects). */
+export function loadKatexFonts(): Promise<void> {
+  if (typeof document === 'undefined' || !document.fonts) return Promise.resolve();
   // A face that fails to load only means fallback glyphs: KaTeX still typesets.
-  for (const { face } of EVERYDAY) void document.fonts.load(face).catch(() => undefined);
+  asked ??= Promise.all(
+    EVERYDAY.map(({ face }) => document.fonts.load(face).catch(() => undefined)),
+  ).then(() => undefined);
+  return asked;
 }

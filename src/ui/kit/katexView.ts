@@ -9,6 +9,7 @@
  */
 import type { MatrixTexOptions } from '../../tex/matrixTex';
 import { bmatrix } from '../../tex/matrixTex';
+import { keepTypeset, placedAll } from './adoption';
 import { whenIdle } from './idle';
 import { cachedTypeset, hasTypeset, rememberTypeset } from './texCache';
 
@@ -47,6 +48,8 @@ interface Waiting {
   readonly tex: string;
   readonly displayMode: boolean;
   readonly done?: () => void;
+  /** What the element held when it began to wait: the formula replaces only that. */
+  readonly stale: readonly ChildNode[];
 }
 
 /** Elements whose formula waits for KaTeX: the latest TeX of each. */
@@ -71,16 +74,30 @@ function settle(): void {
 function typesetWaiting(): void {
   for (const [element, w] of [...waiting]) {
     waiting.delete(element);
-    renderTex(element, w.tex, w.displayMode, w.done);
+    const node = typeset(element.ownerDocument, w.tex, w.displayMode);
+    if (!node) renderTex(element, w.tex, w.displayMode, w.done);
+    else {
+      replaceStale(element, w, node);
+      w.done?.();
+    }
   }
   settle();
+}
+
+/**
+ * What waited is replaced by `node`; what was appended to the element meanwhile stays after it
+ * (the punctuation prose glues to a formula, kit/texText.ts).
+ */
+function replaceStale(element: HTMLElement, w: Waiting, node: Node): void {
+  for (const child of w.stale) if (child.parentNode === element) child.remove();
+  element.prepend(node);
 }
 
 /** KaTeX could not be fetched (offline, no cached copy): the formulas show as their TeX. */
 function showWaitingAsSource(): void {
   for (const [element, w] of [...waiting]) {
     waiting.delete(element);
-    element.replaceChildren(sourceText(element.ownerDocument, w.tex));
+    replaceStale(element, w, sourceText(element.ownerDocument, w.tex));
   }
   settle();
 }
@@ -129,16 +146,25 @@ export function renderTex(
   displayMode = false,
   done?: () => void,
 ): void {
+  // The prerendered page's formula, adopted in place (kit/adoption.ts): nothing to typeset.
+  if (keepTypeset(element, tex, displayMode)) {
+    waiting.delete(element);
+    done?.();
+    settle();
+    return;
+  }
   const node = typeset(element.ownerDocument, tex, displayMode);
   if (node) {
     waiting.delete(element);
     element.replaceChildren(node);
+    placedAll(element);
     done?.();
     settle();
     return;
   }
   const first = waiting.size === 0;
-  waiting.set(element, { tex, displayMode, done });
+  const stale = waiting.get(element)?.stale ?? [...element.childNodes];
+  waiting.set(element, { tex, displayMode, done, stale });
   if (first) loadKatex().then(typesetWaiting, showWaitingAsSource);
 }
 

@@ -3,7 +3,7 @@
  * dismiss button, in a live region above the figure: the app's above its scene, an
  * embedded figure's above itself.
  */
-import { h } from './dom';
+import { appendChildren, h } from './dom';
 
 export interface Notices {
   /** The live region; put it above what it speaks about. */
@@ -28,7 +28,7 @@ export function createNotices(): Notices {
         });
         const item = h('p', { class: 'notice' }, h('span', { text }), close);
         close.addEventListener('click', () => item.remove());
-        element.append(item);
+        appendChildren(element, item);
       }
     },
     clear: () => element.replaceChildren(),

@@ -10,7 +10,7 @@
  * A scene's id, title and summary are the catalogue's (scenes/catalog.ts), not the scene
  * file's: the app and the embed hand them to `mount` as its card.
  */
-import { Disposer } from './dom';
+import { appendChildren, Disposer } from './dom';
 import type { FigureTheme } from './figureTheme';
 import type { PracticeLink, SceneFrame, SlideNote } from './sceneFrame';
 import { addControl, createSceneFrame } from './sceneFrame';
@@ -180,7 +180,7 @@ function mountScene<S, T>(
   });
   // A scene with nothing to set (the summary) shows no empty toolbar.
   if (frame.toolbar.childElementCount === 0) frame.toolbar.remove();
-  if (frame.element.parentNode !== host) host.append(frame.element);
+  if (frame.element.parentNode !== host) appendChildren(host, frame.element);
   if (spec.params) recordParams(store, spec, context, disposer);
   const ready = built?.ready ? built.ready.catch(() => undefined) : Promise.resolve();
   return {

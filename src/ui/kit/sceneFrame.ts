@@ -3,7 +3,8 @@
  * on what to notice, and — where the slide behind the scene has a slip listed
  * in ERRATA.md — a friendly "note on the slide" with the correct form.
  */
-import { h } from './dom';
+import { isAdoptedElement } from './adoption';
+import { appendChildren, h } from './dom';
 import { appendTexText, texParagraph } from './texText';
 import { createHistoryControls, watchGestures } from './undo';
 import type { UndoHistory } from './undoHistory';
@@ -49,13 +50,14 @@ export function createSceneFrame(options: SceneFrameOptions): SceneFrame {
   });
   if (options.history) {
     const { onReset } = options;
-    toolbar.append(
+    appendChildren(
+      toolbar,
       createHistoryControls(options.history, onReset ? { onReset } : undefined).element,
     );
   } else if (options.onReset) {
     const reset = h('button', { type: 'button', class: 'chip reset', text: 'Reset' });
     reset.addEventListener('click', options.onReset);
-    toolbar.append(reset);
+    appendChildren(toolbar, reset);
   }
   const notes = (options.notes ?? []).map((note) =>
     h(
@@ -90,15 +92,24 @@ export function createSceneFrame(options: SceneFrameOptions): SceneFrame {
 function practiceLinks(links: readonly PracticeLink[]): HTMLElement {
   const out = h('p', { class: 'scene-practice' }, 'Practise this: ');
   links.forEach((link, i) => {
-    if (i > 0) out.append(' · ');
+    if (i > 0) appendChildren(out, ' · ');
     const query = new URLSearchParams({ scene: 'practice', kind: link.kind });
-    out.append(h('a', { href: `?${query.toString()}`, text: link.label }));
+    appendChildren(out, h('a', { href: `?${query.toString()}`, text: link.label }));
   });
   return out;
 }
 
 /** Adds a control before Undo, Redo and Reset, keeping them last. */
 export function addControl(frame: SceneFrame, ...controls: HTMLElement[]): void {
-  const end = frame.toolbar.querySelector(':scope > .toolbar-end, :scope > .reset');
-  for (const c of controls) frame.toolbar.insertBefore(c, end);
+  const { toolbar } = frame;
+  const end = toolbar.querySelector(':scope > .toolbar-end, :scope > .reset');
+  for (const c of controls) {
+    // A prerendered page's control is in its place already (kit/adoption.ts).
+    if (isAdoptedElement(toolbar) && c.parentNode === toolbar && (!end || precedes(c, end)))
+      continue;
+    toolbar.insertBefore(c, end);
+  }
 }
+
+const precedes = (a: Node, b: Node): boolean =>
+  (a.compareDocumentPosition(b) & Node.DOCUMENT_POSITION_FOLLOWING) !== 0;

@@ -44,13 +44,22 @@ export function rememberTypeset(tex: string, displayMode: boolean, typeset: Elem
 export function harvestTypesets(root: ParentNode): number {
   let found = 0;
   for (const katex of root.querySelectorAll('.katex')) {
-    const tex = katex.querySelector(':scope > .katex-mathml annotation')?.textContent;
-    if (tex === undefined || tex === null) continue;
+    const tex = typesetSource(katex);
+    if (tex === undefined) continue;
     const display = katex.parentElement?.classList.contains('katex-display') ?? false;
     rememberTypeset(tex, display, display ? katex.parentElement! : katex);
     found++;
   }
   return found;
+}
+
+/**
+ * The TeX a formula KaTeX typeset (`.katex`) was typeset from, as its MathML annotation records
+ * it — the one place that reads it back, to find typesets again (never to export TeX: that is
+ * built from state).
+ */
+export function typesetSource(katex: Element): string | undefined {
+  return katex.querySelector(':scope > .katex-mathml annotation')?.textContent ?? undefined;
 }
 
 /** Forgets everything (tests). */

@@ -2,7 +2,7 @@
  * Prose with inline math: `$…$` spans are typeset by KaTeX, everything else is
  * plain text (textContent), so no string ever becomes markup.
  */
-import { h } from './dom';
+import { appendChildren, h } from './dom';
 import { renderTex } from './katexView';
 
 /** Punctuation that belongs to the formula before it: a line never starts with it. */
@@ -19,12 +19,12 @@ export function appendTexText(el: HTMLElement, text: string): HTMLElement {
     if (part.length > 2 && part.startsWith('$') && part.endsWith('$')) {
       math = h('span', { class: 'inline-math' });
       renderTex(math, part.slice(1, -1));
-      el.append(math);
+      appendChildren(el, math);
       return;
     }
     const glued = math ? (TRAILING_PUNCTUATION.exec(part)?.[0] ?? '') : '';
-    if (glued) math!.append(glued);
-    if (part.length > glued.length) el.append(part.slice(glued.length));
+    if (glued) appendChildren(math!, glued);
+    if (part.length > glued.length) appendChildren(el, part.slice(glued.length));
     math = undefined;
   });
   return el;

@@ -15,7 +15,7 @@
 import type { Store } from './store';
 import type { HistoryOptions, UndoHistory } from './undoHistory';
 import { createUndoHistory } from './undoHistory';
-import { h } from './dom';
+import { appendChildren, h } from './dom';
 import { TEXT_FIELD } from './undoKeys';
 
 /** The event a plane sends from a handle: a drag begins or ends, or a key moved it. */
@@ -123,7 +123,7 @@ function arrowIcon(mirror: boolean): SVGSVGElement {
   const path = document.createElementNS(SVG, 'path');
   path.setAttribute('d', 'M5.5 3 2 6.5 5.5 10 M2.5 6.5h7a4 4 0 0 1 0 8H7');
   if (mirror) path.setAttribute('transform', 'matrix(-1 0 0 1 16 0)');
-  svg.append(path);
+  appendChildren(svg, path);
   return svg;
 }
 
@@ -159,9 +159,9 @@ export function createHistoryControls(
   if (reset) {
     const resetButton = h('button', { type: 'button', class: 'chip reset', text: 'Reset' });
     resetButton.addEventListener('click', () => history.record('reset', reset.onReset));
-    element.append(resetButton);
+    appendChildren(element, resetButton);
   }
-  element.append(status);
+  appendChildren(element, status);
 
   const show = (): void => {
     for (const [b, label, verb, keys] of [

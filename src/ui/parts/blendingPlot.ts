@@ -12,7 +12,7 @@ import { blendingPlotBox, drawBlendingPlot } from '../../render/plots/blendingPl
 import { createSurface } from '../../render/surface';
 import { blendingLegendTex } from '../../tex/blendingTex';
 import type { CurveFigureState } from './curveState';
-import { Disposer, h } from '../kit/dom';
+import { appendChildren, clearChildren, Disposer, h } from '../kit/dom';
 import { registerFigurePart } from '../kit/exportSources';
 import { plotCursor, scrubT, showCursorValue } from './plotScrub';
 import { renderTex } from '../kit/katexView';
@@ -47,13 +47,14 @@ export function legendTex(id: BasisId, colors: readonly string[]): string[] {
  */
 function fillLegend(legend: HTMLElement, id: BasisId, colors: readonly string[]): HTMLElement[] {
   const b = basis(id);
-  legend.replaceChildren();
+  clearChildren(legend);
   return b.labels.map((_, j) => {
     const color = colors[j]!;
     const formula = h('span', { class: 'legend-formula' });
     renderTex(formula, blendingLegendTex(id, j, color));
     const value = h('span', { class: 'legend-value' });
-    legend.append(
+    appendChildren(
+      legend,
       h(
         'li',
         {

@@ -8,7 +8,7 @@ import { basis } from '../../math';
 import { createBlendingPlot, type BlendingPlot } from './blendingPlot';
 import type { CurveFigureState } from './curveState';
 import { createCurveView, type CurveView } from './curveView';
-import { h } from '../kit/dom';
+import { appendChildren, h } from '../kit/dom';
 import type { FigureTheme } from '../kit/figureTheme';
 import { createGeometryTable } from './geometryTable';
 import { createMatrixPanel } from './matrixPanel';
@@ -44,7 +44,7 @@ export function createBlendingPlots<S extends CurveFigureState>(
     setCompare(on) {
       if (on && !comparePlot) {
         comparePlot = createBlendingPlot(store, theme, (s) => compareBasis(s.basis));
-        element.append(comparePlot.element);
+        appendChildren(element, comparePlot.element);
       } else if (!on && comparePlot) {
         comparePlot.destroy();
         comparePlot = undefined;

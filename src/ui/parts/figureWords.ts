@@ -46,9 +46,11 @@ export function createFigureWords<V>(
   let announceTimer = 0;
   let describeTimer = 0;
   let released = false;
+  let described = false;
 
   function describeNow(): void {
     describeTimer = 0;
+    described = true;
     const words = text.description();
     // Unchanged words are not said again (a pan, a zoom or a turn of the view changes no number).
     if (description.textContent !== words) description.textContent = words;
@@ -74,7 +76,8 @@ export function createFigureWords<V>(
     painted(holding) {
       // A point in hand is described when it is let go, not while it moves.
       if (holding) window.clearTimeout(describeTimer);
-      else if (released || description.textContent === '') describeNow();
+      // The first paint is described at once (a prerendered page's words are not the app's yet).
+      else if (released || !described) describeNow();
       else later(DESCRIBE_PAUSE_MS);
       released = false;
     },

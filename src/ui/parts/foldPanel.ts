@@ -5,7 +5,7 @@
  * The student opens or folds each one with a click; the content is the same.
  */
 import './foldPanel.css';
-import { h } from '../kit/dom';
+import { appendChildren, h } from '../kit/dom';
 import type { FigureTheme } from '../kit/figureTheme';
 import { appendTexText } from '../kit/texText';
 
@@ -33,11 +33,11 @@ export function foldPanel(panel: HTMLElement, options: FoldOptions): HTMLDetails
   if (options.title !== undefined) {
     own?.remove();
     // One flex item for the words and their formulas, so they flow (and wrap) as one line.
-    summary.append(appendTexText(h('span', { class: 'fold-label' }), options.title));
+    appendChildren(summary, appendTexText(h('span', { class: 'fold-label' }), options.title));
   } else if (own) {
     // The live title (say "… at t = 0.3") keeps updating inside the summary.
     own.classList.remove('part-title');
-    summary.append(own);
+    appendChildren(summary, own);
   }
   // The card is the details'; the panel inside loses its own.
   panel.classList.add('fold-body');

@@ -3,7 +3,7 @@
  * `[data-matrix]` element, with a caption hanging below and optionally its rows' names
  * beside it, as the matrix panel lays them out) and an operator between factors.
  */
-import { h } from '../kit/dom';
+import { appendChildren, h } from '../kit/dom';
 import { LiveTex, renderTex } from '../kit/katexView';
 
 export interface Factor {
@@ -20,9 +20,9 @@ export function factor(name: string, captionTex: string, rowLabelsTex?: string):
   if (rowLabelsTex) {
     const labels = h('span', { class: 'row-labels', 'aria-hidden': 'true' });
     renderTex(labels, rowLabelsTex);
-    box.append(labels);
+    appendChildren(box, labels);
   }
-  box.append(caption);
+  appendChildren(box, caption);
   return { box, live: new LiveTex(el) };
 }
 

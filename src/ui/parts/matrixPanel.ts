@@ -65,7 +65,8 @@ function panelView() {
     Q: factor('Q', captions.Q, decimals),
   };
   const rowLabels = h('span', { class: 'row-labels', 'aria-hidden': 'true' });
-  f.G.box.insertBefore(rowLabels, captions.G);
+  // (Already there when the prerendered page is adopted: moving it would lay it out again.)
+  if (rowLabels.nextSibling !== captions.G) f.G.box.insertBefore(rowLabels, captions.G);
   const lhs = {
     q: h('span', { class: 'op' }),
     c: h('span', { class: 'op' }),

@@ -5,7 +5,7 @@
  * bindNumberField, so every such table behaves alike.
  */
 import { formatDecimal } from '../../math';
-import { Disposer, h } from '../kit/dom';
+import { Disposer, h, setChildren } from '../kit/dom';
 import { bindNumberField, RowMessages } from './numberField';
 
 export interface NumberGridOptions {
@@ -130,7 +130,8 @@ export function createNumberGrid(options: NumberGridOptions): NumberGrid {
 
   function relabel(): void {
     headers.forEach((th, row) =>
-      th.replaceChildren(
+      setChildren(
+        th,
         h('span', { class: 'row-swatch', 'aria-hidden': 'true' }),
         ...options.rowHeader(row),
       ),

@@ -3,6 +3,7 @@
  * (kept as a bitmap while it stays the same), the drop lines, the figure's own lines, the
  * handles and the figure's marks in depth order, the names over them, and the view's name.
  */
+import { appendChildren } from '../kit/dom';
 import type { OrbitCamera, ScreenPoint } from '../../render/camera3d';
 import { project } from '../../render/camera3d';
 import type { Pen } from '../../render/pen';
@@ -119,7 +120,7 @@ function syncButtons(
   }
   while (s.buttons.length < handles.length) {
     const b = ctx.createButton(s, s.buttons.length);
-    s.layer.append(b);
+    appendChildren(s.layer, b);
     s.buttons.push(b);
     s.shown.push({ name: '', transform: '', world: '', color: '' });
   }

@@ -5,7 +5,7 @@
  * sliderKeys.ts's.
  */
 import { formatDecimal } from '../../math';
-import { Disposer, h } from '../kit/dom';
+import { appendChildren, Disposer, h } from '../kit/dom';
 import { bindSliderKeys } from '../kit/sliderKeys';
 import type { Store } from '../kit/store';
 import type { Parameter, Playable, PlayOptions } from './player';
@@ -91,7 +91,7 @@ export function createPlayControl<S extends Playable>(
     write: (s, value) => ({ ...options.write(s, value), playing: false }),
   });
   const player = createPlayer(store, options);
-  control.element.append(player.button);
+  appendChildren(control.element, player.button);
   return {
     ...control,
     destroy() {

@@ -3,7 +3,8 @@
  * URL (or the table of contents), polite notices, keyboard shortcuts for the
  * lecture hall, and the URL kept in step with the scene's state.
  */
-import { Disposer, h } from '../kit/dom';
+import { inScope } from '../kit/adoption';
+import { Disposer, h, setChildren } from '../kit/dom';
 import type { ExportMenu } from './exportMenu';
 import { createExportMenu } from './exportMenu';
 import { createHelpDialog } from './helpDialog';
@@ -186,7 +187,7 @@ function createPage(
   const host = h('div', { class: 'scene-host' });
   const main = h('main', { class: 'app-main', id: 'main' }, notices.element, host);
   const help = createHelpDialog();
-  root.replaceChildren(header.element, main, help.element);
+  setChildren(root, header.element, main, help.element);
   const syncSettings = (): void => {
     header.projector.setAttribute('aria-pressed', String(settings().projector));
   };
@@ -203,8 +204,9 @@ export interface AppOptions {
 export function createApp(root: HTMLElement, options: AppOptions = {}): App {
   const disposer = new Disposer();
   applyToDocument();
-  const { notices, exportMenu, header, host, help } = createPage(root, disposer, () =>
-    currentParams(),
+  // The shell adopts the prerendered page's, when it shows one (kit/adoption.ts).
+  const { notices, exportMenu, header, host, help } = inScope('a', () =>
+    createPage(root, disposer, () => currentParams()),
   );
 
   const scenes = new SceneSwitcher({

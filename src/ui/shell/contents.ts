@@ -2,7 +2,7 @@
  * The landing page: the lecture's table of contents. Each scene has a card
  * with a small preview drawn from the math core, and the lab is one click away.
  */
-import { h } from '../kit/dom';
+import { appendChildren, h } from '../kit/dom';
 import type { SceneInstance } from '../kit/scene';
 import { SCENE_CATALOG as SCENES } from '../scenes/catalog';
 import { drawPreview } from './previews';
@@ -60,6 +60,6 @@ export function createContents(host: HTMLElement, go: (id: string) => void): Sce
     ),
     h('ol', { class: 'cards' }, ...cards),
   );
-  host.append(element);
+  appendChildren(host, element);
   return { destroy: () => element.remove() };
 }

@@ -8,7 +8,7 @@
  * when it is pressed anyway (a touch screen shows no tooltips). The exporters themselves
  * load on first use.
  */
-import { Disposer, h } from '../kit/dom';
+import { appendChildren, clearChildren, Disposer, h } from '../kit/dom';
 import { hasFigureParts, hasTexSources } from '../kit/exportSources';
 
 /** The scene the actions act on, as the app knows it. */
@@ -193,7 +193,7 @@ function markBlocked(
   if (reason) {
     // aria-disabled, not disabled: the button stays focusable, so its reason can be read.
     button.setAttribute('aria-disabled', 'true');
-    why.append(h('span', { id: descriptionId, text: reason }));
+    appendChildren(why, h('span', { id: descriptionId, text: reason }));
     button.setAttribute('aria-describedby', descriptionId);
     button.title = reason;
   } else {
@@ -260,7 +260,7 @@ function exportActions(id: string): {
   buttons.tex.classList.add('tex-toggle');
   buttons.tex.setAttribute('aria-controls', `${id}-tex`);
   buttons.tex.setAttribute('aria-expanded', 'false');
-  buttons.tex.append(h('span', { class: 'caret', 'aria-hidden': 'true', text: '▾' }));
+  appendChildren(buttons.tex, h('span', { class: 'caret', 'aria-hidden': 'true', text: '▾' }));
   const texChoices = h(
     'div',
     { class: 'tex-choices', id: `${id}-tex`, role: 'group', 'aria-label': 'TeX' },
@@ -332,7 +332,7 @@ export function createExportMenu(options: ExportMenuOptions): ExportMenu {
     state = next;
     if (typeof next !== 'string') printing.prefetch();
     blocked = reasons(next);
-    why.replaceChildren();
+    clearChildren(why);
     for (const [action, button] of Object.entries(buttons) as [Action, HTMLButtonElement][])
       markBlocked(button, action, blocked[action], why, `${id}-why-${action}`);
     if (blocked.tex) tex.close();

@@ -1,15 +1,17 @@
 /**
  * A scene that arrives typeset (issue 20). The app build prerenders each scene's default state
  * (scripts/prerender-scenes.mjs); its preload script fetches the page of the URL's scene with
- * the entry and parses it. The app takes its typeset formulas into the typeset cache before it
- * builds, so the scene mounts without KaTeX — and a URL with a state of its own typesets only
- * the formulas that differ from the default's.
+ * the entry and parses it. The app takes its typeset formulas into the typeset cache, so a URL
+ * with a state of its own typesets only the formulas that differ from the default's.
  *
- * The page itself is not shown. Showing it first (before any of the app's code ran, or in the
- * scene host until the scene's code came) was built and measured: the browser then lays the
- * whole page out twice, and both first paint and first complete render came later — lab
- * 360/566 ms and 572/638 ms against 260/445 ms, bezier 504/824 and 656/831 against 288/521.
+ * A URL that asks for the default state shows the page itself as the first paint, and the app
+ * adopts its elements in place (kit/adoption.ts) rather than building a copy. A copy shown
+ * beside or after the page was built and measured first: the browser then laid the whole page
+ * out twice, and both first paint and first complete render came later than with no page shown
+ * (lab 360/566 ms and 572/638 ms against 260/445 ms).
  */
+import { adoptPage } from '../kit/adoption';
+import { loadKatexFonts } from '../kit/katexFonts';
 import { harvestTypesets } from '../kit/texCache';
 
 /** The page as the preload script (scripts/vite-scene-preloads.mjs) hands it over. */
@@ -32,6 +34,8 @@ export interface PrerenderedFormulas {
   readonly cached: Promise<void>;
   /** Whether the URL asks for the page's own state (`bench` aside): then they are all it needs. */
   readonly complete: boolean;
+  /** The page itself, once it came (undefined if it did not). */
+  readonly page: Promise<PrerenderedPage | undefined>;
 }
 
 /** The URL's prerendered page, taken into the typeset cache; undefined without one (dev, the single file). */
@@ -44,5 +48,55 @@ export function takePrerendered(): PrerenderedFormulas | undefined {
       if (page) harvestTypesets(page.body);
     }),
     complete: keys.length === 1 && keys[0] === 'scene',
+    page: coming,
   };
+}
+
+/**
+ * Shows the page in `root` as the first paint, for the app to adopt (kit/adoption.ts), when the
+ * URL asks for the page's own state: once its formulas are cached, its scene's stylesheets and
+ * KaTeX's faces have loaded (laid out before them, it would be laid out again when they come).
+ * Resolves whether it was shown.
+ */
+export async function showPrerendered(
+  root: HTMLElement,
+  prerendered: PrerenderedFormulas,
+): Promise<boolean> {
+  if (!prerendered.complete) return false;
+  const [page] = await Promise.all([
+    prerendered.page,
+    prerendered.cached,
+    sceneStylesheets(),
+    loadKatexFonts(),
+  ]);
+  if (!page?.body.firstElementChild || root.childElementCount > 0) return false;
+  root.replaceChildren(...page.body.childNodes);
+  adoptPage(root);
+  return true;
+}
+
+/**
+ * The scene's stylesheets, which the preload script asked for (`preload as=style`), applied now
+ * as Vite's own preload helper would when the scene's code arrives (it then finds them).
+ */
+function sceneStylesheets(): Promise<unknown> {
+  const preloads = document.head.querySelectorAll<HTMLLinkElement>(
+    'link[rel="preload"][as="style"]',
+  );
+  return Promise.all(
+    [...preloads].map((preload) => {
+      if (document.head.querySelector(`link[rel="stylesheet"][href="${preload.href}"]`))
+        return undefined;
+      const link = document.createElement('link');
+      link.rel = 'stylesheet';
+      link.crossOrigin = preload.crossOrigin ?? '';
+      link.href = preload.href;
+      const loaded = new Promise((resolve) => {
+        link.addEventListener('load', resolve);
+        link.addEventListener('error', resolve);
+      });
+      document.head.append(link);
+      return loaded;
+    }),
+  );
 }

@@ -4,10 +4,11 @@
  * records, written a little later (one write per URL_THROTTLE_MS); and each scene's last
  * state in this tab, so going back to a scene finds it as it was left.
  */
+import { adopting, beginScope, finishAdoption } from '../kit/adoption';
 import { APP_THEME } from '../kit/figureTheme';
 import { loadKatexFonts } from '../kit/katexFonts';
 import { loadKatex } from '../kit/katexView';
-import { sceneMounted, sceneOpening } from '../kit/readiness';
+import { sceneMounted, sceneOpening, whenSceneReady } from '../kit/readiness';
 import type { AnswerMemory, SceneContext, SceneDefinition, SceneInstance } from '../kit/scene';
 import { settingsProblem } from '../kit/settings';
 import { quote, repeatedKeyMessages } from '../kit/urlState';
@@ -58,6 +59,7 @@ export class SceneSwitcher {
   #urlTimer = 0;
   #notifiedSettings = false;
   #firstOpening = true;
+  #mountedOnce = false;
 
   constructor(options: SwitcherOptions) {
     this.#options = options;
@@ -90,6 +92,9 @@ export class SceneSwitcher {
 
   /** Opens the scene `params` names, or the contents. */
   open(params: URLSearchParams): void {
+    // A prerendered page not taken over by now (the first scene failed, or the user moved on
+    // before its code came) goes: what the app placed of it stays.
+    if (!this.#firstOpening) finishAdoption();
     this.#leave();
     const opening: Opening = { ticket: sceneOpening(), refused: false };
     this.#opening = opening.ticket;
@@ -142,7 +147,8 @@ export class SceneSwitcher {
     this.#urlTimer = 0;
     this.#current?.instance.destroy();
     this.#current = undefined;
-    this.#options.host.replaceChildren();
+    // The prerendered page in the host is the first scene's to adopt.
+    if (!adopting()) this.#options.host.replaceChildren();
     this.#pending = undefined;
   }
 
@@ -191,6 +197,11 @@ export class SceneSwitcher {
     const { host, exportMenu, notify, go } = this.#options;
     host.removeAttribute('aria-busy');
     host.dataset.scene = entry?.id ?? 'contents';
+    // The first scene adopts the prerendered page when it shows one (kit/adoption.ts): what it
+    // builds until it is ready (its mount, its first frame) takes the page's elements.
+    const first = !this.#mountedOnce;
+    this.#mountedOnce = true;
+    const scope = first ? beginScope('s') : undefined;
     const instance =
       entry && definition
         ? definition.mount(host, this.#context(opening, params), entry)
@@ -211,6 +222,7 @@ export class SceneSwitcher {
           : 'contents',
       );
       sceneMounted(opening.ticket);
+      if (first) void whenSceneReady().then(() => finishAdoption(scope));
     };
     if (instance.ready) void instance.ready.then(mounted);
     else mounted();
@@ -236,10 +248,12 @@ export class SceneSwitcher {
   ): void {
     const { host, exportMenu, notify } = this.#options;
     // Every scene typesets with KaTeX: fetch its faces beside the scene's code, not after it.
-    loadKatexFonts();
+    void loadKatexFonts();
     // The scene's code is its own chunk; until it arrives the host is empty and busy.
     host.setAttribute('aria-busy', 'true');
-    delete host.dataset.scene;
+    // A prerendered page shown is that scene's (styled by its name) until it is adopted.
+    if (adopting()) host.dataset.scene = entry.id;
+    else delete host.dataset.scene;
     // A scene mounts with its formulas typeset, not filled in later (its layout, the plane's
     // fit): KaTeX comes with its code, unless the scene's prerendered formulas are all it needs.
     const code = Promise.all([
@@ -249,6 +263,7 @@ export class SceneSwitcher {
     ]).then(([definition]) => definition);
     code.then(mount, () => {
       if (this.#opening !== ticket) return;
+      finishAdoption();
       host.removeAttribute('aria-busy');
       host.dataset.scene = entry.id;
       exportMenu.show('failed');

@@ -7,7 +7,7 @@
 import type { Vec2 } from '../../../math';
 import type { Camera } from '../../../render/camera';
 import { worldToScreen } from '../../../render/camera';
-import { h } from '../../kit/dom';
+import { appendChildren, h } from '../../kit/dom';
 import type { PlaneHandle } from './types';
 import { handleName } from './words';
 
@@ -51,7 +51,7 @@ export function createHandleButtons(
       'aria-roledescription': 'movable point',
     });
     attach(b, () => buttons.indexOf(b));
-    layer.append(b);
+    appendChildren(layer, b);
     buttons.push(b);
     shown.push({ color: '', transform: '', label: '', name: '' });
   }

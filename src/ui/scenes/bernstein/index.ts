@@ -21,7 +21,7 @@ import {
   sumAt,
 } from './state';
 import type { Disposer } from '../../kit/dom';
-import { h } from '../../kit/dom';
+import { appendChildren, h, setChildren } from '../../kit/dom';
 import type { FigureTheme } from '../../kit/figureTheme';
 import { LiveTex, renderTex } from '../../kit/katexView';
 import { lineSwatch } from '../../parts/lineSwatch';
@@ -77,7 +77,8 @@ export const scene = defineScene({
     const plotPart = h('figure', { class: 'part bern-plot' }, plotTitle, plot.element, plotKey);
     const formulas = createFormulas(theme);
     const values = createValuesTable(kit, setDegree);
-    frame.body.append(
+    appendChildren(
+      frame.body,
       h(
         'div',
         { class: 'bern-grid' },
@@ -294,8 +295,8 @@ function createValuesTable(
     build(n) {
       const dark = theme.current().dark;
       tableRows = Array.from({ length: n + 1 }, (_, i) => valueRow(n, i, dark));
-      rows.replaceChildren(...tableRows.map((r) => r.tr));
-      lectureNote.replaceChildren(...lectureNoteFor(n, showCubic));
+      setChildren(rows, ...tableRows.map((r) => r.tr));
+      setChildren(lectureNote, ...lectureNoteFor(n, showCubic));
     },
     show(s) {
       const emphasis = s.hover ?? s.focus;

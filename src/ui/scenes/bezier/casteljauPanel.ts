@@ -6,7 +6,7 @@
 import type { Vec2 } from '../../../math';
 import { deCasteljau, formatDecimal, formatPoint } from '../../../math';
 import type { CurveFigureState } from '../../parts/curveState';
-import { Disposer, h } from '../../kit/dom';
+import { appendChildren, Disposer, h } from '../../kit/dom';
 import type { Store } from '../../kit/store';
 
 export interface CasteljauPanel {
@@ -45,9 +45,10 @@ function levelsList(): { list: HTMLElement; outputs: HTMLElement[][] } {
         out.dataset.casteljau = 'Q';
         pair.prepend(h('span', { class: 'q-name' }, 'Q(', h('i', { text: 't' }), ') = '));
       }
-      values.append(pair);
+      appendChildren(values, pair);
     }
-    list.append(
+    appendChildren(
+      list,
       h(
         'li',
         { 'data-level': level },

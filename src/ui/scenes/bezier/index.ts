@@ -7,7 +7,7 @@ import './bezier.css';
 import { deCasteljau } from '../../../math';
 import type { CurveFigureState } from '../../parts/curveState';
 import { curveHistory } from '../../parts/curveState';
-import { h } from '../../kit/dom';
+import { appendChildren, h } from '../../kit/dom';
 import type { FigureTheme } from '../../kit/figureTheme';
 import { createGeometryTable } from '../../parts/geometryTable';
 import { createMatrixPanel } from '../../parts/matrixPanel';
@@ -64,7 +64,8 @@ export const scene = defineScene({
     // live product. De Casteljau's numbers (drawn on the canvas too) fold on a short screen.
     const roomy = roomForEverything(theme);
 
-    frame.body.append(
+    appendChildren(
+      frame.body,
       h(
         'div',
         { class: 'bezier-grid' },

@@ -6,7 +6,7 @@
 import './blending.css';
 import { basis } from '../../../math';
 import { createBlendingPlot } from '../../parts/blendingPlot';
-import { h } from '../../kit/dom';
+import { appendChildren, h } from '../../kit/dom';
 import { defineScene } from '../../kit/scene';
 import { createTControl } from '../../parts/tControl';
 import { appendTexText } from '../../kit/texText';
@@ -71,7 +71,10 @@ export const scene = defineScene({
       );
       return { view, column };
     });
-    frame.body.append(h('div', { class: 'blending-grid' }, ...columns.map((c) => c.column)));
+    appendChildren(
+      frame.body,
+      h('div', { class: 'blending-grid' }, ...columns.map((c) => c.column)),
+    );
     return { fit: () => columns.forEach((c) => c.view.fit()) };
   },
 });

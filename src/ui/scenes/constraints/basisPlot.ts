@@ -11,7 +11,7 @@ import { drawBasisPlot } from '../../../render/plots/basisPlot';
 import type { Pen } from '../../../render/pen';
 import { createSurface } from '../../../render/surface';
 import { blendingFunctionTex } from '../../../tex/blendingTex';
-import { Disposer, h } from '../../kit/dom';
+import { appendChildren, clearChildren, Disposer, h } from '../../kit/dom';
 import { registerFigurePart } from '../../kit/exportSources';
 import { renderTex } from '../../kit/katexView';
 import { lineSwatch } from '../../parts/lineSwatch';
@@ -101,10 +101,10 @@ export function createBasisPlot(store: Store<ConstraintsState>, theme: FigureThe
   let shownSlots: ConstraintsState['slots'] | undefined;
 
   function rebuildLegend(s: ConstraintsState, m: RationalMatrix | undefined): void {
-    legend.replaceChildren();
+    clearChildren(legend);
     stage.hidden = !m;
     empty.hidden = !!m;
-    if (m) legend.append(...legendItems(s, m, theme.current()));
+    if (m) appendChildren(legend, ...legendItems(s, m, theme.current()));
   }
 
   function draw(): void {

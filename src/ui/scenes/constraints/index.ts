@@ -9,7 +9,7 @@
  * slots' order, `step=k` the Gauss-Jordan step shown.
  */
 import './constraints.css';
-import { h } from '../../kit/dom';
+import { appendChildren, h } from '../../kit/dom';
 import { defineScene } from '../../kit/scene';
 import type { Store } from '../../kit/store';
 import { curveParams } from '../../kit/urlState';
@@ -60,7 +60,8 @@ export const scene = defineScene({
     const steps = own(createStepsView(store));
     const plot = own(createBasisPlot(store, theme));
     const geometry = own(createGeometryRows(store));
-    frame.body.append(
+    appendChildren(
+      frame.body,
       h(
         'div',
         { class: 'cs-grid' },

@@ -9,7 +9,7 @@ import { hermiteBasis, identityExact, multiplyExact } from '../../../math';
 import { GEOMETRY_COLORS } from '../../../render/palette';
 import { constraintEquations, dependencyTex } from '../../../tex/constraintTex';
 import type { TexEquation } from '../../../tex/latex';
-import { Disposer, h } from '../../kit/dom';
+import { clearChildren, Disposer, h, setChildren } from '../../kit/dom';
 import { registerTexSource } from '../../kit/exportSources';
 import { LiveTex, renderTex } from '../../kit/katexView';
 import { op } from '../../parts/matrixFactor';
@@ -183,14 +183,14 @@ export function createInversionView(store: Store<ConstraintsState>): InversionVi
       check.textContent = ok
         ? 'Check: A·M = I, exactly (every fraction multiplied out).'
         : 'Check failed: A·M ≠ I.';
-      verdict.replaceChildren(...verdictOf(s.slots, d.result.inverse, useCorrectRow));
+      setChildren(verdict, ...verdictOf(s.slots, d.result.inverse, useCorrectRow));
     } else {
       m.element.remove();
       m.live.invalidate();
       check.hidden = true;
-      verdict.replaceChildren();
+      clearChildren(verdict);
     }
-    singular.replaceChildren(...singularExplanation(s));
+    setChildren(singular, ...singularExplanation(s));
   }
   update(store.get());
   disposer.add(store.subscribe((s, prev) => update(s, prev)));

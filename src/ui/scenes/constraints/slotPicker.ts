@@ -8,7 +8,7 @@ import { Rational as R } from '../../../math';
 import { GEOMETRY_COLORS } from '../../../render/palette';
 import { rowDerivationTex } from '../../../tex/constraintTex';
 import { labelTex } from '../../../tex/names';
-import { Disposer, h } from '../../kit/dom';
+import { appendChildren, Disposer, h } from '../../kit/dom';
 import { LiveTex, renderTex } from '../../kit/katexView';
 import { texParagraph } from '../../kit/texText';
 import type { Store } from '../../kit/store';
@@ -57,17 +57,19 @@ function slotSelect(id: string): HTMLSelectElement {
     const group = h('optgroup', { label: kind.group });
     for (const t of MENU_TS) {
       const s = makeSlot(kind.derivative, t);
-      group.append(h('option', { value: slotToken(s), text: slotLabel(s) }));
+      appendChildren(group, h('option', { value: slotToken(s), text: slotLabel(s) }));
     }
-    group.append(
+    appendChildren(
+      group,
       h('option', {
         value: `${kind.prefix}*`,
         text: `Q${['', "'", "''"][kind.derivative]}(t), t typed…`,
       }),
     );
-    select.append(group);
+    appendChildren(select, group);
   }
-  select.append(
+  appendChildren(
+    select,
     h(
       'optgroup',
       { label: 'From the slide: [0 0 1 1], a slip (ERRATA 1)' },

@@ -6,7 +6,7 @@
 import type { InversionStep, RationalMatrix } from '../../../math';
 import { identityExact } from '../../../math';
 import { rationalTex } from '../../../tex/number';
-import { Disposer, h } from '../../kit/dom';
+import { appendChildren, Disposer, h, setChildren } from '../../kit/dom';
 import { renderTex } from '../../kit/katexView';
 import type { Store } from '../../kit/store';
 import { changedRows, operationPurpose, operationText, pivotCell } from './gaussJordan';
@@ -29,19 +29,15 @@ function columnsWithoutPivot(m: RationalMatrix): number[] {
   return Array.from({ length: n }, (_, j) => j).filter((j) => !pivots.has(j));
 }
 
-/** A step shows 32 numbers but few distinct ones (0, 1, …): each TeX typeset once, then cloned. */
-function typesetCache(): (tex: string) => Node {
-  const typeset = new Map<string, HTMLElement>();
-  return (tex) => {
-    let el = typeset.get(tex);
-    if (!el) {
-      el = h('span');
-      renderTex(el, tex);
-      if (typeset.size > 400) typeset.clear();
-      typeset.set(tex, el);
-    }
-    return el.cloneNode(true);
-  };
+/**
+ * A cell's formula. KaTeX's output is copied from the typeset cache (kit/texCache.ts) when the
+ * same TeX was typeset before (a step shows mostly the numbers of the step before); a formula
+ * that waits for KaTeX is filled in where it stands.
+ */
+function cellMath(tex: string): Node {
+  const el = h('span');
+  renderTex(el, tex);
+  return el;
 }
 
 /** [A | I] after the state's step (0: before any), the step itself, and how many there are. */
@@ -88,11 +84,14 @@ function augmentedRows(
     row.forEach((x, j) => {
       const td = h('td', { class: j === n ? 'cs-right' : undefined });
       if (pivot && pivot[0] === i && pivot[1] === j) td.classList.add('pivot');
-      td.append(cellMath(x.isInteger() ? rationalTex(x) : `\\displaystyle ${rationalTex(x)}`));
-      tr.append(td);
+      appendChildren(
+        td,
+        cellMath(x.isInteger() ? rationalTex(x) : `\\displaystyle ${rationalTex(x)}`),
+      );
+      appendChildren(tr, td);
     });
     const mark = isChanged ? h('span', { text: '◀', 'aria-label': 'changed' }) : '';
-    tr.append(h('td', { class: 'cs-mark' }, mark));
+    appendChildren(tr, h('td', { class: 'cs-mark' }, mark));
     return tr;
   });
   return [h('thead', {}, head), h('tbody', {}, ...body)];
@@ -122,7 +121,6 @@ function stepWords(s: ConstraintsState, k: number): (HTMLElement | string)[] {
 
 export function createStepsView(store: Store<ConstraintsState>): StepsView {
   const disposer = new Disposer();
-  const cellMath = typesetCache();
   const prev = h('button', { type: 'button', class: 'chip', text: '◀ Previous step' });
   const next = h('button', { type: 'button', class: 'chip', text: 'Next step ▶' });
   const counter = h('span', { class: 'cs-step-count', 'aria-live': 'polite' });
@@ -151,11 +149,11 @@ export function createStepsView(store: Store<ConstraintsState>): StepsView {
     counter.textContent = `Step ${k} of ${total}`;
     prev.disabled = k === 0;
     next.disabled = k >= total;
-    operation.replaceChildren(...stepWords(s, k));
+    setChildren(operation, ...stepWords(s, k));
     const rows = step
       ? augmentedRows(matrix, cellMath, changedRows(step.operation), pivotCell(step))
       : augmentedRows(matrix, cellMath, []);
-    table.replaceChildren(...rows);
+    setChildren(table, ...rows);
   }
 
   const go = (delta: number): void =>

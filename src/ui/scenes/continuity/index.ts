@@ -38,7 +38,7 @@ import {
 import type { PathTControl } from './pathTControl';
 import { createPathTControl } from './pathTControl';
 import type { Disposer } from '../../kit/dom';
-import { h } from '../../kit/dom';
+import { appendChildren, clearChildren, h, setChildren } from '../../kit/dom';
 import { defineScene } from '../../kit/scene';
 import type { Store } from '../../kit/store';
 import { MAX_MAGNITUDE } from '../../kit/numberInput';
@@ -142,7 +142,7 @@ export const scene = defineScene({
         checkYourself(kit.disposer, () => level.choose('C2')),
       ),
     );
-    frame.body.append(status, grid);
+    appendChildren(frame.body, status, grid);
 
     const sync = chainSync({
       curves,
@@ -215,8 +215,8 @@ function chainSync(parts: ChainParts): (s: ChainState) => void {
       several !== shown.several
     ) {
       const sentences = heldSentences(s.level, s.basis, j, n);
-      held.replaceChildren(texParagraph(sentences.held, 'held-sentence'));
-      figure.rule.replaceChildren();
+      setChildren(held, texParagraph(sentences.held, 'held-sentence'));
+      clearChildren(figure.rule);
       appendTexText(figure.rule, sentences.rule);
     }
     if (s.level !== shown.level) {
@@ -350,7 +350,7 @@ function jointPart(
     h('label', { for: 'continuity-joint', class: 'control-label', text: 'Joint' }),
     jointSelect,
   );
-  table.head.append(jointControl);
+  appendChildren(table.head, jointControl);
   disposer.listen(jointSelect, 'change', () => {
     const j = Number(jointSelect.value);
     if (Number.isInteger(j)) store.set((s) => ({ ...s, joint: j }));
@@ -360,7 +360,8 @@ function jointPart(
     table.update(j, end, start, report);
     if (n !== count) {
       count = n;
-      jointSelect.replaceChildren(
+      setChildren(
+        jointSelect,
         ...Array.from({ length: n - 1 }, (_, i) =>
           h('option', { value: String(i), text: `${i + 1} (t = ${i + 1})` }),
         ),

@@ -12,7 +12,7 @@ import {
   formatShowingSign,
 } from '../../../math';
 import { enforcedEndRows } from '../../../math/segmentChain';
-import { h } from '../../kit/dom';
+import { appendChildren, h } from '../../kit/dom';
 import { appendTexText } from '../../kit/texText';
 import type { ChainBasis, LevelChoice } from './chainState';
 import { rowLabel } from './chainState';
@@ -205,7 +205,7 @@ export function createJointTable(): JointTable {
     const start = h('td', { 'data-joint-value': `${row.key}-start` });
     const gap = h('td', { 'data-joint-gap': row.key });
     const th = h('th', { scope: 'row' }, `${row.name} `);
-    th.append(appendTexText(h('span'), `$${row.symbol}$`));
+    appendChildren(th, appendTexText(h('span'), `$${row.symbol}$`));
     return { row, tr: h('tr', {}, th, end, start, gap), end, start, gap };
   });
   const table = h(

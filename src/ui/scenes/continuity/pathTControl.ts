@@ -4,7 +4,7 @@
  * |Q'(t)| reads beside it.
  */
 import { formatDecimal } from '../../../math';
-import { h } from '../../kit/dom';
+import { appendChildren, h } from '../../kit/dom';
 import type { Store } from '../../kit/store';
 import { createPlayControl } from '../../parts/tControl';
 import type { ChainCurves } from './chainCurves';
@@ -34,7 +34,8 @@ export function createPathTControl(store: Store<ChainState>, curves: ChainCurves
     playLabel: 'Play: move the point along the path at constant dt',
   });
   const speed = h('output', { class: 'speed-value', 'aria-live': 'off' });
-  control.element.append(
+  appendChildren(
+    control.element,
     h(
       'span',
       { class: 'speed' },

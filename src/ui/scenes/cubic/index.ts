@@ -11,7 +11,7 @@ import { createConstraintPrompt, createCoefficientTable, createCubicMatrices } f
 import { createCubicFigure } from './cubicFigure';
 import type { CubicState } from './state';
 import { cubicParams, defaultCubicState, parseCubicParams } from './state';
-import { h } from '../../kit/dom';
+import { appendChildren, h } from '../../kit/dom';
 import { defineScene } from '../../kit/scene';
 import { createTControl } from '../../parts/tControl';
 
@@ -41,7 +41,8 @@ export const scene = defineScene({
     const matrices = own(createCubicMatrices(store));
     const table = own(createCoefficientTable(store));
     const prompt = own(createConstraintPrompt(context.answers));
-    frame.body.append(
+    appendChildren(
+      frame.body,
       h(
         'div',
         { class: 'cubic-grid' },

@@ -6,7 +6,7 @@
 import type { CurveFigureState } from '../../parts/curveState';
 import { CURVE_HISTORY } from '../../parts/curveState';
 import { createCurveWorkbench } from '../../parts/curveWorkbench';
-import { h } from '../../kit/dom';
+import { appendChildren, h } from '../../kit/dom';
 import { defineScene } from '../../kit/scene';
 import { createTControl } from '../../parts/tControl';
 import { curveParams } from '../../kit/urlState';
@@ -43,7 +43,7 @@ export const scene = defineScene<CurveFigureState>({
       velocity.label,
       h('label', { class: 'check' }, compare, ' Compare with Bernstein'),
     );
-    frame.body.append(bench.element);
+    appendChildren(frame.body, bench.element);
     return { fit: () => bench.curve.fit() };
   },
 });

@@ -5,6 +5,7 @@
  * in, the 2D workbench stays, whole; if it cannot be fetched (offline, no cache), the scene
  * says so politely and stays in the plane.
  */
+import { appendChildren } from '../../kit/dom';
 import { createCurveWorkbench } from '../../parts/curveWorkbench';
 import type { FigureTheme } from '../../kit/figureTheme';
 import type { Store } from '../../kit/store';
@@ -64,7 +65,7 @@ export function createLabBench(options: LabBenchOptions): LabBench {
   const place = (next: LabWorkbench, dim: LabDimension): void => {
     next.setCompare(options.compare());
     if (bench) bench.element.replaceWith(next.element);
-    else host.append(next.element);
+    else appendChildren(host, next.element);
     bench?.destroy();
     bench = next;
     benchDim = dim;

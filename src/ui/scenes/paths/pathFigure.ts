@@ -9,7 +9,7 @@ import type { FrenetPicture, PathPicture } from '../../../render/pathRide';
 import { drawFrenet, drawPath } from '../../../render/pathRide';
 import type { SpaceFrame } from '../../../render/space';
 import { glyphItem } from '../../../render/space';
-import { h } from '../../kit/dom';
+import { appendChildren, h } from '../../kit/dom';
 import type { FigureTheme } from '../../kit/figureTheme';
 import type { Store } from '../../kit/store';
 import type { SpaceHandle, SpaceView } from '../../parts/spaceView';
@@ -167,7 +167,8 @@ function pathPicture(s: PathsState, glyphs: readonly Glyph[], theme: FigureTheme
 /** The legend under the figure, the rides' words in their colours. */
 function pathLegend(): HTMLElement {
   const legend = h('p', { class: 'curve-legend paths-legend' });
-  legend.append(
+  appendChildren(
+    legend,
     'Discs: the joints; diamonds: their handles, mirrored through the joint (C1). ',
     h('span', { class: 'paths-key dt', text: 'Rings and the orange dart: constant dt' }),
     '; ',

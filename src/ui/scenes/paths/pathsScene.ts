@@ -4,7 +4,7 @@
  */
 import { formatDecimal } from '../../../math';
 import type { Disposer } from '../../kit/dom';
-import { h } from '../../kit/dom';
+import { appendChildren, h } from '../../kit/dom';
 import type { SceneBuilt, SceneKit } from '../../kit/scene';
 import { bindSliderKeys } from '../../kit/sliderKeys';
 import type { Store } from '../../kit/store';
@@ -105,7 +105,7 @@ export function buildPaths(kit: SceneKit<PathsState>): SceneBuilt {
   kit.controls(time.element, steps.label, frenet.label);
   const framePanel = createFramePanel();
   const side = h('div', { class: 'paths-side' }, speed.element, framePanel.element, c1Panel());
-  frame.body.append(h('div', { class: 'paths-grid' }, figure.element, side));
+  appendChildren(frame.body, h('div', { class: 'paths-grid' }, figure.element, side));
 
   const sync = (s: PathsState): void => {
     figure.render();

@@ -6,7 +6,7 @@
  */
 import type { KindId, PracticeLocation } from '../../../practice';
 import { exerciseAt, nextLocation, practiceSet, SETS } from '../../../practice';
-import { h } from '../../kit/dom';
+import { appendChildren, h } from '../../kit/dom';
 import type { SceneBuilt, SceneKit } from '../../kit/scene';
 import type { ExerciseView } from './exerciseView';
 import { createExerciseView } from './exerciseView';
@@ -46,8 +46,8 @@ export function buildPractice(kit: SceneKit<PracticeLocation>): SceneBuilt {
       go({ mode: 'single', kind, seed: store.get().seed }),
     ),
   );
-  aside.append(panel.element);
-  frame.body.append(h('div', { class: 'practice-grid' }, main, aside));
+  appendChildren(aside, panel.element);
+  appendChildren(frame.body, h('div', { class: 'practice-grid' }, main, aside));
 
   // Moving on (Next, a picker, the progress table) focuses the new exercise; opening does not.
   let focusNext = false;
@@ -62,7 +62,7 @@ export function buildPractice(kit: SceneKit<PracticeLocation>): SceneBuilt {
       theme: kit.theme,
       onNext: () => go(nextLocation(store.get())),
     });
-    main.append(view.element);
+    appendChildren(main, view.element);
     aside.prepend(view.solution);
     pickers.show(to);
     panel.current(exercise.kind);

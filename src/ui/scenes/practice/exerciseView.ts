@@ -21,7 +21,7 @@ import {
   recordSolutionShown,
 } from '../../../practice';
 import type { TexEquation } from '../../../tex/latex';
-import { Disposer, h } from '../../kit/dom';
+import { appendChildren, Disposer, h } from '../../kit/dom';
 import { registerTexSource } from '../../kit/exportSources';
 import type { FigureTheme } from '../../kit/figureTheme';
 import type { AnswerMemory } from '../../kit/scene';
@@ -211,7 +211,7 @@ function createPartViews(
         if (!view) continue;
         view.element.hidden = !shown;
         // In the exercise's order, whichever opened first.
-        area.append(view.element);
+        appendChildren(area, view.element);
       }
     },
     responses: (): [string, PartResponse | undefined][] =>

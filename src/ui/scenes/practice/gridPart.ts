@@ -7,7 +7,7 @@
  * changed: typing into a cell only clears that cell's stale mark.
  */
 import type { CellVerdict, GridPart, PartVerdict } from '../../../practice';
-import { Disposer, h } from '../../kit/dom';
+import { appendChildren, Disposer, h } from '../../kit/dom';
 import { renderTex } from '../../kit/katexView';
 import { appendTexText } from '../../kit/texText';
 import type { PartCallbacks, PartView } from './partView';
@@ -129,21 +129,23 @@ function buildGrid(
   grid.style.gridTemplateColumns = `${hasRowLabels ? 'auto ' : ''}var(--bracket) repeat(${columns}, minmax(var(--cell-min), var(--cell-max))) var(--bracket)`;
   if (hasColumnLabels)
     part.columnLabels.forEach((text, j) =>
-      grid.append(place(label('answer-column-label', text), 1, firstColumn + j)),
+      appendChildren(grid, place(label('answer-column-label', text), 1, firstColumn + j)),
     );
   // Row by row, so the Tab order (the DOM's) follows the rows.
   const cells: CellNodes[] = [];
   part.cells.forEach((row, i) => {
     const name = hasRowLabels ? part.rowLabels[i] : undefined;
-    if (name !== undefined) grid.append(place(label('answer-row-label', name), firstRow + i, 1));
+    if (name !== undefined)
+      appendChildren(grid, place(label('answer-row-label', name), firstRow + i, 1));
     row.forEach((cell, j) => {
       const nodes = cellNodes(cell.label, typed?.[i]?.[j] ?? '');
       cells.push(nodes);
-      grid.append(place(nodes.box, firstRow + i, firstColumn + j));
+      appendChildren(grid, place(nodes.box, firstRow + i, firstColumn + j));
     });
   });
   const span = `${firstRow} / span ${rows}`;
-  grid.append(
+  appendChildren(
+    grid,
     place(label('bracket left', ''), span, firstColumn - 1),
     place(label('bracket right', ''), span, firstColumn + columns),
   );

@@ -1,7 +1,7 @@
 /** What the exercise view needs of each part's view: its element, what was given, the marks. */
 import type { PartResponse, PartVerdict } from '../../../practice';
 import type { Disposer } from '../../kit/dom';
-import { h } from '../../kit/dom';
+import { clearChildren, h, setChildren } from '../../kit/dom';
 
 export interface PartView {
   readonly id: string;
@@ -38,13 +38,14 @@ export function writeVerdict(
   words: string,
 ): void {
   if (status === undefined) {
-    line.replaceChildren();
+    clearChildren(line);
     delete line.dataset.status;
     return;
   }
   line.dataset.status = status;
   const mark = status === 'right' ? '✓' : status === 'wrong' ? '✗' : '…';
-  line.replaceChildren(
+  setChildren(
+    line,
     h('span', { class: 'verdict-mark', 'aria-hidden': 'true', text: mark }),
     ` ${words}`,
   );

@@ -5,7 +5,7 @@
  * first opened: most visits never open it, and a Gauss-Jordan solution is many matrices.
  */
 import type { Exercise } from '../../../practice';
-import { h } from '../../kit/dom';
+import { appendChildren, h } from '../../kit/dom';
 import { renderTex } from '../../kit/katexView';
 import { appendTexText } from '../../kit/texText';
 import { freshId } from './partView';
@@ -46,9 +46,9 @@ function fitFormulas(root: HTMLElement): void {
       for (const line of wrappingLines(formula.dataset.tex ?? '')) {
         const el = h('div', { class: 'step-line tex-scroll' });
         renderTex(el, line);
-        lines.append(el);
+        appendChildren(lines, el);
       }
-      formula.append(lines);
+      appendChildren(formula, lines);
     }
     wide.hidden = true;
     lines.hidden = false;
@@ -108,7 +108,8 @@ export function createSolutionView(exercise: Exercise): SolutionView {
         // The answers side by side, wrapping between parts on a narrow screen.
         const answer = h('div', { class: 'solution-answer', 'data-matrix': 'answer' });
         typesetWrapping(answer, exercise.solution.answerTex);
-        element.append(
+        appendChildren(
+          element,
           heading,
           h('ol', { class: 'solution-steps' }, ...steps),
           h('h3', { class: 'solution-answer-title', text: 'The answer' }),

@@ -20,7 +20,7 @@ import type {
   ParametricView,
 } from '../../../render/pictures/curveForms';
 import { explicitCircleTex } from '../../../tex/circleTex';
-import { h } from '../../kit/dom';
+import { appendChildren, h, setChildren } from '../../kit/dom';
 import { renderTex } from '../../kit/katexView';
 import { bindNumberField } from '../../parts/numberField';
 import type { Plane, PlaneHandle, PlaneOptions } from '../../parts/plane';
@@ -103,7 +103,10 @@ export const scene = defineScene({
   build(kit) {
     const views = [explicitView(kit), implicitView(kit), parametricView(kit)];
     kit.controls(...views.flatMap((v) => (v.control ? [v.control] : [])));
-    kit.frame.body.append(h('div', { class: 'repr-grid' }, ...views.map((v) => v.element)));
+    appendChildren(
+      kit.frame.body,
+      h('div', { class: 'repr-grid' }, ...views.map((v) => v.element)),
+    );
     kit.disposer.add(
       kit.store.subscribe((s, previous) => views.forEach((v) => v.show(s, previous))),
     );
@@ -239,7 +242,7 @@ function explicitView(kit: SceneKit<RepresentationsState>): FormView {
       countOut.textContent = String(ys.length);
       cValue.textContent = exact(s.c);
       countUnit.textContent = ys.length === 1 ? ' point' : ' points';
-      yList.replaceChildren(...yValues(s.c, ys));
+      setChildren(yList, ...yValues(s.c, ys));
       verdict.textContent =
         ys.length === 2
           ? 'One x, two values of y: the vertical-line test fails, so no single function y = f(x) draws the circle — it takes two, one per half.'

@@ -5,7 +5,7 @@
  */
 import type { Matrix, Vec2 } from '../../../math';
 import { evaluate } from '../../../math';
-import { Disposer, h } from '../../kit/dom';
+import { Disposer, h, setChildren } from '../../kit/dom';
 import type { Store } from '../../kit/store';
 import { bindNumberField, RowMessages } from '../../parts/numberField';
 import type { SplineState } from './ducks';
@@ -126,7 +126,8 @@ export function createDuckTable(
     rowDisposer = new Disposer();
     peers = new RowMessages();
     rows = Array.from({ length: n }, (_, i) => duckRow(store, i, peers, rowDisposer));
-    duckRows.replaceChildren(
+    setChildren(
+      duckRows,
       ...rows.flatMap((r, i) => [
         h(
           'tr',

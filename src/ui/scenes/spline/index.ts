@@ -6,7 +6,7 @@
 import './spline.css';
 import type { Matrix, Vec2 } from '../../../math';
 import { naturalSpline } from '../../../math';
-import { h } from '../../kit/dom';
+import { appendChildren, h, setChildren } from '../../kit/dom';
 import type { SceneKit } from '../../kit/scene';
 import { defineScene } from '../../kit/scene';
 import { texParagraph } from '../../kit/texText';
@@ -66,7 +66,7 @@ export const scene = defineScene({
     const readout = createReadout(picker);
     const table = kit.own(createDuckTable(store, piecesFor));
     const side = h('div', { class: 'spline-side' }, readout.element, definition(), table.element);
-    frame.body.append(h('div', { class: 'spline-grid' }, figure, side));
+    appendChildren(frame.body, h('div', { class: 'spline-grid' }, figure, side));
 
     // Focusing a duck (Tab, click, drag) makes it the readout's duck.
     disposer.listen(plane.element, 'focusin', (e) => {
@@ -85,7 +85,8 @@ export const scene = defineScene({
       plane.render();
       readout.update(piecesFor(s.ducks), s.selected, n);
       if (!previous || previous.ducks.length !== n) {
-        picker.replaceChildren(
+        setChildren(
+          picker,
           ...s.ducks.map((_, i) => h('option', { value: String(i), text: duckLabel(i) })),
         );
         buttons.showCount(n);
@@ -158,7 +159,8 @@ function duckButtons(
 }
 
 function showLegend(legend: HTMLElement, s: SplineState): void {
-  legend.replaceChildren(
+  setChildren(
+    legend,
     'Brown strip: the natural cubic spline. Grey weights: the ducks — drag one by its blue point. Orange ring: the duck the readout describes; purple arrow: the strip’s velocity Q′ there, at a third of its length.',
     ...(s.comb
       ? [

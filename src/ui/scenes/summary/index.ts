@@ -2,7 +2,7 @@
  * Scene `summary`: the lecture's summary, each point linked to the scene that
  * lets you see it, and the lecture's questions as check-yourself prompts.
  */
-import { h } from '../../kit/dom';
+import { appendChildren, h } from '../../kit/dom';
 import { defineScene } from '../../kit/scene';
 import { appendTexText } from '../../kit/texText';
 
@@ -86,7 +86,8 @@ export const scene = defineScene({
       { class: 'summary-points' },
       ...POINTS.map(([text, id]) => h('li', {}, link(id, text))),
     );
-    frame.body.append(
+    appendChildren(
+      frame.body,
       h(
         'div',
         { class: 'summary-grid' },

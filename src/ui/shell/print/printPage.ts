@@ -224,7 +224,7 @@ export async function createPrintPage(root: HTMLElement): Promise<void> {
   drawOnPaper(true);
   document.documentElement.classList.add('paper-view');
   const ticket = sceneOpening();
-  loadKatexFonts();
+  void loadKatexFonts();
   try {
     // Paper typesets all of its formulas at once: KaTeX first, rather than formula by formula.
     await loadKatex();

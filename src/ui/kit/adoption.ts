@@ -1,0 +1,229 @@
+/**
+ * A prerendered page taken over in place (issue 20): the build's page of a scene
+ * (scripts/prerender-scenes.mjs) is shown as the first paint, and the app's own code then
+ * *adopts* its elements instead of building a second copy, so the browser lays the scene out
+ * once. A copy laid out beside the page (or after it) was measured: twice the style and layout
+ * of ~1,500 elements, and a later first render than no page at all.
+ *
+ * It works because the page was made by the same code: at build time every element `h()` makes
+ * in a numbered scope (the app's shell, the first scene's mount) carries its number
+ * (`data-h="s17"`); in the browser the n-th `h()` of that scope takes the page's element n if it
+ * has the same tag, sets exactly the attributes asked for, and keeps the children the caller
+ * places where they already are. What the page held that the app did not place again (another
+ * state's text, a control it no longer builds) goes when the adoption ends. So the result is
+ * the DOM the app would have built, whatever differs (e2e/adoption.spec.ts compares the two).
+ *
+ * Only `h()`, `appendChildren` and `renderTex` know about it; any other DOM write on an adopted
+ * element still does what it says (at the cost of laying that part out again).
+ */
+
+import { typesetSource } from './texCache';
+
+/** What a page's element is numbered by: the scope's letter and its place in the scope. */
+const STAMP = 'data-h';
+
+type Mode = 'off' | 'stamp' | 'adopt';
+
+/** A numbered scope: its letter and the number of its next element. */
+export interface Scope {
+  readonly letter: string;
+  next: number;
+}
+
+let mode: Mode = 'off';
+/** The scope `h()` counts in now; none outside scopes (nothing is numbered or adopted then). */
+let scope: Scope | undefined;
+/** The page's numbered elements not adopted yet (adopt mode). */
+let unclaimed = new Map<string, Element>();
+/** Each adopted element → the children the page gave it (what may have to go at the end). */
+let originals = new Map<Element, readonly ChildNode[]>();
+/** Adopted elements → the last child placed in them (null: none yet). */
+let cursors = new Map<Element, ChildNode | null>();
+/** Children of the page kept where they are (placed, or kept typeset). */
+let kept = new WeakSet<Node>();
+
+/** Build time: number the elements of every scope (the prerender calls it once). */
+export function stampElements(): void {
+  mode = 'stamp';
+}
+
+/**
+ * The browser: `root` holds a prerendered page now; the scopes that follow take over its
+ * elements until `finishAdoption`.
+ */
+export function adoptPage(root: Element): void {
+  mode = 'adopt';
+  unclaimed = new Map();
+  for (const el of root.querySelectorAll(`[${STAMP}]`)) unclaimed.set(el.getAttribute(STAMP)!, el);
+  originals = new Map();
+  cursors = new Map();
+  kept = new WeakSet();
+  track(root);
+  cursors.set(root, null);
+}
+
+/** Whether a page is being adopted now. */
+export function adopting(): boolean {
+  return mode === 'adopt';
+}
+
+/**
+ * Runs `build` as a numbered scope (`letter`: one per kind of scope, the same at build time and
+ * in the browser). Outside stamp and adopt mode it only runs it.
+ */
+export function inScope<T>(letter: string, build: () => T): T {
+  if (mode === 'off') return build();
+  const outer = scope;
+  scope = { letter, next: 0 };
+  try {
+    return build();
+  } finally {
+    scope = outer;
+  }
+}
+
+/**
+ * Opens the numbered scope of a piece of the app that reaches past one task (the first scene:
+ * its mount, its first frame, until it is ready); `finishAdoption` closes it.
+ */
+export function beginScope(letter: string): Scope | undefined {
+  if (mode === 'off') return undefined;
+  scope = { letter, next: 0 };
+  return scope;
+}
+
+/** Counts in what was adopted when it ended. */
+export interface AdoptionReport {
+  readonly adopted: number;
+  /** Nodes of the page removed because the app did not place them again. */
+  readonly dropped: number;
+}
+
+/**
+ * Closes `opened` (if it is still the scope) and ends the adoption: the page's children that
+ * nobody placed again go.
+ */
+export function finishAdoption(opened?: Scope): AdoptionReport {
+  if (opened && scope === opened) scope = undefined;
+  if (mode !== 'adopt') return { adopted: 0, dropped: 0 };
+  let dropped = 0;
+  for (const [parent, children] of originals) {
+    // An element nobody placed children in keeps the page's: the app either left them (they are
+    // what it wrote at build time) or wrote its own over them (then they are gone already).
+    if (!cursors.has(parent)) continue;
+    for (const child of children) {
+      if (child.parentNode !== parent || kept.has(child) || isAdopted(child)) continue;
+      child.remove();
+      dropped++;
+    }
+  }
+  const report = { adopted: originals.size, dropped };
+  mode = 'off';
+  unclaimed = new Map();
+  originals = new Map();
+  cursors = new Map();
+  return report;
+}
+
+function track(el: Element): void {
+  originals.set(el, [...el.childNodes]);
+}
+
+const isAdopted = (node: Node): boolean => node instanceof Element && originals.has(node);
+
+/** Whether `el` is one of the page's elements the app took over (so: place, don't append). */
+export function isAdoptedElement(el: Element): boolean {
+  return mode === 'adopt' && originals.has(el);
+}
+
+/**
+ * `h()`'s next element of the scope: the page's, if it is one of `tag` (adopt mode); undefined
+ * means make a new one. In stamp mode the new one is numbered by `stamp`.
+ */
+export function claimElement(tag: string): HTMLElement | undefined {
+  if (mode !== 'adopt' || !scope) return undefined;
+  const key = `${scope.letter}${scope.next++}`;
+  const el = unclaimed.get(key);
+  if (!el || el.localName !== tag || !(el instanceof HTMLElement)) return undefined;
+  unclaimed.delete(key);
+  el.removeAttribute(STAMP);
+  track(el);
+  return el;
+}
+
+/** Numbers a new element of the scope (stamp mode). */
+export function stamp(el: Element): void {
+  if (mode !== 'stamp' || !scope) return;
+  el.setAttribute(STAMP, `${scope.letter}${scope.next++}`);
+}
+
+/**
+ * Places `child` after the last child placed in the adopted `parent`: where it already is when
+ * nothing but the page's unplaced nodes lie between (they go at the end), else moved there. A
+ * string keeps the page's text node of the same text in that place.
+ */
+export function placeChild(parent: Element, child: Node | string): void {
+  const last = cursors.get(parent) ?? null;
+  const next = last ? last.nextSibling : parent.firstChild;
+  if (typeof child === 'string') {
+    const text = next && next.nodeType === Node.TEXT_NODE ? (next as Text) : undefined;
+    const node =
+      text && text.data === child && !kept.has(text)
+        ? text
+        : parent.ownerDocument.createTextNode(child);
+    if (node !== text) parent.insertBefore(node, next);
+    kept.add(node);
+    cursors.set(parent, node);
+    return;
+  }
+  if (child.parentNode !== parent || !onlyLeftoversBefore(next, child))
+    parent.insertBefore(child, next);
+  kept.add(child);
+  cursors.set(parent, child as ChildNode);
+}
+
+/** Whether only the page's nodes that nobody placed lie from `from` up to `to`. */
+function onlyLeftoversBefore(from: ChildNode | null, to: Node): boolean {
+  for (let n = from; n; n = n.nextSibling) {
+    if (n === to) return true;
+    if (kept.has(n) || isAdopted(n)) return false;
+  }
+  return false;
+}
+
+/**
+ * `renderTex` into an adopted element: when its first child is already `tex` typeset (the
+ * page's formula, by the TeX its MathML annotation records), it is kept and nothing is typeset.
+ */
+export function keepTypeset(element: Element, tex: string, displayMode: boolean): boolean {
+  if (!isAdoptedElement(element) || cursors.get(element)) return false;
+  const first = element.firstElementChild;
+  if (!first || first !== element.firstChild) return false;
+  const katex = displayMode
+    ? first.classList.contains('katex-display') && first.firstElementChild
+    : first.classList.contains('katex') && first;
+  if (!katex) return false;
+  if (typesetSource(katex) !== tex) return false;
+  kept.add(first);
+  cursors.set(element, first);
+  return true;
+}
+
+/** After a write that set all of an adopted element's children (a fresh typeset): they stay. */
+export function placedAll(element: Element): void {
+  if (!isAdoptedElement(element)) return;
+  for (const child of element.childNodes) kept.add(child);
+  cursors.set(element, element.lastChild);
+}
+
+/**
+ * The adopted `element`'s children are about to be set anew (`setChildren`): whatever it holds
+ * now goes at the end unless it is placed again.
+ */
+export function restartPlacing(element: Element): void {
+  const before = originals.get(element) ?? [];
+  const now = [...element.childNodes];
+  for (const child of now) kept.delete(child);
+  originals.set(element, [...new Set([...before, ...now])]);
+  cursors.set(element, null);
+}
