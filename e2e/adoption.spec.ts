@@ -1,7 +1,7 @@
 /**
- * A scene's first paint is its prerendered page, and the app takes that page over in place
- * (issue 20, item 1; src/ui/kit/adoption.ts): the browser lays the scene out once, and what the
- * app ends with is the DOM it would have built without the page.
+ * A scene is shown prerendered before its code has run, and the scene takes that page over in
+ * place (issue 20, item 1; src/ui/kit/adoption.ts): the browser lays the scene out once, and
+ * what the app ends with is the DOM it would have built without the page.
  */
 import type { Page } from '@playwright/test';
 import { expect, openApp, test } from './fixtures';
@@ -11,39 +11,34 @@ import { SCENE_CATALOG } from '../src/ui/scenes/catalog';
 test.use({ serviceWorkers: 'block' });
 
 interface Watch {
-  /** performance.now() when #app first had children (the page shown, or the app's header). */
+  /** performance.now() when the scene host first had children. */
   shownAt?: number;
   /** Whether a scene title was among them. */
   titleShown?: boolean;
-  /** Elements added under #app after that, in all. */
+  /** Elements added under the host after that, in all. */
   added: number;
   /** The elements seen then, to check they are the ones the scene ends with. */
   firstFormula?: Element | null;
   title?: Element | null;
-  fcp?: number;
 }
 
-/** Watches #app from the page's start: when it first shows something, and what is added later. */
-async function watchApp(page: Page): Promise<void> {
+/** Watches the scene host from the page's start: when it first shows a scene, what is added later. */
+async function watchHost(page: Page): Promise<void> {
   await page.addInitScript(() => {
     const watch: Watch = { added: 0 };
     (window as unknown as { __watch: Watch }).__watch = watch;
-    new PerformanceObserver((list) => {
-      for (const e of list.getEntries())
-        if (e.name === 'first-contentful-paint') watch.fcp = e.startTime;
-    }).observe({ type: 'paint', buffered: true });
     const countElements = (node: Node): number =>
       node instanceof Element ? 1 + node.querySelectorAll('*').length : 0;
     new MutationObserver((records) => {
-      const app = document.getElementById('app');
-      if (!app) return;
+      const host = document.querySelector('.scene-host');
+      if (!host) return;
       for (const r of records) {
-        if (!app.contains(r.target) && r.target !== app) continue;
+        if (!host.contains(r.target)) continue;
         if (watch.shownAt === undefined) {
           watch.shownAt = performance.now();
-          watch.titleShown = app.querySelector('.scene-title') !== null;
-          watch.firstFormula = app.querySelector('.scene-host .katex');
-          watch.title = app.querySelector('.scene-title');
+          watch.titleShown = host.querySelector('.scene-title') !== null;
+          watch.firstFormula = host.querySelector('.katex');
+          watch.title = host.querySelector('.scene-title');
           continue;
         }
         for (const n of r.addedNodes) watch.added += countElements(n);
@@ -52,10 +47,10 @@ async function watchApp(page: Page): Promise<void> {
   });
 }
 
-test('a plain scene URL paints its prerendered page first, and the app adopts it in place', async ({
+test('a plain scene URL shows its prerendered scene before the scene’s code runs, and the scene adopts it in place', async ({
   page,
 }) => {
-  await watchApp(page);
+  await watchHost(page);
   for (const id of ['lab', 'bezier']) {
     await openApp(page, `scene=${id}&bench=1`);
     const seen = await page.evaluate(() => {
@@ -68,24 +63,21 @@ test('a plain scene URL paints its prerendered page first, and the app adopts it
       return {
         titleShown: watch.titleShown,
         shownBeforeFirstRender: watch.shownAt! < mark,
-        shownByFcp: watch.shownAt! <= watch.fcp!,
         sameFormula: watch.firstFormula?.isConnected === true,
         sameTitle:
           watch.title?.isConnected === true &&
           watch.title === document.querySelector('.scene-title'),
         added: watch.added,
-        elements: document.querySelectorAll('#app *').length,
+        elements: document.querySelectorAll('.scene-host *').length,
         katexRuns: w.__curvesLabBench.texStats.katexRuns,
       };
     });
-    // The first thing #app showed was the whole scene, before its code had mounted it, and
-    // before the first contentful paint: the first paint is the scene, typeset.
+    // The first thing the host showed was the whole scene, typeset, before the scene was ready.
     expect(seen.titleShown, id).toBe(true);
     expect(seen.shownBeforeFirstRender, id).toBe(true);
-    expect(seen.shownByFcp, id).toBe(true);
-    // The app kept the page's elements: its formulas and title are the ones painted first,
+    // The scene kept the page's elements: its formulas and title are the ones shown first,
     // nothing was typeset, and what it added is a small part of the scene (measured: the lab
-    // 22 of about 1,600 elements, bezier 98 of about 2,000 — a folded panel's title, which the
+    // 8 of about 1,500 elements, bezier 84 of about 4,400 — a folded panel’s title, which the
     // fold moves out of its panel, goes back in first).
     expect(seen.sameFormula, id).toBe(true);
     expect(seen.sameTitle, id).toBe(true);

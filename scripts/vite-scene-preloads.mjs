@@ -6,8 +6,11 @@
  * to the files its chunk needs beyond the entry's (JS, CSS, KaTeX's everyday woff2 faces), and a
  * small classic script that the page runs before the entry: it reads `?scene=` and asks for that
  * scene's files at once. It is a file of its own (`assets/scenePreload-<hash>.js`), not an inline
- * script, so the strict CSP (`script-src 'self'`) still holds; `defer`, so it never holds up
- * the parser, and still run before the entry (deferred and module scripts run in document order).
+ * script, so the strict CSP (`script-src 'self'`) still holds; `async`, so it never holds up
+ * the parser and runs as soon as it has come — a `defer` script waits for the page's stylesheet
+ * first, which put the scene's requests ~50 ms after the entry's. It is a few hundred bytes
+ * beside a 58 kB entry that waits for that stylesheet, so it runs first; if it ever ran after
+ * the entry, the app would start without its page (as in dev) and nothing would break.
  *
  * What the script adds is what Vite's own preload helper would ask for when the entry imports
  * the scene, so the helper finds the links and asks for nothing twice: modulepreload for JS;
@@ -200,7 +203,7 @@ export function scenePreloads() {
         const hash = createHash('sha256').update(source).digest('base64url').slice(0, 8);
         const fileName = `assets/scenePreload-${hash}.js`;
         this.emitFile({ type: 'asset', fileName, source });
-        const tag = `<script defer src="./${fileName}"></script>\n    `;
+        const tag = `<script async src="./${fileName}"></script>\n    `;
         const page = String(html.source);
         const at = page.indexOf('<script type="module"');
         if (at < 0) throw new Error('scene preloads: index.html has no module script');

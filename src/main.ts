@@ -5,18 +5,16 @@ import { createApp } from './ui/shell/app';
 import { whenSceneReady } from './ui/kit/readiness';
 import { loadKatex } from './ui/kit/katexView';
 import { whenIdle } from './ui/kit/idle';
-import { showPrerendered, takePrerendered } from './ui/shell/prerendered';
+import { takePrerendered } from './ui/shell/prerendered';
 
 /**
- * The app. When the build prerendered the URL's scene and the URL asks for its default state,
- * that page is the first paint and the app adopts it (ui/shell/prerendered.ts); else the app
- * starts at once (its header is the first paint), and its first scene mounts once the scene's
- * prerendered formulas are in the typeset cache.
+ * The app, at once (its header is the first paint). Its first scene mounts once the scene's
+ * prerendered formulas are in the typeset cache, when the build made them; when the URL asks
+ * for the scene's default state, the prerendered scene itself is shown as soon as it has come,
+ * and the scene adopts it (ui/shell/prerendered.ts).
  */
 async function startApp(root: HTMLElement, benching: boolean): Promise<void> {
   const prerendered = takePrerendered();
-  // Before any dynamic import: Vite's preload helper reads the page's stylesheets once.
-  if (prerendered) await showPrerendered(root, prerendered);
   if (benching) (await import('./ui/shell/benchHooks')).installBenchHooks();
   createApp(root, { prerendered });
 }

@@ -3,8 +3,7 @@
  * URL (or the table of contents), polite notices, keyboard shortcuts for the
  * lecture hall, and the URL kept in step with the scene's state.
  */
-import { inScope } from '../kit/adoption';
-import { Disposer, h, setChildren } from '../kit/dom';
+import { Disposer, h } from '../kit/dom';
 import type { ExportMenu } from './exportMenu';
 import { createExportMenu } from './exportMenu';
 import { createHelpDialog } from './helpDialog';
@@ -187,7 +186,7 @@ function createPage(
   const host = h('div', { class: 'scene-host' });
   const main = h('main', { class: 'app-main', id: 'main' }, notices.element, host);
   const help = createHelpDialog();
-  setChildren(root, header.element, main, help.element);
+  root.replaceChildren(header.element, main, help.element);
   const syncSettings = (): void => {
     header.projector.setAttribute('aria-pressed', String(settings().projector));
   };
@@ -204,9 +203,8 @@ export interface AppOptions {
 export function createApp(root: HTMLElement, options: AppOptions = {}): App {
   const disposer = new Disposer();
   applyToDocument();
-  // The shell adopts the prerendered page's, when it shows one (kit/adoption.ts).
-  const { notices, exportMenu, header, host, help } = inScope('a', () =>
-    createPage(root, disposer, () => currentParams()),
+  const { notices, exportMenu, header, host, help } = createPage(root, disposer, () =>
+    currentParams(),
   );
 
   const scenes = new SceneSwitcher({

@@ -53,14 +53,16 @@ export function takePrerendered(): PrerenderedFormulas | undefined {
 }
 
 /**
- * Shows the page in `root` as the first paint, for the app to adopt (kit/adoption.ts), when the
- * URL asks for the page's own state: once its formulas are cached, its scene's stylesheets and
- * KaTeX's faces have loaded (laid out before them, it would be laid out again when they come).
- * Resolves whether it was shown.
+ * Shows the page's scene in the scene host as soon as it can be laid out once (its formulas
+ * cached, its scene's stylesheets and KaTeX's faces in: laid out before them, it would be laid
+ * out again when they come), for the scene to adopt when its code arrives (kit/adoption.ts) —
+ * when the URL asks for the page's own state and the host is still empty (`current`: the user
+ * has not moved on). Resolves whether it was shown.
  */
 export async function showPrerendered(
-  root: HTMLElement,
+  host: HTMLElement,
   prerendered: PrerenderedFormulas,
+  current: () => boolean,
 ): Promise<boolean> {
   if (!prerendered.complete) return false;
   const [page] = await Promise.all([
@@ -69,34 +71,41 @@ export async function showPrerendered(
     sceneStylesheets(),
     loadKatexFonts(),
   ]);
-  if (!page?.body.firstElementChild || root.childElementCount > 0) return false;
-  root.replaceChildren(...page.body.childNodes);
-  adoptPage(root);
+  const scene = page?.body.querySelector('.scene-host');
+  if (!page || !scene?.firstElementChild || host.firstChild || !current()) return false;
+  host.replaceChildren(...scene.childNodes);
+  host.dataset.scene = page.scene;
+  adoptPage(host);
   return true;
 }
 
 /**
- * The scene's stylesheets, which the preload script asked for (`preload as=style`), applied now
- * as Vite's own preload helper would when the scene's code arrives (it then finds them).
+ * The scene's stylesheets, which the preload script asked for (`preload as=style`), applied and
+ * loaded: Vite's own preload helper adds them when the scene's code is imported (then they are
+ * waited for here), else they are added here as it would (and it then finds them).
  */
 function sceneStylesheets(): Promise<unknown> {
   const preloads = document.head.querySelectorAll<HTMLLinkElement>(
     'link[rel="preload"][as="style"]',
   );
-  return Promise.all(
-    [...preloads].map((preload) => {
-      if (document.head.querySelector(`link[rel="stylesheet"][href="${preload.href}"]`))
-        return undefined;
-      const link = document.createElement('link');
-      link.rel = 'stylesheet';
-      link.crossOrigin = preload.crossOrigin ?? '';
-      link.href = preload.href;
-      const loaded = new Promise((resolve) => {
-        link.addEventListener('load', resolve);
-        link.addEventListener('error', resolve);
-      });
-      document.head.append(link);
-      return loaded;
-    }),
+  return Promise.all([...preloads].map((preload) => stylesheetLoaded(preload)));
+}
+
+function stylesheetLoaded(preload: HTMLLinkElement): Promise<unknown> {
+  let link = [...document.head.querySelectorAll<HTMLLinkElement>('link[rel="stylesheet"]')].find(
+    (l) => l.href === preload.href,
   );
+  if (link?.sheet) return Promise.resolve();
+  if (!link) {
+    link = document.createElement('link');
+    link.rel = 'stylesheet';
+    link.crossOrigin = preload.crossOrigin ?? '';
+    link.href = preload.href;
+    document.head.append(link);
+  }
+  const added = link;
+  return new Promise((resolve) => {
+    added.addEventListener('load', resolve);
+    added.addEventListener('error', resolve);
+  });
 }

@@ -16,6 +16,7 @@ import { SCENE_CATALOG, sceneEntry } from '../scenes/catalog';
 import type { SceneEntry } from '../scenes/catalog';
 import { createContents } from './contents';
 import type { PrerenderedFormulas } from './prerendered';
+import { showPrerendered } from './prerendered';
 import type { ExportMenu } from './exportMenu';
 import { createTabMemory } from './tabMemory';
 
@@ -251,15 +252,16 @@ export class SceneSwitcher {
     void loadKatexFonts();
     // The scene's code is its own chunk; until it arrives the host is empty and busy.
     host.setAttribute('aria-busy', 'true');
-    // A prerendered page shown is that scene's (styled by its name) until it is adopted.
-    if (adopting()) host.dataset.scene = entry.id;
-    else delete host.dataset.scene;
+    delete host.dataset.scene;
     // A scene mounts with its formulas typeset, not filled in later (its layout, the plane's
     // fit): KaTeX comes with its code, unless the scene's prerendered formulas are all it needs.
+    // The prerendered scene is shown meanwhile, when the URL asks for its default state: the
+    // scene then adopts it rather than building a copy.
     const code = Promise.all([
       entry.load(),
       prerendered?.cached,
       prerendered?.complete ? undefined : loadKatex().catch(() => undefined),
+      prerendered && showPrerendered(host, prerendered, () => this.#opening === ticket),
     ]).then(([definition]) => definition);
     code.then(mount, () => {
       if (this.#opening !== ticket) return;
