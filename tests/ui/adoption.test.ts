@@ -6,13 +6,7 @@
  */
 import './standardsMode';
 import { afterEach, describe, expect, it } from 'vitest';
-import {
-  adoptPage,
-  beginScope,
-  finishAdoption,
-  inScope,
-  stampElements,
-} from '../../src/ui/kit/adoption';
+import { adoptPage, beginScope, finishAdoption, stampElements } from '../../src/ui/kit/adoption';
 import { appendChildren, clearChildren, h, setChildren } from '../../src/ui/kit/dom';
 import { loadKatex } from '../../src/ui/kit/katexView';
 import { appendTexText } from '../../src/ui/kit/texText';
@@ -29,8 +23,9 @@ function build(n: number, title = 'Bezier curves'): HTMLElement {
 function prerendered(make: () => HTMLElement): HTMLElement {
   stampElements();
   const root = document.createElement('div');
-  inScope('s', () => root.append(make()));
-  finishAdoption();
+  const scope = beginScope('s');
+  root.append(make());
+  finishAdoption(scope);
   const page = document.createElement('div');
   page.innerHTML = root.innerHTML;
   return page;

@@ -1,12 +1,13 @@
 /**
- * A prerendered page taken over in place (issue 20): the build's page of a scene
- * (scripts/prerender-scenes.mjs) is shown as the first paint, and the app's own code then
- * *adopts* its elements instead of building a second copy, so the browser lays the scene out
- * once. A copy laid out beside the page (or after it) was measured: twice the style and layout
- * of ~1,500 elements, and a later first render than no page at all.
+ * A prerendered scene taken over in place (issue 20): the build's page of a scene
+ * (scripts/prerender-scenes.mjs) is shown in the scene host before the scene's code has come
+ * (ui/shell/prerendered.ts), and the scene's own code then *adopts* its elements instead of
+ * building a second copy, so the browser lays the scene out once. A copy laid out beside the
+ * page (or after it) was measured: twice the style and layout of ~1,500 elements, and a later
+ * first render than no page at all.
  *
  * It works because the page was made by the same code: at build time every element `h()` makes
- * in a numbered scope (the app's shell, the first scene's mount) carries its number
+ * in a numbered scope (the first scene, from its mount until it is ready) carries its number
  * (`data-h="s17"`); in the browser the n-th `h()` of that scope takes the page's element n if it
  * has the same tag, sets exactly the attributes asked for, and keeps the children the caller
  * places where they already are. What the page held that the app did not place again (another
@@ -68,23 +69,9 @@ export function adopting(): boolean {
 }
 
 /**
- * Runs `build` as a numbered scope (`letter`: one per kind of scope, the same at build time and
- * in the browser). Outside stamp and adopt mode it only runs it.
- */
-export function inScope<T>(letter: string, build: () => T): T {
-  if (mode === 'off') return build();
-  const outer = scope;
-  scope = { letter, next: 0 };
-  try {
-    return build();
-  } finally {
-    scope = outer;
-  }
-}
-
-/**
- * Opens the numbered scope of a piece of the app that reaches past one task (the first scene:
- * its mount, its first frame, until it is ready); `finishAdoption` closes it.
+ * Opens a numbered scope (`letter`: one per kind of scope, the same at build time and in the
+ * browser): the first scene, from its mount past its first frame until it is ready.
+ * `finishAdoption` closes it. Outside stamp and adopt mode there is none.
  */
 export function beginScope(letter: string): Scope | undefined {
   if (mode === 'off') return undefined;
