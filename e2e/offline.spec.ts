@@ -9,6 +9,7 @@ import type { AddressInfo, Socket } from 'node:net';
 import { extname, join, resolve } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import type { BrowserContext, Page } from '@playwright/test';
+import { UNUSED_KATEX_FAMILIES } from '../scripts/vite-katex-faces.mjs';
 import { expect, readNumbers, settled, test } from './fixtures';
 import { SCENE_ORDER } from './sceneOrder';
 
@@ -95,8 +96,9 @@ test('curves-lab.html from disk, with the network refused, renders the lab and f
 
 /**
  * The KaTeX faces the page's glyphs are set in that the page has no loaded face for: each
- * element with text whose first font family is KaTeX's, by family, weight and style. A face the
- * single file left out (scripts/vite-katex-faces.mjs) but a glyph needs shows here as "no face".
+ * element with text whose first font family is KaTeX's, by family, weight and style, in the
+ * document and in the figures' shadow roots. A face the single file or the embed left out
+ * (scripts/vite-katex-faces.mjs) but a glyph needs shows here as "no face".
  */
 function missingKatexFaces(page: Page): Promise<string[]> {
   return page.evaluate(async () => {
@@ -109,7 +111,11 @@ function missingKatexFaces(page: Page): Promise<string[]> {
     );
     const declared = new Set(faces.map((f) => key(f.family, f.weight, f.style)));
     const missing = new Set<string>();
-    for (const el of document.body.querySelectorAll('*')) {
+    const within = (root: ParentNode): Element[] =>
+      [...root.querySelectorAll('*')].flatMap((el) =>
+        el.shadowRoot ? [el, ...within(el.shadowRoot)] : [el],
+      );
+    for (const el of within(document.body)) {
       const text = [...el.childNodes].some((n) => n.nodeType === 3 && n.textContent!.trim());
       if (!text) continue;
       const style = getComputedStyle(el);
@@ -148,6 +154,38 @@ test('curves-lab.html from disk, offline: every scene, the lab in 3D and paper, 
   await page.waitForSelector('html[data-ready="true"]');
   await expect(page.locator('.space-view')).toHaveCount(1);
   expect((await readNumbers(page, 'G'))[2]).toEqual([5, 4, 4]);
+  expect(refused).toEqual([]);
+});
+
+test('embed.html from disk, offline: every scene, the lab in 3D and practice, typeset in its own faces', async ({
+  page,
+  context,
+}) => {
+  test.setTimeout(120_000);
+  const refused = await refuseNetwork(context);
+  const file = pathToFileURL(join(DIST, 'embed.html')).href;
+  const states = [
+    ...SCENE_ORDER.map((id) => `scene=${id}`),
+    'scene=lab&basis=bezier&parts=curve plot matrices table controls',
+    'scene=lab&dim=3&basis=bezier&g=0,0,0;1,3,2;5,4,4;6,1,1&t=0.3',
+    'scene=practice&kind=basis-matrix&seed=3',
+    'scene=bezier&theme=dark&projector=1',
+  ];
+  for (const state of states) {
+    await page.goto(`${file}?${state}`);
+    await page.waitForSelector('html[data-ready="true"]');
+    const typeset = await page.locator('curves-figure .katex').count();
+    expect(typeset, `${state}: typeset`).toBeGreaterThan(0);
+    expect(await missingKatexFaces(page), `${state}: faces`).toEqual([]);
+  }
+  // The faces came inlined in the script: a KaTeX_Main face loaded with no request at all. And
+  // only the faces the app's TeX can select came: not one of the families left out.
+  expect(await katexMainLoaded(page)).toBe(true);
+  const families = await page.evaluate(() => [
+    ...new Set([...document.fonts].map((f) => f.family.replace(/["']/g, ''))),
+  ]);
+  expect(families.filter((f) => UNUSED_KATEX_FAMILIES.includes(f))).toEqual([]);
+  expect(families).toEqual(expect.arrayContaining(['KaTeX_Main', 'KaTeX_Math', 'KaTeX_Size1']));
   expect(refused).toEqual([]);
 });
 

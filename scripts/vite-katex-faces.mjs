@@ -2,8 +2,9 @@
  * The single file inlines every KaTeX face it keeps as a base64 data URL (≈ 260 kB of its
  * 510 kB gzip), whether a page ever uses it or not. Five of KaTeX's families are chosen only by
  * font commands the app never writes (\mathcal, \mathfrak, \mathscr, \mathsf / \textsf,
- * \mathtt / \texttt): their @font-face rules are dropped from KaTeX's stylesheet in the builds
- * that inline fonts, so their files are not inlined. tests/build/katexFaces.test.ts proves
+ * \mathtt / \texttt): their @font-face rules are dropped from KaTeX's stylesheet in the single
+ * file, so their files are not inlined; the embeds leave their files out of the faces they
+ * register (src/embed/fonts.ts, which spells the list again). tests/build/katexFaces.test.ts proves
  * that no TeX the app's sources can write selects one of them; should a source ever write such
  * a command, that test names it, and the family comes off this list.
  *
@@ -28,7 +29,7 @@ export function dropFontFaces(css, families = UNUSED_KATEX_FAMILIES) {
   });
 }
 
-/** @returns {import('vite').Plugin} the builds that inline KaTeX's fonts (single file, iframe). */
+/** @returns {import('vite').Plugin} for the single file, which inlines KaTeX's stylesheet's fonts. */
 export function katexUsedFacesOnly() {
   return {
     name: 'curves-lab:katex-used-faces-only',

@@ -9,15 +9,26 @@
 import katexCss from 'katex/dist/katex.min.css?raw';
 import { fontFaceRules } from './shadowCss';
 
-const FONT_URLS = import.meta.glob<string>('/node_modules/katex/dist/fonts/*.woff2', {
-  query: '?url',
-  import: 'default',
-  eager: true,
-});
+/**
+ * Every woff2 face but those of the five families no TeX of the app can select
+ * (scripts/vite-katex-faces.mjs; a glob takes no variable, so the list is spelled again here, and
+ * tests/build/katexFaces.test.ts checks the two agree). The iframe build inlines each file found
+ * here, used or not: the five families were 126 kB of its script (95 kB gzip).
+ */
+const FONT_URLS = import.meta.glob<string>(
+  [
+    '/node_modules/katex/dist/fonts/*.woff2',
+    '!**/KaTeX_{Caligraphic,Fraktur,SansSerif,Script,Typewriter}-*',
+  ],
+  { query: '?url', import: 'default', eager: true },
+);
 
 const byFile = new Map<string, string>(
   Object.entries(FONT_URLS).map(([path, url]) => [path.slice(path.lastIndexOf('/') + 1), url]),
 );
+
+/** The woff2 files a figure can load (`KaTeX_Main-Regular.woff2`, …). */
+export const embedFontFiles = (): string[] => [...byFile.keys()].sort();
 
 /**
  * The faces every figure's matrices and legends use (upright and bold roman,

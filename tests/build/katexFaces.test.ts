@@ -13,6 +13,7 @@ import { join } from 'node:path';
 import katex from 'katex';
 import { describe, expect, it } from 'vitest';
 import { UNUSED_KATEX_FAMILIES, dropFontFaces } from '../../scripts/vite-katex-faces.mjs';
+import { embedFontFiles } from '../../src/embed/fonts';
 
 const KATEX_CSS = readFileSync('node_modules/katex/dist/katex.min.css', 'utf8');
 
@@ -135,5 +136,18 @@ describe('the KaTeX families the single file leaves out', () => {
     // The rest of the stylesheet, every class rule, as it was.
     const rules = (css: string) => css.replace(/@font-face\{[^}]*\}/g, '');
     expect(rules(dropFontFaces(KATEX_CSS))).toBe(rules(KATEX_CSS));
+  });
+});
+
+describe('the embed’s KaTeX faces (src/embed/fonts.ts)', () => {
+  it('are every woff2 of KaTeX but those of the families the single file leaves out', () => {
+    const all = readdirSync('node_modules/katex/dist/fonts').filter((f) => f.endsWith('.woff2'));
+    const family = (file: string) => file.slice(0, file.indexOf('-'));
+    expect(all).toHaveLength(20);
+    expect(embedFontFiles()).toEqual(
+      all.filter((f) => !UNUSED_KATEX_FAMILIES.includes(family(f))).sort(),
+    );
+    // Kept: Main (4 faces), Math (2), AMS and Size1–4.
+    expect(embedFontFiles()).toHaveLength(11);
   });
 });
