@@ -19,6 +19,7 @@ import { createStore } from './store';
 import type { StoreHistoryOptions } from './undo';
 import { storeHistory } from './undo';
 import type { UndoHistory } from './undoHistory';
+import type { Prose } from './texText';
 import type { Parsed } from './urlState';
 
 /** What the page that shows a scene (the app, an embedded figure) gives it. */
@@ -69,8 +70,11 @@ export interface SceneDefinition {
 
 /** What a scene file says about itself. `S` is its state; `T` the slice undo tracks. */
 export interface SceneSpec<S, T = unknown> {
-  /** Sentences (with `$…$` math) saying what to notice. Without them the scene has no head (the lab). */
-  readonly intro?: readonly string[];
+  /**
+   * Sentences (with `$…$` math) saying what to notice; how to drag or click, for the screen alone
+   * (kit/texText.ts onScreen). Without them the scene has no head (the lab).
+   */
+  readonly intro?: readonly Prose[];
   /** The slide's slips, corrected (ERRATA.md). */
   readonly notes?: readonly SlideNote[];
   /** "Practise this": the practice scene's exercises on this scene's idea, beside the title. */

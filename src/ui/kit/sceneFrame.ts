@@ -5,6 +5,7 @@
  */
 import { h } from './dom';
 import { appendTexText, texParagraph } from './texText';
+import type { Prose } from './texText';
 import { createHistoryControls, watchGestures } from './undo';
 import type { UndoHistory } from './undoHistory';
 
@@ -22,8 +23,8 @@ export interface PracticeLink {
 
 export interface SceneFrameOptions {
   readonly title: string;
-  /** Sentences (with `$…$` math) saying what to notice. */
-  readonly intro: readonly string[];
+  /** Sentences (with `$…$` math) saying what to notice; how to drag or click, for the screen alone. */
+  readonly intro: readonly Prose[];
   readonly notes?: readonly SlideNote[];
   /** A reset button's action; omitted when the scene has nothing to reset. */
   readonly onReset?: () => void;

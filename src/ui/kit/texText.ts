@@ -30,7 +30,36 @@ export function appendTexText(el: HTMLElement, text: string): HTMLElement {
   return el;
 }
 
+/**
+ * Words for the screen alone — how to drag, click or press — and what paper says in their
+ * place ('' for nothing): paper (shell/print/sceneSheet.ts paperCopy) prints `paper` instead.
+ */
+export interface ScreenWords {
+  readonly screen: string;
+  readonly paper: string;
+}
+
+export const onScreen = (screen: string, paper = ''): ScreenWords => ({ screen, paper });
+
+/** Prose with inline math, in pieces where some words are for the screen alone. */
+export type Prose = string | readonly (string | ScreenWords)[];
+
+/** `words.screen` with inline math, marked with what paper says instead. */
+export function screenWords(words: ScreenWords): HTMLSpanElement {
+  const span = h('span', { 'data-paper-words': words.paper });
+  return appendTexText(span, words.screen) as HTMLSpanElement;
+}
+
+/** Appends `prose` to `el`: its text with inline math, its screen words marked for paper. */
+export function appendProse(el: HTMLElement, prose: Prose): HTMLElement {
+  if (typeof prose === 'string') return appendTexText(el, prose);
+  for (const piece of prose)
+    if (typeof piece === 'string') appendTexText(el, piece);
+    else el.append(screenWords(piece));
+  return el;
+}
+
 /** A paragraph of prose with inline math. */
-export function texParagraph(text: string, cls?: string): HTMLParagraphElement {
-  return appendTexText(h('p', { class: cls }), text) as HTMLParagraphElement;
+export function texParagraph(text: Prose, cls?: string): HTMLParagraphElement {
+  return appendProse(h('p', { class: cls }), text) as HTMLParagraphElement;
 }

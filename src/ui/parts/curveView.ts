@@ -13,6 +13,8 @@ import type { Pen } from '../../render/pen';
 import type { CurveFigureState } from './curveState';
 import { derive, handlesOf, moveHandle } from './curveState';
 import { Disposer, h } from '../kit/dom';
+import { appendProse } from '../kit/texText';
+import type { Prose } from '../kit/texText';
 import type { PlaneHandle } from './plane';
 import { createPlane } from './plane';
 import type { FigureTheme } from '../kit/figureTheme';
@@ -33,7 +35,7 @@ export interface CurveViewOptions {
   /** World points, beyond the curve and its handles, that fitting must keep in view. */
   readonly fitPoints?: (s: CurveFigureState) => readonly Vec2[];
   /** The legend under the picture; default: the basis's own; `null` for none. */
-  readonly legend?: ((s: CurveFigureState) => string) | null;
+  readonly legend?: ((s: CurveFigureState) => Prose) | null;
   /** Draw the moving point Q(t) (default true; a curve to match has no t to show). */
   readonly movingPoint?: boolean;
 }
@@ -113,7 +115,7 @@ function curveHandles(s: CurveFigureState, th: Theme): PlaneHandle[] {
 }
 
 /** The legend under the picture: the figure's own (none for `null`), else the basis's. */
-function legendText(s: CurveFigureState, own: CurveViewOptions['legend']): string {
+function legendText(s: CurveFigureState, own: CurveViewOptions['legend']): Prose {
   if (own !== undefined) return own?.(s) ?? '';
   const velocity = ' Dashed purple arrow: the velocity Q′(t), drawn at a third of its length.';
   return LEGENDS[s.basis] + (s.showVelocity ? velocity : '');
@@ -164,7 +166,12 @@ export function createCurveView<S extends CurveFigureState>(
   const element = h('figure', { class: 'part curve-view' }, plane.element, legend, plane.live);
 
   function updateLegend(s: CurveFigureState): void {
-    legend.textContent = legendText(s, options.legend);
+    const text = legendText(s, options.legend);
+    if (typeof text === 'string') legend.textContent = text;
+    else {
+      legend.replaceChildren();
+      appendProse(legend, text);
+    }
     legend.hidden = options.legend === null;
   }
   updateLegend(store.get());

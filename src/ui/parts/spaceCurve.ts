@@ -17,6 +17,8 @@ import type { SpaceCurveState } from './spaceCurveState';
 import { deriveSpaceCurve, moveSpaceHandle, spaceCurveAt, spaceHandlesOf } from './spaceCurveState';
 import type { SpaceHandle, SpaceView } from './spaceView';
 import { createSpaceView, fmtPoint3 } from './spaceView';
+import { appendProse, onScreen } from '../kit/texText';
+import type { Prose } from '../kit/texText';
 
 /** How a state holds its curve in space: the lab keeps G's z column beside the plane's G. */
 export interface SpaceCurveLens<S> {
@@ -97,8 +99,13 @@ export function spaceCurveFitPoints(s: SpaceCurveState): Vec3[] {
   return pts;
 }
 
-const SPACE_CURVE_LEGEND =
-  'Drag a point to move it across the view; Shift-drag (or “Drag: height”) moves it up and down. Dashed lines drop each point to the ground z = 0; the grey line is the curve’s shadow there. Drag the background to turn the view.';
+const SPACE_CURVE_LEGEND: Prose = [
+  onScreen(
+    'Drag a point to move it across the view; Shift-drag (or “Drag: height”) moves it up and down. ',
+  ),
+  'Dashed lines drop each point to the ground z = 0; the grey line is the curve’s shadow there.',
+  onScreen(' Drag the background to turn the view.'),
+];
 
 export function createSpaceCurveView<S extends SpaceCurveState>(
   store: Store<S>,
@@ -155,7 +162,7 @@ export function createSpaceCurveView<S>(
     },
     describe: () => describeSpaceCurve(curve()),
   });
-  const legend = h('p', { class: 'curve-legend', text: SPACE_CURVE_LEGEND });
+  const legend = appendProse(h('p', { class: 'curve-legend' }), SPACE_CURVE_LEGEND);
   const element = h('figure', { class: 'part space-curve-view' }, view.element, legend, view.live);
   disposer.add(
     store.subscribe((s, prev) => {

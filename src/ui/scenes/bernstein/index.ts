@@ -29,7 +29,7 @@ import type { SceneKit } from '../../kit/scene';
 import { defineScene } from '../../kit/scene';
 import type { Store } from '../../kit/store';
 import { createParameterControl } from '../../parts/tControl';
-import { texParagraph } from '../../kit/texText';
+import { onScreen, screenWords, texParagraph } from '../../kit/texText';
 
 export const scene = defineScene({
   intro: [
@@ -280,10 +280,11 @@ function createValuesTable(
     'section',
     { class: 'part bern-values' },
     title,
-    h('p', {
-      class: 'bern-hint',
-      text: 'Pick a function to see its mirror pair; hover to preview.',
-    }),
+    h(
+      'p',
+      { class: 'bern-hint' },
+      screenWords(onScreen('Pick a function to see its mirror pair; hover to preview.')),
+    ),
     table,
     lectureNote,
   );

@@ -29,10 +29,14 @@ import { createFigureView } from '../../parts/figureView';
 import { foldPanel, roomForEverything } from '../../parts/foldPanel';
 import type { BezierState } from './options';
 import { bezierParams, defaultBezierState, parseBezierParams } from './options';
+import { onScreen } from '../../kit/texText';
 
 export const scene = defineScene({
   intro: [
-    'Four control points set a Bezier curve: it starts at $P_1$, ends at $P_4$, and the inner points $P_2$, $P_3$ set the end tangents indirectly, $R_1 = 3(P_2 - P_1)$ and $R_4 = 3(P_4 - P_3)$. Drag a point and watch the arrows and the numbers.',
+    [
+      'Four control points set a Bezier curve: it starts at $P_1$, ends at $P_4$, and the inner points $P_2$, $P_3$ set the end tangents indirectly, $R_1 = 3(P_2 - P_1)$ and $R_4 = 3(P_4 - P_3)$.',
+      onScreen(' Drag a point and watch the arrows and the numbers.'),
+    ],
   ],
   notes: [
     {

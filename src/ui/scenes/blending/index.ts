@@ -9,7 +9,7 @@ import { createBlendingPlot } from '../../parts/blendingPlot';
 import { h } from '../../kit/dom';
 import { defineScene } from '../../kit/scene';
 import { createTControl } from '../../parts/tControl';
-import { appendTexText } from '../../kit/texText';
+import { appendTexText, onScreen } from '../../kit/texText';
 import { createFigureView } from '../../parts/figureView';
 import { figureStore } from './linkedStores';
 import type { BlendingState } from './state';
@@ -19,7 +19,11 @@ import { drawTipToTail, tipToTailPoints } from './tipToTail';
 
 export const scene = defineScene({
   intro: [
-    'Each blending function weighs one row of the geometry vector: $Q(t) = B(t)\\,G = B_1 G_1 + B_2 G_2 + B_3 G_3 + B_4 G_4$. The arrows add the weighted rows tip to tail, from the origin $O$ to the point on the curve — for one curve, in Hermite terms on the left and Bezier terms on the right. Move $t$ or drag a point: both sums reach the same $Q(t)$, with different weights.',
+    [
+      'Each blending function weighs one row of the geometry vector: $Q(t) = B(t)\\,G = B_1 G_1 + B_2 G_2 + B_3 G_3 + B_4 G_4$. The arrows add the weighted rows tip to tail, from the origin $O$ to the point on the curve — for one curve, in Hermite terms on the left and Bezier terms on the right.',
+      onScreen(' Move $t$ or drag a point: both', ' For every $t$ and every point, both'),
+      ' sums reach the same $Q(t)$, with different weights.',
+    ],
     'The Bernstein weights are never negative and sum to 1 — a convex combination, hence the convex hull property. The Hermite weights of $P_1$ and $P_4$ sum to 1, but the tangents are weighted freely: $R_4$’s weight $t^3 - t^2$ is negative all along the segment.',
   ],
   practice: [{ kind: 'hermite-weights', label: 'the weights at t' }],

@@ -42,7 +42,7 @@ import { h } from '../../kit/dom';
 import { defineScene } from '../../kit/scene';
 import type { Store } from '../../kit/store';
 import { MAX_MAGNITUDE } from '../../kit/numberInput';
-import { appendTexText, texParagraph } from '../../kit/texText';
+import { appendProse, appendTexText, onScreen, texParagraph } from '../../kit/texText';
 
 /** How long the URL waits after a change: a drag writes it once it settles, not every frame. */
 const URL_DELAY_MS = 200;
@@ -71,7 +71,14 @@ function describeChainStep(
 export const scene = defineScene({
   intro: [
     'A long curve is made of cubic segments, and how smoothly they meet is a choice. $C^0$: the points coincide. $G^1$: the velocities also share a direction. $C^1$: the points and the velocities coincide.',
-    'Pick a level and drag any point: the level holds as you move, and the plots show every jump left at the joint. Play rides the path at constant $dt$ — feel the speed change.',
+    [
+      onScreen(
+        'Pick a level and drag any point: the level holds as you move, and the',
+        'The level chosen holds at every joint, and the',
+      ),
+      ' plots show every jump left at the joint.',
+      onScreen(' Play rides the path at constant $dt$ — feel the speed change.'),
+    ],
   ],
   practice: [{ kind: 'continuity', label: 'continuity at a joint' }],
   parse: parseChainParams,
@@ -217,7 +224,7 @@ function chainSync(parts: ChainParts): (s: ChainState) => void {
       const sentences = heldSentences(s.level, s.basis, j, n);
       held.replaceChildren(texParagraph(sentences.held, 'held-sentence'));
       figure.rule.replaceChildren();
-      appendTexText(figure.rule, sentences.rule);
+      appendProse(figure.rule, sentences.rule);
     }
     if (s.level !== shown.level) {
       parts.level.show(s.level);

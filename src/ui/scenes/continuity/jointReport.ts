@@ -13,7 +13,8 @@ import {
 } from '../../../math';
 import { enforcedEndRows } from '../../../math/segmentChain';
 import { h } from '../../kit/dom';
-import { appendTexText } from '../../kit/texText';
+import { appendTexText, onScreen } from '../../kit/texText';
+import type { Prose, ScreenWords } from '../../kit/texText';
 import type { ChainBasis, LevelChoice } from './chainState';
 import { rowLabel } from './chainState';
 
@@ -38,7 +39,7 @@ export function heldSentences(
   basis: ChainBasis,
   j: number,
   n = 2,
-): { held: string; rule: string } {
+): { held: string; rule: Prose } {
   const a = (row: number): string => tex(rowLabel(basis, j, row));
   const b = (row: number): string => tex(rowLabel(basis, j + 1, row));
   const first = `segment ${j + 1}`;
@@ -46,7 +47,12 @@ export function heldSentences(
   if (level === 'none') {
     return {
       held: `Nothing is held: each segment is its own cubic, so ${second} need not even start where ${first} ends.`,
-      rule: 'Pick a level and watch the segments snap together.',
+      rule: [
+        onScreen(
+          'Pick a level and watch the segments snap together.',
+          'With a level chosen, the segments snap together.',
+        ),
+      ],
     };
   }
   const bez = basis === 'bezier';
@@ -74,17 +80,29 @@ export function heldSentences(
     return `${list} ${shown.length === 1 ? 'moves' : 'move'}`;
   };
   const neighbours = bez ? `$${a3}$ and $${b2}$` : `the tangents $${a3}$ and $${b2}$`;
-  const carries = `The joint $${a4} = ${b1}$ is one handle: dragging it carries ${neighbours} along.`;
-  const rule =
+  const carries = onScreen(
+    `The joint $${a4} = ${b1}$ is one handle: dragging it carries ${neighbours} along.`,
+    `The joint $${a4} = ${b1}$ is one handle: ${neighbours} move with it.`,
+  );
+  const rule: (string | ScreenWords)[] =
     level === 'C0'
-      ? `${carries} Every other point moves on its own.`
-      : `Drag a point and its segment keeps the shape you give it; across the joint only ${names(enforcedRows(level, basis), j + 1, 0)} to keep ${level} (or ${names(enforcedEndRows(level, basis), j, bez ? 3 : 1)}, when you drag ${second}). ${carries}`;
+      ? [carries, ' Every other point moves on its own.']
+      : [
+          onScreen(
+            'Drag a point and its segment keeps the shape you give it',
+            'Each segment keeps the shape its points are given',
+          ),
+          `; across the joint only ${names(enforcedRows(level, basis), j + 1, 0)} to keep ${level} (or ${names(enforcedEndRows(level, basis), j, bez ? 3 : 1)}, `,
+          onScreen(`when you drag ${second}`, `when a point of ${second} moves`),
+          '). ',
+          carries,
+        ];
   // Bezier C2: P5, P6, P7 follow the neighbour, so only P8 is the segment's own.
   const ripple =
     level === 'C2' && n > 2
       ? ` With $C^2$ a segment keeps one point of its own (here $${tex(rowLabel(basis, j + 1, bez ? 3 : 1))}$): a change runs down the whole chain and grows about 3.7 times at every joint — one reason long $C^2$ curves are built as B-splines.`
       : '';
-  return { held: held[level], rule: rule + ripple };
+  return { held: held[level], rule: [...rule, ripple] };
 }
 
 /** "Joint 1: C0, G1 hold; C1, G2, C2 fail." for the live region. */

@@ -14,6 +14,7 @@ import type { FigureTheme } from '../../kit/figureTheme';
 import type { Store } from '../../kit/store';
 import type { CubicState } from './state';
 import { CHAIN, ROW_NAMES, chainTips, moveTip, weightedTips } from './state';
+import { onScreen, screenWords } from '../../kit/texText';
 
 export interface CubicFigure {
   readonly element: HTMLElement;
@@ -104,10 +105,13 @@ export function createCubicFigure(store: Store<CubicState>, theme: FigureTheme):
     describe: () => describeCubic(store.get()),
   });
 
-  const legend = h('p', {
-    class: 'curve-legend',
-    text: 'Tip to tail: d = Q(0), then the rows c, b and a, ending at Q(1) = a + b + c + d; drag a tip to change that row alone. Solid arrows: d + t·c + t²·b + t³·a, ending at Q(t). Dashed purple: the velocity Q′(t) = T′(t)·C, at a third of its length.',
-  });
+  const legend = h(
+    'p',
+    { class: 'curve-legend' },
+    'Tip to tail: d = Q(0), then the rows c, b and a, ending at Q(1) = a + b + c + d',
+    screenWords(onScreen('; drag a tip to change that row alone')),
+    '. Solid arrows: d + t·c + t²·b + t³·a, ending at Q(t). Dashed purple: the velocity Q′(t) = T′(t)·C, at a third of its length.',
+  );
   const element = h(
     'figure',
     { class: 'part curve-view cubic-curve' },

@@ -14,11 +14,15 @@ import { cubicParams, defaultCubicState, parseCubicParams } from './state';
 import { h } from '../../kit/dom';
 import { defineScene } from '../../kit/scene';
 import { createTControl } from '../../parts/tControl';
+import { onScreen } from '../../kit/texText';
 
 export const scene = defineScene({
   intro: [
     'Each coordinate is a cubic, $x(t) = a_x t^3 + b_x t^2 + c_x t + d_x$; with the coefficients as the rows of $\\mathbf{C}$, the curve is $\\mathbf{Q}(t) = \\mathbf{T}\\,\\mathbf{C}$.',
-    "Its velocity is $\\mathbf{Q}'(t) = [3t^2\\;2t\\;1\\;0]\\,\\mathbf{C}$: at $t = 0$ that is the row $c$, just as $Q(0)$ is $d$. Drag a row's tip or type a number.",
+    [
+      "Its velocity is $\\mathbf{Q}'(t) = [3t^2\\;2t\\;1\\;0]\\,\\mathbf{C}$: at $t = 0$ that is the row $c$, just as $Q(0)$ is $d$.",
+      onScreen(" Drag a row's tip or type a number."),
+    ],
   ],
   practice: [{ kind: 'power-basis', label: 'Q(t) and Q′(t) from C' }],
   parse: parseCubicParams,

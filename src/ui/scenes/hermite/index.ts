@@ -11,11 +11,18 @@ import { defineScene } from '../../kit/scene';
 import { createTControl } from '../../parts/tControl';
 import { curveParams } from '../../kit/urlState';
 import { curveSceneRules, parseCurveScene, stateCheckbox } from '../../parts/curveScene';
+import { onScreen } from '../../kit/texText';
 
 export const scene = defineScene<CurveFigureState>({
   intro: [
     'A Hermite segment is fixed by its endpoints $P_1, P_4$ and the tangent vectors $R_1, R_4$ there: $\\mathbf{Q}(t) = \\mathbf{T}\\cdot\\mathbf{M}_h\\cdot\\mathbf{G}_h$.',
-    'Drag a tangent handle and watch one row of $\\mathbf{G}_h$ change — and with it all of $\\mathbf{C} = \\mathbf{M}_h\\mathbf{G}_h$. The weight of $R_1$ and $R_4$ is small and can go negative: tangents pull, they are not visited.',
+    [
+      onScreen(
+        'Drag a tangent handle and watch one row of $\\mathbf{G}_h$ change',
+        'A tangent handle is one row of $\\mathbf{G}_h$: moving it changes that row',
+      ),
+      ' — and with it all of $\\mathbf{C} = \\mathbf{M}_h\\mathbf{G}_h$. The weight of $R_1$ and $R_4$ is small and can go negative: tangents pull, they are not visited.',
+    ],
   ],
   notes: [
     {

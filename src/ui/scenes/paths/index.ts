@@ -11,11 +11,15 @@ import { defineScene } from '../../kit/scene';
 import { buildPaths } from './pathsScene';
 import type { PathsState } from './pathState';
 import { PATHS_HISTORY, defaultPathsState, parsePathsParams, pathsParams } from './pathState';
+import { onScreen } from '../../kit/texText';
 
 export const scene = defineScene<PathsState, PathsState['joints']>({
   intro: [
     'A camera or an object flying through a scene follows a path of cubic segments in space, $\\mathbf{Q}(t) = [x(t)\\ y(t)\\ z(t)]$, joined $C^1$. Two darts ride this one in the same 12 seconds: the orange one steps $t$ evenly (constant $dt$), the green one steps the distance along the path evenly (constant speed).',
-    "Equal steps of $t$ are not equal steps along the curve: where the control points lie far apart the orange dart races, where they bunch it crawls — the speed $|\\mathbf{Q}'(t)|$ changes. Drag the joints and handles and watch both.",
+    [
+      "Equal steps of $t$ are not equal steps along the curve: where the control points lie far apart the orange dart races, where they bunch it crawls — the speed $|\\mathbf{Q}'(t)|$ changes.",
+      onScreen(' Drag the joints and handles and watch both.'),
+    ],
   ],
   parse: parsePathsParams,
   // Reset puts the path back; the three views stay as they are.

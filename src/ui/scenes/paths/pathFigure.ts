@@ -19,6 +19,7 @@ import { handleLabel, handlePosition, handleRole, moveHandle, pathOf } from './p
 import type { Glyph } from './ride';
 import { RIDE_MODES, RIDE_NAMES, equalSteps, glyphAt } from './ride';
 import { rideColor } from './speedPanel';
+import { onScreen, screenWords } from '../../kit/texText';
 
 /** Beads per ride: one every half second of a 12-second loop. */
 const BEADS = 24;
@@ -172,7 +173,10 @@ function pathLegend(): HTMLElement {
     h('span', { class: 'paths-key dt', text: 'Rings and the orange dart: constant dt' }),
     '; ',
     h('span', { class: 'paths-key speed', text: 'dots and the green dart: constant speed' }),
-    ', each at 24 equal steps of time. Shift-drag moves a point up and down; drag the background to turn the view.',
+    ', each at 24 equal steps of time.',
+    screenWords(
+      onScreen(' Shift-drag moves a point up and down; drag the background to turn the view.'),
+    ),
   );
   return legend;
 }

@@ -8,7 +8,7 @@ import { h } from '../../kit/dom';
 import type { SceneBuilt, SceneKit } from '../../kit/scene';
 import { bindSliderKeys } from '../../kit/sliderKeys';
 import type { Store } from '../../kit/store';
-import { texParagraph } from '../../kit/texText';
+import { onScreen, texParagraph } from '../../kit/texText';
 import { createPlayer } from '../../parts/player';
 import { createFramePanel } from './framePanel';
 import { createPathFigure } from './pathFigure';
@@ -86,9 +86,13 @@ function c1Panel(): HTMLElement {
     'section',
     { class: 'part paths-why' },
     h('h2', { class: 'part-title', text: 'C1 at every joint' }),
-    texParagraph(
-      'Number the control points along the loop as the lecture does: $P_1 \\dots P_4$, then $P_4 \\dots P_7$, …. Each joint keeps its two handles mirrored through it, $P_5 = 2P_4 - P_3$, so the velocities meet: $3(P_4 - P_3) = 3(P_5 - P_4)$. Drag a joint and its handles come along; drag a handle and its mirror follows.',
-    ),
+    texParagraph([
+      'Number the control points along the loop as the lecture does: $P_1 \\dots P_4$, then $P_4 \\dots P_7$, …. Each joint keeps its two handles mirrored through it, $P_5 = 2P_4 - P_3$, so the velocities meet: $3(P_4 - P_3) = 3(P_5 - P_4)$.',
+      onScreen(
+        ' Drag a joint and its handles come along; drag a handle and its mirror follows.',
+        ' A joint carries its handles along; a handle, its mirror.',
+      ),
+    ]),
   );
 }
 

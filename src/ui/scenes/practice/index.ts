@@ -10,6 +10,7 @@ import './practice.css';
 import type { PracticeLocation } from '../../../practice';
 import { practiceParams, readPracticeLocation } from '../../../practice';
 import { defineScene } from '../../kit/scene';
+import { onScreen } from '../../kit/texText';
 import { buildPractice } from './build';
 
 /** The URL's parameters of a location, without `scene` (the app adds it). */
@@ -21,7 +22,13 @@ function ownParams(location: PracticeLocation): Record<string, string> {
 
 export const scene = defineScene<PracticeLocation>({
   intro: [
-    'Compute it by hand, type your answer and check it: integers, fractions ($3/8$) and decimals ($0.375$) are read exactly. Each exercise comes from its seed, so the same link shows the same numbers on every screen.',
+    [
+      onScreen(
+        'Compute it by hand, type your answer and check it: integers, fractions ($3/8$) and decimals ($0.375$) are read exactly.',
+        'Compute it by hand and write your answer down: integers, fractions ($3/8$) or decimals ($0.375$).',
+      ),
+      ' Each exercise comes from its seed, so the same link shows the same numbers on every screen.',
+    ],
   ],
   parse(params) {
     const { location, messages } = readPracticeLocation(params);

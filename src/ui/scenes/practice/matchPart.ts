@@ -19,7 +19,7 @@ import type { Store } from '../../kit/store';
 import { createStore } from '../../kit/store';
 import { createHistoryControls, storeHistory, watchGestures } from '../../kit/undo';
 import type { UndoHistory } from '../../kit/undoHistory';
-import { appendTexText } from '../../kit/texText';
+import { appendTexText, onScreen } from '../../kit/texText';
 import type { CurveFigureState } from '../../parts/curveState';
 import { CURVE_HISTORY } from '../../parts/curveState';
 import type { CurveView } from '../../parts/curveView';
@@ -74,8 +74,10 @@ function matchFigure(
       return pts;
     },
     movingPoint: false,
-    legend: () =>
-      `The wide faint band is the target; the thin solid line is your ${name} curve. Drag its handles (or focus one and use the arrow keys) until it covers the band.`,
+    legend: () => [
+      `The wide faint band is the target; the thin solid line is your ${name} curve.`,
+      onScreen(' Drag its handles (or focus one and use the arrow keys) until it covers the band.'),
+    ],
   });
 }
 

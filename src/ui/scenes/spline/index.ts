@@ -9,7 +9,7 @@ import { naturalSpline } from '../../../math';
 import { h } from '../../kit/dom';
 import type { SceneKit } from '../../kit/scene';
 import { defineScene } from '../../kit/scene';
-import { texParagraph } from '../../kit/texText';
+import { onScreen, screenWords, texParagraph } from '../../kit/texText';
 import type { Plane } from '../../parts/plane';
 import { createBench } from './bench';
 import { createDuckTable } from './duckTable';
@@ -31,7 +31,13 @@ export const scene = defineScene({
   intro: [
     'Before computers, a loftsman bent a thin strip of wood through lead weights called “ducks”, and it took a smooth shape, usually with second-order continuity.',
     "Here the strip is the natural cubic spline: one cubic between neighbouring ducks, equal position, velocity $Q'$ and acceleration $Q''$ where two pieces meet (C2), and $Q'' = 0$ at the free ends.",
-    'Drag a duck (or Tab to one and use the arrow keys): the two sides of the readout stay equal.',
+    [
+      onScreen(
+        'Drag a duck (or Tab to one and use the arrow keys): the',
+        'Wherever the ducks are, the',
+      ),
+      ' two sides of the readout stay equal.',
+    ],
   ],
   parse: parseSplineParams,
   defaults: defaultSplineState,
@@ -159,7 +165,9 @@ function duckButtons(
 
 function showLegend(legend: HTMLElement, s: SplineState): void {
   legend.replaceChildren(
-    'Brown strip: the natural cubic spline. Grey weights: the ducks — drag one by its blue point. Orange ring: the duck the readout describes; purple arrow: the strip’s velocity Q′ there, at a third of its length.',
+    'Brown strip: the natural cubic spline. Grey weights: the ducks',
+    screenWords(onScreen(' — drag one by its blue point')),
+    '. Orange ring: the duck the readout describes; purple arrow: the strip’s velocity Q′ there, at a third of its length.',
     ...(s.comb
       ? [
           ' ',

@@ -4,7 +4,7 @@
  */
 import { h } from '../../kit/dom';
 import { defineScene } from '../../kit/scene';
-import { appendTexText } from '../../kit/texText';
+import { appendTexText, onScreen } from '../../kit/texText';
 
 /** The lecture's summary points, in its words, and where each lives in the app. */
 const POINTS: readonly (readonly [string, string])[] = [
@@ -76,7 +76,13 @@ function questionList(): HTMLElement {
 
 export const scene = defineScene({
   intro: [
-    'What this lecture covered, each point one click from the scene that shows it. Then check yourself: answer each question before you reveal ours.',
+    [
+      'What this lecture covered, each point ',
+      onScreen('one click from', 'with'),
+      ' the scene that shows it. Then check yourself: answer each question before you ',
+      onScreen('reveal ours', 'read ours at the end'),
+      '.',
+    ],
   ],
   // The summary keeps no state: its URL names the scene and nothing else.
   parse: () => ({ value: null, messages: [] }),

@@ -84,11 +84,12 @@ function choiceBlank(part: ChoicePart): HTMLElement {
   );
 }
 
+/** A match is answered by hand on a live curve: paper says where, in place of its prompt (a drag). */
 function matchBlank(part: MatchPart): HTMLElement {
   void part;
   return h('p', {
     class: 'paper-text paper-screen-only-task',
-    text: 'This one is answered by dragging the handles of a curve onto a target: open the sheet’s page on screen (the code at the foot of the page) and try it there.',
+    text: 'This one is answered on screen, by bringing the handles of a curve onto a target: open the sheet’s page (the code at the foot of the page) and try it there.',
   });
 }
 
@@ -96,7 +97,7 @@ function partBlock(exercise: Exercise, part: Part): Block {
   const element = h('div', { class: 'paper-part' });
   const gate = gateText(exercise, part);
   if (gate) element.append(h('p', { class: 'paper-gate', text: gate }));
-  element.append(prose(part.prompt, 'paper-part-prompt'));
+  if (part.kind !== 'match') element.append(prose(part.prompt, 'paper-part-prompt'));
   element.append(
     part.kind === 'grid'
       ? gridBlank(part)

@@ -14,6 +14,7 @@ import { h } from '../../kit/dom';
 import { figureParts, texEquations } from '../../kit/exportSources';
 import type { PlacedPart } from '../../kit/exportSources';
 import { renderTex } from '../../kit/katexView';
+import { appendTexText } from '../../kit/texText';
 import { drawOnPaper, theme } from '../../kit/settings';
 import { controlReadings } from './controlReadings';
 import type { Block } from './paperPages';
@@ -58,13 +59,16 @@ function valueText(el: Element): string | undefined {
 }
 
 /**
- * A figure's own controls that say on paper, in words, what they show (the 3D view's bar:
- * "Perspective view"), rather than print as controls; an empty word prints nothing.
+ * What says something else on paper: a figure's own controls, in words, what they show (the 3D
+ * view's bar: "Perspective view"), rather than print as controls; and words in a sentence for
+ * the screen alone, how to drag, click or press (kit/texText.ts screenWords), as paper says it
+ * (with `$…$` math). An empty word prints nothing.
  */
 export const PAPER_WORDS = '[data-paper-words]';
 
 function paperWords(el: Element): HTMLElement {
   const words = (el as HTMLElement).dataset.paperWords ?? '';
+  if (el.tagName === 'SPAN') return appendTexText(h('span'), words);
   return h('p', { class: 'paper-view-words', text: words });
 }
 
