@@ -2,6 +2,7 @@
 import type { Camera } from './camera';
 import { gridStep, screenToWorld, worldToScreen } from './camera';
 import type { Box } from './labelPlacement';
+import { overlaps } from './labelPlacement';
 import type { Pen } from './pen';
 import type { Theme } from './palette';
 
@@ -97,30 +98,36 @@ function axesAt(cam: Camera): { readonly axisX: number; readonly axisY: number }
 
 /**
  * The boxes of the axis names "x" (at the right end of the x axis) and "y" (at the top of the
- * y axis), as drawGrid places them: other labels keep off them (labelPlacement).
+ * y axis), as drawGrid places them: other labels keep off them (labelPlacement). `corner` is a
+ * word the view writes in its top left corner (a draughtsman's view's name, "Top (x, y)"): a
+ * name it would cover goes just below it, still beside its axis.
  */
-export function axisNameBoxes(cam: Camera, theme: Theme): readonly [x: Box, y: Box] {
+export function axisNameBoxes(cam: Camera, theme: Theme, corner?: Box): readonly [x: Box, y: Box] {
   const { axisX, axisY } = axesAt(cam);
   const size = theme.fontSize + 1;
   // An italic x or y is narrower than its size; a box that wide leaves room for the halo.
   const w = size;
   const xBottom = axisY - PAD < theme.fontSize ? axisY + theme.fontSize + 2 * PAD : axisY - PAD;
   const yLeft = axisX + PAD * 2 > cam.width - 20 ? axisX - 14 : axisX + PAD * 2;
+  const clear = (b: Box): Box =>
+    corner && overlaps(b, corner) ? { ...b, y: corner.y + corner.h + PAD } : b;
   return [
-    { x: cam.width - PAD - w, y: xBottom - size, w, h: size },
-    { x: yLeft, y: PAD, w, h: size },
+    clear({ x: cam.width - PAD - w, y: xBottom - size, w, h: size }),
+    clear({ x: yLeft, y: PAD, w, h: size }),
   ];
 }
 
 /**
  * The grid, its axes and their labels. `names` are the axis names written at the positive ends:
  * x and y in the plane; a draughtsman's view of space names its own two (x, z in the front view).
+ * `corner`: the box of the view's own word in its top left corner, which no label covers.
  */
 export function drawGrid(
   pen: Pen,
   cam: Camera,
   theme: Theme,
   names: readonly [string, string] = ['x', 'y'],
+  corner?: Box,
 ): void {
   const step = gridSpacing(cam.scale, theme);
   const [left, top] = screenToWorld(cam, 0, 0);
@@ -151,15 +158,19 @@ export function drawGrid(
     tickLabel(lastX * step, step).length,
   );
   const every = labelEvery(step * cam.scale, widest * theme.fontSize * 0.6);
-  // A label the view's edge would cut is left out (a digit is ~0.6 em, as above).
+  // A label the view's edge would cut is left out (a digit is ~0.6 em, as above), and one the
+  // corner's word would cover.
   const across = (text: string) => text.length * theme.fontSize * 0.6;
+  const covered = (x: number, y: number, w: number): boolean =>
+    corner !== undefined && overlaps({ x, y, w, h: theme.fontSize }, corner);
+  const [xName, yName] = axisNameBoxes(cam, theme, corner);
   for (let i = firstX; i <= lastX; i++) {
     if (i === 0 || i % every !== 0) continue;
     const [sx] = worldToScreen(cam, i * step, 0);
     if (sx < 12 || sx > cam.width - 28) continue; // leave room for the axis name
     const text = tickLabel(i * step, step);
     const half = across(text) / 2;
-    if (sx - half < 0 || sx + half > cam.width) continue;
+    if (sx - half < 0 || sx + half > cam.width || covered(sx - half, labelY, 2 * half)) continue;
     pen.fillText(text, sx, labelY);
   }
   const leftSide = axisX > cam.width - 40;
@@ -170,22 +181,25 @@ export function drawGrid(
   for (let i = firstY; i <= lastY; i++) {
     if (i === 0) continue;
     const [, sy] = worldToScreen(cam, 0, i * step);
-    if (sy < theme.fontSize + 14 || sy > cam.height - 10) continue; // room for the axis name
+    // Room for the axis name, wherever it went.
+    if (sy < theme.fontSize + 14 + yName.y - PAD || sy > cam.height - 10) continue;
     const text = tickLabel(i * step, step);
     const w = across(text);
     const [from, to] = leftSide ? [labelX - w, labelX] : [labelX, labelX + w];
-    if (sy + half > cam.height || from < 0 || to > cam.width) continue;
+    if (sy + half > cam.height || from < 0 || to > cam.width || covered(from, sy - half, w))
+      continue;
     pen.fillText(text, labelX, sy);
   }
   const zeroFits =
-    originX + pad + across('0') <= cam.width && originY + pad + theme.fontSize <= cam.height;
+    originX + pad + across('0') <= cam.width &&
+    originY + pad + theme.fontSize <= cam.height &&
+    !covered(originX + pad, originY + pad, across('0'));
   if (originX >= 0 && originY >= 0 && zeroFits) {
     pen.textAlign = 'left';
     pen.textBaseline = 'top';
     pen.fillText('0', originX + pad, originY + pad);
   }
   // Axis names at the positive ends.
-  const [xName, yName] = axisNameBoxes(cam, theme);
   pen.font = `italic ${theme.fontSize + 1}px ${theme.fontFamily}`;
   pen.textAlign = 'right';
   pen.textBaseline = 'bottom';

@@ -340,13 +340,20 @@ function tickNumbers(frame: SpaceFrame, g: Ground, axis: number): GroundWord[] {
 
 /**
  * The view's backdrop: in the orbit view the ground and the axes; in a draughtsman's view the
- * plane's grid of its two coordinates, with their names.
+ * plane's grid of its two coordinates, with their names, kept off the view's name (`viewName`,
+ * drawn in the corner later by drawViewName).
  */
-export function drawSpaceBackdrop(pen: Pen, frame: SpaceFrame, ground: Ground): void {
+export function drawSpaceBackdrop(
+  pen: Pen,
+  frame: SpaceFrame,
+  ground: Ground,
+  viewName?: string,
+): void {
   const th = frame.theme;
   const cam = frame.camera;
   if (frame.kind !== 'orbit') {
-    drawGrid(pen, planeCameraOf(cam, frame.kind), th, VIEW_AXIS_NAMES[frame.kind]);
+    const corner = viewName === undefined ? undefined : viewNameBox(frame, viewName);
+    drawGrid(pen, planeCameraOf(cam, frame.kind), th, VIEW_AXIS_NAMES[frame.kind], corner);
     return;
   }
   pen.save();
@@ -364,8 +371,8 @@ export function drawViewName(pen: Pen, frame: SpaceFrame, text: string): void {
 
 const viewNameFont = (th: Theme) => `600 ${th.fontSize}px ${th.fontFamily}`;
 
-/** The view's name's box in its corner (drawViewName): points' names keep off it. */
-function viewNameBox(frame: SpaceFrame, text: string): Box {
+/** The view's name's box in its corner (drawViewName): points' names and the grid's keep off it. */
+export function viewNameBox(frame: SpaceFrame, text: string): Box {
   const th = frame.theme;
   const w = frame.measure(text, viewNameFont(th));
   return { x: 8, y: 8, w, h: th.fontSize + 2 };
@@ -552,10 +559,11 @@ export function labelObstacles(
   const th = frame.theme;
   const hard: Box[] = [];
   const soft: Box[] = [];
+  const corner = viewName === undefined ? undefined : viewNameBox(frame, viewName);
   if (frame.kind === 'orbit') {
     for (const w of groundWords(frame, ground)) (w.name ? hard : soft).push(w.box);
-  } else hard.push(...axisNameBoxes(planeCameraOf(frame.camera, frame.kind), th));
-  if (viewName !== undefined) hard.push(viewNameBox(frame, viewName));
+  } else hard.push(...axisNameBoxes(planeCameraOf(frame.camera, frame.kind), th, corner));
+  if (corner) hard.push(corner);
   const r = markRadius(th) + 2;
   for (const p of points) hard.push({ x: p.x - r, y: p.y - r, w: 2 * r, h: 2 * r });
   return { hard, soft };

@@ -22,6 +22,8 @@ import {
   markItem,
   movingPointItem,
   spaceFrame,
+  VIEW_AXIS_NAMES,
+  viewNameBox,
 } from '../../src/render/space';
 import type { Text } from './recordingPen';
 import { recordingPen } from './recordingPen';
@@ -51,10 +53,15 @@ const inside = (b: Box, cam: OrbitCamera) =>
   b.x >= -0.01 && b.y >= -0.01 && b.x + b.w <= cam.width + 0.01 && b.y + b.h <= cam.height + 0.01;
 
 /** Every text the backdrop writes in view `kind` seen by `cam`, with its box. */
-function backdropTexts(kind: 'orbit' | DraughtsmanView, cam: OrbitCamera, th: Theme) {
+function backdropTexts(
+  kind: 'orbit' | DraughtsmanView,
+  cam: OrbitCamera,
+  th: Theme,
+  viewName?: string,
+) {
   const pen = recordingPen();
   const frame = spaceFrame(kind, cam, th);
-  drawSpaceBackdrop(pen, frame, groundFor(LAB));
+  drawSpaceBackdrop(pen, frame, groundFor(LAB), viewName);
   // The ink of the words, not their halos (copies in the background colour).
   const ink = pen.texts.filter((t) => t.style.fillStyle !== th.background);
   return ink.map((t) => ({ text: t.text, box: textBox(t) }));
@@ -113,6 +120,83 @@ describe('the ground’s numbers and axis names', () => {
         },
       ),
       { numRuns: 600 },
+    );
+  });
+});
+
+describe('a draughtsman’s view’s name in its corner', () => {
+  const NAMES = { top: 'Top (x, y)', front: 'Front (x, z)', side: 'Side (y, z)' } as const;
+  const kinds = ['top', 'front', 'side'] as const;
+  /** The phone's (390 × 844) four views, 186 × 176 px each: the lab's points fitted in each. */
+  const phone = (kind: DraughtsmanView): OrbitCamera =>
+    draughtsmanView(
+      fitOrbitCamera(
+        draughtsmanView({ ...defaultOrbitCamera(186, 176), width: 186, height: 176 }, kind),
+        LAB,
+        36,
+      ),
+      kind,
+    );
+
+  it('keeps off the grid’s axis names and numbers on a phone, where “y” and “z” sat under it', () => {
+    for (const kind of kinds)
+      for (const [, th] of themes) {
+        const cam = phone(kind);
+        const title = viewNameBox(spaceFrame(kind, cam, th), NAMES[kind]);
+        const texts = backdropTexts(kind, cam, th, NAMES[kind]);
+        // The case: the vertical axis runs up under the name.
+        const [, up] = VIEW_AXIS_NAMES[kind];
+        const name = texts.find((t) => t.text === up)!;
+        expect(name, `${kind}: its ${up}`).toBeDefined();
+        expect(name.box.x, `${kind}: ${up} under the name`).toBeLessThan(title.x + title.w);
+        for (const t of texts)
+          expect(overlaps(t.box, title), `${kind} ${t.text} ${JSON.stringify(t.box)}`).toBe(false);
+        // Still at the top of its axis, just below the name, inside the view.
+        expect(name.box.y).toBeGreaterThanOrEqual(title.y + title.h);
+        expect(name.box.y).toBeLessThan(title.y + title.h + 12);
+      }
+  });
+
+  it('keeps off them for any camera and type size, and the points’ names keep off all three', () => {
+    fc.assert(
+      fc.property(
+        fc.constantFrom(...kinds),
+        fc.constantFrom(...themes),
+        fc.record({
+          distance: fc.double({ min: 6, max: 60, noNaN: true }),
+          width: fc.integer({ min: 160, max: 700 }),
+          height: fc.integer({ min: 140, max: 500 }),
+          tx: fc.double({ min: -6, max: 10, noNaN: true }),
+          ty: fc.double({ min: -6, max: 10, noNaN: true }),
+          tz: fc.double({ min: -6, max: 10, noNaN: true }),
+        }),
+        (kind, [, th], c) => {
+          const cam = draughtsmanView(
+            {
+              ...defaultOrbitCamera(c.width, c.height),
+              distance: c.distance,
+              target: [c.tx, c.ty, c.tz],
+            },
+            kind,
+          );
+          const frame = spaceFrame(kind, cam, th);
+          const title = viewNameBox(frame, NAMES[kind]);
+          for (const t of backdropTexts(kind, cam, th, NAMES[kind]))
+            expect(overlaps(t.box, title), `${kind} ${t.text} ${JSON.stringify(t.box)}`).toBe(
+              false,
+            );
+          // What points' names keep off is where the names are drawn.
+          const drawn = backdropTexts(kind, cam, th, NAMES[kind]).filter((t) =>
+            VIEW_AXIS_NAMES[kind].includes(t.text),
+          );
+          const hard = labelObstacles(frame, groundFor(LAB), [], NAMES[kind]).hard;
+          for (const t of drawn)
+            expect(
+              hard.some((b) => Math.abs(b.y - t.box.y) < 2 && Math.abs(b.x - t.box.x) < 16),
+            ).toBe(true);
+        },
+      ),
+      { numRuns: 400 },
     );
   });
 });

@@ -73,11 +73,13 @@ function paintView(
   // The ground stays put while a point is in hand (its lines would jump under the pointer).
   if (!memory.ground || !ctx.holding()) memory.ground = groundFor(options.fitPoints());
   const g = memory.ground;
+  const viewName = s.id !== 'main' || ctx.threeViews() ? VIEW_NAMES[s.id] : undefined;
   if (screen) {
     const look = [th.background, th.gridMinor, th.gridMajor, th.axis, th.label, th.fontSize];
-    const key = JSON.stringify([cam, g, look, th.fontFamily, th.strokeScale]);
-    s.backdrop.paint(screen, key, s.surface?.dpr ?? 1, (p) => drawSpaceBackdrop(p, frame, g));
-  } else drawSpaceBackdrop(pen, frame, g);
+    const key = JSON.stringify([cam, g, look, th.fontFamily, th.strokeScale, viewName]);
+    const draw = (p: Pen) => drawSpaceBackdrop(p, frame, g, viewName);
+    s.backdrop.paint(screen, key, s.surface?.dpr ?? 1, draw);
+  } else drawSpaceBackdrop(pen, frame, g, viewName);
   drawDropLines(pen, frame, [
     ...handles.map((hd) => ({ position: hd.position, color: hd.color })),
     ...(options.dropPoints?.() ?? []),
@@ -98,7 +100,6 @@ function paintView(
   });
   const labels: SpaceLabel[] = [];
   drawInDepthOrder(pen, frame, [...items, ...(options.marks?.(frame) ?? [])], labels);
-  const viewName = s.id !== 'main' || ctx.threeViews() ? VIEW_NAMES[s.id] : undefined;
   const onScreen = handles.map((hd) => frame.project(hd.position));
   // Names keep off each other, every point, the ground's words and the view's name.
   const points = [...onScreen.filter((p) => p.visible), ...labels];
