@@ -129,6 +129,18 @@ function missingKatexFaces(page: Page): Promise<string[]> {
   });
 }
 
+/** Opens `file` in each of `states`: typeset (in the page or a figure's shadow root), in KaTeX's own faces. */
+async function expectOwnFaces(page: Page, file: string, states: readonly string[]): Promise<void> {
+  for (const state of states) {
+    await page.goto(`${file}?${state}`);
+    await page.waitForSelector('html[data-ready="true"]');
+    // (Playwright's CSS reaches into open shadow roots.)
+    const typeset = await page.locator('.katex').count();
+    expect(typeset, `${state}: typeset`).toBeGreaterThan(0);
+    expect(await missingKatexFaces(page), `${state}: faces`).toEqual([]);
+  }
+}
+
 test('curves-lab.html from disk, offline: every scene, the lab in 3D and paper, typeset in its own faces', async ({
   page,
   context,
@@ -142,13 +154,7 @@ test('curves-lab.html from disk, offline: every scene, the lab in 3D and paper, 
     'scene=practice&kind=basis-matrix&seed=3',
     'scene=bezier&view=print',
   ];
-  for (const state of states) {
-    await page.goto(`${file}?${state}`);
-    await page.waitForSelector('html[data-ready="true"]');
-    const typeset = await page.locator('.katex').count();
-    expect(typeset, `${state}: typeset`).toBeGreaterThan(0);
-    expect(await missingKatexFaces(page), `${state}: faces`).toEqual([]);
-  }
+  await expectOwnFaces(page, file, states);
   // The lab in 3D from its URL: the 3D view (a dynamic import, inlined) and G 4×3.
   await page.goto(`${file}?${states[SCENE_ORDER.length]}`);
   await page.waitForSelector('html[data-ready="true"]');
@@ -171,13 +177,7 @@ test('embed.html from disk, offline: every scene, the lab in 3D and practice, ty
     'scene=practice&kind=basis-matrix&seed=3',
     'scene=bezier&theme=dark&projector=1',
   ];
-  for (const state of states) {
-    await page.goto(`${file}?${state}`);
-    await page.waitForSelector('html[data-ready="true"]');
-    const typeset = await page.locator('curves-figure .katex').count();
-    expect(typeset, `${state}: typeset`).toBeGreaterThan(0);
-    expect(await missingKatexFaces(page), `${state}: faces`).toEqual([]);
-  }
+  await expectOwnFaces(page, file, states);
   // The faces came inlined in the script: a KaTeX_Main face loaded with no request at all. And
   // only the faces the app's TeX can select came: not one of the families left out.
   expect(await katexMainLoaded(page)).toBe(true);
