@@ -200,8 +200,7 @@ sharedPageTest(
     const [gx, gy] = (await readMatrix(page, 'G'))[1]!;
     await expect(liveRegion(page)).toHaveText(`P2 moved to (${gx}, ${gy})`);
 
-    // The URL follows (throttled 250 ms), to where the drag ended: a write from mid-drag may
-    // stand there first.
+    // The URL follows once the handle is let go (when the page is next idle).
     const within = (a: Mat | undefined): boolean =>
       !!a && a.every((row, i) => row.every((v, j) => Math.abs(v - g[i]![j]!) <= DISPLAY_TOL));
     await expect
@@ -212,6 +211,48 @@ sharedPageTest(
     expect(url.searchParams.get('basis')).toBe('bezier');
     expect(url.searchParams.get('t')).toBe('0.25');
     expectClose(urlGeometry(page)!, g, DISPLAY_TOL, 'URL g');
+  },
+);
+
+sharedPageTest(
+  'a drag writes the URL when the handle is let go, not during the drag; a reload shows it',
+  async ({ page }) => {
+    await openApp(page, ARCH);
+    // Every write of the address, timed: a write costs the main thread a few ms.
+    await page.evaluate(() => {
+      const replace = history.replaceState.bind(history);
+      const w = window as unknown as { __urlWrites: string[] };
+      w.__urlWrites = [];
+      history.replaceState = (data, unused, url) => {
+        w.__urlWrites.push(String(url));
+        replace(data, unused, url);
+      };
+    });
+    const writes = (): Promise<string[]> =>
+      page.evaluate(() => (window as unknown as { __urlWrites: string[] }).__urlWrites);
+    const start = await centre(handle(page, 'P2'));
+    await page.mouse.move(start.x, start.y);
+    await page.mouse.down();
+    // (The opening's own write, the URL in the app's spelling, may land before the press.)
+    const before = (await writes()).length;
+    const url = page.url();
+    // A slow drag, 1.2 s: long past the URL's throttle and many idle moments.
+    for (let i = 1; i <= 12; i++) {
+      await page.mouse.move(start.x + 6 * i, start.y + 4 * i);
+      await page.waitForTimeout(100);
+    }
+    await settled(page);
+    const held = await readNumbers(page, 'G');
+    expect(held[1]![0], 'P2 moved while held').toBeGreaterThan(ARCH_G[1]![0]! + 0.5);
+    expect((await writes()).slice(before), 'no URL write while the handle is held').toEqual([]);
+    expect(page.url()).toBe(url);
+
+    await page.mouse.up();
+    await expect.poll(() => urlGeometry(page), { timeout: 1000, intervals: [50] }).toEqual(held);
+    expect((await writes()).length - before, 'one write for the whole drag').toBe(1);
+    await page.reload();
+    await page.waitForSelector('html[data-ready="true"]');
+    expect(await readNumbers(page, 'G')).toEqual(held);
   },
 );
 

@@ -1,15 +1,19 @@
 /**
  * The scene shown in the app's host: opening the one the URL names (or the contents), its
  * code fetched as its own chunk, a chunk that comes too late dropped; the URL the scene
- * records, written a little later (one write per URL_THROTTLE_MS); and each scene's last
- * state in this tab, so going back to a scene finds it as it was left.
+ * records, written a little later (at most one write per URL_THROTTLE_MS, when the page is
+ * idle; a handle's drag once, when it is let go); and each scene's last state in this tab, so
+ * going back to a scene finds it as it was left.
  */
 import { APP_THEME } from '../kit/figureTheme';
+import { whenIdle } from '../kit/idle';
 import { loadKatexFonts } from '../kit/katexFonts';
 import { loadKatex } from '../kit/katexView';
 import { sceneMounted, sceneOpening } from '../kit/readiness';
 import type { AnswerMemory, SceneContext, SceneDefinition, SceneInstance } from '../kit/scene';
 import { settingsProblem } from '../kit/settings';
+import { GESTURE_EVENT } from '../kit/undo';
+import type { GestureDetail } from '../kit/undo';
 import { quote, repeatedKeyMessages } from '../kit/urlState';
 import { SCENE_CATALOG, sceneEntry } from '../scenes/catalog';
 import type { SceneEntry } from '../scenes/catalog';
@@ -19,6 +23,11 @@ import type { ExportMenu } from './exportMenu';
 import { createTabMemory } from './tabMemory';
 
 const URL_THROTTLE_MS = 250;
+/**
+ * How long a due write may wait for an idle moment. history.replaceState costs a few ms of
+ * the main thread (2.6 ms measured in a lab drag): never inside a frame's work.
+ */
+const URL_IDLE_TIMEOUT_MS = 250;
 
 export interface SwitcherOptions {
   readonly host: HTMLElement;
@@ -55,12 +64,28 @@ export class SceneSwitcher {
   #current: { entry: SceneEntry | undefined; instance: SceneInstance } | undefined;
   #opening = 0;
   #pending: Record<string, string> | undefined;
-  #urlTimer = 0;
+  /** The pending state is not in the URL yet. */
+  #unwritten = false;
+  /** Cancels the scheduled write of the URL, if one is. */
+  #cancelWrite: (() => void) | undefined;
+  /** A handle is held: the URL waits for its release (pointerup, or the drag cancelled). */
+  #dragging = false;
+  readonly #onGesture = (e: Event): void => {
+    const { phase } = (e as CustomEvent<GestureDetail>).detail;
+    if (phase === 'begin') {
+      this.#dragging = true;
+      this.#unschedule();
+    } else if (phase === 'end') {
+      this.#dragging = false;
+      if (this.#unwritten) this.#schedule(0);
+    }
+  };
   #notifiedSettings = false;
   #firstOpening = true;
 
   constructor(options: SwitcherOptions) {
     this.#options = options;
+    options.host.addEventListener(GESTURE_EVENT, this.#onGesture);
   }
 
   /** The scene the URL names (known before its code arrives). */
@@ -75,9 +100,7 @@ export class SceneSwitcher {
 
   /** Writes the URL now if a write is pending (before a new history entry). */
   flushUrl(): void {
-    if (!this.#urlTimer) return;
-    window.clearTimeout(this.#urlTimer);
-    this.#writeUrl();
+    if (this.#unwritten) this.#writeUrl();
   }
 
   /** Undoes or redoes in the scene shown; false when it has nothing to undo. */
@@ -116,13 +139,33 @@ export class SceneSwitcher {
 
   destroy(): void {
     this.#opening = -1;
-    window.clearTimeout(this.#urlTimer);
+    this.#unschedule();
+    this.#options.host.removeEventListener(GESTURE_EVENT, this.#onGesture);
     this.#current?.instance.destroy();
     this.#current = undefined;
   }
 
+  /** The URL written once the page is idle, `delayMs` from now at the earliest. */
+  #schedule(delayMs: number): void {
+    if (this.#cancelWrite) return;
+    let cancelIdle: (() => void) | undefined;
+    const timer = window.setTimeout(() => {
+      cancelIdle = whenIdle(() => this.#writeUrl(), URL_IDLE_TIMEOUT_MS);
+    }, delayMs);
+    this.#cancelWrite = () => {
+      window.clearTimeout(timer);
+      cancelIdle?.();
+    };
+  }
+
+  #unschedule(): void {
+    this.#cancelWrite?.();
+    this.#cancelWrite = undefined;
+  }
+
   #writeUrl(): void {
-    this.#urlTimer = 0;
+    this.#unschedule();
+    this.#unwritten = false;
     const id = this.#current?.entry?.id;
     if (!id || !this.#pending) return;
     this.memory.rememberScene(id, this.#pending);
@@ -137,9 +180,10 @@ export class SceneSwitcher {
   #leave(): void {
     // By now the URL is the new one, but the scene's memory still takes the pending write.
     const id = this.#current?.entry?.id;
-    if (this.#urlTimer && id && this.#pending) this.memory.rememberScene(id, this.#pending);
-    window.clearTimeout(this.#urlTimer);
-    this.#urlTimer = 0;
+    if (this.#unwritten && id && this.#pending) this.memory.rememberScene(id, this.#pending);
+    this.#unschedule();
+    this.#unwritten = false;
+    this.#dragging = false;
     this.#current?.instance.destroy();
     this.#current = undefined;
     this.#options.host.replaceChildren();
@@ -172,8 +216,8 @@ export class SceneSwitcher {
       setParams: (p) => {
         if (this.#opening !== opening.ticket) return;
         this.#pending = { ...p };
-        if (!this.#urlTimer)
-          this.#urlTimer = window.setTimeout(() => this.#writeUrl(), URL_THROTTLE_MS);
+        this.#unwritten = true;
+        if (!this.#dragging) this.#schedule(URL_THROTTLE_MS);
       },
       theme: APP_THEME,
       answers: this.#answers,
