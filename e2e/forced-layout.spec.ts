@@ -2,7 +2,9 @@
  * Nothing a drag or a basis switch runs waits for a layout (issue 20, item 3): the page is laid
  * out once a frame, after the frame's scripts, never in the middle of them. Chromium's trace
  * says when a layout ran inside a script (a "forced" one: a read of a box, or canvas text inside
- * a size container); the drag's reads of boxes are also counted in the page.
+ * a size container); the drag's reads of boxes are also counted in the page. The same holds for
+ * the page's styles: canvas text waits for them, so a canvas drawn after new formulas went in
+ * restyles them from inside the script.
  */
 import type { Page } from '@playwright/test';
 import { expect, openApp, settled, test } from './fixtures';
@@ -17,15 +19,30 @@ interface TraceEvent {
   tid: number;
   ts: number;
   dur?: number;
-  args?: { name?: string; beginData?: { stackTrace?: { functionName: string; url: string }[] } };
+  args?: {
+    name?: string;
+    elementCount?: number;
+    beginData?: { stackTrace?: { functionName: string; url: string }[] };
+  };
+}
+
+/** A layout or restyle a script waited for: its caller, and how many elements it restyled. */
+interface Forced {
+  readonly caller: string;
+  readonly elements: number;
 }
 
 /**
- * Runs `act` under Chromium's tracing; returns the caller of each layout that ran inside a script
- * with the script's stack under it: one the app's code waited for. (The browser's own layouts
- * inside an event, e.g. a select's new text before its input event, have no script stack.)
+ * Runs `act` under Chromium's tracing; returns each `kind` of work (a layout, a restyle) that ran
+ * inside a script with the script's stack under it: one the app's code waited for. (The
+ * browser's own layouts inside an event, e.g. a select's new text before its input event, have
+ * no script stack.)
  */
-async function forcedLayouts(page: Page, act: () => Promise<void>): Promise<string[]> {
+async function forcedWork(
+  page: Page,
+  act: () => Promise<void>,
+  kind: 'Layout' | 'UpdateLayoutTree',
+): Promise<Forced[]> {
   const browser = page.context().browser()!;
   await browser.startTracing(page, {
     categories: ['devtools.timeline', 'disabled-by-default-devtools.timeline.stack'],
@@ -41,12 +58,18 @@ async function forcedLayouts(page: Page, act: () => Promise<void>): Promise<stri
   );
   const scripts = own.filter((e) => SCRIPT_EVENTS.has(e.name));
   return own
-    .filter((e) => e.name === 'Layout' && e.args?.beginData?.stackTrace?.length)
+    .filter((e) => e.name === kind && e.args?.beginData?.stackTrace?.length)
     .filter((l) => scripts.some((s) => s.ts <= l.ts && l.ts + l.dur! <= s.ts + s.dur!))
     .map((l) => {
       const top = l.args!.beginData!.stackTrace![0]!;
-      return `${top.functionName} (${top.url.split('/').pop()})`;
+      const caller = `${top.functionName} (${top.url.split('/').pop()})`;
+      return { caller, elements: l.args?.elementCount ?? 0 };
     });
+}
+
+/** The callers of the layouts a script forced while `act` ran. */
+async function forcedLayouts(page: Page, act: () => Promise<void>): Promise<string[]> {
+  return (await forcedWork(page, act, 'Layout')).map((f) => f.caller);
 }
 
 test('a basis switch lays the page out only in its frame, never from a script', async ({
@@ -64,6 +87,29 @@ test('a basis switch lays the page out only in its frame, never from a script', 
   await expect(page.locator('#lab-basis')).toHaveValue('hermite');
   await expect(page.locator('.blending-plot .part-title')).toHaveText(/^Hermite blending/);
   expect(forced, 'layouts forced by a script').toEqual([]);
+});
+
+test('a basis switch restyles its new formulas in its frame, not from a script', async ({
+  page,
+}) => {
+  await openApp(page, 'scene=lab&basis=bezier');
+  await page.focus('#lab-basis');
+  const forced = await forcedWork(
+    page,
+    async () => {
+      for (const key of ['ArrowDown', 'ArrowUp', 'ArrowUp']) {
+        await page.keyboard.press(key);
+        await settled(page);
+      }
+    },
+    'UpdateLayoutTree',
+  );
+  await expect(page.locator('#lab-basis')).toHaveValue('hermite');
+  await expect(page.locator('.blending-plot .part-title')).toHaveText(/^Hermite blending/);
+  // What a canvas's text may still wait for: the plane's few handles and words (at most a
+  // handful of elements a switch), never the hundreds of a new legend, M or label.
+  const restyled = forced.reduce((sum, f) => sum + f.elements, 0);
+  expect(restyled, `elements restyled from a script: ${JSON.stringify(forced)}`).toBeLessThan(40);
 });
 
 /** Counts, in the page, every read of a box or of computed style while `on` is set. */

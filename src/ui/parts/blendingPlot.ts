@@ -119,12 +119,15 @@ export function createBlendingPlot<S extends CurveFigureState>(
   function draw(): void {
     const s = store.get();
     const id = basisOf(s);
+    // The canvas first: a canvas's font waits for the page's styles, so text drawn after the
+    // new legend is in would restyle it from inside this script (3–7 ms of a basis switch),
+    // rather than once, in the frame's own style pass.
+    const pen = surface.clear();
+    drawPlot(pen, id, s.t);
     if (id !== shownBasis) {
       shownBasis = id;
       rebuildLegend(id);
     }
-    const pen = surface.clear();
-    drawPlot(pen, id, s.t);
     showWeights(legendValues, cursor, id, s.t);
   }
 
