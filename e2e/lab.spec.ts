@@ -256,6 +256,48 @@ sharedPageTest(
   },
 );
 
+test('a drag copies the points’ names onto the plane, not nine texts a name a frame', async ({
+  page,
+}) => {
+  // Every text and every copy drawn on the plane's canvas, counted in the page.
+  await page.addInitScript(() => {
+    const w = window as unknown as { __planeDraws: { text: number; copies: number } };
+    w.__planeDraws = { text: 0, copies: 0 };
+    const proto = CanvasRenderingContext2D.prototype;
+    const { fillText, drawImage } = proto;
+    const onPlane = (ctx: CanvasRenderingContext2D): boolean =>
+      ctx.canvas.classList.contains('plane-canvas');
+    proto.fillText = function (this: CanvasRenderingContext2D, ...a: Parameters<typeof fillText>) {
+      if (onPlane(this)) w.__planeDraws.text++;
+      return fillText.apply(this, a);
+    };
+    proto.drawImage = function (this: CanvasRenderingContext2D, ...a: unknown[]) {
+      if (onPlane(this)) w.__planeDraws.copies++;
+      return (drawImage as (...b: unknown[]) => void).apply(this, a);
+    };
+  });
+  await openApp(page, ARCH);
+  const draws = (): Promise<{ text: number; copies: number }> =>
+    page.evaluate(() => ({
+      ...(window as unknown as { __planeDraws: { text: number; copies: number } }).__planeDraws,
+    }));
+  const start = await centre(handle(page, 'P2'));
+  await page.mouse.move(start.x, start.y);
+  await page.mouse.down();
+  await settled(page);
+  const before = await draws();
+  for (let i = 1; i <= 10; i++) {
+    await page.mouse.move(start.x + 5 * i, start.y);
+    await settled(page);
+  }
+  const after = await draws();
+  await page.mouse.up();
+  expect((await readNumbers(page, 'G'))[1]![0], 'P2 moved').toBeGreaterThan(1.5);
+  // Ten frames of P1…P4 and Q(0.25), each name a copy of its bitmap (and the grid's own).
+  expect(after.text - before.text, 'texts drawn on the plane').toBe(0);
+  expect(after.copies - before.copies).toBeGreaterThanOrEqual(10 * 5);
+});
+
 sharedPageTest(
   'typing into P1 x moves the point and the matrices; bad input is refused politely',
   async ({ page }) => {

@@ -1,6 +1,8 @@
 /** Primitive marks of the curve view, in canvas CSS px: polylines, arrows, handles. */
 import type { Vec2 } from '../math/vector';
 import type { Camera } from './camera';
+import type { HaloLabel } from './labelSprites';
+import { labelStampOf } from './labelSprites';
 import { worldToScreen, worldToScreenMany } from './camera';
 import type { Theme } from './palette';
 import type { Pen } from './pen';
@@ -174,15 +176,22 @@ export function haloText(
   halo: string,
   font: string,
 ): void {
+  const label: HaloLabel = { text, color, halo, font };
+  // A screen's canvas copies the label's bitmap (labelSprites.ts); other pens get the text.
+  if (labelStampOf(pen)?.stamp(label, x, y, paintHaloText)) return;
   pen.save();
-  pen.font = font;
+  paintHaloText(pen, label, x, y);
+  pen.restore();
+}
+
+function paintHaloText(pen: Pen, label: HaloLabel, x: number, y: number): void {
+  pen.font = label.font;
   pen.textAlign = 'left';
   pen.textBaseline = 'bottom';
-  pen.fillStyle = halo;
-  fillHalo(pen, text, x, y);
-  pen.fillStyle = color;
-  pen.fillText(text, x, y);
-  pen.restore();
+  pen.fillStyle = label.halo;
+  fillHalo(pen, label.text, x, y);
+  pen.fillStyle = label.color;
+  pen.fillText(label.text, x, y);
 }
 
 /**

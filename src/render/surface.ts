@@ -2,6 +2,8 @@
  * A canvas that stays crisp: backed at devicePixelRatio, resized with its box,
  * and redrawn when either changes. Drawing code works in CSS px.
  */
+import { stampLabels } from './labelSprites';
+
 export interface Surface {
   readonly canvas: HTMLCanvasElement;
   readonly context: CanvasRenderingContext2D;
@@ -19,6 +21,8 @@ export interface Surface {
 export function createSurface(canvas: HTMLCanvasElement, onChange: () => void): Surface {
   const context = canvas.getContext('2d');
   if (!context) throw new Error('Canvas 2D is not available in this browser.');
+  // The screen draws its halo labels from bitmaps (a drag redraws the same names every frame).
+  stampLabels(context);
   let dprQuery: MediaQueryList | undefined;
 
   const surface: Surface = {
