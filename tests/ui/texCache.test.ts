@@ -73,6 +73,49 @@ describe('harvestTypesets', () => {
 });
 
 describe('renderTex', () => {
+  it('copies a cached formula once, and moves one from another document into the page', () => {
+    const tex = String.raw`\frac{1}{6}`;
+    harvestTypesets(page([{ tex }]));
+    const copies = { clone: 0, imported: 0 };
+    const { cloneNode } = Node.prototype;
+    const { importNode } = Document.prototype;
+    // Copies of whole formulas: the DOM's own copy of each child inside one is not counted.
+    let depth = 0;
+    Node.prototype.cloneNode = function (this: Node, deep?: boolean) {
+      if (depth === 0) copies.clone++;
+      depth++;
+      try {
+        return cloneNode.call(this, deep);
+      } finally {
+        depth--;
+      }
+    };
+    Document.prototype.importNode = function <T extends Node>(this: Document, n: T, d?: boolean) {
+      copies.imported++;
+      return importNode.call(this, n, d) as T;
+    };
+    try {
+      const el = document.createElement('span');
+      renderTex(el, tex);
+      expect(copies).toEqual({ clone: 1, imported: 0 });
+      expect(sourceOf(el)).toBe(tex);
+    } finally {
+      Node.prototype.cloneNode = cloneNode;
+      Document.prototype.importNode = importNode;
+    }
+    // A page parsed apart (the prerendered one) hands its formulas over into this document.
+    clearTypesets();
+    const other = document.implementation.createHTMLDocument('prerendered');
+    const holder = other.createElement('span');
+    katex.render(tex, holder, KATEX_OPTIONS);
+    other.body.append(holder);
+    harvestTypesets(other.body);
+    const el = document.createElement('span');
+    renderTex(el, tex);
+    expect(el.firstElementChild?.ownerDocument).toBe(document);
+    expect(sourceOf(el)).toBe(tex);
+  });
+
   it('puts a cached formula in place at once, KaTeX or not', () => {
     harvestTypesets(page([{ tex: String.raw`\frac{1}{2}` }]));
     const el = document.createElement('span');

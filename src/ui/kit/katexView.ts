@@ -94,7 +94,9 @@ function typeset(
 ): Element | undefined {
   if (!texMode.naive) {
     const hit = cachedTypeset(tex, displayMode);
-    if (hit) return doc.importNode(hit, true);
+    // Already a fresh copy: moved into the page (from a prerendered page's document), not
+    // copied a second time (a basis switch's M, labels and legend: 0.8 ms at load 9).
+    if (hit) return hit.ownerDocument === doc ? hit : doc.adoptNode(hit);
   }
   if (!katex) return undefined;
   const holder = doc.createElement('span');
