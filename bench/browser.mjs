@@ -225,7 +225,8 @@ export async function dragLoop(page, at, { moves, rate }) {
 }
 
 /** The pointer over the lab's handle P2, left there 100 ms; resolves with where it is. */
-async function hoverLabP2(page) {
+/** The pointer over the lab's handle P2, the one its drags move. */
+export async function hoverLabP2(page) {
   const box = await page.locator('[data-handle="P2"]').boundingBox();
   if (!box) throw new Error('no [data-handle="P2"] in the lab');
   const at = { x: box.x + box.width / 2, y: box.y + box.height / 2 };
@@ -482,6 +483,23 @@ async function spaceVisibility(page) {
   });
 }
 
+/** The pointer over what the gesture grabs in the paths scene's 3D view ('handle': joint P4; 'orbit': its background). */
+export async function hoverSpaceGrip(page, gesture) {
+  const main = page.locator('.space-stage[data-view="main"]');
+  const box =
+    gesture === 'handle'
+      ? await main.locator('[data-handle="P4"]').boundingBox()
+      : await main.locator('canvas').boundingBox();
+  if (!box) throw new Error('no 3D view in the paths scene');
+  const at =
+    gesture === 'handle'
+      ? { x: box.x + box.width / 2, y: box.y + box.height / 2 }
+      : { x: box.x + 30, y: box.y + 30 };
+  await page.mouse.move(at.x, at.y);
+  await sleep(100);
+  return at;
+}
+
 /**
  * A scripted drag in the movement-paths scene with its three draughtsman's views shown
  * (`views=1`): `gesture` 'handle' drags joint P4 in the 3D view (every view redrawn, the speed
@@ -492,16 +510,7 @@ export async function spaceDragRun(browser, base, { gesture, moves, rate }) {
   const { page, context, errors } = await openPage(browser, `${base}?scene=paths&views=1&bench=1`);
   try {
     const visible = await spaceVisibility(page);
-    const main = page.locator('.space-stage[data-view="main"]');
-    const box =
-      gesture === 'handle'
-        ? await main.locator('[data-handle="P4"]').boundingBox()
-        : await main.locator('canvas').boundingBox();
-    if (!box) throw new Error('no 3D view in the paths scene');
-    const cx = gesture === 'handle' ? box.x + box.width / 2 : box.x + 30;
-    const cy = gesture === 'handle' ? box.y + box.height / 2 : box.y + 30;
-    await page.mouse.move(cx, cy);
-    await sleep(100);
+    const { x: cx, y: cy } = await hoverSpaceGrip(page, gesture);
     const from = await page.evaluate(() => performance.now());
     await page.mouse.down();
     await page.evaluate(() => window.__benchRec.startFrames());

@@ -21,5 +21,6 @@ export declare function flushProfile(
   totalMs: number;
   flushMs: number;
   parts: [string, number][];
+  files: [string, number][];
   self: [string, number][];
 };

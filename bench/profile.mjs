@@ -56,7 +56,8 @@ export function sourceLookup(map) {
 /**
  * The time of each sample of a profile ({ nodes, samples, timeDeltas }) under the store's
  * flush, by part (the source file of the frame the flush called: the listener) and by function
- * (self time, by source file and name). `sourceOf(callFrame, withLine)` names a frame's source file (and line);
+ * (self time, by source file and name), and by source file with all it called (`files`: each file
+ * a sample passed through counts it once). `sourceOf(callFrame, withLine)` names a frame's source file (and line);
  * `isFlush(callFrame, callerFrame)` says whether a frame is the flush.
  */
 export function flushProfile(profile, sourceOf, isFlush) {
@@ -65,6 +66,7 @@ export function flushProfile(profile, sourceOf, isFlush) {
   for (const n of profile.nodes) for (const c of n.children ?? []) parent.set(c, n.id);
   const parts = new Map();
   const selfTime = new Map();
+  const files = new Map();
   let inFlush = 0;
   let total = 0;
   profile.samples.forEach((id, k) => {
@@ -82,10 +84,19 @@ export function flushProfile(profile, sourceOf, isFlush) {
     const listener = f > 0 ? stack[f - 1] : stack[0];
     const part = f > 0 ? sourceOf(listener.callFrame) : '(the flush itself)';
     parts.set(part, (parts.get(part) ?? 0) + dt);
+    // Each source file the sample's stack passed through below the flush, counted once.
+    for (const file of new Set(stack.slice(0, f + 1).map((n) => sourceOf(n.callFrame))))
+      files.set(file, (files.get(file) ?? 0) + dt);
     const leaf = stack[0].callFrame;
     const name = `${sourceOf(leaf, true)} ${leaf.functionName || '(anonymous)'}`;
     selfTime.set(name, (selfTime.get(name) ?? 0) + dt);
   });
   const sorted = (m) => [...m].sort((a, b) => b[1] - a[1]);
-  return { totalMs: total, flushMs: inFlush, parts: sorted(parts), self: sorted(selfTime) };
+  return {
+    totalMs: total,
+    flushMs: inFlush,
+    parts: sorted(parts),
+    files: sorted(files),
+    self: sorted(selfTime),
+  };
 }

@@ -58,4 +58,18 @@ describe('flushProfile', () => {
       ['plane draw', 3],
     ]);
   });
+
+  it('counts each source file a sample passed through once, with all it called', () => {
+    const p = flushProfile(
+      profile,
+      (f) => f.url || f.functionName,
+      (f) => f.functionName === 'flush',
+    );
+    expect(p.files).toEqual([
+      ['store', 6],
+      ['katexView', 3],
+      ['matrixPanel', 3],
+      ['plane', 3],
+    ]);
+  });
 });
