@@ -21,11 +21,16 @@ interface TraceEvent {
 }
 
 /**
- * Runs `act` under Chromium's tracing; returns the caller of each layout that ran inside a script
- * with the script's stack under it: one the app's code waited for. (The browser's own layouts
- * inside an event, e.g. a select's new text before its input event, have no script stack.)
+ * Runs `act` under Chromium's tracing; returns the caller of each layout (or, with `kinds`, of
+ * each event of those names: 'UpdateLayoutTree' is a recalculation of style) that ran inside a
+ * script with the script's stack under it: one the app's code waited for. (The browser's own
+ * layouts inside an event, e.g. a select's new text before its input event, have no script stack.)
  */
-async function forcedLayouts(page: Page, act: () => Promise<void>): Promise<string[]> {
+async function forcedLayouts(
+  page: Page,
+  act: () => Promise<void>,
+  kinds: readonly string[] = ['Layout'],
+): Promise<string[]> {
   const browser = page.context().browser()!;
   await browser.startTracing(page, {
     categories: ['devtools.timeline', 'disabled-by-default-devtools.timeline.stack'],
@@ -41,11 +46,11 @@ async function forcedLayouts(page: Page, act: () => Promise<void>): Promise<stri
   );
   const scripts = own.filter((e) => SCRIPT_EVENTS.has(e.name));
   return own
-    .filter((e) => e.name === 'Layout' && e.args?.beginData?.stackTrace?.length)
+    .filter((e) => kinds.includes(e.name) && e.args?.beginData?.stackTrace?.length)
     .filter((l) => scripts.some((s) => s.ts <= l.ts && l.ts + l.dur! <= s.ts + s.dur!))
     .map((l) => {
       const top = l.args!.beginData!.stackTrace![0]!;
-      return `${top.functionName} (${top.url.split('/').pop()})`;
+      return `${l.name}: ${top.functionName} (${top.url.split('/').pop()})`;
     });
 }
 
@@ -176,4 +181,29 @@ test('turning the 3D view by its background reads no box and forces no layout', 
   expect(await yaw(), 'the view turned').not.toBeCloseTo(before, 3);
   expect(reads, 'reads of boxes during the turn').toEqual([]);
   expect(forced, 'layouts forced by a script').toEqual([]);
+});
+
+test('a drag of a joint in the 3D view with its three views forces no style or layout', async ({
+  page,
+}) => {
+  await openApp(page, 'scene=paths&views=1');
+  const main = page.locator('.space-stage[data-view="main"]');
+  const p4 = main.locator('[data-handle="P4"]');
+  const before = await p4.getAttribute('data-world');
+  const box = (await p4.boundingBox())!;
+  const from = { x: box.x + box.width / 2, y: box.y + box.height / 2 };
+  await page.mouse.move(from.x, from.y);
+  await page.mouse.down();
+  await settled(page);
+  // Every view's buttons move with the joint; every view writes its points' names on its canvas.
+  const forced = await forcedLayouts(page, async () => {
+    for (let i = 1; i <= 20; i++) {
+      await page.mouse.move(from.x - 3 * i, from.y + 2 * i);
+      if (i % 5 === 0) await settled(page);
+    }
+    await settled(page);
+  }, ['Layout', 'UpdateLayoutTree']);
+  await page.mouse.up();
+  expect(await p4.getAttribute('data-world'), 'the joint moved').not.toBe(before);
+  expect(forced, 'style or layout forced by a script').toEqual([]);
 });

@@ -116,7 +116,11 @@ function frameScheduler(render: (only?: ReadonlySet<SpaceViewId>) => void) {
 const sizeOf = (s: Stage) => ({ width: s.surface?.width ?? 0, height: s.surface?.height ?? 0 });
 const cameraStage = (s: Stage) => ({ id: s.id, size: () => sizeOf(s) });
 
-/** Paints each view (of `only`, when given) and places its buttons. */
+/**
+ * Paints each view (of `only`, when given), then places its buttons: every canvas first, as a
+ * change of a canvas's font after a write to the page makes the browser bring the page's style
+ * up to date there and then (a drag's buttons move in every view, and each view has two fonts).
+ */
 function paintViews(
   views: readonly Stage[],
   cameraOf: (s: Stage) => OrbitCamera | undefined,
@@ -124,12 +128,16 @@ function paintViews(
   handles: readonly SpaceHandle[],
   only?: ReadonlySet<SpaceViewId>,
 ): void {
+  const painted: [Stage, OrbitCamera][] = [];
   for (const s of views) {
     const cam = cameraOf(s);
     if (!cam || !s.surface || cam.width < 2 || (only && !only.has(s.id))) continue;
     const pen = s.surface.begin();
     pen.clearRect(0, 0, cam.width, cam.height);
     s.screen = painter.paint(pen, s, cam, handles, pen);
+    painted.push([s, cam]);
+  }
+  for (const [s, cam] of painted) {
     painter.syncButtons(s, handles, cam);
     // The camera drawn with, for tests and authors: target, angles, distance, projection, size.
     const camera = JSON.stringify(cam);
