@@ -57,7 +57,13 @@ export interface Stage {
   surface?: Surface;
   readonly buttons: HTMLButtonElement[];
   /** What each button was last given, so a render writes only what changed. */
-  readonly shown: { name: string; transform: string; world: string; color: string }[];
+  readonly shown: {
+    label: string;
+    name: string;
+    transform: string;
+    world: string;
+    color: string;
+  }[];
   /** The handles' screen points as last painted: what the pointer picks from. */
   screen: ScreenPoint[];
   /** The grid or ground as a bitmap while it stays the same (a drag of a point). */

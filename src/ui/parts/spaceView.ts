@@ -138,7 +138,7 @@ function paintViews(
     painted.push([s, cam]);
   }
   for (const [s, cam] of painted) {
-    painter.syncButtons(s, handles, cam);
+    painter.syncButtons(s, handles, s.screen);
     // The camera drawn with, for tests and authors: target, angles, distance, projection, size.
     const camera = JSON.stringify(cam);
     if (s.element.dataset.camera !== camera) s.element.dataset.camera = camera;

@@ -4,7 +4,6 @@
  * handles and the figure's marks in depth order, the names over them, and the view's name.
  */
 import type { OrbitCamera, ScreenPoint } from '../../render/camera3d';
-import { project } from '../../render/camera3d';
 import type { Pen } from '../../render/pen';
 import type { Ground, SpaceLabel, SpaceViewKind } from '../../render/space';
 import {
@@ -36,8 +35,11 @@ export interface SpacePainter {
     handles: readonly SpaceHandle[],
     screen?: CanvasRenderingContext2D,
   ): ScreenPoint[];
-  /** Gives each handle of view `s` its button, named and placed on the picture. */
-  syncButtons(s: Stage, handles: readonly SpaceHandle[], cam: OrbitCamera): void;
+  /**
+   * Gives each handle of view `s` its button, named and placed on the picture: at `onScreen`,
+   * the handles' points as `paint` returned them.
+   */
+  syncButtons(s: Stage, handles: readonly SpaceHandle[], onScreen: readonly ScreenPoint[]): void;
 }
 
 export interface PainterContext {
@@ -111,7 +113,7 @@ function syncButtons(
   ctx: PainterContext,
   s: Stage,
   handles: readonly SpaceHandle[],
-  cam: OrbitCamera,
+  onScreen: readonly ScreenPoint[],
 ): void {
   while (s.buttons.length > handles.length) {
     s.buttons.pop()?.remove();
@@ -121,22 +123,22 @@ function syncButtons(
     const b = ctx.createButton(s, s.buttons.length);
     s.layer.append(b);
     s.buttons.push(b);
-    s.shown.push({ name: '', transform: '', world: '', color: '' });
+    s.shown.push({ label: '', name: '', transform: '', world: '', color: '' });
   }
   const where = s.id === 'main' ? '' : ` in the ${s.id} view`;
   handles.forEach((hd, i) => {
     const b = s.buttons[i]!;
     const was = s.shown[i]!;
-    if (b.dataset.handle !== hd.label) b.dataset.handle = hd.label;
+    if (was.label !== hd.label) b.dataset.handle = was.label = hd.label;
     if (was.color !== hd.color) b.style.setProperty('--handle-color', (was.color = hd.color));
     const name = `${hd.description ?? `${hd.label} at ${fmtPoint3(hd.position)}`}${where}`;
     if (was.name !== name) b.setAttribute('aria-label', (was.name = name));
     // The exact coordinates, for tests and for authors reading the page.
     const world = hd.position.join(',');
     if (was.world !== world) b.dataset.world = was.world = world;
-    const p = project(cam, hd.position);
-    const ok = p.visible && Number.isFinite(p.x) && Number.isFinite(p.y);
-    const transform = `translate(${ok ? p.x : -9999}px, ${ok ? p.y : -9999}px)`;
+    const p = onScreen[i];
+    const ok = p !== undefined && p.visible && Number.isFinite(p.x) && Number.isFinite(p.y);
+    const transform = ok ? `translate(${p.x}px, ${p.y}px)` : 'translate(-9999px, -9999px)';
     if (was.transform !== transform) b.style.transform = was.transform = transform;
   });
 }
@@ -157,6 +159,6 @@ export function createSpacePainter(ctx: PainterContext): SpacePainter {
   };
   return {
     paint: (pen, s, cam, handles, screen) => paintView(ctx, memory, pen, s, cam, handles, screen),
-    syncButtons: (s, handles, cam) => syncButtons(ctx, s, handles, cam),
+    syncButtons: (s, handles, onScreen) => syncButtons(ctx, s, handles, onScreen),
   };
 }
