@@ -372,6 +372,16 @@ function viewNameBox(frame: SpaceFrame, text: string): Box {
 }
 
 /**
+ * Everything drawViewName may ink: its box with room for the halo and for glyphs that reach
+ * past the type's size (the UI keeps the name as a bitmap of this box).
+ */
+export function viewNameInk(frame: SpaceFrame, text: string): Box {
+  const b = viewNameBox(frame, text);
+  const pad = 2 + frame.theme.fontSize / 2;
+  return { x: b.x - pad, y: b.y - pad, w: b.w + 2 * pad, h: b.h + 2 * pad };
+}
+
+/**
  * Adds a polyline through world points (x0, y0, z0, x1, …) to a fresh path and strokes it:
  * pieces behind the near plane are left out, each cut exactly where it crosses. With `ground`,
  * the points' shadow on z = 0 instead.
@@ -565,8 +575,9 @@ export function labelObstacles(
  * Points' names, up and to the right of each as a rule, elsewhere near it when that spot would
  * leave the view or cover another name, a point or one of the view's own words (labelPlacement.ts
  * placeLabels; `obstacles`, from labelObstacles), with a halo in the background colour (shapes.ts
- * fillHalo, as haloText draws one). The font is set only when it changes: a drag writes every
- * name of every view on every frame, and each change of a canvas's font is parsed anew.
+ * fillHalo, as haloText draws one). The font is set only when it changes, and the first one is
+ * left set: a drag writes every name of every view on every frame, and each change of a canvas's
+ * font is parsed anew.
  */
 export function drawLabels(
   pen: Pen,
@@ -589,10 +600,13 @@ export function drawLabels(
     frame.camera,
     obstacles,
   );
+  // The first name's font is set before the save and so stays: a canvas keeps it from frame to
+  // frame, and setting the font it has is free, where any other is parsed anew.
+  let font = fontOf(labels[0]!);
+  pen.font = font;
   pen.save();
   pen.textAlign = 'left';
   pen.textBaseline = 'bottom';
-  let font = '';
   const write = (l: SpaceLabel, i: number, color: string, ink: typeof fillHalo) => {
     if (font !== fontOf(l)) pen.font = font = fontOf(l);
     pen.fillStyle = color;

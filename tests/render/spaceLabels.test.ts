@@ -208,3 +208,21 @@ describe('points’ names in the 3D view', () => {
     expect([c!.x, c!.y]).toEqual([110, 94]);
   });
 });
+
+describe('the font of the points’ names', () => {
+  it('is left set after them, so a canvas that writes them every frame keeps it', () => {
+    const th = LIGHT_THEME;
+    const frame = spaceFrame('orbit', defaultOrbitCamera(400, 300), th);
+    const pen = recordingPen();
+    const labels: SpaceLabel[] = [
+      { text: 'P1', color: th.geometry[0]!, x: 100, y: 100 },
+      { text: 'Q(0.3)', color: th.point, x: 200, y: 150, font: `600 ${th.fontSize + 1}px x` },
+    ];
+    drawLabels(pen, frame, labels);
+    // Each name in its own font; the first one's stays on the pen, nothing else does.
+    expect(pen.label('P1')!.style.font).toBe(`700 ${th.fontSize + 2}px ${th.fontFamily}`);
+    expect(pen.label('Q(0.3)')!.style.font).toBe(`600 ${th.fontSize + 1}px x`);
+    expect(pen.font).toBe(`700 ${th.fontSize + 2}px ${th.fontFamily}`);
+    expect(pen.textBaseline).not.toBe('bottom');
+  });
+});

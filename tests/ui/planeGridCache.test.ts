@@ -82,6 +82,35 @@ describe('the plane’s grid cache', () => {
     expect([bitmap.width, bitmap.height]).toEqual([0, 0]);
   });
 
+  it('copies the bitmap’s pixels as an ImageBitmap where it can, and lets the old one go', () => {
+    const taken: { closed: boolean }[] = [];
+    class Transferable extends FakeOffscreen {
+      transferToImageBitmap() {
+        const image = { closed: false, close: () => (image.closed = true) };
+        taken.push(image);
+        return image;
+      }
+    }
+    vi.stubGlobal('OffscreenCanvas', Transferable);
+    const canvas = { width: 600, height: 400 } as HTMLCanvasElement;
+    const cache = createGridCache(canvas, () => 2);
+    cache.draw(screen(canvas).pen, cam, LIGHT_THEME);
+    const second = screen(canvas);
+    cache.draw(second.pen, cam, LIGHT_THEME);
+    const third = screen(canvas);
+    cache.draw(third.pen, cam, LIGHT_THEME);
+    // Taken once, copied on both frames.
+    expect(taken).toHaveLength(1);
+    expect(second.blits).toEqual([taken[0]]);
+    expect(third.blits).toEqual([taken[0]]);
+    // Another camera, seen twice: a new ImageBitmap, the old one closed.
+    cache.draw(screen(canvas).pen, { ...cam, centerX: 1 }, LIGHT_THEME);
+    cache.draw(screen(canvas).pen, { ...cam, centerX: 1 }, LIGHT_THEME);
+    expect(taken.map((t) => t.closed)).toEqual([true, false]);
+    cache.destroy();
+    expect(taken[1]!.closed).toBe(true);
+  });
+
   it('draws straight where there is no OffscreenCanvas, or no canvas pixels yet', () => {
     vi.stubGlobal('OffscreenCanvas', undefined);
     const canvas = { width: 600, height: 400 } as HTMLCanvasElement;

@@ -68,6 +68,8 @@ export interface Stage {
   screen: ScreenPoint[];
   /** The grid or ground as a bitmap while it stays the same (a drag of a point). */
   readonly backdrop: BackdropCache;
+  /** The view's name in its corner, as a bitmap of its box. */
+  readonly nameStamp: BackdropCache;
 }
 
 export function createStage(id: SpaceViewId, label: string, describedBy: string): Stage {
@@ -98,5 +100,6 @@ export function createStage(id: SpaceViewId, label: string, describedBy: string)
     shown: [],
     screen: [],
     backdrop: createBackdropCache(),
+    nameStamp: createBackdropCache(),
   };
 }

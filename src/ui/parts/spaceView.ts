@@ -194,7 +194,7 @@ function mountSurfaces(
       view.cameras.resized(cameraStage(s), view.three(), view.holding());
       view.render();
     });
-    disposer.add(() => (s.surface?.destroy(), s.backdrop.destroy()));
+    disposer.add(() => (s.surface?.destroy(), s.backdrop.destroy(), s.nameStamp.destroy()));
     exportable(s, cameraOf, view.painter, view.options);
   }
 }

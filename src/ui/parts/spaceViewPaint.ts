@@ -5,7 +5,7 @@
  */
 import type { OrbitCamera, ScreenPoint } from '../../render/camera3d';
 import type { Pen } from '../../render/pen';
-import type { Ground, SpaceLabel, SpaceViewKind } from '../../render/space';
+import type { Ground, SpaceFrame, SpaceLabel, SpaceViewKind } from '../../render/space';
 import {
   drawDropLines,
   drawInDepthOrder,
@@ -16,6 +16,7 @@ import {
   labelObstacles,
   markItem,
   spaceFrame,
+  viewNameInk,
 } from '../../render/space';
 import type { FigureTheme } from '../kit/figureTheme';
 import { textWidth } from '../kit/textWidth';
@@ -105,8 +106,26 @@ function paintView(
   // Names keep off each other, every point, the ground's words and the view's name.
   const points = [...onScreen.filter((p) => p.visible), ...labels];
   drawLabels(pen, frame, labels, labelObstacles(frame, g, points, viewName));
-  if (viewName !== undefined) drawViewName(pen, frame, viewName);
+  if (viewName !== undefined) paintViewName(pen, s, frame, viewName, screen);
   return onScreen;
+}
+
+/**
+ * The view's name over the picture; on screen copied from its bitmap (nine halo texts and a font
+ * of their own, in every view on every frame of a drag, otherwise).
+ */
+function paintViewName(
+  pen: Pen,
+  s: Stage,
+  frame: SpaceFrame,
+  name: string,
+  screen?: CanvasRenderingContext2D,
+): void {
+  if (!screen) return drawViewName(pen, frame, name);
+  const th = frame.theme;
+  const key = JSON.stringify([name, th.label, th.background, th.fontSize, th.fontFamily]);
+  const box = viewNameInk(frame, name);
+  s.nameStamp.paint(screen, key, s.surface?.dpr ?? 1, (p) => drawViewName(p, frame, name), box);
 }
 
 function syncButtons(
