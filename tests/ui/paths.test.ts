@@ -18,6 +18,8 @@ import {
   segmentsOf,
 } from '../../src/ui/scenes/paths/pathState';
 import { quote } from '../../src/ui/kit/urlState';
+import { DARK_THEME, LIGHT_THEME } from '../../src/render/palette';
+import { pathHandles } from '../../src/ui/scenes/paths/pathFigure';
 import {
   RIDE_SECONDS,
   equalSteps,
@@ -276,5 +278,25 @@ describe('the two rides', () => {
       // Its right is level with the ground.
       expect(g.pose.right[2]).toBeCloseTo(0, 9);
     }
+  });
+});
+
+describe('the path’s handles in the 3D view', () => {
+  it('keep the handle objects of every joint a move left alone', () => {
+    const theme = { current: () => LIGHT_THEME, projector: () => false, onChange: () => () => {} };
+    const joints = defaultPathsState().joints;
+    const first = pathHandles(joints, theme);
+    const before = { joints, theme: LIGHT_THEME, handles: first };
+    // P4 is joint 1 (the lecture's numbering): it and its two handles, P5 and P3, move.
+    const moved = moveHandle(joints, 3, [1, 2, 3]);
+    const next = pathHandles(moved, theme, before);
+    const kept = next.map((h, i) => (h === first[i] ? h.label : '')).filter(Boolean);
+    expect(next.filter((h, i) => h !== first[i]).map((h) => h.label)).toEqual(['P3', 'P4', 'P5']);
+    expect(kept).toHaveLength(first.length - 3);
+    expect(next[3]!.position).toEqual([1, 2, 3]);
+    expect(next[3]!.description).toBe('P4, a joint, at (1, 2, 3)');
+    // Another theme: every handle is new (its colours).
+    const dark = { ...theme, current: () => DARK_THEME };
+    expect(pathHandles(moved, dark, before).some((h, i) => h === next[i])).toBe(false);
   });
 });

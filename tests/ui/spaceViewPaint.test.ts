@@ -167,3 +167,68 @@ describe('the 3D view’s painter', () => {
     expect([text.x, text.y]).toEqual([straight.x, straight.y]);
   });
 });
+
+describe('the 3D view’s buttons', () => {
+  /** A button that counts what is written to it. */
+  function button() {
+    const writes: string[] = [];
+    return {
+      writes,
+      dataset: new Proxy({} as Record<string, string>, {
+        set: (o, k, v: string) => (writes.push(`data-${String(k)}`), (o[k as string] = v), true),
+      }),
+      style: {
+        setProperty: () => writes.push('--handle-color'),
+        set transform(v: string) {
+          writes.push(`transform ${v}`);
+        },
+      },
+      setAttribute: (name: string) => writes.push(name),
+    };
+  }
+
+  it('are left as they are for a handle given again, and only follow it on the picture', () => {
+    const buttons = [button(), button()];
+    let made = 0;
+    const s = {
+      id: 'main',
+      buttons: [],
+      shown: [],
+      layer: { append: () => undefined },
+    } as unknown as Stage;
+    const p = createSpacePainter({
+      createButton: () => buttons[made++],
+    } as unknown as PainterContext);
+    // Its name is read when the button is given it, not on every frame.
+    let named = 0;
+    const a: SpaceHandle = {
+      label: 'P1',
+      position: [1, 2, 3],
+      color: '#0072b2',
+      get description() {
+        named++;
+        return 'P1, a joint';
+      },
+    };
+    const b: SpaceHandle = { label: 'P2', position: [4, 5, 6], color: '#0072b2' };
+    const screenAt = (x: number) => [
+      { x, y: 10, depth: 5, visible: true },
+      { x: 50, y: 10, depth: 5, visible: true },
+    ];
+    p.syncButtons(s, [a, b], screenAt(10));
+    expect(buttons[0]!.writes).toEqual([
+      'data-handle',
+      '--handle-color',
+      'aria-label',
+      'data-world',
+      'transform translate(10px, 10px)',
+    ]);
+    // The view turned: a is given again and only moves on the screen; b, moved, is a new object.
+    buttons.forEach((x) => (x.writes.length = 0));
+    const b2 = { ...b, position: [4, 5, 7] as Vec3 };
+    p.syncButtons(s, [a, b2], screenAt(12));
+    expect(buttons[0]!.writes).toEqual(['transform translate(12px, 10px)']);
+    expect(named).toBe(1);
+    expect(buttons[1]!.writes).toEqual(['aria-label', 'data-world']);
+  });
+});

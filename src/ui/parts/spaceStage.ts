@@ -58,6 +58,8 @@ export interface Stage {
   readonly buttons: HTMLButtonElement[];
   /** What each button was last given, so a render writes only what changed. */
   readonly shown: {
+    /** The handle given (an immutable object: a figure that keeps one keeps its button as is). */
+    of?: SpaceHandle;
     label: string;
     name: string;
     transform: string;

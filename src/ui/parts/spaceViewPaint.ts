@@ -148,13 +148,17 @@ function syncButtons(
   handles.forEach((hd, i) => {
     const b = s.buttons[i]!;
     const was = s.shown[i]!;
-    if (was.label !== hd.label) b.dataset.handle = was.label = hd.label;
-    if (was.color !== hd.color) b.style.setProperty('--handle-color', (was.color = hd.color));
-    const name = `${hd.description ?? `${hd.label} at ${fmtPoint3(hd.position)}`}${where}`;
-    if (was.name !== name) b.setAttribute('aria-label', (was.name = name));
-    // The exact coordinates, for tests and for authors reading the page.
-    const world = hd.position.join(',');
-    if (was.world !== world) b.dataset.world = was.world = world;
+    // A handle is given once: a figure that keeps its handle objects has its buttons kept too.
+    if (was.of !== hd) {
+      was.of = hd;
+      if (was.label !== hd.label) b.dataset.handle = was.label = hd.label;
+      if (was.color !== hd.color) b.style.setProperty('--handle-color', (was.color = hd.color));
+      const name = `${hd.description ?? `${hd.label} at ${fmtPoint3(hd.position)}`}${where}`;
+      if (was.name !== name) b.setAttribute('aria-label', (was.name = name));
+      // The exact coordinates, for tests and for authors reading the page.
+      const world = hd.position.join(',');
+      if (was.world !== world) b.dataset.world = was.world = world;
+    }
     const p = onScreen[i];
     const ok = p !== undefined && p.visible && Number.isFinite(p.x) && Number.isFinite(p.y);
     const transform = ok ? `translate(${p.x}px, ${p.y}px)` : 'translate(-9999px, -9999px)';

@@ -5,6 +5,7 @@
  */
 import type { FrenetFrame3, SpacePath, Vec3 } from '../../../math';
 import { add3, formatDecimal, scale3 } from '../../../math';
+import type { Theme } from '../../../render/palette';
 import type { FrenetPicture, PathPicture } from '../../../render/pathRide';
 import { drawFrenet, drawPath } from '../../../render/pathRide';
 import type { SpaceFrame } from '../../../render/space';
@@ -104,11 +105,28 @@ function frenetPicture(frame: FrenetFrame3, theme: FigureTheme): FrenetPicture {
   };
 }
 
-/** The loop's handles as the 3D view shows them: joints as discs, handles as quiet diamonds. */
-function pathHandles(joints: readonly PathJoint[], theme: FigureTheme): SpaceHandle[] {
+/** The handles as last built, and from what. */
+export interface BuiltHandles {
+  readonly joints: readonly PathJoint[];
+  readonly theme: Theme;
+  readonly handles: readonly SpaceHandle[];
+}
+
+/**
+ * The loop's handles as the 3D view shows them: joints as discs, handles as quiet diamonds. A
+ * handle of a joint that is as `before` had it is `before`'s own (a drag moves one joint, and
+ * every view then leaves the others' buttons, names and all, as they were).
+ */
+export function pathHandles(
+  joints: readonly PathJoint[],
+  theme: FigureTheme,
+  before?: BuiltHandles,
+): SpaceHandle[] {
   const th = theme.current();
+  const same = before?.theme === th && before.joints.length === joints.length;
   return Array.from({ length: 3 * joints.length }, (_, i) => {
     const { joint, role } = handleRole(i, joints.length);
+    if (same && before.joints[joint] === joints[joint]) return before.handles[i]!;
     const position = handlePosition(joints, i);
     const at = handleLabel(3 * joint);
     const what =
@@ -191,7 +209,13 @@ export function createPathFigure(
     }
     return glyphCache.glyphs;
   };
-  const handles = (): SpaceHandle[] => pathHandles(store.get().joints, theme);
+  let built: BuiltHandles | undefined;
+  const handles = (): readonly SpaceHandle[] => {
+    const joints = store.get().joints;
+    if (built?.joints !== joints || built.theme !== theme.current())
+      built = { joints, theme: theme.current(), handles: pathHandles(joints, theme, built) };
+    return built.handles;
+  };
   const view = createSpaceView({
     label: 'Movement path',
     theme,
