@@ -183,19 +183,20 @@ test('turning the 3D view by its background reads no box and forces no layout', 
   expect(forced, 'layouts forced by a script').toEqual([]);
 });
 
-test('a drag of a joint in the 3D view with its three views forces no style or layout', async ({
-  page,
-}) => {
-  await openApp(page, 'scene=paths&views=1');
+/**
+ * A drag of `handle` in the 3D view, its three views shown: the styles or layouts a script
+ * forced, and whether the handle moved.
+ */
+async function spaceDragForced(page: Page, handle: string): Promise<string[]> {
   const main = page.locator('.space-stage[data-view="main"]');
-  const p4 = main.locator('[data-handle="P4"]');
-  const before = await p4.getAttribute('data-world');
-  const box = (await p4.boundingBox())!;
+  const grip = main.locator(`[data-handle="${handle}"]`);
+  const before = await grip.getAttribute('data-world');
+  const box = (await grip.boundingBox())!;
   const from = { x: box.x + box.width / 2, y: box.y + box.height / 2 };
   await page.mouse.move(from.x, from.y);
   await page.mouse.down();
   await settled(page);
-  // Every view's buttons move with the joint; every view writes its points' names on its canvas.
+  // Every view's buttons move with the point; every view writes its points' names on its canvas.
   const forced = await forcedLayouts(page, async () => {
     for (let i = 1; i <= 20; i++) {
       await page.mouse.move(from.x - 3 * i, from.y + 2 * i);
@@ -204,6 +205,23 @@ test('a drag of a joint in the 3D view with its three views forces no style or l
     await settled(page);
   }, ['Layout', 'UpdateLayoutTree']);
   await page.mouse.up();
-  expect(await p4.getAttribute('data-world'), 'the joint moved').not.toBe(before);
-  expect(forced, 'style or layout forced by a script').toEqual([]);
+  expect(await grip.getAttribute('data-world'), 'the point moved').not.toBe(before);
+  return forced;
+}
+
+test('a drag of a joint in the 3D view with its three views forces no style or layout', async ({
+  page,
+}) => {
+  await openApp(page, 'scene=paths&views=1');
+  expect(await spaceDragForced(page, 'P4'), 'style or layout forced by a script').toEqual([]);
+});
+
+test('a drag of a point in the lab’s 3D view with its three views forces no style or layout', async ({
+  page,
+}) => {
+  await openApp(page, 'scene=lab&dim=3&basis=bezier&g=0,0,0;1,3,2;5,4,4;6,1,1&t=0.3');
+  await page.getByLabel('Top, front, side').check();
+  await settled(page);
+  // The matrices and the table are written before the views are drawn in the lab's frame.
+  expect(await spaceDragForced(page, 'P2'), 'style or layout forced by a script').toEqual([]);
 });
