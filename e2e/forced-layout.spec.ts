@@ -28,12 +28,14 @@ interface TraceEvent {
 
 /** A layout or restyle a script waited for: its caller, and how many elements it restyled. */
 interface Forced {
+  /** 'Layout', or 'UpdateLayoutTree' (a recalculation of style). */
+  readonly kind: string;
   readonly caller: string;
   readonly elements: number;
 }
 
 /**
- * Runs `act` under Chromium's tracing; returns each `kind` of work (a layout, a restyle) that ran
+ * Runs `act` under Chromium's tracing; returns each work of `kinds` (a layout, a restyle) that ran
  * inside a script with the script's stack under it: one the app's code waited for. (The
  * browser's own layouts inside an event, e.g. a select's new text before its input event, have
  * no script stack.)
@@ -41,7 +43,7 @@ interface Forced {
 async function forcedWork(
   page: Page,
   act: () => Promise<void>,
-  kind: 'Layout' | 'UpdateLayoutTree',
+  kinds: readonly ('Layout' | 'UpdateLayoutTree')[],
 ): Promise<Forced[]> {
   const browser = page.context().browser()!;
   await browser.startTracing(page, {
@@ -58,18 +60,18 @@ async function forcedWork(
   );
   const scripts = own.filter((e) => SCRIPT_EVENTS.has(e.name));
   return own
-    .filter((e) => e.name === kind && e.args?.beginData?.stackTrace?.length)
+    .filter((e) => kinds.includes(e.name as 'Layout') && e.args?.beginData?.stackTrace?.length)
     .filter((l) => scripts.some((s) => s.ts <= l.ts && l.ts + l.dur! <= s.ts + s.dur!))
     .map((l) => {
       const top = l.args!.beginData!.stackTrace![0]!;
       const caller = `${top.functionName} (${top.url.split('/').pop()})`;
-      return { caller, elements: l.args?.elementCount ?? 0 };
+      return { kind: l.name, caller, elements: l.args?.elementCount ?? 0 };
     });
 }
 
 /** The callers of the layouts a script forced while `act` ran. */
 async function forcedLayouts(page: Page, act: () => Promise<void>): Promise<string[]> {
-  return (await forcedWork(page, act, 'Layout')).map((f) => f.caller);
+  return (await forcedWork(page, act, ['Layout'])).map((f) => f.caller);
 }
 
 test('a basis switch lays the page out only in its frame, never from a script', async ({
@@ -94,16 +96,12 @@ test('a basis switch restyles its new formulas in its frame, not from a script',
 }) => {
   await openApp(page, 'scene=lab&basis=bezier');
   await page.focus('#lab-basis');
-  const forced = await forcedWork(
-    page,
-    async () => {
-      for (const key of ['ArrowDown', 'ArrowUp', 'ArrowUp']) {
-        await page.keyboard.press(key);
-        await settled(page);
-      }
-    },
-    'UpdateLayoutTree',
-  );
+  const forced = await forcedWork(page, async () => {
+    for (const key of ['ArrowDown', 'ArrowUp', 'ArrowUp']) {
+      await page.keyboard.press(key);
+      await settled(page);
+    }
+  }, ['UpdateLayoutTree']);
   await expect(page.locator('#lab-basis')).toHaveValue('hermite');
   await expect(page.locator('.blending-plot .part-title')).toHaveText(/^Hermite blending/);
   // What a canvas's text may still wait for: the plane's few handles and words (at most a
@@ -222,4 +220,47 @@ test('turning the 3D view by its background reads no box and forces no layout', 
   expect(await yaw(), 'the view turned').not.toBeCloseTo(before, 3);
   expect(reads, 'reads of boxes during the turn').toEqual([]);
   expect(forced, 'layouts forced by a script').toEqual([]);
+});
+
+/**
+ * A drag of `handle` in the 3D view, its three views shown: the styles or layouts a script
+ * forced, and whether the handle moved.
+ */
+async function spaceDragForced(page: Page, handle: string): Promise<string[]> {
+  const main = page.locator('.space-stage[data-view="main"]');
+  const grip = main.locator(`[data-handle="${handle}"]`);
+  const before = await grip.getAttribute('data-world');
+  const box = (await grip.boundingBox())!;
+  const from = { x: box.x + box.width / 2, y: box.y + box.height / 2 };
+  await page.mouse.move(from.x, from.y);
+  await page.mouse.down();
+  await settled(page);
+  // Every view's buttons move with the point; every view writes its points' names on its canvas.
+  const forced = await forcedWork(page, async () => {
+    for (let i = 1; i <= 20; i++) {
+      await page.mouse.move(from.x - 3 * i, from.y + 2 * i);
+      if (i % 5 === 0) await settled(page);
+    }
+    await settled(page);
+  }, ['Layout', 'UpdateLayoutTree']);
+  await page.mouse.up();
+  expect(await grip.getAttribute('data-world'), 'the point moved').not.toBe(before);
+  return forced.map((f) => `${f.kind}: ${f.caller}`);
+}
+
+test('a drag of a joint in the 3D view with its three views forces no style or layout', async ({
+  page,
+}) => {
+  await openApp(page, 'scene=paths&views=1');
+  expect(await spaceDragForced(page, 'P4'), 'style or layout forced by a script').toEqual([]);
+});
+
+test('a drag of a point in the lab’s 3D view with its three views forces no style or layout', async ({
+  page,
+}) => {
+  await openApp(page, 'scene=lab&dim=3&basis=bezier&g=0,0,0;1,3,2;5,4,4;6,1,1&t=0.3');
+  await page.getByLabel('Top, front, side').check();
+  await settled(page);
+  // The matrices and the table are written before the views are drawn in the lab's frame.
+  expect(await spaceDragForced(page, 'P2'), 'style or layout forced by a script').toEqual([]);
 });

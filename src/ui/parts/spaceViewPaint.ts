@@ -4,9 +4,8 @@
  * handles and the figure's marks in depth order, the names over them, and the view's name.
  */
 import type { OrbitCamera, ScreenPoint } from '../../render/camera3d';
-import { project } from '../../render/camera3d';
 import type { Pen } from '../../render/pen';
-import type { Ground, SpaceLabel, SpaceViewKind } from '../../render/space';
+import type { Ground, SpaceFrame, SpaceLabel, SpaceViewKind } from '../../render/space';
 import {
   drawDropLines,
   drawInDepthOrder,
@@ -17,6 +16,7 @@ import {
   labelObstacles,
   markItem,
   spaceFrame,
+  viewNameInk,
 } from '../../render/space';
 import type { FigureTheme } from '../kit/figureTheme';
 import { textWidth } from '../kit/textWidth';
@@ -36,8 +36,11 @@ export interface SpacePainter {
     handles: readonly SpaceHandle[],
     screen?: CanvasRenderingContext2D,
   ): ScreenPoint[];
-  /** Gives each handle of view `s` its button, named and placed on the picture. */
-  syncButtons(s: Stage, handles: readonly SpaceHandle[], cam: OrbitCamera): void;
+  /**
+   * Gives each handle of view `s` its button, named and placed on the picture: at `onScreen`,
+   * the handles' points as `paint` returned them.
+   */
+  syncButtons(s: Stage, handles: readonly SpaceHandle[], onScreen: readonly ScreenPoint[]): void;
 }
 
 export interface PainterContext {
@@ -104,15 +107,33 @@ function paintView(
   // Names keep off each other, every point, the ground's words and the view's name.
   const points = [...onScreen.filter((p) => p.visible), ...labels];
   drawLabels(pen, frame, labels, labelObstacles(frame, g, points, viewName));
-  if (viewName !== undefined) drawViewName(pen, frame, viewName);
+  if (viewName !== undefined) paintViewName(pen, s, frame, viewName, screen);
   return onScreen;
+}
+
+/**
+ * The view's name over the picture; on screen copied from its bitmap (nine halo texts and a font
+ * of their own, in every view on every frame of a drag, otherwise).
+ */
+function paintViewName(
+  pen: Pen,
+  s: Stage,
+  frame: SpaceFrame,
+  name: string,
+  screen?: CanvasRenderingContext2D,
+): void {
+  if (!screen) return drawViewName(pen, frame, name);
+  const th = frame.theme;
+  const key = JSON.stringify([name, th.label, th.background, th.fontSize, th.fontFamily]);
+  const box = viewNameInk(frame, name);
+  s.nameStamp.paint(screen, key, s.surface?.dpr ?? 1, (p) => drawViewName(p, frame, name), box);
 }
 
 function syncButtons(
   ctx: PainterContext,
   s: Stage,
   handles: readonly SpaceHandle[],
-  cam: OrbitCamera,
+  onScreen: readonly ScreenPoint[],
 ): void {
   while (s.buttons.length > handles.length) {
     s.buttons.pop()?.remove();
@@ -122,22 +143,26 @@ function syncButtons(
     const b = ctx.createButton(s, s.buttons.length);
     s.layer.append(b);
     s.buttons.push(b);
-    s.shown.push({ name: '', transform: '', world: '', color: '' });
+    s.shown.push({ label: '', name: '', transform: '', world: '', color: '' });
   }
   const where = s.id === 'main' ? '' : ` in the ${s.id} view`;
   handles.forEach((hd, i) => {
     const b = s.buttons[i]!;
     const was = s.shown[i]!;
-    if (b.dataset.handle !== hd.label) b.dataset.handle = hd.label;
-    if (was.color !== hd.color) b.style.setProperty('--handle-color', (was.color = hd.color));
-    const name = `${hd.description ?? `${hd.label} at ${fmtPoint3(hd.position)}`}${where}`;
-    if (was.name !== name) b.setAttribute('aria-label', (was.name = name));
-    // The exact coordinates, for tests and for authors reading the page.
-    const world = hd.position.join(',');
-    if (was.world !== world) b.dataset.world = was.world = world;
-    const p = project(cam, hd.position);
-    const ok = p.visible && Number.isFinite(p.x) && Number.isFinite(p.y);
-    const transform = `translate(${ok ? p.x : -9999}px, ${ok ? p.y : -9999}px)`;
+    // A handle is given once: a figure that keeps its handle objects has its buttons kept too.
+    if (was.of !== hd) {
+      was.of = hd;
+      if (was.label !== hd.label) b.dataset.handle = was.label = hd.label;
+      if (was.color !== hd.color) b.style.setProperty('--handle-color', (was.color = hd.color));
+      const name = `${hd.description ?? `${hd.label} at ${fmtPoint3(hd.position)}`}${where}`;
+      if (was.name !== name) b.setAttribute('aria-label', (was.name = name));
+      // The exact coordinates, for tests and for authors reading the page.
+      const world = hd.position.join(',');
+      if (was.world !== world) b.dataset.world = was.world = world;
+    }
+    const p = onScreen[i];
+    const ok = p !== undefined && p.visible && Number.isFinite(p.x) && Number.isFinite(p.y);
+    const transform = ok ? `translate(${p.x}px, ${p.y}px)` : 'translate(-9999px, -9999px)';
     if (was.transform !== transform) b.style.transform = was.transform = transform;
   });
 }
@@ -158,6 +183,6 @@ export function createSpacePainter(ctx: PainterContext): SpacePainter {
   };
   return {
     paint: (pen, s, cam, handles, screen) => paintView(ctx, memory, pen, s, cam, handles, screen),
-    syncButtons: (s, handles, cam) => syncButtons(ctx, s, handles, cam),
+    syncButtons: (s, handles, onScreen) => syncButtons(ctx, s, handles, onScreen),
   };
 }
