@@ -2,7 +2,9 @@
  * Nothing a drag or a basis switch runs waits for a layout (issue 20, item 3): the page is laid
  * out once a frame, after the frame's scripts, never in the middle of them. Chromium's trace
  * says when a layout ran inside a script (a "forced" one: a read of a box, or canvas text inside
- * a size container); the drag's reads of boxes are also counted in the page.
+ * a size container); the drag's reads of boxes are also counted in the page. The same holds for
+ * the page's styles: canvas text waits for them, so a canvas drawn after new formulas went in
+ * restyles them from inside the script.
  */
 import type { Page } from '@playwright/test';
 import { expect, openApp, settled, test } from './fixtures';
@@ -17,15 +19,32 @@ interface TraceEvent {
   tid: number;
   ts: number;
   dur?: number;
-  args?: { name?: string; beginData?: { stackTrace?: { functionName: string; url: string }[] } };
+  args?: {
+    name?: string;
+    elementCount?: number;
+    beginData?: { stackTrace?: { functionName: string; url: string }[] };
+  };
+}
+
+/** A layout or restyle a script waited for: its caller, and how many elements it restyled. */
+interface Forced {
+  /** 'Layout', or 'UpdateLayoutTree' (a recalculation of style). */
+  readonly kind: string;
+  readonly caller: string;
+  readonly elements: number;
 }
 
 /**
- * Runs `act` under Chromium's tracing; returns the caller of each layout that ran inside a script
- * with the script's stack under it: one the app's code waited for. (The browser's own layouts
- * inside an event, e.g. a select's new text before its input event, have no script stack.)
+ * Runs `act` under Chromium's tracing; returns each work of `kinds` (a layout, a restyle) that ran
+ * inside a script with the script's stack under it: one the app's code waited for. (The
+ * browser's own layouts inside an event, e.g. a select's new text before its input event, have
+ * no script stack.)
  */
-async function forcedLayouts(page: Page, act: () => Promise<void>): Promise<string[]> {
+async function forcedWork(
+  page: Page,
+  act: () => Promise<void>,
+  kinds: readonly ('Layout' | 'UpdateLayoutTree')[],
+): Promise<Forced[]> {
   const browser = page.context().browser()!;
   await browser.startTracing(page, {
     categories: ['devtools.timeline', 'disabled-by-default-devtools.timeline.stack'],
@@ -41,12 +60,18 @@ async function forcedLayouts(page: Page, act: () => Promise<void>): Promise<stri
   );
   const scripts = own.filter((e) => SCRIPT_EVENTS.has(e.name));
   return own
-    .filter((e) => e.name === 'Layout' && e.args?.beginData?.stackTrace?.length)
+    .filter((e) => kinds.includes(e.name as 'Layout') && e.args?.beginData?.stackTrace?.length)
     .filter((l) => scripts.some((s) => s.ts <= l.ts && l.ts + l.dur! <= s.ts + s.dur!))
     .map((l) => {
       const top = l.args!.beginData!.stackTrace![0]!;
-      return `${top.functionName} (${top.url.split('/').pop()})`;
+      const caller = `${top.functionName} (${top.url.split('/').pop()})`;
+      return { kind: l.name, caller, elements: l.args?.elementCount ?? 0 };
     });
+}
+
+/** The callers of the layouts a script forced while `act` ran. */
+async function forcedLayouts(page: Page, act: () => Promise<void>): Promise<string[]> {
+  return (await forcedWork(page, act, ['Layout'])).map((f) => f.caller);
 }
 
 test('a basis switch lays the page out only in its frame, never from a script', async ({
@@ -64,6 +89,25 @@ test('a basis switch lays the page out only in its frame, never from a script', 
   await expect(page.locator('#lab-basis')).toHaveValue('hermite');
   await expect(page.locator('.blending-plot .part-title')).toHaveText(/^Hermite blending/);
   expect(forced, 'layouts forced by a script').toEqual([]);
+});
+
+test('a basis switch restyles its new formulas in its frame, not from a script', async ({
+  page,
+}) => {
+  await openApp(page, 'scene=lab&basis=bezier');
+  await page.focus('#lab-basis');
+  const forced = await forcedWork(page, async () => {
+    for (const key of ['ArrowDown', 'ArrowUp', 'ArrowUp']) {
+      await page.keyboard.press(key);
+      await settled(page);
+    }
+  }, ['UpdateLayoutTree']);
+  await expect(page.locator('#lab-basis')).toHaveValue('hermite');
+  await expect(page.locator('.blending-plot .part-title')).toHaveText(/^Hermite blending/);
+  // What a canvas's text may still wait for: the plane's few handles and words (at most a
+  // handful of elements a switch), never the hundreds of a new legend, M or label.
+  const restyled = forced.reduce((sum, f) => sum + f.elements, 0);
+  expect(restyled, `elements restyled from a script: ${JSON.stringify(forced)}`).toBeLessThan(40);
 });
 
 /** Counts, in the page, every read of a box or of computed style while `on` is set. */
@@ -176,4 +220,47 @@ test('turning the 3D view by its background reads no box and forces no layout', 
   expect(await yaw(), 'the view turned').not.toBeCloseTo(before, 3);
   expect(reads, 'reads of boxes during the turn').toEqual([]);
   expect(forced, 'layouts forced by a script').toEqual([]);
+});
+
+/**
+ * A drag of `handle` in the 3D view, its three views shown: the styles or layouts a script
+ * forced, and whether the handle moved.
+ */
+async function spaceDragForced(page: Page, handle: string): Promise<string[]> {
+  const main = page.locator('.space-stage[data-view="main"]');
+  const grip = main.locator(`[data-handle="${handle}"]`);
+  const before = await grip.getAttribute('data-world');
+  const box = (await grip.boundingBox())!;
+  const from = { x: box.x + box.width / 2, y: box.y + box.height / 2 };
+  await page.mouse.move(from.x, from.y);
+  await page.mouse.down();
+  await settled(page);
+  // Every view's buttons move with the point; every view writes its points' names on its canvas.
+  const forced = await forcedWork(page, async () => {
+    for (let i = 1; i <= 20; i++) {
+      await page.mouse.move(from.x - 3 * i, from.y + 2 * i);
+      if (i % 5 === 0) await settled(page);
+    }
+    await settled(page);
+  }, ['Layout', 'UpdateLayoutTree']);
+  await page.mouse.up();
+  expect(await grip.getAttribute('data-world'), 'the point moved').not.toBe(before);
+  return forced.map((f) => `${f.kind}: ${f.caller}`);
+}
+
+test('a drag of a joint in the 3D view with its three views forces no style or layout', async ({
+  page,
+}) => {
+  await openApp(page, 'scene=paths&views=1');
+  expect(await spaceDragForced(page, 'P4'), 'style or layout forced by a script').toEqual([]);
+});
+
+test('a drag of a point in the lab’s 3D view with its three views forces no style or layout', async ({
+  page,
+}) => {
+  await openApp(page, 'scene=lab&dim=3&basis=bezier&g=0,0,0;1,3,2;5,4,4;6,1,1&t=0.3');
+  await page.getByLabel('Top, front, side').check();
+  await settled(page);
+  // The matrices and the table are written before the views are drawn in the lab's frame.
+  expect(await spaceDragForced(page, 'P2'), 'style or layout forced by a script').toEqual([]);
 });

@@ -57,11 +57,21 @@ export interface Stage {
   surface?: Surface;
   readonly buttons: HTMLButtonElement[];
   /** What each button was last given, so a render writes only what changed. */
-  readonly shown: { name: string; transform: string; world: string; color: string }[];
+  readonly shown: {
+    /** The handle given (an immutable object: a figure that keeps one keeps its button as is). */
+    of?: SpaceHandle;
+    label: string;
+    name: string;
+    transform: string;
+    world: string;
+    color: string;
+  }[];
   /** The handles' screen points as last painted: what the pointer picks from. */
   screen: ScreenPoint[];
   /** The grid or ground as a bitmap while it stays the same (a drag of a point). */
   readonly backdrop: BackdropCache;
+  /** The view's name in its corner, as a bitmap of its box. */
+  readonly nameStamp: BackdropCache;
 }
 
 export function createStage(id: SpaceViewId, label: string, describedBy: string): Stage {
@@ -92,5 +102,6 @@ export function createStage(id: SpaceViewId, label: string, describedBy: string)
     shown: [],
     screen: [],
     backdrop: createBackdropCache(),
+    nameStamp: createBackdropCache(),
   };
 }
