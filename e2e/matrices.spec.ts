@@ -97,6 +97,10 @@ test('while a drag writes wider and narrower numbers, no box of the matrix panel
   await settled(page);
   expect((await readNumbers(page, 'G'))[1]![0]).toBeGreaterThan(0);
   expect(await panelBoxes(page)).toEqual(reached);
+  // A hand that rests, the handle still held, keeps the rooms too (a slow machine's moves
+  // can come further apart than the 200 ms the columns wait before they fit).
+  await page.waitForTimeout(500);
+  expect(await panelBoxes(page)).toEqual(reached);
   for (let i = 2; i <= 10; i++) await to(i);
   await settled(page);
   expect(await panelBoxes(page)).toEqual(reached);

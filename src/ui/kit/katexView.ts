@@ -10,6 +10,8 @@
 import type { MatrixTexOptions } from '../../tex/matrixTex';
 import { bmatrix } from '../../tex/matrixTex';
 import { keepTypeset, placedAll } from './adoption';
+import type { GestureDetail } from './undo';
+import { GESTURE_EVENT } from './undo';
 import { whenIdle } from './idle';
 import { cachedTypeset, hasTypeset, rememberTypeset } from './texCache';
 
@@ -255,6 +257,28 @@ interface CellNodes {
 /** How long a live matrix's numbers stay unchanged before its columns fit them again (ms). */
 const SETTLE_MS = 200;
 
+/**
+ * Handles held now (a drag's begin without its end yet, kit/undo.ts's gesture events): while
+ * one is, the matrices keep their rooms, however long the hand rests.
+ */
+const held = new Set<string>();
+let watching: Document | undefined;
+
+function watchHandles(doc: Document): void {
+  if (watching === doc) return;
+  watching = doc;
+  doc.addEventListener(GESTURE_EVENT, (e) => {
+    const { phase, label } = (e as CustomEvent<GestureDetail>).detail;
+    if (phase === 'begin') held.add(label);
+    else if (phase === 'end') held.delete(label);
+  });
+  // A drag ends with its pointer, whatever became of its handle (a scene left mid-drag).
+  for (const type of ['pointerup', 'pointercancel'])
+    doc.addEventListener(type, () => held.clear(), { capture: true });
+}
+
+const handleHeld = (): boolean => held.size > 0;
+
 /** A decimal's shape: sign, digits before the point, digits after it. */
 interface NumberShape {
   readonly sign: boolean;
@@ -293,7 +317,7 @@ const roomOf = (s: NumberShape): string =>
  * the digits, preceded by one for the minus sign (U+2212); MathML `<mo>−</mo><mn>…</mn>`.
  *
  * While its numbers keep changing (a drag, Play), a column keeps the room of the widest number
- * it has held, and of `floor` (one for every column, or one a column: T's three decimals):
+ * it has held (all the while a handle is held), and of `floor` (one for every column, or one a column: T's three decimals):
  * styles.css, `.live-matrix`. So a drag moves no box of the page but when a column first needs
  * a wider number (a sign, one more digit). SETTLE_MS after the last change each column is as
  * wide as its numbers again: the matrices are as narrow as a fresh typeset, which the projected
@@ -306,12 +330,19 @@ export class LiveMatrix {
   private annotation: Element | null = null;
   private rooms: NumberShape[] = [];
   private settleTimer = 0;
+  /** The numbers have kept still for SETTLE_MS: fit the columns, unless a handle is still held. */
+  private readonly settle = (): void => {
+    this.settleTimer = handleHeld()
+      ? window.setTimeout(this.settle, SETTLE_MS)
+      : (this.fitRooms(false), 0);
+  };
 
   constructor(
     readonly element: HTMLElement,
     private readonly floor: string | readonly string[] = '',
   ) {
     element.classList.add('live-matrix');
+    watchHandles(element.ownerDocument);
   }
 
   /** Column j's room for `cells`, at least its floor (and what it had, when `grow`). */
@@ -350,7 +381,7 @@ export class LiveMatrix {
         this.cells = cells.map((row) => [...row]);
         this.fitRooms(true);
         clearTimeout(this.settleTimer);
-        this.settleTimer = window.setTimeout(() => this.fitRooms(false), SETTLE_MS);
+        this.settleTimer = window.setTimeout(this.settle, SETTLE_MS);
       }
       return;
     }
