@@ -8,8 +8,10 @@ import { whenIdle } from './ui/kit/idle';
 import { takePrerendered } from './ui/shell/prerendered';
 
 /**
- * The app, at once (its header is the first paint); its first scene mounts once the scene's
- * prerendered formulas are in the typeset cache, when the build made them (ui/shell/prerendered.ts).
+ * The app, at once (its header is the first paint). Its first scene mounts once the scene's
+ * prerendered formulas are in the typeset cache, when the build made them; when the URL asks
+ * for the scene's default state, the prerendered scene itself is shown as soon as it has come,
+ * and the scene adopts it (ui/shell/prerendered.ts).
  */
 async function startApp(root: HTMLElement, benching: boolean): Promise<void> {
   const prerendered = takePrerendered();

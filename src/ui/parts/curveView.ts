@@ -12,7 +12,7 @@ import type { Theme } from '../../render/palette';
 import type { Pen } from '../../render/pen';
 import type { CurveFigureState } from './curveState';
 import { derive, handlesOf, moveHandle } from './curveState';
-import { Disposer, h } from '../kit/dom';
+import { clearChildren, Disposer, h, setChildren } from '../kit/dom';
 import { appendProse } from '../kit/texText';
 import type { Prose } from '../kit/texText';
 import type { PlaneHandle } from './plane';
@@ -167,9 +167,9 @@ export function createCurveView<S extends CurveFigureState>(
 
   function updateLegend(s: CurveFigureState): void {
     const text = legendText(s, options.legend);
-    if (typeof text === 'string') legend.textContent = text;
+    if (typeof text === 'string') setChildren(legend, text);
     else {
-      legend.replaceChildren();
+      clearChildren(legend);
       appendProse(legend, text);
     }
     legend.hidden = options.legend === null;

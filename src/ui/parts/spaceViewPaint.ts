@@ -3,6 +3,7 @@
  * (kept as a bitmap while it stays the same), the drop lines, the figure's own lines, the
  * handles and the figure's marks in depth order, the names over them, and the view's name.
  */
+import { appendChildren } from '../kit/dom';
 import type { OrbitCamera, ScreenPoint } from '../../render/camera3d';
 import type { Pen } from '../../render/pen';
 import type { Ground, SpaceFrame, SpaceLabel, SpaceViewKind } from '../../render/space';
@@ -141,7 +142,7 @@ function syncButtons(
   }
   while (s.buttons.length < handles.length) {
     const b = ctx.createButton(s, s.buttons.length);
-    s.layer.append(b);
+    appendChildren(s.layer, b);
     s.buttons.push(b);
     s.shown.push({ label: '', name: '', transform: '', world: '', color: '' });
   }

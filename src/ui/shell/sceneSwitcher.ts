@@ -5,11 +5,12 @@
  * idle; a handle's drag once, when it is let go); and each scene's last state in this tab, so
  * going back to a scene finds it as it was left.
  */
+import { adopting, beginScope, finishAdoption } from '../kit/adoption';
 import { APP_THEME } from '../kit/figureTheme';
 import { whenIdle } from '../kit/idle';
 import { loadKatexFonts } from '../kit/katexFonts';
 import { loadKatex } from '../kit/katexView';
-import { sceneMounted, sceneOpening } from '../kit/readiness';
+import { sceneMounted, sceneOpening, whenSceneReady } from '../kit/readiness';
 import type { AnswerMemory, SceneContext, SceneDefinition, SceneInstance } from '../kit/scene';
 import { settingsProblem } from '../kit/settings';
 import { GESTURE_EVENT } from '../kit/undo';
@@ -19,6 +20,7 @@ import { SCENE_CATALOG, sceneEntry } from '../scenes/catalog';
 import type { SceneEntry } from '../scenes/catalog';
 import { createContents } from './contents';
 import type { PrerenderedFormulas } from './prerendered';
+import { showPrerendered } from './prerendered';
 import type { ExportMenu } from './exportMenu';
 import { createTabMemory } from './tabMemory';
 
@@ -82,6 +84,7 @@ export class SceneSwitcher {
   };
   #notifiedSettings = false;
   #firstOpening = true;
+  #mountedOnce = false;
 
   constructor(options: SwitcherOptions) {
     this.#options = options;
@@ -113,6 +116,9 @@ export class SceneSwitcher {
 
   /** Opens the scene `params` names, or the contents. */
   open(params: URLSearchParams): void {
+    // A prerendered page not taken over by now (the first scene failed, or the user moved on
+    // before its code came) goes: what the app placed of it stays.
+    if (!this.#firstOpening) finishAdoption();
     this.#leave();
     const opening: Opening = { ticket: sceneOpening(), refused: false };
     this.#opening = opening.ticket;
@@ -186,7 +192,8 @@ export class SceneSwitcher {
     this.#dragging = false;
     this.#current?.instance.destroy();
     this.#current = undefined;
-    this.#options.host.replaceChildren();
+    // The prerendered page in the host is the first scene's to adopt.
+    if (!adopting()) this.#options.host.replaceChildren();
     this.#pending = undefined;
   }
 
@@ -235,6 +242,11 @@ export class SceneSwitcher {
     const { host, exportMenu, notify, go } = this.#options;
     host.removeAttribute('aria-busy');
     host.dataset.scene = entry?.id ?? 'contents';
+    // The first scene adopts the prerendered page when it shows one (kit/adoption.ts): what it
+    // builds until it is ready (its mount, its first frame) takes the page's elements.
+    const first = !this.#mountedOnce;
+    this.#mountedOnce = true;
+    const scope = first ? beginScope('s') : undefined;
     const instance =
       entry && definition
         ? definition.mount(host, this.#context(opening, params), entry)
@@ -255,6 +267,7 @@ export class SceneSwitcher {
           : 'contents',
       );
       sceneMounted(opening.ticket);
+      if (first) void whenSceneReady().then(() => finishAdoption(scope));
     };
     if (instance.ready) void instance.ready.then(mounted);
     else mounted();
@@ -280,19 +293,23 @@ export class SceneSwitcher {
   ): void {
     const { host, exportMenu, notify } = this.#options;
     // Every scene typesets with KaTeX: fetch its faces beside the scene's code, not after it.
-    loadKatexFonts();
+    void loadKatexFonts();
     // The scene's code is its own chunk; until it arrives the host is empty and busy.
     host.setAttribute('aria-busy', 'true');
     delete host.dataset.scene;
     // A scene mounts with its formulas typeset, not filled in later (its layout, the plane's
     // fit): KaTeX comes with its code, unless the scene's prerendered formulas are all it needs.
+    // The prerendered scene is shown meanwhile, when the URL asks for its default state: the
+    // scene then adopts it rather than building a copy.
     const code = Promise.all([
       entry.load(),
       prerendered?.cached,
       prerendered?.complete ? undefined : loadKatex().catch(() => undefined),
+      prerendered && showPrerendered(host, prerendered, () => this.#opening === ticket),
     ]).then(([definition]) => definition);
     code.then(mount, () => {
       if (this.#opening !== ticket) return;
+      finishAdoption();
       host.removeAttribute('aria-busy');
       host.dataset.scene = entry.id;
       exportMenu.show('failed');
