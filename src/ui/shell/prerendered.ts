@@ -11,7 +11,6 @@
  * (lab 360/566 ms and 572/638 ms against 260/445 ms).
  */
 import { adoptPage } from '../kit/adoption';
-import { loadKatexFonts } from '../kit/katexFonts';
 import { harvestTypesets } from '../kit/texCache';
 
 /** The page as the preload script (scripts/vite-scene-preloads.mjs) hands it over. */
@@ -53,11 +52,13 @@ export function takePrerendered(): PrerenderedFormulas | undefined {
 }
 
 /**
- * Shows the page's scene in the scene host as soon as it can be laid out once (its formulas
- * cached, its scene's stylesheets and KaTeX's faces in: laid out before them, it would be laid
- * out again when they come), for the scene to adopt when its code arrives (kit/adoption.ts) —
- * when the URL asks for the page's own state and the host is still empty (`current`: the user
- * has not moved on). Resolves whether it was shown.
+ * Shows the page's scene in the scene host as soon as it has come with its formulas cached and
+ * its scene's stylesheets in (laid out before them, it would be laid out again when they come),
+ * for the scene to adopt when its code arrives (kit/adoption.ts) — when the URL asks for the
+ * page's own state and the host is still empty (`current`: the user has not moved on). It does
+ * not wait for KaTeX's faces: waiting put their download before the page's layout rather than
+ * beside it (bezier's first complete render 386 ms against 342 ms without adoption, in one
+ * A/B at load 1–3; 363 ms without the wait). Resolves whether it was shown.
  */
 export async function showPrerendered(
   host: HTMLElement,
@@ -65,12 +66,7 @@ export async function showPrerendered(
   current: () => boolean,
 ): Promise<boolean> {
   if (!prerendered.complete) return false;
-  const [page] = await Promise.all([
-    prerendered.page,
-    prerendered.cached,
-    sceneStylesheets(),
-    loadKatexFonts(),
-  ]);
+  const [page] = await Promise.all([prerendered.page, prerendered.cached, sceneStylesheets()]);
   const scene = page?.body.querySelector('.scene-host');
   if (!page || !scene?.firstElementChild || host.firstChild || !current()) return false;
   host.replaceChildren(...scene.childNodes);
