@@ -130,20 +130,43 @@ export function drawGrid(
   corner?: Box,
 ): void {
   const step = gridSpacing(cam.scale, theme);
+  pen.save();
+  pen.fillStyle = theme.background;
+  pen.fillRect(0, 0, cam.width, cam.height);
+  drawGridLines(pen, cam, theme, step);
+  drawAxes(pen, cam, theme);
+  const [xName, yName] = axisNameBoxes(cam, theme, corner);
+  drawTickLabels(pen, cam, theme, step, { corner, yName });
+  // Axis names at the positive ends.
+  pen.font = `italic ${theme.fontSize + 1}px ${theme.fontFamily}`;
+  pen.textAlign = 'right';
+  pen.textBaseline = 'bottom';
+  pen.fillText(names[0], xName.x + xName.w, xName.y + xName.h);
+  pen.textAlign = 'left';
+  pen.textBaseline = 'top';
+  pen.fillText(names[1], yName.x, yName.y);
+  pen.restore();
+}
+
+/**
+ * The tick labels and the origin's 0, pinned to the view's edge when an axis is off-screen.
+ * Left out: a label the view's edge would cut, one the corner's word would cover, and those
+ * where the y axis's name went (`yName`).
+ */
+function drawTickLabels(
+  pen: Pen,
+  cam: Camera,
+  theme: Theme,
+  step: number,
+  keepOff: { readonly corner: Box | undefined; readonly yName: Box },
+): void {
+  const { corner, yName } = keepOff;
   const [left, top] = screenToWorld(cam, 0, 0);
   const [right, bottom] = screenToWorld(cam, cam.width, cam.height);
   const firstX = Math.ceil(left / step);
   const lastX = Math.floor(right / step);
   const firstY = Math.ceil(bottom / step);
   const lastY = Math.floor(top / step);
-
-  pen.save();
-  pen.fillStyle = theme.background;
-  pen.fillRect(0, 0, cam.width, cam.height);
-  drawGridLines(pen, cam, theme, step);
-  drawAxes(pen, cam, theme);
-
-  // Tick labels, pinned to the view's edge when an axis is off-screen.
   const [originX, originY] = worldToScreen(cam, 0, 0);
   const pad = PAD;
   const { axisX, axisY } = axesAt(cam);
@@ -163,7 +186,6 @@ export function drawGrid(
   const across = (text: string) => text.length * theme.fontSize * 0.6;
   const covered = (x: number, y: number, w: number): boolean =>
     corner !== undefined && overlaps({ x, y, w, h: theme.fontSize }, corner);
-  const [xName, yName] = axisNameBoxes(cam, theme, corner);
   for (let i = firstX; i <= lastX; i++) {
     if (i === 0 || i % every !== 0) continue;
     const [sx] = worldToScreen(cam, i * step, 0);
@@ -199,13 +221,4 @@ export function drawGrid(
     pen.textBaseline = 'top';
     pen.fillText('0', originX + pad, originY + pad);
   }
-  // Axis names at the positive ends.
-  pen.font = `italic ${theme.fontSize + 1}px ${theme.fontFamily}`;
-  pen.textAlign = 'right';
-  pen.textBaseline = 'bottom';
-  pen.fillText(names[0], xName.x + xName.w, xName.y + xName.h);
-  pen.textAlign = 'left';
-  pen.textBaseline = 'top';
-  pen.fillText(names[1], yName.x, yName.y);
-  pen.restore();
 }

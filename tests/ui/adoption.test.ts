@@ -103,3 +103,30 @@ describe('adoption', () => {
     expect(adopt(again, make(true)).root.innerHTML).toBe('<div><output>own</output></div>');
   });
 });
+
+describe('adoption out of step', () => {
+  it('finds its elements again when the browser makes one the build did not', async () => {
+    await loadKatex();
+    // At build time another part made an element between the scene's, kept elsewhere.
+    const page = prerendered(() => {
+      const scene = build(3);
+      h('span', { class: 'elsewhere' });
+      return h('div', {}, scene, h('p', { class: 'after', text: 'after' }));
+    });
+    // In the browser the scene makes one more element of its own first.
+    const { root, before } = adopt(page, () => {
+      const extra = h('em', { text: 'new' });
+      const scene = build(3);
+      h('span', { class: 'elsewhere' });
+      const after = h('p', { class: 'after', text: 'after' });
+      return h('div', {}, extra, scene, after);
+    });
+    expect(root.innerHTML).toBe(
+      plain(() =>
+        h('div', {}, h('em', { text: 'new' }), build(3), h('p', { class: 'after', text: 'after' })),
+      ),
+    );
+    // Every element of the page is still the page's.
+    expect(before.every((el) => root.contains(el))).toBe(true);
+  });
+});

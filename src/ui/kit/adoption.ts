@@ -42,6 +42,8 @@ let originals = new Map<Element, readonly ChildNode[]>();
 let cursors = new Map<Element, ChildNode | null>();
 /** Children of the page kept where they are (placed, or kept typeset). */
 let kept = new WeakSet<Node>();
+/** Children an element's new setting did not place again: they go, adopted or not. */
+let released = new WeakSet<Node>();
 
 /** Build time: number the elements of every scope (the prerender calls it once). */
 export function stampElements(): void {
@@ -59,6 +61,7 @@ export function adoptPage(root: Element): void {
   originals = new Map();
   cursors = new Map();
   kept = new WeakSet();
+  released = new WeakSet();
   track(root);
   cursors.set(root, null);
 }
@@ -99,7 +102,10 @@ export function finishAdoption(opened?: Scope): AdoptionReport {
     // what it wrote at build time) or wrote its own over them (then they are gone already).
     if (!cursors.has(parent)) continue;
     for (const child of children) {
-      if (child.parentNode !== parent || kept.has(child) || isAdopted(child)) continue;
+      if (child.parentNode !== parent || kept.has(child)) continue;
+      // An adopted element left where the page had it is the app's to place later, unless a
+      // new setting of its parent's children left it out.
+      if (isAdopted(child) && !released.has(child)) continue;
       child.remove();
       dropped++;
     }
@@ -123,19 +129,63 @@ export function isAdoptedElement(el: Element): boolean {
   return mode === 'adopt' && originals.has(el);
 }
 
+/** How far from its number `h()` looks for its element when that one does not fit. */
+const NEAR = 16;
+
+/** Whether the page's element `el` can be what `h(tag, { class: cls })` makes. */
+function fits(el: Element, tag: string, cls: string | undefined): el is HTMLElement {
+  if (el.localName !== tag || !(el instanceof HTMLElement)) return false;
+  return (cls ?? '').split(/\s+/).every((token) => !token || el.classList.contains(token));
+}
+
 /**
- * `h()`'s next element of the scope: the page's, if it is one of `tag` (adopt mode); undefined
- * means make a new one. In stamp mode the new one is numbered by `stamp`.
+ * `h()`'s next element of the scope: the page's element of that number, if it is one of `tag`
+ * with the classes asked for (adopt mode); undefined means make a new one. In stamp mode the
+ * new one is numbered by `stamp`.
+ *
+ * Each call takes the next number, as at build time. The browser's order can differ a little
+ * from the build's (callbacks of the first frame under load), so a call whose element is there
+ * but does not fit takes the nearest one not yet taken that has exactly its tag and classes, a
+ * few numbers before or after; the numbering goes on from there, back in step.
  */
-export function claimElement(tag: string): HTMLElement | undefined {
+export function claimElement(tag: string, cls?: string): HTMLElement | undefined {
   if (mode !== 'adopt' || !scope) return undefined;
-  const key = `${scope.letter}${scope.next++}`;
-  const el = unclaimed.get(key);
-  if (!el || el.localName !== tag || !(el instanceof HTMLElement)) return undefined;
+  const { letter } = scope;
+  const at = scope.next++;
+  const here = unclaimed.get(`${letter}${at}`);
+  if (here && fits(here, tag, cls)) return claim(letter, at);
+  // No element of that number: the build made one there and did not keep it (a part built
+  // again in the first frame), or put it elsewhere in the page: a new one, in step.
+  if (!here) return undefined;
+  for (let d = 1; d <= NEAR; d++) {
+    for (const k of [at + d, at - d]) {
+      const el = unclaimed.get(`${letter}${k}`);
+      if (!el || el.localName !== tag || (el.getAttribute('class') ?? '') !== (cls ?? '')) continue;
+      scope.next = k + 1;
+      return claim(letter, k);
+    }
+  }
+  return undefined;
+}
+
+function claim(letter: string, n: number): HTMLElement {
+  const key = `${letter}${n}`;
+  const el = unclaimed.get(key) as HTMLElement;
   unclaimed.delete(key);
   el.removeAttribute(STAMP);
   track(el);
   return el;
+}
+
+/** Runs `make` outside the scope: what it builds is not numbered (build) or adopted (browser). */
+export function outsideScope<T>(make: () => T): T {
+  const inner = scope;
+  scope = undefined;
+  try {
+    return make();
+  } finally {
+    scope = inner;
+  }
 }
 
 /** Numbers a new element of the scope (stamp mode). */
@@ -210,7 +260,10 @@ export function placedAll(element: Element): void {
 export function restartPlacing(element: Element): void {
   const before = originals.get(element) ?? [];
   const now = [...element.childNodes];
-  for (const child of now) kept.delete(child);
+  for (const child of now) {
+    kept.delete(child);
+    released.add(child);
+  }
   originals.set(element, [...new Set([...before, ...now])]);
   cursors.set(element, null);
 }

@@ -14,7 +14,9 @@ export function h<K extends keyof HTMLElementTagNameMap>(
   attrs: Attrs = {},
   ...children: Child[]
 ): HTMLElementTagNameMap[K] {
-  const adopted = claimElement(tag) as HTMLElementTagNameMap[K] | undefined;
+  const cls = attrs.class;
+  const adopted = claimElement(tag, typeof cls === 'string' ? cls : undefined) as
+    HTMLElementTagNameMap[K] | undefined;
   const el = adopted ?? document.createElement(tag);
   if (adopted) adoptAttributes(adopted, attrs);
   else {

@@ -12,7 +12,7 @@ import { blendingPlotBox, drawBlendingPlot } from '../../render/plots/blendingPl
 import { createSurface } from '../../render/surface';
 import { blendingLegendTex } from '../../tex/blendingTex';
 import type { CurveFigureState } from './curveState';
-import { appendChildren, clearChildren, Disposer, h } from '../kit/dom';
+import { appendChildren, clearChildren, Disposer, h, setChildren } from '../kit/dom';
 import { registerFigurePart } from '../kit/exportSources';
 import { plotCursor, scrubT, showCursorValue } from './plotScrub';
 import { renderTex } from '../kit/katexView';
@@ -89,6 +89,24 @@ function showWeights(legendValues: HTMLElement[], cursor: HTMLElement, id: Basis
 }
 
 /** The plot of one basis's blending functions; `basisOf` picks which (the figure's own, or a fixed one to compare). */
+/** Drag on the plot, or the keys on its cursor, move t. */
+function scrubPlot<S extends CurveFigureState>(
+  disposer: Disposer,
+  store: Store<S>,
+  parts: { readonly stage: HTMLElement; readonly cursor: HTMLElement },
+  layout: () => BlendingPlotBox,
+): void {
+  scrubT(disposer, {
+    ...parts,
+    tAt(x) {
+      const { x0, x1 } = layout();
+      return (x - x0) / (x1 - x0);
+    },
+    tMax: () => 1,
+    setT: (next) => store.set((s) => ({ ...s, playing: false, t: next(s.t) })),
+  });
+}
+
 export function createBlendingPlot<S extends CurveFigureState>(
   store: Store<S>,
   figureTheme: FigureTheme,
@@ -111,7 +129,7 @@ export function createBlendingPlot<S extends CurveFigureState>(
   });
 
   function rebuildLegend(id: BasisId): void {
-    title.textContent = `${basis(id).name} blending functions B(t) = T(t)·M`;
+    setChildren(title, `${basis(id).name} blending functions B(t) = T(t)·M`);
     legendValues = fillLegend(legend, id, theme().geometry);
   }
 
@@ -141,17 +159,7 @@ export function createBlendingPlot<S extends CurveFigureState>(
     });
   }
 
-  // Drag on the plot, or the keys on its cursor, move t.
-  scrubT(disposer, {
-    stage,
-    cursor,
-    tAt(x) {
-      const { x0, x1 } = layout();
-      return (x - x0) / (x1 - x0);
-    },
-    tMax: () => 1,
-    setT: (next) => store.set((s) => ({ ...s, playing: false, t: next(s.t) })),
-  });
+  scrubPlot(disposer, store, { stage, cursor }, layout);
 
   const changed = (s: S, p: S): boolean => s.t !== p.t || basisOf(s) !== basisOf(p);
   disposer.add(store.subscribe((s, p) => (changed(s, p) ? draw() : undefined)));

@@ -5,7 +5,7 @@
  * idle; a handle's drag once, when it is let go); and each scene's last state in this tab, so
  * going back to a scene finds it as it was left.
  */
-import { adopting, beginScope, finishAdoption } from '../kit/adoption';
+import { adopting, beginScope, finishAdoption, outsideScope } from '../kit/adoption';
 import { APP_THEME } from '../kit/figureTheme';
 import { whenIdle } from '../kit/idle';
 import { loadKatexFonts } from '../kit/katexFonts';
@@ -261,10 +261,14 @@ export class SceneSwitcher {
     // then the export menu finds its figures and matrices, and the page is ready.
     const mounted = (): void => {
       if (this.#opening !== opening.ticket) return;
-      exportMenu.show(
-        entry
-          ? { id: entry.id, title: entry.title, root: host, url: () => this.#sceneUrl(entry.id) }
-          : 'contents',
+      // The header's elements are not the scene's: they do not count in its numbering, which
+      // would then depend on when this runs among the scene's first frame's callbacks.
+      outsideScope(() =>
+        exportMenu.show(
+          entry
+            ? { id: entry.id, title: entry.title, root: host, url: () => this.#sceneUrl(entry.id) }
+            : 'contents',
+        ),
       );
       sceneMounted(opening.ticket);
       if (first) void whenSceneReady().then(() => finishAdoption(scope));
