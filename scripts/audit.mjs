@@ -8,6 +8,7 @@
 import { spawnSync } from 'node:child_process';
 import { readFileSync, readdirSync, statSync } from 'node:fs';
 import path from 'node:path';
+import { packageSpecifiers } from './package-specifiers.mjs';
 
 /** The packages src/ imports, which Vite bundles into the site (qr: the print view's QR codes). */
 const BUNDLED = ['katex', 'qr'];
@@ -18,11 +19,7 @@ function importedPackages(dir, found = new Set()) {
     const file = path.join(dir, name);
     if (statSync(file).isDirectory()) importedPackages(file, found);
     else if (/\.(ts|mts|js|mjs)$/.test(name)) {
-      const source = readFileSync(file, 'utf8');
-      for (const [, spec] of source.matchAll(
-        /(?:\bfrom\s*|\bimport\s*\(\s*)['"]([^'"./][^'"]*)['"]/g,
-      )) {
-        if (spec.startsWith('node:')) continue;
+      for (const spec of packageSpecifiers(readFileSync(file, 'utf8'))) {
         found.add(
           spec
             .split('/')

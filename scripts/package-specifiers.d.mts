@@ -1,0 +1,1 @@
+export function packageSpecifiers(source: string): string[];
