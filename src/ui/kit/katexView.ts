@@ -10,8 +10,6 @@
 import type { MatrixTexOptions } from '../../tex/matrixTex';
 import { bmatrix } from '../../tex/matrixTex';
 import { keepTypeset, placedAll } from './adoption';
-import type { GestureDetail } from './undo';
-import { GESTURE_EVENT } from './undo';
 import { whenIdle } from './idle';
 import { cachedTypeset, hasTypeset, rememberTypeset } from './texCache';
 
@@ -258,26 +256,15 @@ interface CellNodes {
 const SETTLE_MS = 200;
 
 /**
- * Handles held now (a drag's begin without its end yet, kit/undo.ts's gesture events): while
- * one is, the matrices keep their rooms, however long the hand rests.
+ * Whether a handle is held now in `node`'s document or shadow root: the plane marks the handle
+ * it drags, the 3D view its canvas (`.dragging`). Read when the numbers have rested, never in a
+ * frame; no listener is left on the page (the embed's figures come and go).
  */
-const held = new Set<string>();
-let watching: Document | undefined;
-
-function watchHandles(doc: Document): void {
-  if (watching === doc) return;
-  watching = doc;
-  doc.addEventListener(GESTURE_EVENT, (e) => {
-    const { phase, label } = (e as CustomEvent<GestureDetail>).detail;
-    if (phase === 'begin') held.add(label);
-    else if (phase === 'end') held.delete(label);
-  });
-  // A drag ends with its pointer, whatever became of its handle (a scene left mid-drag).
-  for (const type of ['pointerup', 'pointercancel'])
-    doc.addEventListener(type, () => held.clear(), { capture: true });
+function handleHeld(node: Node): boolean {
+  const root = node.getRootNode() as Partial<ParentNode>;
+  const held = root.querySelector?.('.handle.dragging, canvas.dragging');
+  return held !== null && held !== undefined;
 }
-
-const handleHeld = (): boolean => held.size > 0;
 
 /** A decimal's shape: sign, digits before the point, digits after it. */
 interface NumberShape {
@@ -332,7 +319,7 @@ export class LiveMatrix {
   private settleTimer = 0;
   /** The numbers have kept still for SETTLE_MS: fit the columns, unless a handle is still held. */
   private readonly settle = (): void => {
-    this.settleTimer = handleHeld()
+    this.settleTimer = handleHeld(this.element)
       ? window.setTimeout(this.settle, SETTLE_MS)
       : (this.fitRooms(false), 0);
   };
@@ -342,7 +329,6 @@ export class LiveMatrix {
     private readonly floor: string | readonly string[] = '',
   ) {
     element.classList.add('live-matrix');
-    watchHandles(element.ownerDocument);
   }
 
   /** Column j's room for `cells`, at least its floor (and what it had, when `grow`). */
