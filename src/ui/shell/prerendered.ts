@@ -4,11 +4,12 @@
  * the entry and parses it. The app takes its typeset formulas into the typeset cache, so a URL
  * with a state of its own typesets only the formulas that differ from the default's.
  *
- * A URL that asks for the default state shows the page itself as the first paint, and the app
- * adopts its elements in place (kit/adoption.ts) rather than building a copy. A copy shown
- * beside or after the page was built and measured first: the browser then laid the whole page
- * out twice, and both first paint and first complete render came later than with no page shown
- * (lab 360/566 ms and 572/638 ms against 260/445 ms).
+ * A URL that asks for the default state shows the page's scene in the scene host as soon as it
+ * has come (the header has painted already), and the scene adopts its elements in place
+ * (kit/adoption.ts) rather than building a copy. A copy shown beside or after the page was
+ * measured first: the browser laid the whole page out twice, and both first paint and first
+ * complete render came later than with no page shown (lab 360/566 ms and 572/638 ms against
+ * 260/445 ms); the whole page as the first paint made that paint wait for the page.
  */
 import { adoptPage } from '../kit/adoption';
 import { harvestTypesets } from '../kit/texCache';

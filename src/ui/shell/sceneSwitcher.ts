@@ -84,7 +84,6 @@ export class SceneSwitcher {
   };
   #notifiedSettings = false;
   #firstOpening = true;
-  #mountedOnce = false;
 
   constructor(options: SwitcherOptions) {
     this.#options = options;
@@ -243,10 +242,9 @@ export class SceneSwitcher {
     host.removeAttribute('aria-busy');
     host.dataset.scene = entry?.id ?? 'contents';
     // The first scene adopts the prerendered page when it shows one (kit/adoption.ts): what it
-    // builds until it is ready (its mount, its first frame) takes the page's elements.
-    const first = !this.#mountedOnce;
-    this.#mountedOnce = true;
-    const scope = first ? beginScope('s') : undefined;
+    // builds until it is ready (its mount, its first frame) takes the page's elements. (No
+    // scope opens otherwise: only the prerender numbers, only the first opening adopts.)
+    const scope = beginScope('s');
     const instance =
       entry && definition
         ? definition.mount(host, this.#context(opening, params), entry)
@@ -271,7 +269,7 @@ export class SceneSwitcher {
         ),
       );
       sceneMounted(opening.ticket);
-      if (first) void whenSceneReady().then(() => finishAdoption(scope));
+      if (scope) void whenSceneReady().then(() => finishAdoption(scope));
     };
     if (instance.ready) void instance.ready.then(mounted);
     else mounted();
