@@ -174,7 +174,7 @@ export class SceneSwitcher {
     const id = this.#current?.entry?.id;
     if (!id || !this.#pending) return;
     this.memory.rememberScene(id, this.#pending);
-    const query = new URLSearchParams({ scene: id, ...this.#pending });
+    const query = this.#stateQuery(id, this.#pending);
     const nextUrl = `${location.pathname}?${query.toString()}${location.hash}`;
     if (nextUrl !== `${location.pathname}${location.search}${location.hash}`) {
       history.replaceState(history.state, '', nextUrl);
@@ -322,14 +322,18 @@ export class SceneSwitcher {
     });
   }
 
+  /** The query the URL holds for scene `id` in `state`: the scene first, then its state. */
+  #stateQuery(id: string, state: Record<string, string>): URLSearchParams {
+    return new URLSearchParams({ scene: id, ...state });
+  }
+
   /** The scene's address with its state now (the URL itself is written a little later). */
   #sceneUrl(id: string): string {
-    const query = new URLSearchParams({ scene: id });
-    const params = {
-      ...Object.fromEntries(new URLSearchParams(location.search)),
-      ...this.#pending,
-    };
-    for (const [key, value] of Object.entries(params)) if (key !== 'scene') query.set(key, value);
+    // The state the URL holds or is about to hold (a write may wait for an idle moment), in
+    // the order it is written.
+    const opened = new URLSearchParams(location.search);
+    opened.delete('scene');
+    const query = this.#stateQuery(id, this.#pending ?? Object.fromEntries(opened));
     // "," and ";" need no escape in a query: g stays as readable as the app's own URL.
     const q = query.toString().replace(/%2C/gi, ',').replace(/%3B/gi, ';');
     // (Not location.origin: a page opened from a file has none.)
