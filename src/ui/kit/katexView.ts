@@ -319,6 +319,11 @@ export class LiveMatrix {
   private settleTimer = 0;
   /** The numbers have kept still for SETTLE_MS: fit the columns, unless a handle is still held. */
   private readonly settle = (): void => {
+    // A matrix taken off the page (an embedded figure removed mid-drag) waits for nothing.
+    if (!this.element.isConnected) {
+      this.settleTimer = 0;
+      return;
+    }
     this.settleTimer = handleHeld(this.element)
       ? window.setTimeout(this.settle, SETTLE_MS)
       : (this.fitRooms(false), 0);
