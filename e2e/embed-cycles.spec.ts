@@ -96,7 +96,13 @@ test('create/remove cycles of <curves-figure> leave no frames, listeners, observ
   const after = await readHeld(page);
   await page.waitForTimeout(300);
   const later = await readHeld(page);
-  const figures = { cycles: CYCLES, ways, seconds, before, after };
+  const figures = {
+    cycles: CYCLES,
+    ways,
+    seconds,
+    before,
+    after: { ...after, pendingTimeouts: undefined },
+  };
   console.log(`embed cycles figures ${JSON.stringify(figures)}`);
   test.info().annotations.push({ type: 'embed-cycles', description: JSON.stringify(figures) });
 
@@ -108,7 +114,9 @@ test('create/remove cycles of <curves-figure> leave no frames, listeners, observ
   expect(later.framesRequested, 'animation frames requested after the last removal').toBe(
     after.framesRequested,
   );
-  expect(after.timeouts, 'timeouts pending').toBe(before.timeouts);
+  expect(after.timeouts, `timeouts pending: ${after.pendingTimeouts.join('\n')}`).toBe(
+    before.timeouts,
+  );
   expect(after.intervals, 'intervals running').toBe(before.intervals);
   expect(after.resizeObserved, 'ResizeObserver targets').toBe(before.resizeObserved);
   expect(after.intersectionObserved, 'IntersectionObserver targets').toBe(

@@ -16,6 +16,8 @@ export interface Held {
   readonly framesRequested: number;
   /** Timeouts not yet run nor cleared, and intervals not cleared. */
   readonly timeouts: number;
+  /** Where each pending timeout was set: its delay and the calling frames (for a failure's message). */
+  readonly pendingTimeouts: string[];
   readonly intervals: number;
   /** Targets observed by some ResizeObserver or IntersectionObserver. */
   readonly resizeObserved: number;
@@ -28,7 +30,8 @@ export function instrumentHeld(): void {
     listeners: new Set<string>(),
     frames: new Set<number>(),
     framesRequested: 0,
-    timeouts: new Set<number>(),
+    // Each pending timeout's delay and stack: a leak is found by where it was set.
+    timeouts: new Map<number, string>(),
     intervals: new Set<number>(),
     resize: 0,
     intersection: 0,
@@ -95,7 +98,11 @@ export function instrumentHeld(): void {
       ms,
       ...args,
     );
-    state.timeouts.add(id);
+    const stack = (new Error().stack ?? '')
+      .split('\n')
+      .slice(2, 6)
+      .map((l) => l.trim());
+    state.timeouts.set(id, `${ms ?? 0} ms ${stack.join(' < ')}`);
     return id;
   }) as typeof window.setTimeout;
   window.clearTimeout = (id) => {
@@ -151,7 +158,7 @@ export function readHeld(page: Page): Promise<Held> {
           listeners: Set<string>;
           frames: Set<number>;
           framesRequested: number;
-          timeouts: Set<number>;
+          timeouts: Map<number, string>;
           intervals: Set<number>;
           resize: number;
           intersection: number;
@@ -163,6 +170,7 @@ export function readHeld(page: Page): Promise<Held> {
       frames: s.frames.size,
       framesRequested: s.framesRequested,
       timeouts: s.timeouts.size,
+      pendingTimeouts: [...s.timeouts.values()],
       intervals: s.intervals.size,
       resizeObserved: s.resize,
       intersectionObserved: s.intersection,
