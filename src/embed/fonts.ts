@@ -77,12 +77,28 @@ export function essentialFontsSettled(doc: Document = document): boolean {
   return (registered.get(doc) ?? []).every((f) => f.status === 'loaded' || f.status === 'error');
 }
 
-/** Loads the essential faces; resolves when they have settled, or after FONT_WAIT_MS. */
+const waits = new WeakMap<Document, Promise<void>>();
+
+/**
+ * Loads the essential faces; resolves when they have settled, or after FONT_WAIT_MS. One wait
+ * a document, whose timer goes as soon as the faces settle: a course page that adds and removes
+ * figures keeps no timer behind them (e2e embed-cycles found two 3 s timers left).
+ */
 export function loadEssentialFonts(doc: Document = document): Promise<void> {
   registerKatexFonts(doc);
-  const faces = registered.get(doc) ?? [];
-  const all = Promise.allSettled(faces.map((f) => f.load())).then(() => undefined);
-  return Promise.race([all, new Promise<void>((r) => setTimeout(r, FONT_WAIT_MS))]);
+  let wait = waits.get(doc);
+  if (!wait) {
+    const faces = registered.get(doc) ?? [];
+    wait = new Promise<void>((resolve) => {
+      const timer = setTimeout(resolve, FONT_WAIT_MS);
+      void Promise.allSettled(faces.map((f) => f.load())).then(() => {
+        clearTimeout(timer);
+        resolve();
+      });
+    });
+    waits.set(doc, wait);
+  }
+  return wait;
 }
 
 /** Resolves when the faces a figure uses have loaded (or failed): for "ready" signals and tests. */
