@@ -173,8 +173,9 @@ for (const { scene, handle: name, within, url } of SCENES) {
       await drag(page, name, 30, -25, within);
       const after = await handleNames(page);
       expect(after, 'the drag moved something').not.toEqual(before);
+      // Written once the handle is let go and the page is idle: later under load.
+      await expect.poll(() => param(page, url)).not.toBe(urlBefore);
       const urlAfter = await urlParam(page, url);
-      expect(urlAfter).not.toBe(urlBefore);
       await expect(undoButton(page)).toHaveAttribute('aria-label', `Undo: move ${name}`);
 
       await page.keyboard.press('Control+z');
