@@ -86,6 +86,32 @@ test('a plain scene URL shows its prerendered scene before the scene’s code ru
   }
 });
 
+test('Page Down copies the next scene’s formulas: its page was fetched while the scene before sat idle', async ({
+  page,
+}) => {
+  // Hermite's neighbours (blending next, then constraints) are fetched once it has settled.
+  const fetched = page.waitForResponse((r) => /\/scene-blending-[\w-]+\.html$/.test(r.url()));
+  await openApp(page, 'scene=hermite&bench=1');
+  await fetched;
+  const katexRuns = (): Promise<number> =>
+    page.evaluate(
+      () =>
+        (window as unknown as { __curvesLabBench: { texStats: { katexRuns: number } } })
+          .__curvesLabBench.texStats.katexRuns,
+    );
+  // Its formulas reach the cache once the page is parsed (the frame after it came).
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => setTimeout(r, 50))));
+  const before = await katexRuns();
+  await page.keyboard.press('PageDown');
+  await expect(page).toHaveURL(/scene=blending/);
+  await page.waitForSelector('html[data-ready="true"]');
+  expect(await katexRuns(), 'formulas KaTeX typeset for the blending scene').toBe(before);
+  // Its formulas are typeset all the same: each has KaTeX's visible part.
+  const formulas = await page.locator('.scene-host .katex').count();
+  expect(formulas).toBeGreaterThan(10);
+  await expect(page.locator('.scene-host .katex > .katex-html')).toHaveCount(formulas);
+});
+
 /**
  * `#app` written out with attributes in order, so that two DOMs compare as strings. Form state
  * (value, checked) is read from the properties, which is what the user sees.

@@ -21,6 +21,10 @@
  * A scene's own dynamic imports are left out (the lab's 3D workbench): the scene fetches them
  * when it needs them, and so does the script, where the URL says so (`ON_DEMAND`).
  *
+ * The script also lets the app fetch any other scene's page later
+ * (`window.__curvesLabScenePage(id)`): the app asks for the next and the previous scene's at
+ * idle, so stepping through the lecture copies their formulas rather than typesetting them.
+ *
  * Only the app build uses it: the single file inlines every chunk, the embed is one module.
  */
 import { createHash } from 'node:crypto';
@@ -162,6 +166,14 @@ export function scenePreloadScript(map, onDemand = []) {
     document.head.appendChild(link);
   }
   if (page) window.__curvesLabPrerendered = prerendered(id, page);
+  // Any other scene's page, fetched when the app asks (the next and previous scenes, at idle:
+  // src/ui/shell/neighbours.ts), so a step through the lecture copies their formulas.
+  window.__curvesLabScenePage = function (scene) {
+    var list = Object.prototype.hasOwnProperty.call(scenes, scene) ? scenes[scene] : [];
+    for (var j = 0; j < list.length; j++)
+      if (/\\.html$/.test(files[list[j]])) return prerendered(scene, new URL(files[list[j]], here).href);
+    return Promise.resolve(undefined);
+  };
 
   // The scene's prerendered page, parsed (inert: a parsed document runs nothing), for the entry
   // to take its typeset formulas from (src/ui/shell/prerendered.ts).

@@ -156,4 +156,31 @@ describe('scenePreloadScript', () => {
     ]);
     expect(run('?scene=bezier&dim=3')).not.toContain('spaceView-8.js');
   });
+
+  it('fetches another scene’s page when the app asks (a neighbour, at idle)', async () => {
+    const source = scenePreloadScript(scenePreloadMap(BUNDLE, ['KaTeX_Size1-Regular']));
+    const fetched: string[] = [];
+    const window: { __curvesLabScenePage?: (id: string) => Promise<unknown> } = {};
+    const document = {
+      currentScript: { src: 'http://x/assets/scenePreload.js' },
+      createElement: () => ({}),
+      head: { appendChild: () => undefined },
+    };
+    const fetch = (href: string): Promise<never> => {
+      fetched.push(href);
+      return new Promise(() => undefined);
+    };
+    new Function('location', 'document', 'window', 'fetch', source)(
+      { search: '?scene=bezier' },
+      document,
+      window,
+      fetch,
+    );
+    expect(fetched, 'the URL’s scene, bezier, has no page').toEqual([]);
+    void window.__curvesLabScenePage!('lab');
+    expect(fetched).toEqual(['http://x/assets/scene-lab-p4g3.html']);
+    await expect(window.__curvesLabScenePage!('bezier')).resolves.toBeUndefined();
+    await expect(window.__curvesLabScenePage!('toString')).resolves.toBeUndefined();
+    expect(fetched).toHaveLength(1);
+  });
 });

@@ -22,6 +22,7 @@ import { createContents } from './contents';
 import type { PrerenderedFormulas } from './prerendered';
 import { showPrerendered } from './prerendered';
 import type { ExportMenu } from './exportMenu';
+import { warmNeighbours } from './neighbours';
 import { createTabMemory } from './tabMemory';
 
 const URL_THROTTLE_MS = 250;
@@ -84,6 +85,8 @@ export class SceneSwitcher {
   };
   #notifiedSettings = false;
   #firstOpening = true;
+  /** Stops fetching the shown scene's neighbours (neighbours.ts). */
+  #stopWarming: (() => void) | undefined;
 
   constructor(options: SwitcherOptions) {
     this.#options = options;
@@ -145,6 +148,7 @@ export class SceneSwitcher {
   destroy(): void {
     this.#opening = -1;
     this.#unschedule();
+    this.#stopWarming?.();
     this.#options.host.removeEventListener(GESTURE_EVENT, this.#onGesture);
     this.#current?.instance.destroy();
     this.#current = undefined;
@@ -189,6 +193,8 @@ export class SceneSwitcher {
     this.#unschedule();
     this.#unwritten = false;
     this.#dragging = false;
+    this.#stopWarming?.();
+    this.#stopWarming = undefined;
     this.#current?.instance.destroy();
     this.#current = undefined;
     // The prerendered page in the host is the first scene's to adopt.
@@ -270,6 +276,7 @@ export class SceneSwitcher {
       );
       sceneMounted(opening.ticket);
       if (scope) void whenSceneReady().then(() => finishAdoption(scope));
+      if (entry) this.#stopWarming = warmNeighbours(entry);
     };
     if (instance.ready) void instance.ready.then(mounted);
     else mounted();
