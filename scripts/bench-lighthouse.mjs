@@ -3,8 +3,11 @@
 // every score under 100 the audits that cost it. Scores are medians of LIGHTHOUSE_RUNS runs.
 //   LIGHTHOUSE_RUNS=n   runs of each form factor (default 3)
 //   LIGHTHOUSE_PORT=n   port of its own vite preview (default 4351, beside the bench's 4350)
+//   LIGHTHOUSE_FORMS=mobile   only these form factors (comma-separated; default desktop,mobile)
+//   LIGHTHOUSE_SAVE=dir  writes each run's full report there (lighthouse-mobile-1.json, …): its
+//                        long tasks, LCP element and main-thread breakdown say where time goes
 import { spawnSync } from 'node:child_process';
-import { existsSync, rmSync } from 'node:fs';
+import { existsSync, mkdirSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
@@ -80,7 +83,11 @@ function failing(lhr, id) {
   return [...lost, ...hints];
 }
 
-const forms = { desktop: desktopConfig, mobile: undefined };
+const FORMS = (process.env.LIGHTHOUSE_FORMS ?? 'desktop,mobile').split(',');
+const SAVE = process.env.LIGHTHOUSE_SAVE;
+const forms = Object.fromEntries(
+  Object.entries({ desktop: desktopConfig, mobile: undefined }).filter(([f]) => FORMS.includes(f)),
+);
 const results = {};
 try {
   for (const [form, config] of Object.entries(forms)) {
@@ -93,6 +100,10 @@ try {
       const errors = result.lhr.runtimeError;
       if (errors) throw new Error(`Lighthouse: ${errors.code} ${errors.message}`);
       runs.push(result.lhr);
+      if (SAVE) {
+        mkdirSync(SAVE, { recursive: true });
+        writeFileSync(join(SAVE, `lighthouse-${form}-${i + 1}.json`), JSON.stringify(result.lhr));
+      }
     }
     const scores = Object.fromEntries(
       CATEGORIES.map((id) => [
@@ -133,7 +144,7 @@ const NAMES = {
   seo: 'SEO',
 };
 console.log(
-  `\nLighthouse ${results.desktop.lighthouse} · ${url} · median of ${RUNS} run${RUNS === 1 ? '' : 's'} · Chromium ${chromePath}`,
+  `\nLighthouse ${Object.values(results)[0].lighthouse} · ${url} · median of ${RUNS} run${RUNS === 1 ? '' : 's'} · Chromium ${chromePath}`,
 );
 for (const form of Object.keys(forms)) {
   const r = results[form];
