@@ -305,6 +305,17 @@ export default defineConfig({
   build: {
     target: 'es2022',
     assetsInlineLimit: 0,
+    rolldownOptions: {
+      output: {
+        codeSplitting: {
+          // The app's modules that five or more chunks share (the scene kit, the plane, the
+          // matrices' TeX) in one chunk beside the entry: split as the bundler would, the lab
+          // asked for 27 files on its first visit, 26 of them of 0.1–6 kB, and a browser fetches
+          // six at a time from one host over HTTP/1.1 (9 files now, 55 kB gzip against 61 kB).
+          groups: [{ name: 'shared', test: /[\\/]src[\\/]/, minShareCount: 5 }],
+        },
+      },
+    },
   },
   // Course pages on other sites load the component's module and fonts: both are CORS requests.
   preview: { port: 4173, strictPort: true, cors: true },

@@ -55,7 +55,8 @@ test('the URL’s scene, its CSS and its fonts are requested before the entry ru
   const t = await timings(page, {
     chunk: '/assets/bezier-[\\w-]+\\.js$',
     css: '/assets/bezier-[\\w-]+\\.css$',
-    katex: '/assets/scene-[\\w-]+\\.js$',
+    // The modules five or more chunks share (vite.config.ts): KaTeX itself comes after.
+    shared: '/assets/shared-[\\w-]+\\.js$',
     font: '/assets/KaTeX_Main-Regular-[\\w-]+\\.woff2$',
     sizeFont: '/assets/KaTeX_Size1-Regular-[\\w-]+\\.woff2$',
   });
