@@ -11,6 +11,10 @@ const VITE = fileURLToPath(new URL('../node_modules/vite/bin/vite.js', import.me
  * answers. Options: `cwd` to start it in, `config` (a vite config file), `nodeArgs` for Node.
  */
 export async function startPreview(outDir, port, { cwd, config, nodeArgs = [] } = {}) {
+  // A server left running on the port would answer before this one has failed to bind it
+  // (--strictPort), and the script would take pictures or figures of an old build.
+  if (await answers(`http://127.0.0.1:${port}/`))
+    throw new Error(`port ${port} is taken: another server answers there (an old preview?)`);
   const args = [...nodeArgs, VITE, 'preview', '--outDir', outDir, '--port', String(port)];
   args.push('--strictPort', ...(config ? ['--config', config] : []));
   args.push('--host', '127.0.0.1', '--bypass-lock', '--logLevel', 'warn');
@@ -33,4 +37,14 @@ export async function startPreview(outDir, port, { cwd, config, nodeArgs = [] } 
   }
   stop();
   throw new Error(`vite preview did not start on port ${port}: ${stderr.trim() || 'no answer'}`);
+}
+
+/** Whether anything answers HTTP at `url` now. */
+async function answers(url) {
+  try {
+    await fetch(url);
+    return true;
+  } catch {
+    return false;
+  }
 }
