@@ -95,6 +95,7 @@ function integrateCounting(
   pieces: number,
 ): [value: number, refined: boolean] {
   const f = (t: number) => curve.speed(t);
+  if (pieces === 1 && !breakInside(curve, a, b)) return integrateSmooth(f, a, b, tolerance);
   const cuts = [a, ...(curve.breaks ?? []).filter((t) => t > a && t < b), b];
   const edges = [a];
   for (let j = 1; j < cuts.length; j++) {
@@ -112,6 +113,33 @@ function integrateCounting(
     0,
   );
   return [value, cuts.length > 2 || budget.left < BUDGET - count];
+}
+
+/** Whether one of the curve's breaks lies inside (a, b). */
+function breakInside(curve: CurveDomain, a: number, b: number): boolean {
+  const breaks = curve.breaks ?? [];
+  for (let i = 0; i < breaks.length; i++) if (breaks[i]! > a && breaks[i]! < b) return true;
+  return false;
+}
+
+/**
+ * integrateCounting of one piece with no break inside, without its lists: the same sums in the
+ * same order (a table of a path being dragged integrates 32 such pieces a segment every frame).
+ */
+function integrateSmooth(
+  f: (t: number) => number,
+  a: number,
+  b: number,
+  tolerance: number,
+): [value: number, refined: boolean] {
+  const whole = gauss(f, a, b);
+  // As the list's reduce from 0 adds it.
+  const total = 0 + whole;
+  const target = Math.max(tolerance, Number.EPSILON) * total;
+  if (!(target > 0) || !Number.isFinite(total)) return [total, false];
+  const budget = { left: BUDGET };
+  const value = 0 + refine(f, a, b, whole, target, budget);
+  return [value, budget.left < BUDGET - 1];
 }
 
 function integrate(

@@ -104,7 +104,8 @@ function cubicParts(c: Matrix, columns: number) {
 /** p(t) for number coefficients, highest power first. */
 function horner(p: readonly number[], t: number): number {
   let value = 0;
-  for (const c of p) value = value * t + c;
+  // Indexed, not for…of: the bisection calls this hundreds of times a curve.
+  for (let i = 0; i < p.length; i++) value = value * t + p[i]!;
   return value;
 }
 
@@ -172,17 +173,26 @@ function columnJet(a: number, b: number, c: number, d: number, t: number) {
 /** The space cubic Q(t) = T·C, t in [0, 1], for a C of 4 rows and 3 columns (x, y, z). */
 export function cubicCurve3(c: Matrix): ParametricCurve3 {
   const p = cubicParts(c, 3);
-  const jet = (t: number): Jet3 => {
-    const x = columnJet(p.a[0]!, p.b[0]!, p.c[0]!, p.d[0]!, t);
-    const y = columnJet(p.a[1]!, p.b[1]!, p.c[1]!, p.d[1]!, t);
-    const z = columnJet(p.a[2]!, p.b[2]!, p.c[2]!, p.d[2]!, t);
-    return {
-      point: [x.point, y.point, z.point],
-      velocity: [x.velocity, y.velocity, z.velocity],
-      acceleration: [x.acceleration, y.acceleration, z.acceleration],
-      jerk: [x.jerk, y.jerk, z.jerk],
-    };
-  };
+  const [a0, a1, a2] = [p.a[0]!, p.a[1]!, p.a[2]!];
+  const [b0, b1, b2] = [p.b[0]!, p.b[1]!, p.b[2]!];
+  const [c0, c1, c2] = [p.c[0]!, p.c[1]!, p.c[2]!];
+  const [d0, d1, d2] = [p.d[0]!, p.d[1]!, p.d[2]!];
+  // columnJet's Horner written out per coordinate: the same numbers without an object a column
+  // (a drag of a path asks hundreds of jets a frame).
+  const jet = (t: number): Jet3 => ({
+    point: [
+      ((a0 * t + b0) * t + c0) * t + d0,
+      ((a1 * t + b1) * t + c1) * t + d1,
+      ((a2 * t + b2) * t + c2) * t + d2,
+    ],
+    velocity: [
+      (3 * a0 * t + 2 * b0) * t + c0,
+      (3 * a1 * t + 2 * b1) * t + c1,
+      (3 * a2 * t + 2 * b2) * t + c2,
+    ],
+    acceleration: [6 * a0 * t + 2 * b0, 6 * a1 * t + 2 * b1, 6 * a2 * t + 2 * b2],
+    jerk: [6 * a0, 6 * a1, 6 * a2],
+  });
   const [a, b, cc] = [p.a, p.b, p.c];
   const speed = (t: number): number =>
     norm3(

@@ -4,7 +4,16 @@
  * and on request the Frenet frame at the constant-speed dart.
  */
 import type { FrenetFrame3, SpacePath, Vec3 } from '../../../math';
-import { add3, formatDecimal, scale3 } from '../../../math';
+import {
+  add3,
+  basis,
+  coefficients,
+  evaluateInto,
+  formatDecimal,
+  geometryMatrix3,
+  packCoefficients,
+  scale3,
+} from '../../../math';
 import type { Theme } from '../../../render/palette';
 import type { FrenetPicture, PathPicture } from '../../../render/pathRide';
 import { drawFrenet, drawPath } from '../../../render/pathRide';
@@ -61,10 +70,14 @@ function derive(joints: readonly PathJoint[], path: SpacePath): Derived {
   const n = path.segments.length;
   const count = n * SAMPLES_PER_SEGMENT + 1;
   const samples = new Float64Array(3 * count);
+  // Each segment's C = M·G packed once, then Horner into the samples: the same numbers as its
+  // curve's jet(t).point, without the jet's arrays (a drag derives a new loop every frame).
+  const packed = path.segments.map((seg) =>
+    packCoefficients(coefficients(basis(seg.basis).matrix, geometryMatrix3(seg.geometry))),
+  );
   for (let i = 0; i < count; i++) {
     const k = Math.min(n - 1, Math.floor(i / SAMPLES_PER_SEGMENT));
-    const p = path.curves[k]!.jet(i / SAMPLES_PER_SEGMENT - k).point;
-    samples.set(p, 3 * i);
+    evaluateInto(samples, 3 * i, packed[k]!, i / SAMPLES_PER_SEGMENT - k);
   }
   const arms = joints.flatMap((j): (readonly [Vec3, Vec3])[] => [
     [j.point, add3(j.point, j.handle)],

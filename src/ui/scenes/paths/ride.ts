@@ -10,7 +10,7 @@
  * reparametrisation, it is not assumed.
  */
 import type { RideMode, RideSample, SpacePath, Vec3 } from '../../../math';
-import { pathJet, pathLengthAt, pathParameterAt, rideAt, uprightFrame } from '../../../math';
+import { pathLengthAt, pathLocal, pathParameterAt, rideAt, uprightFrame } from '../../../math';
 import type { GlyphPose } from '../../../render/space';
 
 /** Seconds for one loop, in both rides. */
@@ -68,8 +68,9 @@ export function speedProfile(path: SpacePath, count = 241): Float64Array {
   const n = path.segments.length;
   const out = new Float64Array(count);
   for (let i = 0; i < count; i++) {
-    const v = pathJet(path, (n * i) / (count - 1)).velocity;
-    out[i] = (n * Math.hypot(v[0], v[1], v[2])) / RIDE_SECONDS;
+    // The segment's own |Q'|, not a whole jet: a drag draws a new profile every frame.
+    const { segment, t } = pathLocal(path, (n * i) / (count - 1));
+    out[i] = (n * path.curves[segment]!.speed(t)) / RIDE_SECONDS;
   }
   return out;
 }
