@@ -110,6 +110,47 @@ export interface LabelObstacles {
 }
 
 /**
+ * Where candidate `i` of labelSpots(at, w, h, offset, rings) puts its text, into `to` (left end and
+ * baseline-bottom); false past the last. The same spots in the same order, one at a time: many
+ * labels try up to 24 spots each in every view on every frame of a drag.
+ */
+function spotInto(
+  to: { x: number; y: number },
+  i: number,
+  [ax, ay]: Vec2,
+  w: number,
+  h: number,
+  offset: Offset,
+  rings: number,
+): boolean {
+  const perRing = rings === 1 ? 4 : 8;
+  const r = Math.floor(i / perRing) + 1;
+  if (r > rings) return false;
+  const dx = offset.dx * (1 + 1.5 * (r - 1));
+  const dy = offset.dy * (1 + 1.5 * (r - 1));
+  const k = i % perRing;
+  const right = ax + dx;
+  const left = ax - dx - w;
+  if (k < 4) {
+    to.x = k % 2 === 0 ? right : left;
+    to.y = k < 2 ? ay - dy : ay + dy + h;
+  } else {
+    to.x = k === 4 ? right : k === 5 ? left : ax - w / 2;
+    to.y = k < 6 ? ay + h / 2 : k === 6 ? ay - dy : ay + dy + h;
+  }
+  return true;
+}
+
+/** Whether the box (x, top, w, h) overlaps none of `boxes` (overlaps(), written out). */
+function clearOf(boxes: readonly Box[], x: number, top: number, w: number, h: number): boolean {
+  for (let j = 0; j < boxes.length; j++) {
+    const b = boxes[j]!;
+    if (x < b.x + b.w && b.x < x + w && top < b.y + b.h && b.y < top + h) return false;
+  }
+  return true;
+}
+
+/**
  * Spots for many labels at once, in order, each inside the view and clear of the labels placed
  * before it and of the obstacles: the nearest spot (of `rings` rings, labelSpots) clear of
  * everything, else the nearest clear of the labels and the hard obstacles (over a number), else
@@ -123,15 +164,28 @@ export function placeLabels(
 ): LabelSpot[] {
   const placed: Box[] = [];
   const soft = obstacles.soft ?? [];
-  return requests.map(({ at, w, h, offset }) => {
-    const spots = labelSpots(at, w, h, offset, rings).filter((s) => insideView(s.box, view));
-    const clearOf = (boxes: readonly Box[]) => (s: LabelSpot) =>
-      !boxes.some((b) => overlaps(s.box, b));
-    const hard = [...obstacles.hard, ...placed];
+  const hard = obstacles.hard;
+  const at = { x: 0, y: 0 };
+  // The first spot inside the view and clear of the hard boxes, the labels placed and (with
+  // `softToo`) the soft ones; undefined if none.
+  const nearest = (q: LabelRequest, softToo: boolean): LabelSpot | undefined => {
+    for (let i = 0; spotInto(at, i, q.at, q.w, q.h, q.offset, rings); i++) {
+      const { x, y } = at;
+      const { w, h } = q;
+      // The box as spotAt makes it (its top y − h), so each test is insideView's and overlaps'.
+      const top = y - h;
+      if (!(x >= 2 && top >= 2 && x + w <= view.width - 2 && top + h <= view.height - 2)) continue;
+      if (!clearOf(hard, x, top, w, h) || !clearOf(placed, x, top, w, h)) continue;
+      if (softToo && !clearOf(soft, x, top, w, h)) continue;
+      return spotAt([x, y], w, h);
+    }
+    return undefined;
+  };
+  return requests.map((q) => {
     const spot =
-      spots.find(clearOf([...hard, ...soft])) ??
-      spots.find(clearOf(hard)) ??
-      placeLabel(at, w, h, offset, view, hard);
+      nearest(q, true) ??
+      nearest(q, false) ??
+      placeLabel(q.at, q.w, q.h, q.offset, view, [...hard, ...placed]);
     placed.push(spot.box);
     return spot;
   });

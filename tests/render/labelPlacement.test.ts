@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { axisNameBoxes } from '../../src/render/drawGrid';
-import { overlaps, placeLabel } from '../../src/render/labelPlacement';
+import type { Box, LabelObstacles, LabelRequest, LabelSpot } from '../../src/render/labelPlacement';
+import { labelSpots, overlaps, placeLabel, placeLabels } from '../../src/render/labelPlacement';
 import { LIGHT_THEME } from '../../src/render/palette';
 
 const view = { width: 390, height: 300 };
@@ -48,5 +49,53 @@ describe('axisNameBoxes', () => {
     const spot = placeLabel(at, 22, 15, offset, cam, avoid);
     expect(avoid.some((b) => overlaps(spot.box, b))).toBe(false);
     expect(spot.box.x + spot.box.w).toBeLessThanOrEqual(at[0]);
+  });
+});
+
+describe('placeLabels', () => {
+  /** placeLabels as it was written first, from the list labelSpots makes: the reference. */
+  function reference(requests: LabelRequest[], obstacles: LabelObstacles, rings = 3) {
+    const placed: Box[] = [];
+    const soft = obstacles.soft ?? [];
+    const inside = (b: Box) =>
+      b.x >= 2 && b.y >= 2 && b.x + b.w <= view.width - 2 && b.y + b.h <= view.height - 2;
+    return requests.map(({ at, w, h, offset: o }) => {
+      const spots = labelSpots(at, w, h, o, rings).filter((s) => inside(s.box));
+      const clear = (boxes: readonly Box[]) => (s: LabelSpot) =>
+        !boxes.some((b) => overlaps(s.box, b));
+      const hard = [...obstacles.hard, ...placed];
+      const spot =
+        spots.find(clear([...hard, ...soft])) ??
+        spots.find(clear(hard)) ??
+        placeLabel(at, w, h, o, view, hard);
+      placed.push(spot.box);
+      return spot;
+    });
+  }
+
+  it('takes the spots labelSpots lists, one at a time, as the list would (crowded views)', () => {
+    // A fixed pseudo-random sequence: crowds of names, points and numbers, some at the edges.
+    let seed = 7;
+    const random = () => ((seed = (seed * 16807) % 2147483647) - 1) / 2147483646;
+    const box = (): Box => ({ x: random() * 380, y: random() * 290, w: 8 + random() * 40, h: 14 });
+    for (let round = 0; round < 200; round++) {
+      const requests: LabelRequest[] = Array.from(
+        { length: 1 + Math.floor(random() * 12) },
+        () => ({
+          at: [random() * view.width, random() * view.height] as const,
+          w: 10 + random() * 50,
+          h: 12 + random() * 6,
+          offset: { dx: 10 + random() * 4, dy: 6 + random() * 3 },
+        }),
+      );
+      const obstacles = {
+        hard: Array.from({ length: Math.floor(random() * 10) }, box),
+        soft: Array.from({ length: Math.floor(random() * 10) }, box),
+      };
+      const rings = round % 5 === 0 ? 1 : 3;
+      expect(placeLabels(requests, view, obstacles, rings)).toEqual(
+        reference(requests, obstacles, rings),
+      );
+    }
   });
 });
