@@ -124,19 +124,29 @@ export function pixelsPerUnit(cam: OrbitCamera, depth = cam.distance): number {
   return depth > 0 ? focal / depth : 0;
 }
 
+/** What projecting with one camera needs, worked out once: its basis, centre and scale. */
+function projection(cam: OrbitCamera) {
+  const { right, up, forward } = viewBasis(cam);
+  return {
+    right,
+    up,
+    forward,
+    focal: focalPixels(cam),
+    cx: cam.width / 2,
+    cy: cam.height / 2,
+    near: NEAR_FRACTION * cam.distance,
+    ortho: cam.projection === 'orthographic',
+    k: focalPixels(cam) / cam.distance,
+  };
+}
+
 /**
  * A projector for one camera: the view basis worked out once, then one call per point (the
  * drawing hot path: a curve's samples, the grid's lines).
  */
 export function projector(cam: OrbitCamera): (p: Vec3) => ScreenPoint {
-  const { right, up, forward } = viewBasis(cam);
+  const { right, up, forward, focal, cx, cy, near, ortho, k } = projection(cam);
   const [tx, ty, tz] = cam.target;
-  const focal = focalPixels(cam);
-  const cx = cam.width / 2;
-  const cy = cam.height / 2;
-  const near = NEAR_FRACTION * cam.distance;
-  const ortho = cam.projection === 'orthographic';
-  const k = focal / cam.distance;
   return (p) => {
     const dx = p[0] - tx;
     const dy = p[1] - ty;
@@ -148,6 +158,54 @@ export function projector(cam: OrbitCamera): (p: Vec3) => ScreenPoint {
     if (!(depth >= near)) return { x: cx, y: cy, depth, visible: false };
     const s = focal / depth;
     return { x: cx + s * x, y: cy - s * y, depth, visible: true };
+  };
+}
+
+/**
+ * Projects `count` world points (x0, y0, z0, x1, …; with `ground`, their shadows on z = 0) into
+ * `out` as x, y, depth, visible (1 or 0), four numbers a point: the same numbers as `projector`
+ * gives, with no object a point (a drag projects every view's polylines on every frame).
+ */
+export type ManyProjector = (
+  xyz: ArrayLike<number>,
+  count: number,
+  out: Float64Array,
+  ground?: boolean,
+) => Float64Array;
+
+export function manyProjector(cam: OrbitCamera): ManyProjector {
+  const { right, up, forward, focal, cx, cy, near, ortho, k } = projection(cam);
+  const [tx, ty, tz] = cam.target;
+  const [r0, r1, r2] = right;
+  const [u0, u1, u2] = up;
+  const [f0, f1, f2] = forward;
+  const distance = cam.distance;
+  return (xyz, count, out, ground = false) => {
+    for (let i = 0; i < count; i++) {
+      const dx = xyz[3 * i]! - tx;
+      const dy = xyz[3 * i + 1]! - ty;
+      const dz = (ground ? 0 : xyz[3 * i + 2]!) - tz;
+      const x = dx * r0 + dy * r1 + dz * r2;
+      const y = dx * u0 + dy * u1 + dz * u2;
+      const depth = distance + dx * f0 + dy * f1 + dz * f2;
+      const o = 4 * i;
+      out[o + 2] = depth;
+      if (ortho) {
+        out[o] = cx + k * x;
+        out[o + 1] = cy - k * y;
+        out[o + 3] = 1;
+      } else if (!(depth >= near)) {
+        out[o] = cx;
+        out[o + 1] = cy;
+        out[o + 3] = 0;
+      } else {
+        const s = focal / depth;
+        out[o] = cx + s * x;
+        out[o + 1] = cy - s * y;
+        out[o + 3] = 1;
+      }
+    }
+    return out;
   };
 }
 

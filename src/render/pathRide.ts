@@ -72,17 +72,27 @@ export function drawPath(pen: Pen, frame: SpaceFrame, picture: PathPicture): voi
   for (const beads of picture.beads) drawBeads(pen, frame, beads);
 }
 
+/** The beads' world and screen points, reused: every view draws 48 beads every frame of a drag. */
+let beadWorld = new Float64Array(0);
+let beadScreen = new Float64Array(0);
+
 function drawBeads(pen: Pen, frame: SpaceFrame, beads: Beads): void {
   const th = frame.theme;
   const k = th.strokeScale;
   const r = (beads.hollow ? 3.6 : 2.8) * Math.sqrt(k);
+  const n = beads.points.length;
+  if (beadWorld.length < 3 * n)
+    [beadWorld, beadScreen] = [new Float64Array(3 * n), new Float64Array(4 * n)];
+  beads.points.forEach((p, i) => beadWorld.set(p, 3 * i));
+  const at = frame.projectMany(beadWorld, n, beadScreen);
   pen.save();
   pen.beginPath();
-  for (const p of beads.points) {
-    const at = frame.project(p);
-    if (!at.visible) continue;
-    pen.moveTo(at.x + r, at.y);
-    pen.arc(at.x, at.y, r, 0, Math.PI * 2);
+  for (let i = 0; i < n; i++) {
+    if (at[4 * i + 3] !== 1) continue;
+    const x = at[4 * i]!;
+    const y = at[4 * i + 1]!;
+    pen.moveTo(x + r, y);
+    pen.arc(x, y, r, 0, Math.PI * 2);
   }
   if (beads.hollow) {
     pen.strokeStyle = beads.color;

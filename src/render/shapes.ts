@@ -163,7 +163,10 @@ const HALO: readonly (readonly [number, number])[] = [
 
 /** The halo of a text at (x, y): the text filled around it in the pen's fill style. */
 export function fillHalo(pen: Pen, text: string, x: number, y: number): void {
-  for (const [ox, oy] of HALO) pen.fillText(text, x + ox * 1.5, y + oy * 1.5);
+  for (let i = 0; i < HALO.length; i++) {
+    const [ox, oy] = HALO[i]!;
+    pen.fillText(text, x + ox * 1.5, y + oy * 1.5);
+  }
 }
 
 /** A text label with a halo so it stays readable over grid and curve. */

@@ -12,11 +12,12 @@
 import type { Vec3 } from '../math/vector3';
 import type { Camera } from './camera';
 import { gridStep } from './camera';
-import type { DraughtsmanView, OrbitCamera, ScreenPoint } from './camera3d';
+import type { DraughtsmanView, ManyProjector, OrbitCamera, ScreenPoint } from './camera3d';
 import {
   NEAR_FRACTION,
   VIEW_AXES,
   clipSegment,
+  manyProjector,
   paintersOrder,
   pixelsPerUnit,
   projector,
@@ -37,6 +38,8 @@ export interface SpaceFrame {
   readonly kind: SpaceViewKind;
   readonly camera: OrbitCamera;
   readonly project: (p: Vec3) => ScreenPoint;
+  /** The same for many points at once, into an array of numbers (camera3d.ts manyProjector). */
+  readonly projectMany: ManyProjector;
   readonly theme: Theme;
   /** A label's width in px (a Pen cannot measure text): the UI passes a real measure. */
   readonly measure: (text: string, font: string) => number;
@@ -56,7 +59,8 @@ export function spaceFrame(
   theme: Theme,
   measure: (text: string, font: string) => number = estimateWidth,
 ): SpaceFrame {
-  return { kind, camera, project: projector(camera), theme, measure };
+  const project = projector(camera);
+  return { kind, camera, project, projectMany: manyProjector(camera), theme, measure };
 }
 
 /** The names of a draughtsman's view's two axes, across and up the screen. */
@@ -149,7 +153,18 @@ function clippedPolygon(frame: SpaceFrame, corners: readonly Vec3[]): ScreenPoin
 
 /** Adds the segment a–b, cut at the near plane, to the current path (nothing if none of it shows). */
 export function segmentTo(pen: Pen, frame: SpaceFrame, a: Vec3, b: Vec3): void {
-  const cut = clipSegment(frame.camera, a, b);
+  const cam = frame.camera;
+  const pa = frame.project(a);
+  const pb = frame.project(b);
+  // Both ends clear of the near plane (by more than any rounding of the depth): clipSegment
+  // would keep the segment whole, and these are its ends' points, without its lists and basis.
+  const clear = NEAR_FRACTION * cam.distance * (1 + 1e-9);
+  if (cam.projection === 'orthographic' || (pa.depth >= clear && pb.depth >= clear)) {
+    pen.moveTo(pa.x, pa.y);
+    pen.lineTo(pb.x, pb.y);
+    return;
+  }
+  const cut = clipSegment(cam, a, b);
   if (!cut) return;
   // An end cut exactly at the near plane may round to a hair behind it: a hair along the
   // segment brings it back in front, so a line crossing the plane is never lost.
@@ -388,10 +403,15 @@ export function viewNameInk(frame: SpaceFrame, text: string): Box {
   return { x: b.x - pad, y: b.y - pad, w: b.w + 2 * pad, h: b.h + 2 * pad };
 }
 
+/** Screen points of the last polyline (x, y, depth, visible), reused from frame to frame. */
+let polylineScreen = new Float64Array(0);
+
 /**
  * Adds a polyline through world points (x0, y0, z0, x1, …) to a fresh path and strokes it:
  * pieces behind the near plane are left out, each cut exactly where it crosses. With `ground`,
- * the points' shadow on z = 0 instead.
+ * the points' shadow on z = 0 instead. The points are projected into one reused array: a drag
+ * strokes every view's polylines on every frame, and an object a point was most of what a frame
+ * allocated.
  */
 export function strokePolyline3(
   pen: Pen,
@@ -401,21 +421,22 @@ export function strokePolyline3(
   ground = false,
 ): void {
   const point = (i: number): Vec3 => [xyz[3 * i]!, xyz[3 * i + 1]!, ground ? 0 : xyz[3 * i + 2]!];
+  if (polylineScreen.length < 4 * count) polylineScreen = new Float64Array(4 * count);
+  const at = frame.projectMany(xyz, count, polylineScreen, ground);
   pen.beginPath();
-  let previous: ScreenPoint | undefined;
   let down = false;
   for (let i = 0; i < count; i++) {
-    const p = frame.project(point(i));
-    if (p.visible && previous?.visible) {
-      if (!down) pen.moveTo(previous.x, previous.y);
-      pen.lineTo(p.x, p.y);
+    const seen = at[4 * i + 3] === 1;
+    const before = i > 0 && at[4 * i - 1] === 1;
+    if (seen && before) {
+      if (!down) pen.moveTo(at[4 * i - 4]!, at[4 * i - 3]!);
+      pen.lineTo(at[4 * i]!, at[4 * i + 1]!);
       down = true;
-    } else if (i > 0 && (p.visible || previous?.visible)) {
+    } else if (i > 0 && (seen || before)) {
       // One end behind the eye: the part in front, cut at the near plane.
       segmentTo(pen, frame, point(i - 1), point(i));
       down = false;
     }
-    previous = p;
   }
   pen.stroke();
 }
@@ -429,29 +450,39 @@ export interface DropPoint {
 /**
  * Dashed lines from each point straight down (or up) to the ground z = 0, with a small ring
  * where it lands: what lets the eye read a depth the picture flattens. None in the top view,
- * where each line is seen end on.
+ * where each line is seen end on. The points of one colour are one dashed path and one path of
+ * rings, a stroke each (the dash starts afresh on every line all the same): a drag draws every
+ * point's line in three views every frame, two strokes and two dash patterns a point before.
  */
 export function drawDropLines(pen: Pen, frame: SpaceFrame, points: readonly DropPoint[]): void {
   if (frame.kind === 'top') return;
   const th = frame.theme;
   const k = th.strokeScale;
+  const dropping = points.filter(({ position: p }) => p[2] !== 0 && p.every(Number.isFinite));
   pen.save();
   pen.lineWidth = 1.25 * k;
-  pen.setLineDash([4 * k, 3 * k]);
-  for (const { position: p, color } of points) {
-    if (!(p[2] !== 0) || !p.every(Number.isFinite)) continue;
+  pen.globalAlpha = 0.75;
+  for (const color of new Set(dropping.map((d) => d.color))) {
+    const feet: ScreenPoint[] = [];
     pen.strokeStyle = color;
-    pen.globalAlpha = 0.75;
+    pen.setLineDash([4 * k, 3 * k]);
     pen.beginPath();
-    segmentTo(pen, frame, p, [p[0], p[1], 0]);
+    for (const { position: p, color: c } of dropping) {
+      if (c !== color) continue;
+      const ground: Vec3 = [p[0], p[1], 0];
+      segmentTo(pen, frame, p, ground);
+      const foot = frame.project(ground);
+      if (foot.visible) feet.push(foot);
+    }
     pen.stroke();
-    const foot = frame.project([p[0], p[1], 0]);
-    if (!foot.visible) continue;
+    if (feet.length === 0) continue;
     pen.setLineDash([]);
     pen.beginPath();
-    pen.arc(foot.x, foot.y, 3 * k, 0, Math.PI * 2);
+    for (const foot of feet) {
+      pen.moveTo(foot.x + 3 * k, foot.y);
+      pen.arc(foot.x, foot.y, 3 * k, 0, Math.PI * 2);
+    }
     pen.stroke();
-    pen.setLineDash([4 * k, 3 * k]);
   }
   pen.restore();
 }

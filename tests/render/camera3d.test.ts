@@ -7,6 +7,7 @@ import {
   dollyBy,
   draughtsmanView,
   fitOrbitCamera,
+  manyProjector,
   orbitBy,
   paintersOrder,
   panBy3d,
@@ -85,6 +86,30 @@ describe('the orbit camera: z up, the lecture’s x, y, z', () => {
     );
   });
 
+  it('projects many points into numbers exactly as one by one, behind the eye too', () => {
+    fc.assert(
+      fc.property(
+        camera,
+        fc.array(point, { minLength: 1, maxLength: 12 }),
+        fc.boolean(),
+        (cam, ps, ground) => {
+          const xyz = ps.flat();
+          const out = manyProjector(cam)(xyz, ps.length, new Float64Array(4 * ps.length), ground);
+          const one = projector(cam);
+          ps.forEach((p, i) => {
+            const q = one(ground ? [p[0], p[1], 0] : p);
+            expect([...out.subarray(4 * i, 4 * i + 4)]).toEqual([
+              q.x,
+              q.y,
+              q.depth,
+              q.visible ? 1 : 0,
+            ]);
+          });
+        },
+      ),
+      RUNS,
+    );
+  });
   it('keeps the target at the centre of the screen however it orbits or zooms', () => {
     fc.assert(
       fc.property(

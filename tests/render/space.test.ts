@@ -216,6 +216,35 @@ describe('depth order and drop lines', () => {
     expect(top.marks).toHaveLength(0);
   });
 
+  it('strokes the lines of one colour as one dashed path and their rings as one more', () => {
+    const cam = orbit({ distance: 30 });
+    const frame = spaceFrame('front', draughtsmanView(cam, 'front'), th);
+    const points = [
+      { position: [1, 2, 3] as Vec3, color: '#111111' },
+      { position: [-2, 0, -1.5] as Vec3, color: '#222222' },
+      { position: [3, 1, 2] as Vec3, color: '#111111' },
+      { position: [0, 4, 1] as Vec3, color: '#222222' },
+    ];
+    const pen = new RecordingPen();
+    drawDropLines(pen, frame, points);
+    const strokes = pen.marks.filter((m) => m.kind === 'stroke');
+    expect(strokes.map((m) => [m.style, m.dash.length > 0])).toEqual([
+      ['#111111', true],
+      ['#111111', false],
+      ['#222222', true],
+      ['#222222', false],
+    ]);
+    const [lines, rings] = [strokes[0]!, strokes[1]!];
+    const feet = [points[0]!, points[2]!].map(({ position: p }) => {
+      const foot = frame.project([p[0], p[1], 0]);
+      return [foot.x, foot.y];
+    });
+    expect(lines.paths.map((path) => path[1])).toEqual(feet);
+    // Each ring: a move to its start on the circle, then the arc (recorded by its centre).
+    expect(rings.paths.filter((_, i) => i % 2 === 1).map((path) => path[0])).toEqual(feet);
+    expect(pen.depth).toBe(0);
+  });
+
   it('cuts a polyline that runs behind the eye at the near plane', () => {
     const cam = orbit({ target: [0, 0, 0], yaw: 0, pitch: 0, distance: 10 });
     const frame = spaceFrame('orbit', cam, th);
