@@ -25,6 +25,7 @@ import {
 import { axisNameBoxes, drawGrid, labelEvery, tickLabel } from './drawGrid';
 import type { Box, LabelObstacles } from './labelPlacement';
 import { placeLabels } from './labelPlacement';
+import { labelStampOf } from './labelSprites';
 import type { Theme } from './palette';
 import type { Pen } from './pen';
 import type { HandleShape, HandleStyle } from './shapes';
@@ -597,26 +598,46 @@ export function labelObstacles(
   points: readonly { readonly x: number; readonly y: number }[],
   viewName?: string,
 ): LabelObstacles {
-  const th = frame.theme;
+  return withPoints(frame.theme, viewObstacles(frame, ground, viewName), points);
+}
+
+/**
+ * The part of labelObstacles that is the view's own (its words and its name): the same while the
+ * camera, the ground and the theme are (a drag of a point), so the UI keeps it.
+ */
+export function viewObstacles(
+  frame: SpaceFrame,
+  ground: Ground,
+  viewName?: string,
+): Required<LabelObstacles> {
   const hard: Box[] = [];
   const soft: Box[] = [];
   const corner = viewName === undefined ? undefined : viewNameBox(frame, viewName);
   if (frame.kind === 'orbit') {
     for (const w of groundWords(frame, ground)) (w.name ? hard : soft).push(w.box);
-  } else hard.push(...axisNameBoxes(planeCameraOf(frame.camera, frame.kind), th, corner));
+  } else hard.push(...axisNameBoxes(planeCameraOf(frame.camera, frame.kind), frame.theme, corner));
   if (corner) hard.push(corner);
+  return { hard, soft };
+}
+
+/** A view's own obstacles and a box round every point's mark. */
+export function withPoints(
+  th: Theme,
+  view: Required<LabelObstacles>,
+  points: readonly { readonly x: number; readonly y: number }[],
+): LabelObstacles {
+  const hard = view.hard.slice();
   const r = markRadius(th) + 2;
   for (const p of points) hard.push({ x: p.x - r, y: p.y - r, w: 2 * r, h: 2 * r });
-  return { hard, soft };
+  return { hard, soft: view.soft };
 }
 
 /**
  * Points' names, up and to the right of each as a rule, elsewhere near it when that spot would
  * leave the view or cover another name, a point or one of the view's own words (labelPlacement.ts
  * placeLabels; `obstacles`, from labelObstacles), with a halo in the background colour (shapes.ts
- * fillHalo, as haloText draws one). The font is set only when it changes, and the first one is
- * left set: a drag writes every name of every view on every frame, and each change of a canvas's
- * font is parsed anew.
+ * haloText: on a screen each name is copied from its bitmap). Elsewhere the font is set only when
+ * it changes, and the first one is left set: each change of a canvas's font is parsed anew.
  */
 export function drawLabels(
   pen: Pen,
@@ -639,8 +660,17 @@ export function drawLabels(
     frame.camera,
     obstacles,
   );
-  // The first name's font is set before the save and so stays: a canvas keeps it from frame to
-  // frame, and setting the font it has is free, where any other is parsed anew.
+  // A screen's canvas copies each name with its halo from a bitmap (labelSprites.ts): nine
+  // texts a name in every view on every frame of a drag, otherwise.
+  if (labelStampOf(pen)) {
+    labels.forEach((l, i) => {
+      haloText(pen, l.text, spots[i]!.x, spots[i]!.y, l.color, th.background, fontOf(l));
+    });
+    return;
+  }
+  // Other pens (the exports) write every halo, then every name over them. The first name's font
+  // is set before the save and so stays: a canvas keeps it from frame to frame, and setting the
+  // font it has is free, where any other is parsed anew.
   let font = fontOf(labels[0]!);
   pen.font = font;
   pen.save();

@@ -2,6 +2,9 @@ import { describe, expect, it } from 'vitest';
 import type { SpriteContext, StampScreen } from '../../src/render/labelSprites';
 import { stampLabels } from '../../src/render/labelSprites';
 import { haloText } from '../../src/render/shapes';
+import { defaultOrbitCamera } from '../../src/render/camera3d';
+import { LIGHT_THEME } from '../../src/render/palette';
+import { drawLabels, spaceFrame } from '../../src/render/space';
 import { SvgPen } from '../../src/render/svgPen';
 import { RecordingPen } from './recordingPen';
 
@@ -105,5 +108,27 @@ describe('halo labels on a screen', () => {
     haloText(pen, 'P2', 100, 50, '#c05000', '#ffffff', FONT);
     expect(pen.copies).toEqual([]);
     expect(pen.calls('fillText')).toHaveLength(9);
+  });
+
+  it('copy the 3D views’ point names too, each with its halo, where other pens get text', () => {
+    const frame = spaceFrame('orbit', defaultOrbitCamera(400, 300), LIGHT_THEME);
+    const labels = [
+      { text: 'P1', color: '#c05000', x: 100, y: 100 },
+      { text: 'Q(0.3)', color: '#2060c0', x: 200, y: 150, font: `600 13px sans-serif` },
+    ];
+    const { pen, sprites } = screen();
+    drawLabels(pen, frame, labels);
+    expect(pen.calls('fillText')).toEqual([]);
+    expect(pen.copies).toHaveLength(2);
+    // The measurer, then a bitmap a name: its nine texts, the halo in the background colour.
+    const texts = sprites.slice(1).map((b) => b.calls('fillText'));
+    expect(texts.map((t) => [t.length, t[8]!.args[0], t[8]!.style.fillStyle])).toEqual([
+      [9, 'P1', '#c05000'],
+      [9, 'Q(0.3)', '#2060c0'],
+    ]);
+    expect(texts[0]![0]!.style.fillStyle).toBe(LIGHT_THEME.background);
+    const exported = new RecordingPen();
+    drawLabels(exported, frame, labels);
+    expect(exported.calls('fillText')).toHaveLength(18);
   });
 });
