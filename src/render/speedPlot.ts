@@ -42,7 +42,8 @@ export function speedPlotBox(
   data: SpeedPlotData,
 ): SpeedPlotBox {
   let fastest = data.constant;
-  for (const v of data.dt) if (v > fastest) fastest = v;
+  // Indexed: an iterator over the typed array is garbage in every frame of a drag.
+  for (let i = 0; i < data.dt.length; i++) if (data.dt[i]! > fastest) fastest = data.dt[i]!;
   const x0 = 14 + th.fontSize * 2.6;
   const y0 = height - (th.fontSize + 14);
   // Room above the plot for the legend, then the unit's line.

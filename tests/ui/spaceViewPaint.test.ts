@@ -128,6 +128,23 @@ describe('the 3D view’s painter', () => {
     expect(FakeOffscreen.made.map((b) => b.context.texts.length)).toEqual(drawnInto);
   });
 
+  it('works out its bitmaps’ keys and its own words once while a point moves', () => {
+    const p = painter();
+    const s = stage();
+    frame(p, s);
+    frame(p, s);
+    const keys = vi.spyOn(JSON, 'stringify');
+    for (let i = 1; i <= 3; i++) {
+      handles = [at([1 + i / 10, 1, 0.5])];
+      expect(frame(p, s).pen.label('P1'), 'the point’s name').toBeDefined();
+    }
+    expect(keys).not.toHaveBeenCalled();
+    // A turn of the view: new keys (the backdrop's and the name's), once.
+    frame(p, s, cam(0.3));
+    expect(keys).toHaveBeenCalledTimes(2);
+    keys.mockRestore();
+  });
+
   it('draws its ground again when the camera turns, and its name again when the theme changes', () => {
     const p = painter();
     const s = stage();

@@ -10,7 +10,7 @@ import {
   defaultOrbitCamera,
   draughtsmanView,
   fitOrbitCamera,
-  project,
+  projector,
 } from '../../render/camera3d';
 import type { SpaceViewId } from './spaceMoves';
 import { fitBalanced, standardCamera } from './spaceMoves';
@@ -89,8 +89,10 @@ function standardView(main: OrbitCamera | undefined, stage: CameraStage): OrbitC
 
 /** Whether every point projects onto the camera's canvas, `margin` px inside its edges. */
 function onCanvas(cam: OrbitCamera, points: readonly Vec3[], margin: number): boolean {
+  // One projector for all the points (a drag asks this of every view on every move).
+  const at = projector(cam);
   return points.every((point) => {
-    const p = project(cam, point);
+    const p = at(point);
     return (
       p.visible &&
       p.x >= margin &&

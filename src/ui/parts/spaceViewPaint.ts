@@ -5,6 +5,7 @@
  */
 import { appendChildren } from '../kit/dom';
 import type { OrbitCamera, ScreenPoint } from '../../render/camera3d';
+import type { Theme } from '../../render/palette';
 import type { Pen } from '../../render/pen';
 import type { Ground, SpaceFrame, SpaceLabel, SpaceViewKind } from '../../render/space';
 import {
@@ -14,10 +15,11 @@ import {
   drawSpaceBackdrop,
   drawViewName,
   groundFor,
-  labelObstacles,
   markItem,
   spaceFrame,
   viewNameInk,
+  viewObstacles,
+  withPoints,
 } from '../../render/space';
 import type { FigureTheme } from '../kit/figureTheme';
 import { textWidth } from '../kit/textWidth';
@@ -59,6 +61,68 @@ export interface PainterContext {
 interface PaintMemory {
   ground?: Ground;
   measure(text: string, font: string): number;
+  /** Each view's memo (viewMemo), as its last paint made it. */
+  readonly views: WeakMap<Stage, ViewMemo>;
+}
+
+/** What a view's camera, ground, theme and name alone decide: its bitmaps' keys, its words. */
+interface ViewMemo {
+  readonly cam: OrbitCamera;
+  readonly ground: Ground;
+  readonly theme: Theme;
+  readonly viewName: string | undefined;
+  readonly backdropKey: string;
+  readonly nameKey: string;
+  readonly obstacles: ReturnType<typeof viewObstacles>;
+}
+
+const sameCamera = (a: OrbitCamera, b: OrbitCamera): boolean =>
+  a.target[0] === b.target[0] &&
+  a.target[1] === b.target[1] &&
+  a.target[2] === b.target[2] &&
+  a.yaw === b.yaw &&
+  a.pitch === b.pitch &&
+  a.distance === b.distance &&
+  a.fov === b.fov &&
+  a.projection === b.projection &&
+  a.width === b.width &&
+  a.height === b.height;
+
+/**
+ * The view's memo for this paint: the last one while nothing it depends on changed (a drag of a
+ * point keeps the camera, the ground and the theme: the key and the ground's words are the same).
+ */
+function viewMemo(
+  memory: PaintMemory,
+  s: Stage,
+  frame: SpaceFrame,
+  g: Ground,
+  viewName: string | undefined,
+): ViewMemo {
+  const { camera: cam, theme: th } = frame;
+  const was = memory.views.get(s);
+  if (
+    was &&
+    was.ground === g &&
+    was.theme === th &&
+    was.viewName === viewName &&
+    sameCamera(was.cam, cam)
+  )
+    return was;
+  const look = [th.background, th.gridMinor, th.gridMajor, th.axis, th.label, th.fontSize];
+  const backdropKey = JSON.stringify([cam, g, look, th.fontFamily, th.strokeScale, viewName]);
+  const nameKey = JSON.stringify([viewName, th.label, th.background, th.fontSize, th.fontFamily]);
+  const memo = {
+    cam,
+    ground: g,
+    theme: th,
+    viewName,
+    backdropKey,
+    nameKey,
+    obstacles: viewObstacles(frame, g, viewName),
+  };
+  memory.views.set(s, memo);
+  return memo;
 }
 
 function paintView(
@@ -78,11 +142,10 @@ function paintView(
   if (!memory.ground || !ctx.holding()) memory.ground = groundFor(options.fitPoints());
   const g = memory.ground;
   const viewName = s.id !== 'main' || ctx.threeViews() ? VIEW_NAMES[s.id] : undefined;
+  const memo = viewMemo(memory, s, frame, g, viewName);
   if (screen) {
-    const look = [th.background, th.gridMinor, th.gridMajor, th.axis, th.label, th.fontSize];
-    const key = JSON.stringify([cam, g, look, th.fontFamily, th.strokeScale, viewName]);
     const draw = (p: Pen) => drawSpaceBackdrop(p, frame, g, viewName);
-    s.backdrop.paint(screen, key, s.surface?.dpr ?? 1, draw);
+    s.backdrop.paint(screen, memo.backdropKey, s.surface?.dpr ?? 1, draw);
   } else drawSpaceBackdrop(pen, frame, g, viewName);
   drawDropLines(pen, frame, [
     ...handles.map((hd) => ({ position: hd.position, color: hd.color })),
@@ -107,8 +170,8 @@ function paintView(
   const onScreen = handles.map((hd) => frame.project(hd.position));
   // Names keep off each other, every point, the ground's words and the view's name.
   const points = [...onScreen.filter((p) => p.visible), ...labels];
-  drawLabels(pen, frame, labels, labelObstacles(frame, g, points, viewName));
-  if (viewName !== undefined) paintViewName(pen, s, frame, viewName, screen);
+  drawLabels(pen, frame, labels, withPoints(th, memo.obstacles, points));
+  if (viewName !== undefined) paintViewName(pen, s, frame, viewName, memo.nameKey, screen);
   return onScreen;
 }
 
@@ -121,11 +184,10 @@ function paintViewName(
   s: Stage,
   frame: SpaceFrame,
   name: string,
+  key: string,
   screen?: CanvasRenderingContext2D,
 ): void {
   if (!screen) return drawViewName(pen, frame, name);
-  const th = frame.theme;
-  const key = JSON.stringify([name, th.label, th.background, th.fontSize, th.fontFamily]);
   const box = viewNameInk(frame, name);
   s.nameStamp.paint(screen, key, s.surface?.dpr ?? 1, (p) => drawViewName(p, frame, name), box);
 }
@@ -172,6 +234,7 @@ export function createSpacePainter(ctx: PainterContext): SpacePainter {
   // Labels are measured once per text and font: a drag redraws every name in every view.
   const widths = new Map<string, number>();
   const memory: PaintMemory = {
+    views: new WeakMap(),
     measure(text, font) {
       const key = `${font}|${text}`;
       let w = widths.get(key);

@@ -89,7 +89,12 @@ function createReadouts() {
 /** The sentence under the readouts: how far the constant-dt speed swings. */
 function summaryOf(path: SpacePath): string {
   const profile = profileOf(path);
-  const [slowest, fastest] = [Math.min(...profile), Math.max(...profile)];
+  // A loop, not Math.min(...profile): spreading the typed array boxes its 241 numbers.
+  let [slowest, fastest] = [Infinity, -Infinity];
+  for (let i = 0; i < profile.length; i++) {
+    slowest = Math.min(slowest, profile[i]!);
+    fastest = Math.max(fastest, profile[i]!);
+  }
   return `At constant dt the speed runs from ${formatDecimal(slowest)} to ${formatDecimal(fastest)} units/s; at constant speed it stays ${formatDecimal(path.length / RIDE_SECONDS)} units/s. Both darts take ${RIDE_SECONDS} s for the loop of ${formatDecimal(path.length)} units.`;
 }
 
