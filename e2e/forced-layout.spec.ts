@@ -255,6 +255,37 @@ test('a drag of a joint in the 3D view with its three views forces no style or l
   expect(await spaceDragForced(page, 'P4'), 'style or layout forced by a script').toEqual([]);
 });
 
+test('a drag that rescales the paths scene’s speed plot forces no style: the plot is drawn before the views’ buttons move', async ({
+  page,
+}) => {
+  await openApp(page, 'scene=paths&views=1');
+  const main = page.locator('.space-stage[data-view="main"]');
+  const box = (await main.locator('[data-handle="P4"]').boundingBox())!;
+  const from = { x: box.x + box.width / 2, y: box.y + box.height / 2 };
+  // The summary names the fastest constant-dt speed: the plot's value axis is fitted to it.
+  const fastest = async () =>
+    Number(
+      /to ([\d.]+) units\/s/.exec((await page.locator('.paths-speed-summary').textContent())!)![1],
+    );
+  const before = await fastest();
+  await page.mouse.move(from.x, from.y);
+  await page.mouse.down();
+  await settled(page);
+  const forced = await forcedWork(page, async () => {
+    for (let i = 1; i <= 12; i++) {
+      await page.mouse.move(from.x + 14 * i, from.y - 6 * i);
+      await settled(page);
+    }
+  }, ['Layout', 'UpdateLayoutTree']);
+  await page.mouse.up();
+  // The joint went far enough for the axis to take another top (every frame redraws the plot).
+  expect(await fastest(), 'the fastest speed').toBeGreaterThan(1.5 * before);
+  expect(
+    forced.map((f) => `${f.kind}: ${f.caller}`),
+    'style or layout forced by a script',
+  ).toEqual([]);
+});
+
 test('a drag of a point in the lab’s 3D view with its three views forces no style or layout', async ({
   page,
 }) => {

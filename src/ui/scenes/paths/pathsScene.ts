@@ -112,9 +112,11 @@ export function buildPaths(kit: SceneKit<PathsState>): SceneBuilt {
   appendChildren(frame.body, h('div', { class: 'paths-grid' }, figure.element, side));
 
   const sync = (s: PathsState): void => {
-    figure.render();
     const glyphs = figure.glyphs();
+    // The speed plot first: its canvas writes text when its axis is refitted, and a canvas's
+    // font set after the views have moved their buttons restyles the page from the script.
     speed.show(pathOf(s.joints), s.at, glyphs);
+    figure.render();
     framePanel.element.hidden = !s.showFrame;
     if (s.showFrame) framePanel.show(glyphs.find((g) => g.mode === 'constant-speed')?.sample.frame);
     time.show(s);
