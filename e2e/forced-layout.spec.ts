@@ -8,6 +8,7 @@
  */
 import type { Page } from '@playwright/test';
 import { expect, openApp, settled, test } from './fixtures';
+import { holdHandle } from './spaceViewPage';
 
 /** Trace events of the script kinds a layout may be forced from. */
 const SCRIPT_EVENTS = new Set(['FunctionCall', 'EventDispatch', 'FireAnimationFrame', 'TimerFire']);
@@ -227,13 +228,7 @@ test('turning the 3D view by its background reads no box and forces no layout', 
  * forced, and whether the handle moved.
  */
 async function spaceDragForced(page: Page, handle: string): Promise<string[]> {
-  const main = page.locator('.space-stage[data-view="main"]');
-  const grip = main.locator(`[data-handle="${handle}"]`);
-  const before = await grip.getAttribute('data-world');
-  const box = (await grip.boundingBox())!;
-  const from = { x: box.x + box.width / 2, y: box.y + box.height / 2 };
-  await page.mouse.move(from.x, from.y);
-  await page.mouse.down();
+  const { grip, before, from } = await holdHandle(page, handle);
   await settled(page);
   // Every view's buttons move with the point; every view writes its points' names on its canvas.
   const forced = await forcedWork(page, async () => {
@@ -259,17 +254,13 @@ test('a drag that rescales the paths scene’s speed plot forces no style: the p
   page,
 }) => {
   await openApp(page, 'scene=paths&views=1');
-  const main = page.locator('.space-stage[data-view="main"]');
-  const box = (await main.locator('[data-handle="P4"]').boundingBox())!;
-  const from = { x: box.x + box.width / 2, y: box.y + box.height / 2 };
   // The summary names the fastest constant-dt speed: the plot's value axis is fitted to it.
   const fastest = async () =>
     Number(
       /to ([\d.]+) units\/s/.exec((await page.locator('.paths-speed-summary').textContent())!)![1],
     );
   const before = await fastest();
-  await page.mouse.move(from.x, from.y);
-  await page.mouse.down();
+  const { from } = await holdHandle(page, 'P4');
   await settled(page);
   const forced = await forcedWork(page, async () => {
     for (let i = 1; i <= 12; i++) {

@@ -8,19 +8,14 @@
  */
 import type { Page } from '@playwright/test';
 import { expect, openApp, settled, test } from './fixtures';
+import { holdHandle } from './spaceViewPage';
 
 /** Moves of the drag measured, each left to paint before the next. */
 const MOVES = 40;
 
 /** The kB each move of `handle` allocates in the paths scene's four views (mean of MOVES). */
 async function kilobytesPerMove(page: Page, handle: string): Promise<number> {
-  const main = page.locator('.space-stage[data-view="main"]');
-  const grip = main.locator(`[data-handle="${handle}"]`);
-  const before = await grip.getAttribute('data-world');
-  const box = (await grip.boundingBox())!;
-  const from = { x: box.x + box.width / 2, y: box.y + box.height / 2 };
-  await page.mouse.move(from.x, from.y);
-  await page.mouse.down();
+  const { grip, before, from } = await holdHandle(page, handle);
   // A few moves first: what the drag's first frame makes once (its bitmaps) is not per frame.
   for (let i = 1; i <= 5; i++) await page.mouse.move(from.x - i, from.y + i);
   await settled(page);

@@ -38,3 +38,18 @@ export async function dragBy(page: Page, from: { x: number; y: number }, dx: num
   await page.mouse.up();
   await settled(page);
 }
+
+/**
+ * Presses the mouse on `handle`'s button in the 3D view and holds it: the button, its
+ * coordinates before (`data-world`) and where the mouse went down, for a drag to go on from.
+ */
+export async function holdHandle(page: Page, handle: string) {
+  const grip = stage(page, 'main').locator(`[data-handle="${handle}"]`);
+  const before = await grip.getAttribute('data-world');
+  const box = await grip.boundingBox();
+  if (!box) throw new Error(`no ${handle} in the 3D view`);
+  const from = { x: box.x + box.width / 2, y: box.y + box.height / 2 };
+  await page.mouse.move(from.x, from.y);
+  await page.mouse.down();
+  return { grip, before, from };
+}
