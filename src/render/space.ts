@@ -12,11 +12,12 @@
 import type { Vec3 } from '../math/vector3';
 import type { Camera } from './camera';
 import { gridStep } from './camera';
-import type { DraughtsmanView, OrbitCamera, ScreenPoint } from './camera3d';
+import type { DraughtsmanView, ManyProjector, OrbitCamera, ScreenPoint } from './camera3d';
 import {
   NEAR_FRACTION,
   VIEW_AXES,
   clipSegment,
+  manyProjector,
   paintersOrder,
   pixelsPerUnit,
   projector,
@@ -24,6 +25,7 @@ import {
 import { axisNameBoxes, drawGrid, labelEvery, tickLabel } from './drawGrid';
 import type { Box, LabelObstacles } from './labelPlacement';
 import { placeLabels } from './labelPlacement';
+import { labelStampOf } from './labelSprites';
 import type { Theme } from './palette';
 import type { Pen } from './pen';
 import type { HandleShape, HandleStyle } from './shapes';
@@ -37,6 +39,8 @@ export interface SpaceFrame {
   readonly kind: SpaceViewKind;
   readonly camera: OrbitCamera;
   readonly project: (p: Vec3) => ScreenPoint;
+  /** The same for many points at once, into an array of numbers (camera3d.ts manyProjector). */
+  readonly projectMany: ManyProjector;
   readonly theme: Theme;
   /** A label's width in px (a Pen cannot measure text): the UI passes a real measure. */
   readonly measure: (text: string, font: string) => number;
@@ -56,7 +60,8 @@ export function spaceFrame(
   theme: Theme,
   measure: (text: string, font: string) => number = estimateWidth,
 ): SpaceFrame {
-  return { kind, camera, project: projector(camera), theme, measure };
+  const project = projector(camera);
+  return { kind, camera, project, projectMany: manyProjector(camera), theme, measure };
 }
 
 /** The names of a draughtsman's view's two axes, across and up the screen. */
@@ -149,7 +154,18 @@ function clippedPolygon(frame: SpaceFrame, corners: readonly Vec3[]): ScreenPoin
 
 /** Adds the segment a–b, cut at the near plane, to the current path (nothing if none of it shows). */
 export function segmentTo(pen: Pen, frame: SpaceFrame, a: Vec3, b: Vec3): void {
-  const cut = clipSegment(frame.camera, a, b);
+  const cam = frame.camera;
+  const pa = frame.project(a);
+  const pb = frame.project(b);
+  // Both ends clear of the near plane (by more than any rounding of the depth): clipSegment
+  // would keep the segment whole, and these are its ends' points, without its lists and basis.
+  const clear = NEAR_FRACTION * cam.distance * (1 + 1e-9);
+  if (cam.projection === 'orthographic' || (pa.depth >= clear && pb.depth >= clear)) {
+    pen.moveTo(pa.x, pa.y);
+    pen.lineTo(pb.x, pb.y);
+    return;
+  }
+  const cut = clipSegment(cam, a, b);
   if (!cut) return;
   // An end cut exactly at the near plane may round to a hair behind it: a hair along the
   // segment brings it back in front, so a line crossing the plane is never lost.
@@ -388,10 +404,15 @@ export function viewNameInk(frame: SpaceFrame, text: string): Box {
   return { x: b.x - pad, y: b.y - pad, w: b.w + 2 * pad, h: b.h + 2 * pad };
 }
 
+/** Screen points of the last polyline (x, y, depth, visible), reused from frame to frame. */
+let polylineScreen = new Float64Array(0);
+
 /**
  * Adds a polyline through world points (x0, y0, z0, x1, …) to a fresh path and strokes it:
  * pieces behind the near plane are left out, each cut exactly where it crosses. With `ground`,
- * the points' shadow on z = 0 instead.
+ * the points' shadow on z = 0 instead. The points are projected into one reused array: a drag
+ * strokes every view's polylines on every frame, and an object a point was most of what a frame
+ * allocated.
  */
 export function strokePolyline3(
   pen: Pen,
@@ -401,21 +422,22 @@ export function strokePolyline3(
   ground = false,
 ): void {
   const point = (i: number): Vec3 => [xyz[3 * i]!, xyz[3 * i + 1]!, ground ? 0 : xyz[3 * i + 2]!];
+  if (polylineScreen.length < 4 * count) polylineScreen = new Float64Array(4 * count);
+  const at = frame.projectMany(xyz, count, polylineScreen, ground);
   pen.beginPath();
-  let previous: ScreenPoint | undefined;
   let down = false;
   for (let i = 0; i < count; i++) {
-    const p = frame.project(point(i));
-    if (p.visible && previous?.visible) {
-      if (!down) pen.moveTo(previous.x, previous.y);
-      pen.lineTo(p.x, p.y);
+    const seen = at[4 * i + 3] === 1;
+    const before = i > 0 && at[4 * i - 1] === 1;
+    if (seen && before) {
+      if (!down) pen.moveTo(at[4 * i - 4]!, at[4 * i - 3]!);
+      pen.lineTo(at[4 * i]!, at[4 * i + 1]!);
       down = true;
-    } else if (i > 0 && (p.visible || previous?.visible)) {
+    } else if (i > 0 && (seen || before)) {
       // One end behind the eye: the part in front, cut at the near plane.
       segmentTo(pen, frame, point(i - 1), point(i));
       down = false;
     }
-    previous = p;
   }
   pen.stroke();
 }
@@ -429,29 +451,39 @@ export interface DropPoint {
 /**
  * Dashed lines from each point straight down (or up) to the ground z = 0, with a small ring
  * where it lands: what lets the eye read a depth the picture flattens. None in the top view,
- * where each line is seen end on.
+ * where each line is seen end on. The points of one colour are one dashed path and one path of
+ * rings, a stroke each (the dash starts afresh on every line all the same): a drag draws every
+ * point's line in three views every frame, two strokes and two dash patterns a point before.
  */
 export function drawDropLines(pen: Pen, frame: SpaceFrame, points: readonly DropPoint[]): void {
   if (frame.kind === 'top') return;
   const th = frame.theme;
   const k = th.strokeScale;
+  const dropping = points.filter(({ position: p }) => p[2] !== 0 && p.every(Number.isFinite));
   pen.save();
   pen.lineWidth = 1.25 * k;
-  pen.setLineDash([4 * k, 3 * k]);
-  for (const { position: p, color } of points) {
-    if (!(p[2] !== 0) || !p.every(Number.isFinite)) continue;
+  pen.globalAlpha = 0.75;
+  for (const color of new Set(dropping.map((d) => d.color))) {
+    const feet: ScreenPoint[] = [];
     pen.strokeStyle = color;
-    pen.globalAlpha = 0.75;
+    pen.setLineDash([4 * k, 3 * k]);
     pen.beginPath();
-    segmentTo(pen, frame, p, [p[0], p[1], 0]);
+    for (const { position: p, color: c } of dropping) {
+      if (c !== color) continue;
+      const ground: Vec3 = [p[0], p[1], 0];
+      segmentTo(pen, frame, p, ground);
+      const foot = frame.project(ground);
+      if (foot.visible) feet.push(foot);
+    }
     pen.stroke();
-    const foot = frame.project([p[0], p[1], 0]);
-    if (!foot.visible) continue;
+    if (feet.length === 0) continue;
     pen.setLineDash([]);
     pen.beginPath();
-    pen.arc(foot.x, foot.y, 3 * k, 0, Math.PI * 2);
+    for (const foot of feet) {
+      pen.moveTo(foot.x + 3 * k, foot.y);
+      pen.arc(foot.x, foot.y, 3 * k, 0, Math.PI * 2);
+    }
     pen.stroke();
-    pen.setLineDash([4 * k, 3 * k]);
   }
   pen.restore();
 }
@@ -566,26 +598,46 @@ export function labelObstacles(
   points: readonly { readonly x: number; readonly y: number }[],
   viewName?: string,
 ): LabelObstacles {
-  const th = frame.theme;
+  return withPoints(frame.theme, viewObstacles(frame, ground, viewName), points);
+}
+
+/**
+ * The part of labelObstacles that is the view's own (its words and its name): the same while the
+ * camera, the ground and the theme are (a drag of a point), so the UI keeps it.
+ */
+export function viewObstacles(
+  frame: SpaceFrame,
+  ground: Ground,
+  viewName?: string,
+): Required<LabelObstacles> {
   const hard: Box[] = [];
   const soft: Box[] = [];
   const corner = viewName === undefined ? undefined : viewNameBox(frame, viewName);
   if (frame.kind === 'orbit') {
     for (const w of groundWords(frame, ground)) (w.name ? hard : soft).push(w.box);
-  } else hard.push(...axisNameBoxes(planeCameraOf(frame.camera, frame.kind), th, corner));
+  } else hard.push(...axisNameBoxes(planeCameraOf(frame.camera, frame.kind), frame.theme, corner));
   if (corner) hard.push(corner);
+  return { hard, soft };
+}
+
+/** A view's own obstacles and a box round every point's mark. */
+export function withPoints(
+  th: Theme,
+  view: Required<LabelObstacles>,
+  points: readonly { readonly x: number; readonly y: number }[],
+): LabelObstacles {
+  const hard = view.hard.slice();
   const r = markRadius(th) + 2;
   for (const p of points) hard.push({ x: p.x - r, y: p.y - r, w: 2 * r, h: 2 * r });
-  return { hard, soft };
+  return { hard, soft: view.soft };
 }
 
 /**
  * Points' names, up and to the right of each as a rule, elsewhere near it when that spot would
  * leave the view or cover another name, a point or one of the view's own words (labelPlacement.ts
  * placeLabels; `obstacles`, from labelObstacles), with a halo in the background colour (shapes.ts
- * fillHalo, as haloText draws one). The font is set only when it changes, and the first one is
- * left set: a drag writes every name of every view on every frame, and each change of a canvas's
- * font is parsed anew.
+ * haloText: on a screen each name is copied from its bitmap). Elsewhere the font is set only when
+ * it changes, and the first one is left set: each change of a canvas's font is parsed anew.
  */
 export function drawLabels(
   pen: Pen,
@@ -608,8 +660,17 @@ export function drawLabels(
     frame.camera,
     obstacles,
   );
-  // The first name's font is set before the save and so stays: a canvas keeps it from frame to
-  // frame, and setting the font it has is free, where any other is parsed anew.
+  // A screen's canvas copies each name with its halo from a bitmap (labelSprites.ts): nine
+  // texts a name in every view on every frame of a drag, otherwise.
+  if (labelStampOf(pen)) {
+    labels.forEach((l, i) => {
+      haloText(pen, l.text, spots[i]!.x, spots[i]!.y, l.color, th.background, fontOf(l));
+    });
+    return;
+  }
+  // Other pens (the exports) write every halo, then every name over them. The first name's font
+  // is set before the save and so stays: a canvas keeps it from frame to frame, and setting the
+  // font it has is free, where any other is parsed anew.
   let font = fontOf(labels[0]!);
   pen.font = font;
   pen.save();
