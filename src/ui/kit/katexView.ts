@@ -9,9 +9,10 @@
  */
 import type { MatrixTexOptions } from '../../tex/matrixTex';
 import { bmatrix } from '../../tex/matrixTex';
-import { keepTypeset, placedAll } from './adoption';
+import { isAdoptedElement, keepTypeset, placedAll } from './adoption';
+import { canMorph, morphNode } from './morph';
 import { whenIdle } from './idle';
-import { cachedTypeset, hasTypeset, rememberTypeset } from './texCache';
+import { cachedTypeset, hasTypeset, peekTypeset, rememberTypeset } from './texCache';
 
 export const KATEX_OPTIONS = {
   output: 'htmlAndMathml',
@@ -148,26 +149,43 @@ export function renderTex(
   displayMode = false,
   done?: () => void,
 ): void {
-  // The prerendered page's formula, adopted in place (kit/adoption.ts): nothing to typeset.
-  if (keepTypeset(element, tex, displayMode)) {
+  const shown = (): void => {
     waiting.delete(element);
     done?.();
     settle();
+  };
+  // The prerendered page's formula, adopted in place (kit/adoption.ts): nothing to typeset.
+  // A cached formula is read, not copied: only what differs is (a switch's M, labels, legend).
+  if (keepTypeset(element, tex, displayMode) || morphInto(element, peekTypeset(tex, displayMode))) {
+    shown();
     return;
   }
   const node = typeset(element.ownerDocument, tex, displayMode);
   if (node) {
-    waiting.delete(element);
-    element.replaceChildren(node);
-    placedAll(element);
-    done?.();
-    settle();
+    if (!morphInto(element, node)) {
+      element.replaceChildren(node);
+      placedAll(element);
+    }
+    shown();
     return;
   }
   const first = waiting.size === 0;
   const stale = waiting.get(element)?.stale ?? [...element.childNodes];
   waiting.set(element, { tex, displayMode, done, stale });
   if (first) loadKatex().then(typesetWaiting, showWaitingAsSource);
+}
+
+/**
+ * The formula `element` shows, written into so that it becomes `next` (kit/morph.ts), when it
+ * holds one formula and nothing else: a basis switch then keeps what M, its labels and the
+ * legend share with the last basis's, instead of making the browser style and lay out all anew.
+ */
+function morphInto(element: HTMLElement, next: Element | undefined): boolean {
+  const old = element.firstChild;
+  if (!next || !old || old !== element.lastChild || texMode.naive) return false;
+  if (isAdoptedElement(element) || !canMorph(old, next)) return false;
+  morphNode(old, next);
+  return true;
 }
 
 /** How much of an idle period a warm-up leaves to the page (ms). */

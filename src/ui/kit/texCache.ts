@@ -29,6 +29,20 @@ export function cachedTypeset(tex: string, displayMode: boolean): Element | unde
   return hit.cloneNode(true) as Element;
 }
 
+/**
+ * What `tex` typeset to, itself (never to be written into or put on a page: copy what is
+ * needed of it), or undefined when it never was.
+ */
+export function peekTypeset(tex: string, displayMode: boolean): Element | undefined {
+  const key = keyOf(tex, displayMode);
+  const hit = entries.get(key);
+  if (hit) {
+    entries.delete(key);
+    entries.set(key, hit);
+  }
+  return hit;
+}
+
 /** Keeps a copy of `typeset` (KaTeX's one root node for `tex`) before anyone writes into it. */
 export function rememberTypeset(tex: string, displayMode: boolean, typeset: Element): void {
   const key = keyOf(tex, displayMode);

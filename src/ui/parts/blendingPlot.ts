@@ -41,31 +41,45 @@ export function legendTex(id: BasisId, colors: readonly string[]): string[] {
   return basis(id).labels.map((_, j) => blendingLegendTex(id, j, colors[j]!));
 }
 
+/** One line of the legend: its line's swatch, its function's formula, its weight at t. */
+interface LegendItem {
+  readonly item: HTMLElement;
+  readonly swatch: HTMLElement;
+  readonly formula: HTMLElement;
+  readonly value: HTMLElement;
+}
+
+const legendLabel = (id: BasisId, j: number): string =>
+  `weight of ${basis(id).labels[j as 0 | 1 | 2 | 3]}, ${GEOMETRY_DASH_NAMES[j]} line`;
+
 /**
  * The legend of basis `id`: for each row of G its line, its function in TeX, and a place for
- * its weight at t (returned, to be written on every change of t).
+ * its weight at t (written on every change of t).
  */
-function fillLegend(legend: HTMLElement, id: BasisId, colors: readonly string[]): HTMLElement[] {
-  const b = basis(id);
+function fillLegend(legend: HTMLElement, id: BasisId, colors: readonly string[]): LegendItem[] {
   clearChildren(legend);
-  return b.labels.map((_, j) => {
+  return basis(id).labels.map((_, j) => {
     const color = colors[j]!;
     const formula = h('span', { class: 'legend-formula' });
     renderTex(formula, blendingLegendTex(id, j, color));
     const value = h('span', { class: 'legend-value' });
-    appendChildren(
-      legend,
-      h(
-        'li',
-        {
-          'aria-label': `weight of ${b.labels[j as 0 | 1 | 2 | 3]}, ${GEOMETRY_DASH_NAMES[j]} line`,
-        },
-        lineSwatch(j, color),
-        formula,
-        value,
-      ),
-    );
-    return value;
+    const swatch = lineSwatch(j, color);
+    const item = h('li', { 'aria-label': legendLabel(id, j) }, swatch, formula, value);
+    appendChildren(legend, item);
+    return { item, swatch, formula, value };
+  });
+}
+
+/**
+ * The legend of another basis with as many rows, written into the lines there are: the lines
+ * and swatches stay, and each formula keeps what it shares with the last (kit/morph.ts).
+ */
+function refillLegend(items: readonly LegendItem[], id: BasisId, colors: readonly string[]) {
+  items.forEach(({ item, swatch, formula }, j) => {
+    const color = colors[j]!;
+    item.setAttribute('aria-label', legendLabel(id, j));
+    swatch.style.setProperty('--swatch-color', color);
+    renderTex(formula, blendingLegendTex(id, j, color));
   });
 }
 
@@ -81,9 +95,9 @@ function plotElements() {
 }
 
 /** The weights at t, in the legend and on the cursor for screen readers. */
-function showWeights(legendValues: HTMLElement[], cursor: HTMLElement, id: BasisId, t: number) {
+function showWeights(items: readonly LegendItem[], cursor: HTMLElement, id: BasisId, t: number) {
   const values = blendingValues(basis(id).matrix, t);
-  legendValues.forEach((el, j) => (el.textContent = `= ${formatDecimal(values[j] ?? NaN)}`));
+  items.forEach(({ value }, j) => (value.textContent = `= ${formatDecimal(values[j] ?? NaN)}`));
   const weights = values.map(formatDecimal).join(', ');
   showCursorValue(cursor, formatDecimal(t), `t = ${formatDecimal(t)}; weights ${weights}`);
 }
@@ -116,7 +130,7 @@ export function createBlendingPlot<S extends CurveFigureState>(
   const theme = (): ReturnType<FigureTheme['current']> => figureTheme.current();
   const { element, title, canvas, cursor, stage, legend } = plotElements();
 
-  let legendValues: HTMLElement[] = [];
+  let legendItems: LegendItem[] = [];
   // The legend exists from the start, so the figure's height is known before the first frame.
   let shownBasis: BasisId | undefined = basisOf(store.get());
   rebuildLegend(shownBasis);
@@ -130,7 +144,9 @@ export function createBlendingPlot<S extends CurveFigureState>(
 
   function rebuildLegend(id: BasisId): void {
     setChildren(title, `${basis(id).name} blending functions B(t) = T(t)·M`);
-    legendValues = fillLegend(legend, id, theme().geometry);
+    const colors = theme().geometry;
+    if (legendItems.length === basis(id).labels.length) refillLegend(legendItems, id, colors);
+    else legendItems = fillLegend(legend, id, colors);
   }
 
   const layout = (): BlendingPlotBox => blendingPlotBox(surface.width, surface.height, theme());
@@ -147,7 +163,7 @@ export function createBlendingPlot<S extends CurveFigureState>(
       shownBasis = id;
       rebuildLegend(id);
     }
-    showWeights(legendValues, cursor, id, s.t);
+    showWeights(legendItems, cursor, id, s.t);
   }
 
   function drawPlot(pen: Pen, id: BasisId, t: number): void {
