@@ -40,6 +40,33 @@ async function added(page: Page): Promise<number> {
   return n;
 }
 
+interface TraceEvent {
+  name: string;
+  ph: string;
+  pid: number;
+  tid: number;
+  args?: { name?: string; elementCount?: number; beginData?: { dirtyObjects?: number } };
+}
+
+/** What the browser restyled (elements) and laid out again (objects) while `act` ran. */
+async function restyledAndRelaid(page: Page, act: () => Promise<void>) {
+  const browser = page.context().browser()!;
+  await browser.startTracing(page, { categories: ['devtools.timeline'] });
+  await act();
+  const events = (
+    JSON.parse((await browser.stopTracing()).toString()) as { traceEvents: TraceEvent[] }
+  ).traceEvents;
+  const main = events.find((e) => e.name === 'thread_name' && e.args?.name === 'CrRendererMain');
+  if (!main) throw new Error('no renderer main thread in the trace');
+  const own = events.filter((e) => e.pid === main.pid && e.tid === main.tid && e.ph === 'X');
+  const sum = (name: string, of: (e: TraceEvent) => number | undefined): number =>
+    own.filter((e) => e.name === name).reduce((n, e) => n + (of(e) ?? 0), 0);
+  return {
+    restyled: sum('UpdateLayoutTree', (e) => e.args?.elementCount),
+    relaid: sum('Layout', (e) => e.args?.beginData?.dirtyObjects),
+  };
+}
+
 /** Each switched part's markup, in order. */
 const switchedMarkup = (page: Page): Promise<string[]> =>
   page.evaluate(
@@ -69,6 +96,30 @@ test('a basis switch puts in only what differs from the last basis: M, its label
   expect(toBezier, 'elements put in, Catmull–Rom → Bezier').toBeLessThan(200);
   // M is the same formula on the page, written into.
   expect(await m.evaluate((el) => el === (window as unknown as { __m: Element }).__m)).toBe(true);
+});
+
+test('a basis switch restyles and lays out little more than its new formulas, not their MathML copies', async ({
+  page,
+}) => {
+  await openApp(page, 'scene=lab&basis=bezier&g=0,0;1,3;4,3;5,0&t=0.25');
+  await page.focus('#lab-basis');
+  const title = page.locator('.blending-plot .part-title');
+  const toCatmullRom = await restyledAndRelaid(page, async () => {
+    await page.keyboard.press('ArrowDown');
+    await expect(title).toHaveText(/^Catmull/);
+    await settled(page);
+  });
+  const toBezier = await restyledAndRelaid(page, async () => {
+    await page.keyboard.press('ArrowUp');
+    await expect(title).toHaveText(/^Bezier/);
+    await settled(page);
+  });
+  // Measured: 613 elements and 952 layout objects, then 159 and 432; with each formula's MathML
+  // laid out 721 / 1,248 and 197 / 622; with whole new formulas 1,218 / 1,650 and 694 / 1,024.
+  expect(toCatmullRom.restyled, 'restyled, Bezier → Catmull–Rom').toBeLessThan(680);
+  expect(toCatmullRom.relaid, 'laid out, Bezier → Catmull–Rom').toBeLessThan(1100);
+  expect(toBezier.restyled, 'restyled, Catmull–Rom → Bezier').toBeLessThan(180);
+  expect(toBezier.relaid, 'laid out, Catmull–Rom → Bezier').toBeLessThan(520);
 });
 
 test('after basis switches, M, the labels and the legend are exactly what the same URL shows fresh', async ({
