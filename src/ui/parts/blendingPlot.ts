@@ -77,7 +77,8 @@ function fillLegend(legend: HTMLElement, id: BasisId, colors: readonly string[])
 function refillLegend(items: readonly LegendItem[], id: BasisId, colors: readonly string[]) {
   items.forEach(({ item, swatch, formula }, j) => {
     const color = colors[j]!;
-    item.setAttribute('aria-label', legendLabel(id, j));
+    const label = legendLabel(id, j);
+    if (item.getAttribute('aria-label') !== label) item.setAttribute('aria-label', label);
     swatch.style.setProperty('--swatch-color', color);
     renderTex(formula, blendingLegendTex(id, j, color));
   });
