@@ -6,6 +6,8 @@
  */
 import type { Page } from '@playwright/test';
 import { expect, openApp, settled, sharedPageTest as test } from './fixtures';
+import type { TraceEvent } from './mainThreadTrace';
+import { traceMainThread } from './mainThreadTrace';
 
 /** Where a switch writes TeX: M, the products' names and captions, G's row names, the legend. */
 const SWITCHED = [
@@ -40,31 +42,24 @@ async function added(page: Page): Promise<number> {
   return n;
 }
 
-interface TraceEvent {
-  name: string;
-  ph: string;
-  pid: number;
-  tid: number;
-  args?: { name?: string; elementCount?: number; beginData?: { dirtyObjects?: number } };
-}
-
 /** What the browser restyled (elements) and laid out again (objects) while `act` ran. */
 async function restyledAndRelaid(page: Page, act: () => Promise<void>) {
-  const browser = page.context().browser()!;
-  await browser.startTracing(page, { categories: ['devtools.timeline'] });
-  await act();
-  const events = (
-    JSON.parse((await browser.stopTracing()).toString()) as { traceEvents: TraceEvent[] }
-  ).traceEvents;
-  const main = events.find((e) => e.name === 'thread_name' && e.args?.name === 'CrRendererMain');
-  if (!main) throw new Error('no renderer main thread in the trace');
-  const own = events.filter((e) => e.pid === main.pid && e.tid === main.tid && e.ph === 'X');
+  const own = await traceMainThread(page, ['devtools.timeline'], act);
   const sum = (name: string, of: (e: TraceEvent) => number | undefined): number =>
     own.filter((e) => e.name === name).reduce((n, e) => n + (of(e) ?? 0), 0);
   return {
     restyled: sum('UpdateLayoutTree', (e) => e.args?.elementCount),
     relaid: sum('Layout', (e) => e.args?.beginData?.dirtyObjects),
   };
+}
+
+/**
+ * Waits until the live matrices have fitted their columns again (katexView.ts SETTLE_MS, 200
+ * ms after their numbers changed), so that a trace holds its own switch's fit, not the last's.
+ */
+async function afterSettle(page: Page): Promise<void> {
+  await page.waitForTimeout(400);
+  await settled(page);
 }
 
 /** Each switched part's markup, in order. */
@@ -107,19 +102,19 @@ test('a basis switch restyles and lays out little more than its new formulas, no
   const toCatmullRom = await restyledAndRelaid(page, async () => {
     await page.keyboard.press('ArrowDown');
     await expect(title).toHaveText(/^Catmull/);
-    await settled(page);
+    await afterSettle(page);
   });
   const toBezier = await restyledAndRelaid(page, async () => {
     await page.keyboard.press('ArrowUp');
     await expect(title).toHaveText(/^Bezier/);
-    await settled(page);
+    await afterSettle(page);
   });
-  // Measured: 613 elements and 952 layout objects, then 159 and 432; with each formula's MathML
-  // laid out 721 / 1,248 and 197 / 622; with whole new formulas 1,218 / 1,650 and 694 / 1,024.
+  // Measured (with the columns' fit after it): 631 elements and 994 layout objects, then 184
+  // and 543; with each formula's MathML laid out 739 / 1,290 and 222 / 733.
   expect(toCatmullRom.restyled, 'restyled, Bezier → Catmull–Rom').toBeLessThan(680);
   expect(toCatmullRom.relaid, 'laid out, Bezier → Catmull–Rom').toBeLessThan(1100);
-  expect(toBezier.restyled, 'restyled, Catmull–Rom → Bezier').toBeLessThan(180);
-  expect(toBezier.relaid, 'laid out, Catmull–Rom → Bezier').toBeLessThan(520);
+  expect(toBezier.restyled, 'restyled, Catmull–Rom → Bezier').toBeLessThan(200);
+  expect(toBezier.relaid, 'laid out, Catmull–Rom → Bezier').toBeLessThan(620);
 });
 
 test('after basis switches, M, the labels and the legend are exactly what the same URL shows fresh', async ({

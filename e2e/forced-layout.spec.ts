@@ -8,23 +8,10 @@
  */
 import type { Page } from '@playwright/test';
 import { expect, openApp, settled, test } from './fixtures';
+import { traceMainThread } from './mainThreadTrace';
 
 /** Trace events of the script kinds a layout may be forced from. */
 const SCRIPT_EVENTS = new Set(['FunctionCall', 'EventDispatch', 'FireAnimationFrame', 'TimerFire']);
-
-interface TraceEvent {
-  name: string;
-  ph: string;
-  pid: number;
-  tid: number;
-  ts: number;
-  dur?: number;
-  args?: {
-    name?: string;
-    elementCount?: number;
-    beginData?: { stackTrace?: { functionName: string; url: string }[] };
-  };
-}
 
 /** A layout or restyle a script waited for: its caller, and how many elements it restyled. */
 interface Forced {
@@ -45,18 +32,10 @@ async function forcedWork(
   act: () => Promise<void>,
   kinds: readonly ('Layout' | 'UpdateLayoutTree')[],
 ): Promise<Forced[]> {
-  const browser = page.context().browser()!;
-  await browser.startTracing(page, {
-    categories: ['devtools.timeline', 'disabled-by-default-devtools.timeline.stack'],
-  });
-  await act();
-  const events = (
-    JSON.parse((await browser.stopTracing()).toString()) as { traceEvents: TraceEvent[] }
-  ).traceEvents;
-  const main = events.find((e) => e.name === 'thread_name' && e.args?.name === 'CrRendererMain');
-  if (!main) throw new Error('no renderer main thread in the trace');
-  const own = events.filter(
-    (e) => e.pid === main.pid && e.tid === main.tid && e.ph === 'X' && e.dur !== undefined,
+  const own = await traceMainThread(
+    page,
+    ['devtools.timeline', 'disabled-by-default-devtools.timeline.stack'],
+    act,
   );
   const scripts = own.filter((e) => SCRIPT_EVENTS.has(e.name));
   return own
