@@ -2,7 +2,7 @@
  * Shared e2e fixtures: every test fails on a console error or an uncaught
  * exception, and can read a live matrix's numbers from its KaTeX MathML copy.
  */
-import { test as base, expect, type Page } from '@playwright/test';
+import { test as base, expect as baseExpect, type Page } from '@playwright/test';
 import { APP_CONTEXT } from './contextOptions';
 
 export const test = base.extend<{ consoleErrors: string[] }>({
@@ -21,7 +21,7 @@ export const test = base.extend<{ consoleErrors: string[] }>({
       // The page may be shared with the next test (sharedPageTest): leave no listener behind.
       page.off('console', onConsole);
       page.off('pageerror', onPageError);
-      expect(errors, 'console errors').toEqual([]);
+      baseExpect(errors, 'console errors').toEqual([]);
     },
     { auto: true },
   ],
@@ -61,7 +61,20 @@ export const sharedPageTest = test.extend<object, { sharedPage: Page }>({
     await sharedPage.goto('about:blank');
   },
 });
-export { expect };
+/**
+ * Playwright's expect, whose `expect.poll` looks every 50 ms unless told otherwise. Its own
+ * schedule waits 100, 250, 500 then 1,000 ms between looks: a URL written a few hundred ms
+ * after a key (throttled, then at idle) was seen up to a second late, test after test
+ * (t-keys.spec: 41 → 30 s).
+ */
+const pollOften: typeof baseExpect.poll = (fn, options) =>
+  baseExpect.poll(fn, {
+    intervals: [50],
+    ...(typeof options === 'string' ? { message: options } : options),
+  });
+export const expect = new Proxy(baseExpect, {
+  get: (target, key, receiver) => (key === 'poll' ? pollOften : Reflect.get(target, key, receiver)),
+});
 
 /** Opens a URL of the app and waits for the first complete render (fonts included). */
 /** Storage that throws on every touch, as in a sandboxed frame or with cookies blocked. */
