@@ -161,24 +161,22 @@ for (const size of [
   }) => {
     test.slow();
     await page.setViewportSize({ width: size.width, height: size.height });
+    // Without the page (as in dev and the single file): the app builds the scene itself. The
+    // two pages load side by side, so each scene waits for them to settle once.
+    const bare = await page.context().newPage();
+    await bare.setViewportSize({ width: size.width, height: size.height });
+    await bare.addInitScript(() =>
+      Object.defineProperty(window, '__curvesLabPrerendered', { set() {}, get: () => undefined }),
+    );
     for (const { id } of SCENE_CATALOG) {
-      await openApp(page, `scene=${id}`);
+      await Promise.all([openApp(page, `scene=${id}`), openApp(bare, `scene=${id}`)]);
       // The matrices' columns fit their numbers SETTLE_MS (200 ms) after the last change; a
       // figure's words follow DESCRIBE_PAUSE_MS (500 ms) after its view settled.
       await page.waitForTimeout(800);
-      const adopted = await canonicalApp(page);
-      // Without the page (as in dev and the single file): the app builds the scene itself.
-      const bare = await page.context().newPage();
-      await bare.setViewportSize({ width: size.width, height: size.height });
-      await bare.addInitScript(() =>
-        Object.defineProperty(window, '__curvesLabPrerendered', { set() {}, get: () => undefined }),
-      );
-      await openApp(bare, `scene=${id}`);
-      await bare.waitForTimeout(800);
-      const built = await canonicalApp(bare);
-      await bare.close();
+      const [adopted, built] = await Promise.all([canonicalApp(page), canonicalApp(bare)]);
       expect(adopted.length, id).toBeGreaterThan(1000);
       expect(firstDifference(adopted, built), id).toBeUndefined();
     }
+    await bare.close();
   });
 }
