@@ -3,10 +3,18 @@
 // The browser suite is the long pole (build, then about eight minutes of Playwright), and it
 // leaves about a third of the CPU idle while its tests wait on frames, timers and the server.
 // The static checks and the unit tests (about three CPU-minutes) run beside it at the lowest
-// priority (`nice -n 19`), so they take that idle time rather than the suite's: one after the
-// other they added two minutes to CI. Each background check's output is printed in one block
-// when it ends; the suite's streams as it runs. The exit code is 1 if any check failed.
+// priority, so they take that idle time rather than the suite's: one after the other they
+// added two minutes to CI. Each background check's output is printed in one block when it
+// ends; the suite's streams as it runs. The exit code is 1 if any check failed.
+//
+// The lowest priority takes two steps on Linux. With autogroups (the kernel's default), the
+// CPU is shared fairly between sessions before nice counts, and Playwright starts each browser
+// in a session of its own: a check at `nice 19` in our session still took a third of the CPU
+// and made the suite 18 % slower. So each check gets a session of its own (detached), and that
+// session's autogroup is set to nice 19 (/proc/<pid>/autogroup); `nice -n 19` covers kernels
+// without autogroups.
 import { spawn } from 'node:child_process';
+import { writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 
 const root = fileURLToPath(new URL('..', import.meta.url));
@@ -18,8 +26,32 @@ const UNIT = 'test:unit';
 /** Build, then the browser suite, in the foreground at normal priority. */
 const SUITE = ['build', 'test:e2e'];
 
-/** Whether `nice` is there to lower a check's priority (not on Windows). */
+/** Whether `nice` and sessions are there to lower a check's priority (not on Windows). */
 const canNice = process.platform !== 'win32';
+/** The background checks still running (their sessions are ended if `npm test` is stopped). */
+const running = new Set();
+
+/** Lowers the autogroup of the session `pid` leads to the lowest priority, where there is one. */
+function lowerAutogroup(pid) {
+  try {
+    writeFileSync(`/proc/${pid}/autogroup`, '19');
+  } catch {
+    // No autogroups (or not Linux): `nice -n 19` alone is then the lowest priority.
+  }
+}
+
+for (const signal of ['SIGINT', 'SIGTERM']) {
+  process.on(signal, () => {
+    for (const child of running) {
+      try {
+        process.kill(-child.pid, 'SIGTERM');
+      } catch {
+        // Already gone.
+      }
+    }
+    process.exit(1);
+  });
+}
 
 /**
  * Runs `npm run <script>` and resolves with its outcome. In the background its output is kept
@@ -35,11 +67,17 @@ function runScript(script, { background }) {
       cwd: root,
       stdio: background ? ['ignore', 'pipe', 'pipe'] : 'inherit',
       env: process.env,
+      detached: background && canNice,
     });
+    if (background && canNice && child.pid !== undefined) {
+      lowerAutogroup(child.pid);
+      running.add(child);
+    }
     const output = [];
     child.stdout?.on('data', (chunk) => output.push(chunk));
     child.stderr?.on('data', (chunk) => output.push(chunk));
     const finish = (code) => {
+      running.delete(child);
       const result = { script, ok: code === 0, seconds: (Date.now() - started) / 1000 };
       if (background) printBlock(result, Buffer.concat(output).toString());
       resolve(result);
