@@ -23,6 +23,12 @@ const npm = process.platform === 'win32' ? 'npm.cmd' : 'npm';
 /** The package scripts that run beside the browser suite; the first three side by side. */
 const STATIC_CHECKS = ['format:check', 'lint', 'typecheck'];
 const UNIT = 'test:unit';
+/**
+ * At the lowest priority a unit test waits while the suite is busy: a 3 s property test took
+ * 40 s beside it. Its time limit (vitest.config.ts) guards against a hang, not a slow machine,
+ * so beside the suite it is CI's whole budget.
+ */
+const UNIT_ARGS = ['--testTimeout=600000'];
 /** Build, then the browser suite, in the foreground at normal priority. */
 const SUITE = ['build', 'test:e2e'];
 
@@ -57,9 +63,9 @@ for (const signal of ['SIGINT', 'SIGTERM']) {
  * Runs `npm run <script>` and resolves with its outcome. In the background its output is kept
  * and printed in one block at the end, so it never interleaves with the suite's lines.
  */
-function runScript(script, { background }) {
+function runScript(script, { background, extra = [] }) {
   const started = Date.now();
-  const args = ['run', '--silent', script];
+  const args = ['run', '--silent', script, ...(extra.length ? ['--', ...extra] : [])];
   const [command, argv] =
     background && canNice ? ['nice', ['-n', '19', npm, ...args]] : [npm, args];
   return new Promise((resolve) => {
@@ -112,7 +118,7 @@ const background = (async () => {
   const checks = await Promise.all(
     STATIC_CHECKS.map((script) => runScript(script, { background: true })),
   );
-  return [...checks, await runScript(UNIT, { background: true })];
+  return [...checks, await runScript(UNIT, { background: true, extra: UNIT_ARGS })];
 })();
 const suite = await inSequence(SUITE, { background: false });
 const results = [...(await background), ...suite];
