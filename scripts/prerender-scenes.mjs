@@ -15,6 +15,7 @@ import { mkdirSync, mkdtempSync, rmSync } from 'node:fs';
 import { join } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { build } from 'vite';
+import { SHELL_SCENE, headerShell } from './header-shell.mjs';
 
 /** A 2D context that accepts every call and draws nothing; text measures by its length. */
 function silentContext() {
@@ -92,10 +93,6 @@ function installDocument(url) {
   HTMLCanvasElement.prototype.getContext = () => context;
 }
 
-/**
- * The prerendered page of every scene: id → the HTML of the app's element (`#app`) once the
- * scene's default state is ready. `root` is the project's root (where index.html is).
- */
 /** The app's code for Node: one SSR bundle of scripts/prerender-entry.ts, in a folder of its own. */
 async function bundleForNode(root, outDir) {
   await build({
@@ -114,6 +111,11 @@ async function bundleForNode(root, outDir) {
   return pathToFileURL(join(outDir, 'prerender.mjs')).href;
 }
 
+/**
+ * The prerendered page of every scene (id → the HTML of the app's element, `#app`, once the
+ * scene's default state is ready) and the header shell of index.html (`headerShell`). `root`
+ * is the project's root (where index.html is).
+ */
 export async function prerenderScenes(root) {
   // Inside the project, so that the bundle's packages (KaTeX, qr) resolve from its node_modules.
   mkdirSync(join(root, 'node_modules/.cache'), { recursive: true });
@@ -142,6 +144,7 @@ async function prerenderEach({
   // The browser's app adopts the page's elements by these numbers (src/ui/kit/adoption.ts).
   stampElements();
   const pages = {};
+  let header = '';
   for (const { id } of SCENE_CATALOG) {
     // Each scene as a first visit opens it: its URL, nothing remembered.
     history.replaceState(null, '', `/?scene=${id}`);
@@ -157,7 +160,8 @@ async function prerenderEach({
       throw new Error(`prerender: the ${id} scene did not mount`);
     reflectFormState(element);
     pages[id] = element.innerHTML;
+    if (id === SHELL_SCENE || !header) header = headerShell(element.querySelector('.app-header'));
     app.destroy();
   }
-  return pages;
+  return { pages, header };
 }

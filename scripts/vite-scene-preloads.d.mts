@@ -34,3 +34,7 @@ export declare function scenePreloadScript(
 
 /** The plugin (app build only). */
 export declare function scenePreloads(): Plugin;
+
+/** The app's stored settings, as the script reads them (src/ui/kit/storedSettings.ts). */
+export declare const SETTINGS_KEY: string;
+export declare const MAX_STORED_LENGTH: number;

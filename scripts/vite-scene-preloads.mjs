@@ -7,10 +7,15 @@
  * small classic script that the page runs before the entry: it reads `?scene=` and asks for that
  * scene's files at once. It is a file of its own (`assets/scenePreload-<hash>.js`), not an inline
  * script, so the strict CSP (`script-src 'self'`) still holds; `async`, so it never holds up
- * the parser and runs as soon as it has come — a `defer` script waits for the page's stylesheet
- * first, which put the scene's requests ~50 ms after the entry's. It is a few hundred bytes
- * beside a 58 kB entry that waits for that stylesheet, so it runs first; if it ever ran after
- * the entry, the app would start without its page (as in dev) and nothing would break.
+ * the parser (index.html's header shell paints without it, scripts/header-shell.mjs) and runs
+ * as soon as it has come — a `defer` script waits for the page's stylesheet first, which put
+ * the scene's requests ~50 ms after the entry's, and a plain one held the shell's first paint
+ * until it had come and run (lab first paint 370–455 ms against 226–243 ms for the stylesheet,
+ * the entry held back, at load 4–5). It is a few hundred bytes beside a 58 kB entry that waits
+ * for that stylesheet, so it runs first; if it ever ran after the entry, the app would start
+ * without its page (as in dev) and nothing would break. It also gives the document the look
+ * the app will give it (dark, projector, paper), mostly before the shell's first paint; a dark
+ * system's shell is dark from its first paint whatever the order (styles.css).
  *
  * What the script adds is what Vite's own preload helper would ask for when the entry imports
  * the scene, so the helper finds the links and asks for nothing twice: modulepreload for JS;
@@ -30,6 +35,10 @@
 import { createHash } from 'node:crypto';
 import EVERYDAY from '../src/ui/kit/katexFaces.json' with { type: 'json' };
 import { scenePageName } from './vite-scene-prerender.mjs';
+
+/** The app's stored settings (src/ui/kit/storedSettings.ts; a unit test holds them equal). */
+export const SETTINGS_KEY = 'curves-lab:settings';
+export const MAX_STORED_LENGTH = 1000;
 
 const EVERYDAY_FONT_FILES = EVERYDAY.map((f) => f.file);
 
@@ -142,6 +151,7 @@ export function scenePreloadScript(map, onDemand = []) {
   var parts = ${JSON.stringify(parts)};
   var query = new URLSearchParams(location.search);
   var id = query.get('scene');
+  lookOfThePage(document.documentElement, query.get('view'));
   var own = id !== null && Object.prototype.hasOwnProperty.call(scenes, id) ? scenes[id] : [];
   for (var p = 0; p < parts.length; p++)
     if (parts[p][0] === id && query.get(parts[p][1]) === parts[p][2]) own = own.concat(parts[p][3]);
@@ -174,6 +184,24 @@ export function scenePreloadScript(map, onDemand = []) {
       if (/\\.html$/.test(files[list[j]])) return prerendered(scene, new URL(files[list[j]], here).href);
     return Promise.resolve(undefined);
   };
+
+  // The document's classes as the app will set them (src/ui/kit/settings.ts, print/printPage.ts),
+  // for index.html's header shell: a dark system, a stored projector mode, paper. The app sets
+  // them again, from what it validated.
+  function lookOfThePage(root, view) {
+    try {
+      if (view === 'print' || view === 'handout') {
+        root.classList.add('paper-view');
+        return;
+      }
+      if (window.matchMedia('(prefers-color-scheme: dark)').matches) root.classList.add('dark');
+      var stored = window.localStorage.getItem(${JSON.stringify(SETTINGS_KEY)});
+      if (stored && stored.length <= ${MAX_STORED_LENGTH} && JSON.parse(stored).projector === true)
+        root.classList.add('projector');
+    } catch (e) {
+      // Unreadable storage or settings: the app says so, and the page starts as it would.
+    }
+  }
 
   // The scene's prerendered page, parsed (inert: a parsed document runs nothing), for the entry
   // to take its typeset formulas from (src/ui/shell/prerendered.ts).

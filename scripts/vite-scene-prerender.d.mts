@@ -3,5 +3,5 @@ import type { Plugin } from 'vite';
 /** The asset name of a scene's page (before the build's hash). */
 export declare function scenePageName(id: string): string;
 
-/** The plugin (app build only). */
-export declare function scenePrerender(): Plugin;
+/** The plugins (app build only): the scenes' pages, the header shell of index.html. */
+export declare function scenePrerender(): Plugin[];

@@ -5,10 +5,16 @@
 import { describe, expect, it } from 'vitest';
 import type { Rolldown } from 'vite';
 import {
+  MAX_STORED_LENGTH,
+  SETTINGS_KEY,
   onDemandPreloads,
   scenePreloadMap,
   scenePreloadScript,
 } from '../../scripts/vite-scene-preloads.mjs';
+import {
+  MAX_STORED_LENGTH as APP_MAX_STORED_LENGTH,
+  SETTINGS_KEY as APP_SETTINGS_KEY,
+} from '../../src/ui/kit/storedSettings';
 
 const chunk = (
   fileName: string,
@@ -182,5 +188,64 @@ describe('scenePreloadScript', () => {
     await expect(window.__curvesLabScenePage!('bezier')).resolves.toBeUndefined();
     await expect(window.__curvesLabScenePage!('toString')).resolves.toBeUndefined();
     expect(fetched).toHaveLength(1);
+  });
+});
+
+describe('scenePreloadScript: the look of the page before the first paint', () => {
+  /** The classes the script gives the document for a URL, a system scheme and stored settings. */
+  const classesFor = (search: string, dark: boolean, stored: string | null): string[] => {
+    const source = scenePreloadScript(scenePreloadMap(BUNDLE, ['KaTeX_Size1-Regular']));
+    const classes = new Set<string>();
+    const document = {
+      currentScript: { src: 'http://x/assets/scenePreload.js' },
+      documentElement: { classList: { add: (c: string) => classes.add(c) } },
+      createElement: () => ({}),
+      head: { appendChild: () => undefined },
+    };
+    const window = {
+      matchMedia: (query: string) => ({
+        matches: query === '(prefers-color-scheme: dark)' && dark,
+      }),
+      localStorage: {
+        getItem: (key: string) => (key === SETTINGS_KEY ? stored : null),
+      },
+    };
+    const fetch = (): Promise<never> => new Promise(() => undefined);
+    new Function('location', 'document', 'window', 'fetch', source)(
+      { search },
+      document,
+      window,
+      fetch,
+    );
+    return [...classes].sort();
+  };
+
+  it('is dark on a dark system and projected where projector mode is stored', () => {
+    expect(classesFor('?scene=lab', false, null)).toEqual([]);
+    expect(classesFor('?scene=lab', true, null)).toEqual(['dark']);
+    expect(classesFor('', false, '{"projector":true}')).toEqual(['projector']);
+    expect(classesFor('?scene=bezier', true, '{"projector":true}')).toEqual(['dark', 'projector']);
+    expect(classesFor('?scene=lab', false, '{"projector":false}')).toEqual([]);
+  });
+
+  it('takes nothing odd from storage: garbage, the wrong type, null, too long', () => {
+    for (const stored of [
+      '{',
+      '{"projector":"yes"}',
+      'null',
+      '[true]',
+      `{"projector":true,"x":"${'a'.repeat(MAX_STORED_LENGTH)}"}`,
+    ])
+      expect(classesFor('?scene=lab', true, stored), stored.slice(0, 30)).toEqual(['dark']);
+  });
+
+  it('is paper for the print view and the handout, whatever the screen', () => {
+    expect(classesFor('?scene=lab&view=print', true, '{"projector":true}')).toEqual(['paper-view']);
+    expect(classesFor('?view=handout', false, null)).toEqual(['paper-view']);
+  });
+
+  it('reads the settings the app stores, under its key and its length limit', () => {
+    expect(SETTINGS_KEY).toBe(APP_SETTINGS_KEY);
+    expect(MAX_STORED_LENGTH).toBe(APP_MAX_STORED_LENGTH);
   });
 });
