@@ -151,7 +151,6 @@ export function scenePreloadScript(map, onDemand = []) {
   var parts = ${JSON.stringify(parts)};
   var query = new URLSearchParams(location.search);
   var id = query.get('scene');
-  lookOfThePage(document.documentElement, query.get('view'));
   var own = id !== null && Object.prototype.hasOwnProperty.call(scenes, id) ? scenes[id] : [];
   for (var p = 0; p < parts.length; p++)
     if (parts[p][0] === id && query.get(parts[p][1]) === parts[p][2]) own = own.concat(parts[p][3]);
@@ -176,6 +175,8 @@ export function scenePreloadScript(map, onDemand = []) {
     document.head.appendChild(link);
   }
   if (page) window.__curvesLabPrerendered = prerendered(id, page);
+  // After the requests: its first reads of storage and of the media took 4–16 ms at load 4.
+  lookOfThePage(document.documentElement, query.get('view'));
   // Any other scene's page, fetched when the app asks (the next and previous scenes, at idle:
   // src/ui/shell/neighbours.ts), so a step through the lecture copies their formulas.
   window.__curvesLabScenePage = function (scene) {
