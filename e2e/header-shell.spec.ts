@@ -84,6 +84,12 @@ test('the shell paints in the look the app will give the page: dark, projected',
     .locator('.app-header')
     .evaluate((el) => getComputedStyle(el).backgroundColor);
   const shellFont = await page.locator('.brand').evaluate((el) => getComputedStyle(el).fontSize);
+  const projectorLook = (): Promise<string[]> =>
+    page.locator('.app-header .chip[aria-pressed]').evaluate((el) => {
+      const style = getComputedStyle(el);
+      return [style.backgroundColor, style.borderColor, style.color];
+    });
+  const shellProjector = await projectorLook();
   await page.unrouteAll();
   await openApp(page, 'scene=lab');
   expect(
@@ -92,6 +98,12 @@ test('the shell paints in the look the app will give the page: dark, projected',
   expect(await page.locator('.brand').evaluate((el) => getComputedStyle(el).fontSize)).toBe(
     shellFont,
   );
+  // The Projector button is shown pressed from the first paint.
+  await expect(page.locator('.app-header .chip[aria-pressed]')).toHaveAttribute(
+    'aria-pressed',
+    'true',
+  );
+  expect(await projectorLook()).toEqual(shellProjector);
 });
 
 test('on a dark system the shell is dark before any script has run', async ({ page }) => {
