@@ -1,8 +1,9 @@
 /**
  * The first paint is the header (issue 20: first contentful paint). index.html carries a copy
  * of the app's header (scripts/header-shell.mjs), painted as soon as the page's stylesheet is
- * in, in the look the app will give the page (dark, projector, paper: the scene preload
- * script); the app replaces it with its live header, box for box the same.
+ * in, in the look the app will give the page (dark, projector, paper: the async scene preload
+ * script, mostly before that paint; a dark system's from the stylesheet alone); the app
+ * replaces it with its live header, box for box the same.
  */
 import type { Page } from '@playwright/test';
 import { expect, openApp, test } from './fixtures';
@@ -44,10 +45,15 @@ test('before the app runs, the page shows its header, inert, naming no scene', a
     );
   expect(focusable).toHaveLength(0);
   expect(await shell.locator('a, button, select').count()).toBeGreaterThan(10);
-  // Its scene menu's text is hidden: the page is every URL's, the menu would say Contents.
-  expect(await shell.locator('.scene-select').evaluate((el) => getComputedStyle(el).color)).toBe(
-    'rgba(0, 0, 0, 0)',
-  );
+  // It names no scene: its menu shows an empty first option (the page is every URL's).
+  await expect(shell.locator('.scene-select')).toHaveValue('');
+  await expect(shell.locator('.scene-select option').first()).toHaveText('');
+  // Its exports look as the live header's do while a scene loads.
+  expect(
+    await shell
+      .locator('[data-export]')
+      .evaluateAll((els) => els.map((el) => el.getAttribute('aria-disabled'))),
+  ).toEqual(Array(7).fill('true'));
 });
 
 for (const size of [
@@ -80,9 +86,17 @@ test('the shell paints in the look the app will give the page: dark, projected',
   await withoutTheApp(page, 'scene=lab');
   await expect(page.locator('html')).toHaveClass(/\bdark\b/);
   await expect(page.locator('html')).toHaveClass(/\bprojector\b/);
-  const shellBackground = await page
-    .locator('.app-header')
-    .evaluate((el) => getComputedStyle(el).backgroundColor);
+  // The header's colours: its panel, its border, an unpressed chip's border and text (the
+  // projector's own colours in dark, which the shell's dark rule must not override).
+  const headerColours = (): Promise<string[]> =>
+    page.evaluate(() => {
+      const header = getComputedStyle(document.querySelector('.app-header')!);
+      const chip = getComputedStyle(
+        document.querySelector('.app-header [aria-label="Keyboard help"]')!,
+      );
+      return [header.backgroundColor, header.borderBottomColor, chip.borderColor, chip.color];
+    });
+  const shellColours = await headerColours();
   const shellFont = await page.locator('.brand').evaluate((el) => getComputedStyle(el).fontSize);
   const projectorLook = (): Promise<string[]> =>
     page.locator('.app-header .chip[aria-pressed]').evaluate((el) => {
@@ -92,9 +106,9 @@ test('the shell paints in the look the app will give the page: dark, projected',
   const shellProjector = await projectorLook();
   await page.unrouteAll();
   await openApp(page, 'scene=lab');
-  expect(
-    await page.locator('.app-header').evaluate((el) => getComputedStyle(el).backgroundColor),
-  ).toBe(shellBackground);
+  expect(await headerColours()).toEqual(shellColours);
+  // projector dark's line colour, #4a5461, not dark's #2a313a.
+  expect(shellColours[1]).toBe('rgb(74, 84, 97)');
   expect(await page.locator('.brand').evaluate((el) => getComputedStyle(el).fontSize)).toBe(
     shellFont,
   );

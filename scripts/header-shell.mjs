@@ -8,9 +8,12 @@
  *
  * Until then it is a picture: inert (no focus, no clicks, out of the accessibility tree) and
  * aria-disabled (automation waits for the live controls). It is every URL's page, so it names
- * no scene (its scene menu's text is hidden, styles.css) and no button's state. The look of
- * the page (dark, projector, paper) is set before it paints by the scene preload script
- * (scripts/vite-scene-preloads.mjs).
+ * no scene (its scene menu shows an empty first option, which is not the widest: the menu keeps
+ * its width) and shows the exports as the live header's first frame does, while the scene
+ * loads (aria-disabled). The look of the page (dark, projector, paper) is set by the async
+ * scene preload script (scripts/vite-scene-preloads.mjs), mostly before the first paint; a
+ * dark system's shell is dark from the stylesheet alone, and without scripts there is no shell
+ * (styles.css).
  */
 
 /** The scene whose header the shell copies: every export is enabled there, as on most scenes. */
@@ -26,7 +29,12 @@ export function headerShell(header) {
   // The prerender's numbers for adoption (src/ui/kit/adoption.ts) are the scene's, not the shell's.
   for (const el of [shell, ...shell.querySelectorAll('[data-h]')]) el.removeAttribute('data-h');
   for (const option of shell.querySelectorAll('option')) option.removeAttribute('selected');
+  const first = shell.querySelector('option');
+  if (first) first.textContent = '';
   for (const button of shell.querySelectorAll('button')) button.removeAttribute('disabled');
+  // As src/ui/shell/exportMenu.ts shows them while a scene loads.
+  for (const action of shell.querySelectorAll('[data-export]'))
+    action.setAttribute('aria-disabled', 'true');
   for (const pressed of shell.querySelectorAll('[aria-pressed]'))
     pressed.setAttribute('aria-pressed', 'false');
   return shell.outerHTML;

@@ -163,5 +163,7 @@ async function prerenderEach({
     if (id === SHELL_SCENE || !header) header = headerShell(element.querySelector('.app-header'));
     app.destroy();
   }
+  if (!SCENE_CATALOG.some((s) => s.id === SHELL_SCENE))
+    throw new Error(`prerender: the header shell's scene, ${SHELL_SCENE}, is not in the catalogue`);
   return { pages, header };
 }

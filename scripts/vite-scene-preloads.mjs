@@ -151,6 +151,10 @@ export function scenePreloadScript(map, onDemand = []) {
   var parts = ${JSON.stringify(parts)};
   var query = new URLSearchParams(location.search);
   var id = query.get('scene');
+  var view = query.get('view');
+  // Paper first, before a request: it hides index.html's header shell (styles.css).
+  var paper = view === 'print' || view === 'handout';
+  if (paper) document.documentElement.classList.add('paper-view');
   var own = id !== null && Object.prototype.hasOwnProperty.call(scenes, id) ? scenes[id] : [];
   for (var p = 0; p < parts.length; p++)
     if (parts[p][0] === id && query.get(parts[p][1]) === parts[p][2]) own = own.concat(parts[p][3]);
@@ -176,7 +180,7 @@ export function scenePreloadScript(map, onDemand = []) {
   }
   if (page) window.__curvesLabPrerendered = prerendered(id, page);
   // After the requests: its first reads of storage and of the media took 4–16 ms at load 4.
-  lookOfThePage(document.documentElement, query.get('view'));
+  if (!paper) screenLook(document.documentElement);
   // Any other scene's page, fetched when the app asks (the next and previous scenes, at idle:
   // src/ui/shell/neighbours.ts), so a step through the lecture copies their formulas.
   window.__curvesLabScenePage = function (scene) {
@@ -186,15 +190,11 @@ export function scenePreloadScript(map, onDemand = []) {
     return Promise.resolve(undefined);
   };
 
-  // The document's classes as the app will set them (src/ui/kit/settings.ts, print/printPage.ts),
-  // for index.html's header shell: a dark system, a stored projector mode, paper. The app sets
-  // them again, from what it validated.
-  function lookOfThePage(root, view) {
+  // The document's classes as the app will set them (src/ui/kit/settings.ts), for index.html's
+  // header shell: a dark system, a stored projector mode. The app sets them again, from what it
+  // validated. (Paper, above, is print/printPage.ts's class.)
+  function screenLook(root) {
     try {
-      if (view === 'print' || view === 'handout') {
-        root.classList.add('paper-view');
-        return;
-      }
       if (window.matchMedia('(prefers-color-scheme: dark)').matches) root.classList.add('dark');
       var stored = window.localStorage.getItem(${JSON.stringify(SETTINGS_KEY)});
       if (stored && stored.length <= ${MAX_STORED_LENGTH} && JSON.parse(stored).projector === true)

@@ -8,7 +8,8 @@ import { whenIdle } from './ui/kit/idle';
 import { takePrerendered } from './ui/shell/prerendered';
 
 /**
- * The app, at once (its header is the first paint). Its first scene mounts once the scene's
+ * The app, at once (index.html's copy of its header, scripts/header-shell.mjs, is the first
+ * paint; createApp replaces it). Its first scene mounts once the scene's
  * prerendered formulas are in the typeset cache, when the build made them; when the URL asks
  * for the scene's default state, the prerendered scene itself is shown as soon as it has come,
  * and the scene adopts it (ui/shell/prerendered.ts).

@@ -19,7 +19,9 @@ function liveHeader(): HTMLElement {
     '<select class="scene-select"><option value="">Contents</option>' +
     '<option value="spline">1. Spline</option><option value="lab" selected>13. Lab</option></select>' +
     '<button class="chip nav-next" disabled>→</button></nav>' +
-    '<div class="header-actions"><button class="chip" aria-pressed="true">Projector</button></div>';
+    '<div class="header-actions"><button class="chip" data-export="png">PNG</button>' +
+    '<button class="chip" data-export="print" aria-disabled="true">Print</button>' +
+    '<button class="chip" aria-pressed="true">Projector</button></div>';
   return header;
 }
 
@@ -36,15 +38,21 @@ describe('headerShell', () => {
     expect(shell.getAttribute('aria-disabled')).toBe('true');
     expect(shell.querySelector('.brand')!.textContent).toBe('Curves Lab');
     // Every option stays (the menu's width is its widest option's); none is chosen.
+    // The first option, the one shown, is empty: it is not the widest.
     expect([...shell.querySelectorAll('option')].map((o) => o.textContent)).toEqual([
-      'Contents',
+      '',
       '1. Spline',
       '13. Lab',
     ]);
     expect(shell.querySelectorAll('[selected]')).toHaveLength(0);
+    expect(live.querySelector('option')!.textContent, 'the app’s own menu').toBe('Contents');
     expect(shell.querySelectorAll('[disabled]')).toHaveLength(0);
     expect(shell.hasAttribute('data-h') || shell.querySelector('[data-h]') !== null).toBe(false);
     expect(shell.querySelector('[aria-pressed]')!.getAttribute('aria-pressed')).toBe('false');
+    // The exports as the live header shows them while a scene loads.
+    expect(
+      [...shell.querySelectorAll('[data-export]')].map((b) => b.getAttribute('aria-disabled')),
+    ).toEqual(['true', 'true']);
   });
 
   it('leaves the app’s own header as it was', () => {
@@ -95,7 +103,7 @@ describe('the shell on a dark system (styles.css)', () => {
     const dark = declarations(css, ':root.dark');
     const shell = declarations(
       css,
-      ':root:not(.paper-view):has(> body > #app > .app-header[data-shell])',
+      ':root:where(:not(.paper-view):has(> body > #app > .app-header[data-shell]))',
     );
     expect(shell.size).toBeGreaterThan(8);
     for (const [name, value] of shell) expect([name, dark.get(name)]).toEqual([name, value]);
