@@ -160,10 +160,10 @@ async function prerenderEach({
       throw new Error(`prerender: the ${id} scene did not mount`);
     reflectFormState(element);
     pages[id] = element.innerHTML;
-    if (id === SHELL_SCENE || !header) header = headerShell(element.querySelector('.app-header'));
+    if (id === SHELL_SCENE) header = headerShell(element.querySelector('.app-header'));
     app.destroy();
   }
-  if (!SCENE_CATALOG.some((s) => s.id === SHELL_SCENE))
+  if (!header)
     throw new Error(`prerender: the header shell's scene, ${SHELL_SCENE}, is not in the catalogue`);
   return { pages, header };
 }
